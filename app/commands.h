@@ -1,0 +1,12 @@
+// Sub-commands of the graintwin program. Each adds itself to the CLI11 app; its callback
+// throws graintwin::InputError for bad input (exit 2) and graintwin::Error otherwise (exit 1).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace graintwin::app {
+
+void addSimCommand(CLI::App& app);
+void addBenchCommand(CLI::App& app);
+
+}  // namespace graintwin::app

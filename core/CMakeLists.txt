@@ -1,0 +1,11 @@
+add_library(graintwin_core
+  src/error.cpp
+  src/config.cpp
+  src/atomic_file.cpp
+  src/pile_profile.cpp
+  src/flank_fit.cpp
+  src/state_hash.cpp
+)
+add_library(graintwin::core ALIAS graintwin_core)
+target_include_directories(graintwin_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(graintwin_core PUBLIC nlohmann_json::nlohmann_json PRIVATE tomlplusplus::tomlplusplus)

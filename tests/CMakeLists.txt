@@ -1,0 +1,18 @@
+# One test executable per module, linking only that module, so a stray dependency shows.
+# Each registers its Catch2 cases with CTest.
+add_library(graintwin_test_main STATIC test_main.cpp)
+target_link_libraries(graintwin_test_main PUBLIC Catch2::Catch2)
+
+function(graintwin_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE graintwin_test_main ${ARG_LIBS})
+  target_compile_definitions(${name} PRIVATE GRAINTWIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catch_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
+
+foreach(module core sim vision ingest compare calibrate app)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
