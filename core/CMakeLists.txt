@@ -5,6 +5,7 @@ add_library(graintwin_core
   src/pile_profile.cpp
   src/flank_fit.cpp
   src/state_hash.cpp
+  src/sha256.cpp
 )
 add_library(graintwin::core ALIAS graintwin_core)
 target_include_directories(graintwin_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

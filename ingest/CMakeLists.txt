@@ -1,0 +1,22 @@
+# graintwin::ingest: lab recordings (manifest, load-cell CSV, frames) into one HDF5 record.
+# Depends on core only (plus libcsv, HDF5's C API and OpenCV's imgcodecs for frames).
+find_library(GRAINTWIN_LIBCSV csv REQUIRED)
+find_path(GRAINTWIN_LIBCSV_INCLUDE csv.h REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+
+add_library(graintwin_ingest
+  src/reading_unit.cpp
+  src/iso8601.cpp
+  src/repair.cpp
+  src/number_text.cpp
+  src/csv_dialect.cpp
+  src/load_cell_csv.cpp
+  src/signal_filters.cpp
+  src/onset_detection.cpp
+  src/discharge_analysis.cpp
+)
+add_library(graintwin::ingest ALIAS graintwin_ingest)
+target_include_directories(graintwin_ingest PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${GRAINTWIN_LIBCSV_INCLUDE} ${HDF5_C_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(graintwin_ingest PUBLIC graintwin::core
+  PRIVATE ${GRAINTWIN_LIBCSV} ${HDF5_C_LIBRARIES} opencv_core opencv_imgcodecs)
