@@ -1,0 +1,45 @@
+// Flat-bottomed hopper: the drained angle of the material left on the base, and the free surface
+// inside the hopper (per frame of a video).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "graintwin/core/pile_profile.h"
+#include "graintwin/vision/camera.h"
+#include "graintwin/vision/pile_image.h"
+
+namespace graintwin::vision {
+
+struct DrainedAngle {
+  double angle = 0;         // rad, mean of the two flank angles of the crater
+  double angle_stderr = 0;  // rad, combined standard error
+  FlankFit left, right;     // fits on the inverted profile (crater flanks), angles in rad
+  double crater_depth = 0;  // m, highest material minus lowest point of the surface
+  double axis_x = 0;        // m, crater axis in the profile's frame
+  std::vector<std::string> warnings;
+};
+
+// The material left on the flat base slopes down from the walls to the opening: the profile is
+// turned upside down (h' = h_max - h) and measured with core's measurePile, so the crater's
+// flanks get the same 15-85 % window fit as a pile's.
+DrainedAngle measureDrainedAngle(const PileProfile& surface, const FlankWindow& window = {});
+
+struct HopperImageResult {
+  PileProfile surface;            // m, material height above the base against x (plane frame)
+  DrainedAngle drained;           // the crater fit of `surface`
+  double mean_height = 0;         // m, mean surface height over the region of interest
+  Segmentation segmentation;      // mask and material fraction
+  std::vector<EdgePoint> top_edge;
+  cv::Point2d base_left_px, base_right_px;  // px, the base line
+};
+
+// The material surface inside `camera.roi` (the hopper's interior). The base row comes from the
+// camera (base_row) or, when absent, from the bottom edge of the material. Throws InputError
+// when no material is found.
+HopperImageResult measureHopperImage(const cv::Mat& image, const cv::Mat& background,
+                                     const CameraModel& camera, const PileImageOptions& options);
+
+}  // namespace graintwin::vision

@@ -1,0 +1,84 @@
+#include "graintwin/vision/hopper.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "graintwin/core/error.h"
+#include "input_location.h"
+
+namespace graintwin::vision {
+
+DrainedAngle measureDrainedAngle(const PileProfile& surface, const FlankWindow& window) {
+  DrainedAngle d;
+  if (surface.empty()) {
+    d.warnings.push_back("empty surface profile");
+    return d;
+  }
+  const double top = *std::max_element(surface.h.begin(), surface.h.end());
+  const double low = *std::min_element(surface.h.begin(), surface.h.end());
+  d.crater_depth = top - low;
+  PileProfile inverted = surface;
+  for (double& h : inverted.h) h = top - h;
+  const PileObservables obs = measurePile(inverted, window);
+  d.left = obs.left;
+  d.right = obs.right;
+  d.axis_x = obs.axis_x;
+  d.angle = obs.angle_of_repose;
+  d.angle_stderr = obs.angle_fit_stderr;
+  for (const std::string& w : obs.warnings) d.warnings.push_back("drained angle: " + w);
+  return d;
+}
+
+HopperImageResult measureHopperImage(const cv::Mat& image, const cv::Mat& background,
+                                     const CameraModel& camera, const PileImageOptions& options) {
+  if (!camera.mapping.valid())
+    GT_INPUT_ERROR(atKey("camera.px_per_mm"),
+                   "no scale given or found: set camera.px_per_mm, a camera.scale_target or "
+                   "--scale PX_PER_MM");
+  const cv::Rect roi = camera.roi.value_or(cv::Rect(0, 0, image.cols, image.rows));
+  HopperImageResult r;
+  r.segmentation = segmentMaterial(image, background, options.segmentation, roi);
+  // The material left on the base may be two heaps (one at each wall): keep every large part.
+  if (removeSmallComponents(r.segmentation.mask, 0.05) == 0)
+    GT_INPUT_ERROR(InputLocation{}, "no material found in the hopper's region of interest");
+  r.top_edge = topEdge(r.segmentation.mask, r.segmentation.fraction);
+  if (camera.base_row) {
+    r.base_left_px = {double(roi.x), *camera.base_row};
+    r.base_right_px = {double(roi.x + roi.width - 1), *camera.base_row};
+  } else {
+    // The material lies on the flat base: the base is the median bottom edge of each half.
+    const std::vector<EdgePoint> bottom = bottomEdge(r.segmentation.mask, r.segmentation.fraction);
+    const double mid = 0.5 * (bottom.front().u + bottom.back().u);
+    std::vector<double> left, right;
+    for (const EdgePoint& p : bottom) (p.u < mid ? left : right).push_back(p.v);
+    if (left.empty() || right.empty())
+      GT_INPUT_ERROR(InputLocation{}, "material on one side of the hopper only: give camera.base_row_px");
+    auto median = [](std::vector<double> v) {
+      std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+      return v[v.size() / 2];
+    };
+    r.base_left_px = {bottom.front().u, median(left)};
+    r.base_right_px = {bottom.back().u, median(right)};
+  }
+  r.surface = surfaceProfile(r.top_edge, r.base_left_px, r.base_right_px, camera.mapping,
+                             options.grid_step);
+  // Trim the zero padding: inside the hopper every column between the walls is surface.
+  PileProfile trimmed;
+  for (size_t i = 0; i < r.surface.size(); ++i) {
+    const double x = r.surface.x[i];
+    if (x < r.surface.x.front() + 3 * options.grid_step - 1e-12 ||
+        x > r.surface.x.back() - 3 * options.grid_step + 1e-12)
+      continue;
+    trimmed.x.push_back(x);
+    trimmed.h.push_back(r.surface.h[i]);
+  }
+  r.surface = trimmed;
+  double sum = 0;
+  for (double h : r.surface.h) sum += h;
+  r.mean_height = r.surface.empty() ? 0 : sum / r.surface.size();
+  r.drained = measureDrainedAngle(r.surface, options.window);
+  return r;
+}
+
+}  // namespace graintwin::vision
