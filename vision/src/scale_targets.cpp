@@ -68,8 +68,12 @@ PlaneMapping mappingFromCheckerboard(const cv::Mat& image, cv::Size inner_corner
   GT_ASSERT(square_size > 0);
   const cv::Mat grey = toGrey(image);
   std::vector<cv::Point2f> corners;
-  bool found = cv::findChessboardCornersSB(
-      grey, inner_corners, corners, cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_ACCURACY);
+  bool found = false;
+  // The sector-based detector gives sub-pixel corners; normalising the image can hurt it, so it
+  // is only the last resort before the classic detector.
+  for (int flags : {cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY, int(cv::CALIB_CB_ACCURACY),
+                    cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE})
+    if (!found) found = cv::findChessboardCornersSB(grey, inner_corners, corners, flags);
   if (!found) {
     found = cv::findChessboardCorners(grey, inner_corners, corners,
                                       cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE);
