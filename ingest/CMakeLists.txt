@@ -14,6 +14,13 @@ add_library(graintwin_ingest
   src/signal_filters.cpp
   src/onset_detection.cpp
   src/discharge_analysis.cpp
+  src/manifest.cpp
+  src/load_cell_signal.cpp
+  src/frames.cpp
+  src/frame_pixels.cpp
+  src/h5.cpp
+  src/record.cpp
+  src/experiment.cpp
 )
 add_library(graintwin::ingest ALIAS graintwin_ingest)
 target_include_directories(graintwin_ingest PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -1,0 +1,24 @@
+// `graintwin ingest`: an experiment folder (manifest.toml + recordings) in, one validated
+// experiment record out.
+#pragma once
+
+#include <string>
+
+#include "graintwin/ingest/record.h"
+
+namespace graintwin::ingest {
+
+// The manifest file name looked for in an experiment folder.
+inline constexpr const char* kManifestFileName = "manifest.toml";
+
+// Reads EXPERIMENT_DIR/manifest.toml and every file it names, converts, analyses and returns
+// the record (not yet written). Throws InputError for bad input.
+ExperimentRecord buildRecord(const std::string& experiment_dir);
+
+// buildRecord() and writeRecord() to `output` (atomically). Returns the record written.
+ExperimentRecord ingestExperiment(const std::string& experiment_dir, const std::string& output);
+
+// The current UTC time as ISO-8601 with seconds, "2026-03-01T12:00:00Z".
+std::string utcNow();
+
+}  // namespace graintwin::ingest

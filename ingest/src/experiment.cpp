@@ -1,0 +1,209 @@
+#include "graintwin/ingest/experiment.h"
+
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+
+#include "graintwin/core/error.h"
+#include "graintwin/core/sha256.h"
+#include "graintwin/ingest/discharge_analysis.h"
+#include "graintwin/ingest/frames.h"
+#include "graintwin/ingest/iso8601.h"
+#include "graintwin/ingest/load_cell_signal.h"
+
+#ifndef GRAINTWIN_VERSION
+#define GRAINTWIN_VERSION "unknown"
+#endif
+
+namespace graintwin::ingest {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string resolveInput(const std::string& dir, const std::string& relative,
+                         const ExperimentManifest& m, const char* key) {
+  const fs::path path = fs::path(dir) / relative;
+  if (!fs::is_regular_file(path))
+    GT_INPUT_ERROR((InputLocation{m.source, 0, 0, key}), "no such file: " + path.string());
+  return path.string();
+}
+
+InputFileRecord inputFile(const std::string& role, const std::string& dir, const std::string& relative,
+                          bool embedded) {
+  const fs::path path = fs::path(dir) / relative;
+  return {role, relative, sha256File(path.string()), static_cast<std::uint64_t>(fs::file_size(path)), embedded};
+}
+
+std::string columnLabel(const LoadCellTable& t, int column, const std::string& header) {
+  return header.empty() ? "column " + std::to_string(column) : header;
+}
+
+void addScalar(ExperimentRecord& r, std::string key, double value, std::string unit,
+               std::map<std::string, double> attributes = {}) {
+  r.observables.push_back({std::move(key), value, std::move(unit), std::move(attributes)});
+}
+
+// The load cell: read, convert, and for a hopper the discharge observables.
+void ingestLoadCell(ExperimentRecord& r, const std::string& dir) {
+  const ExperimentManifest& m = r.manifest;
+  const std::string csv_path = resolveInput(dir, m.files.load_cell_csv, m, "files.load_cell_csv");
+  r.inputs.push_back(inputFile("load_cell_csv", dir, m.files.load_cell_csv, m.record.embed_load_cell_file));
+  LoadCellTable table = readLoadCellCsv(csv_path, m.load_cell.csv);
+  const ForceConversion conversion = forceConversion(table, m.load_cell, m.source);
+
+  auto& lc = r.load_cell;
+  lc.present = true;
+  lc.file = m.files.load_cell_csv;
+  lc.delimiter = table.dialect.delimiter == '\t' ? "tab" : std::string(1, table.dialect.delimiter);
+  lc.decimal = std::string(1, table.dialect.decimal);
+  lc.has_header = table.has_header;
+  lc.header = table.header;
+  lc.time_column = columnLabel(table, table.time_column, table.time_header);
+  lc.reading_column = columnLabel(table, table.reading_column, table.reading_header);
+  lc.time_unit = table.time_unit.symbol;
+  lc.reading_unit = table.reading_unit.symbol;
+  lc.force = convertToForce(table, conversion);
+  lc.conversion = conversion.description;
+  lc.repairs = table.repairs.describe();
+  for (const auto& [kind, count] : table.repairs.counts()) lc.repair_counts[kind] = double(count);
+  lc.time_raw = std::move(table.time_raw);
+  lc.timestamp_ns = std::move(table.timestamp_ns);
+  lc.reading_raw = std::move(table.reading_raw);
+  if (table.time_unit.quantity == Quantity::timestamp) {
+    r.events["timestamp_origin_unix_s"] = double(table.timestamp_origin_ns) * 1e-9;
+    r.event_notes["timestamp_origin"] = "load-cell time 0 is the first timestamp";
+  }
+
+  if (m.rig.type != RigType::hopper) return;
+  DischargeSettings settings;
+  settings.gravity = m.load_cell.gravity;
+  settings.sample_interval = m.load_cell.sampling_rate > 0 ? 1.0 / m.load_cell.sampling_rate : 0.0;
+  settings.drop_height = m.rig.drop_height;
+  settings.onset = m.analysis.onset;
+  settings.flow_fit_low = m.analysis.flow_fit_low;
+  settings.flow_fit_high = m.analysis.flow_fit_high;
+  settings.settle_window = m.analysis.settle_window;
+  settings.gate_open_time = m.events.gate_open_time;
+  if (m.events.gate_open_timestamp) {
+    if (table.time_unit.quantity != Quantity::timestamp)
+      GT_INPUT_ERROR((InputLocation{m.source, 0, 0, "events.gate_open_timestamp"}),
+                     "the load-cell time column is not a timestamp; give events.gate_open_time_s");
+    settings.gate_open_time = double(*parseIso8601Ns(*m.events.gate_open_timestamp) - table.timestamp_origin_ns) * 1e-9;
+  }
+  DischargeResult d;
+  try {
+    d = analyseDischarge(lc.force, settings);
+  } catch (const InputError& e) {
+    InputLocation at = e.location();
+    at.file = at.key.rfind("load_cell", 0) == 0 || at.key.rfind("events", 0) == 0 ? m.source : csv_path;
+    throw InputError(at, e.detail(), e.codeLocation());
+  }
+  r.events["gate_open_time_s"] = d.gate_open_time;
+  r.event_notes["gate_open_source"] = d.gate_open_source;
+  r.events["tare_offset_N"] = d.tare_offset;
+  r.events["tare_window_start_s"] = d.tare_window_start;
+  r.events["tare_window_end_s"] = d.tare_window_end;
+  r.events["noise_sigma_N"] = d.arrival.noise_sigma;
+  r.events["baseline_drift_N_s"] = d.arrival.baseline_drift;
+  r.events["detection_threshold_N"] = d.arrival.threshold;
+  if (d.arrival.found) {
+    r.events["arrival_logger_time_s"] = d.arrival.time;
+    r.events["arrival_uncertainty_s"] = d.arrival.uncertainty;
+  }
+  r.event_notes["time_origin"] = "t = 0 of force_time is the gate opening (" + d.gate_open_source + ")";
+  SeriesObservable force_time{"force_time", d.force_time, {{"origin", "gate opening"}, {"tare", "subtracted"}},
+                              {{"sample_interval_s", d.sample_interval}, {"tare_offset_N", d.tare_offset}}};
+  r.series.push_back(std::move(force_time));
+  r.derived.push_back({"discharged_mass_time", d.mass_time,
+                       {{"definition", "tared platform force / gravity; equals the mass that has left the hopper during steady flow"}},
+                       {{"gravity_m_s2", settings.gravity}}});
+  if (d.arrival_valid)
+    addScalar(r, "arrival_time_s", d.arrival_time, "s", {{"uncertainty", d.arrival_uncertainty}});
+  if (d.mass_valid)
+    addScalar(r, "discharged_mass_kg", d.discharged_mass, "kg",
+              {{"stderr", d.discharged_mass_stderr}, {"window_start_s", d.settle_window_start},
+               {"window_end_s", d.settle_window_end}});
+  if (d.discharge_time_valid)
+    addScalar(r, "discharge_time_s", d.discharge_time, "s", {{"time_5_percent_s", d.time_5}, {"time_95_percent_s", d.time_95}});
+  if (d.flow_valid)
+    addScalar(r, "mass_flow_rate_kg_s", d.mass_flow_rate, "kg/s",
+              {{"stderr", d.mass_flow_rate_stderr}, {"fit_window_start_s", d.flow_fit_start},
+               {"fit_window_end_s", d.flow_fit_end}, {"fit_low_fraction", settings.flow_fit_low},
+               {"fit_high_fraction", settings.flow_fit_high}});
+  for (auto& w : d.warnings) r.warnings.push_back(std::move(w));
+  if (m.rig.fill_mass > 0 && d.mass_valid && d.discharged_mass > m.rig.fill_mass * 1.02)
+    r.warnings.push_back("the discharged mass exceeds the filled mass (rig.fill_mass_kg) by more than 2 %");
+}
+
+void ingestFrames(ExperimentRecord& r, const std::string& dir) {
+  const ExperimentManifest& m = r.manifest;
+  auto& f = r.frames;
+  if (!m.files.video.empty()) {
+    resolveInput(dir, m.files.video, m, "files.video");
+    f.present = true;
+    f.video = true;
+    f.pattern = m.files.video;
+    f.files = {m.files.video};
+    const InputFileRecord video = inputFile("video", dir, m.files.video, false);
+    f.sha256 = {video.sha256};
+    r.inputs.push_back(video);
+    return;
+  }
+  if (m.files.frames.empty()) {
+    if (m.camera.present) r.warnings.push_back("a camera is described but no frames or video are given");
+    return;
+  }
+  f.present = true;
+  f.pattern = m.files.frames;
+  f.files = listFrames(dir, m.files.frames, m.files.first_frame, m.source);
+  for (const auto& file : f.files) f.sha256.push_back(sha256File((fs::path(dir) / file).string()));
+  f.pixels_embedded = m.record.embed_frames;
+  if (m.events.release_frame) {
+    const long long first = m.files.first_frame >= 0 ? m.files.first_frame : (f.files.front() == framePath(m.files.frames, 0) ? 0 : 1);
+    if (*m.events.release_frame < first || *m.events.release_frame >= first + (long long)f.files.size())
+      GT_INPUT_ERROR((InputLocation{m.source, 0, 0, "events.release_frame"}),
+                     "release frame " + std::to_string(*m.events.release_frame) + " is not among the " +
+                         std::to_string(f.files.size()) + " frames from " + std::to_string(first));
+    r.events["release_frame"] = double(*m.events.release_frame);
+    r.events["release_time_s"] = double(*m.events.release_frame - first) / m.camera.fps;
+  }
+}
+
+}  // namespace
+
+std::string utcNow() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
+
+ExperimentRecord buildRecord(const std::string& dir) {
+  if (!fs::is_directory(dir))
+    GT_INPUT_ERROR((InputLocation{dir, 0, 0, ""}), "not a directory (expected an experiment folder with " +
+                                                       std::string(kManifestFileName) + ")");
+  const std::string manifest_path = (fs::path(dir) / kManifestFileName).string();
+  if (!fs::is_regular_file(manifest_path))
+    GT_INPUT_ERROR((InputLocation{manifest_path, 0, 0, ""}), "the experiment folder has no manifest");
+  ExperimentRecord r;
+  r.graintwin_version = GRAINTWIN_VERSION;
+  r.created_utc = utcNow();
+  r.source_directory = dir;
+  r.manifest = readManifest(manifest_path);
+  r.inputs.push_back(inputFile("manifest", dir, kManifestFileName, true));
+  if (r.manifest.events.release_time) r.events["release_time_s"] = *r.manifest.events.release_time;
+  if (!r.manifest.files.load_cell_csv.empty()) ingestLoadCell(r, dir);
+  ingestFrames(r, dir);
+  return r;
+}
+
+ExperimentRecord ingestExperiment(const std::string& dir, const std::string& output) {
+  ExperimentRecord r = buildRecord(dir);
+  writeRecord(r, dir, output);
+  return r;
+}
+
+}  // namespace graintwin::ingest

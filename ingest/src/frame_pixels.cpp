@@ -1,0 +1,93 @@
+#include "frame_pixels.h"
+
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "graintwin/core/error.h"
+#include "h5.h"
+
+namespace graintwin::ingest {
+
+std::vector<std::uint64_t> writeFramePixels(hid_t parent, const std::string& name,
+                                            const std::string& directory,
+                                            const std::vector<std::string>& files,
+                                            int expected_width, int expected_height) {
+  h5::Id dataset;
+  hid_t type = H5T_STD_U8LE, memory_type = H5T_NATIVE_UINT8;
+  hsize_t dims[4] = {0, 0, 0, 0};
+  int cv_type = -1;
+  for (size_t i = 0; i < files.size(); ++i) {
+    const std::string path = (std::filesystem::path(directory) / files[i]).string();
+    const cv::Mat image = cv::imread(path, cv::IMREAD_UNCHANGED);
+    if (image.empty()) GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}), "cannot decode the image");
+    if (image.depth() != CV_8U && image.depth() != CV_16U)
+      GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}), "expected 8- or 16-bit pixels");
+    if (i == 0) {
+      if (expected_width > 0 && (image.cols != expected_width || image.rows != expected_height))
+        GT_INPUT_ERROR((InputLocation{path, 0, 0, "camera.resolution_px"}),
+                       "the frame is " + std::to_string(image.cols) + " x " +
+                           std::to_string(image.rows) + " px but the manifest says " +
+                           std::to_string(expected_width) + " x " + std::to_string(expected_height));
+      cv_type = image.type();
+      if (image.depth() == CV_16U) {
+        type = H5T_STD_U16LE;
+        memory_type = H5T_NATIVE_UINT16;
+      }
+      dims[1] = static_cast<hsize_t>(image.rows);
+      dims[2] = static_cast<hsize_t>(image.cols);
+      dims[3] = static_cast<hsize_t>(image.channels());
+      const hsize_t start[4] = {0, dims[1], dims[2], dims[3]};
+      const hsize_t max[4] = {H5S_UNLIMITED, dims[1], dims[2], dims[3]};
+      const hsize_t chunk[4] = {1, dims[1], dims[2], dims[3]};
+      h5::Id space(H5Screate_simple(4, start, max), H5Sclose);
+      h5::Id dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+      H5Pset_chunk(dcpl, 4, chunk);
+      if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0) H5Pset_deflate(dcpl, 4);
+      dataset = h5::Id(H5Dcreate2(parent, name.c_str(), type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose);
+      if (dataset.get() < 0) throw Error("HDF5: cannot create " + name, GT_CODE_LOCATION);
+    } else if (image.type() != cv_type || static_cast<hsize_t>(image.rows) != dims[1] ||
+               static_cast<hsize_t>(image.cols) != dims[2]) {
+      GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}),
+                     "the frame differs in size or pixel type from the first frame " + files[0]);
+    }
+    const cv::Mat pixels = image.isContinuous() ? image : image.clone();
+    dims[0] = i + 1;
+    if (H5Dset_extent(dataset, dims) < 0) throw Error("HDF5: cannot extend " + name, GT_CODE_LOCATION);
+    h5::Id file_space(H5Dget_space(dataset), H5Sclose);
+    const hsize_t offset[4] = {i, 0, 0, 0};
+    const hsize_t count[4] = {1, dims[1], dims[2], dims[3]};
+    H5Sselect_hyperslab(file_space, H5S_SELECT_SET, offset, nullptr, count, nullptr);
+    h5::Id memory_space(H5Screate_simple(4, count, nullptr), H5Sclose);
+    if (H5Dwrite(dataset, memory_type, memory_space, file_space, H5P_DEFAULT, pixels.data) < 0)
+      throw Error("HDF5: cannot write frame " + std::to_string(i), GT_CODE_LOCATION);
+  }
+  if (dataset.get() >= 0) {
+    h5::writeAttr(dataset, "layout", std::string("frame, row, column, channel (OpenCV order: BGR)"));
+    h5::writeAttr(dataset, "unit", std::string("-"));
+  }
+  return {dims[0], dims[1], dims[2], dims[3]};
+}
+
+std::vector<std::uint8_t> readFramePixels(hid_t parent, const std::string& name, size_t index) {
+  h5::Id dataset(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (dataset.get() < 0) throw Error("HDF5: no " + name, GT_CODE_LOCATION);
+  h5::Id file_space(H5Dget_space(dataset), H5Sclose);
+  hsize_t dims[4];
+  if (H5Sget_simple_extent_ndims(file_space) != 4) throw Error("HDF5: " + name + " is not 4-D", GT_CODE_LOCATION);
+  H5Sget_simple_extent_dims(file_space, dims, nullptr);
+  if (index >= dims[0]) throw Error("frame index out of range", GT_CODE_LOCATION);
+  h5::Id type(H5Dget_type(dataset), H5Tclose);
+  const size_t element = H5Tget_size(type);
+  const hsize_t offset[4] = {index, 0, 0, 0};
+  const hsize_t count[4] = {1, dims[1], dims[2], dims[3]};
+  H5Sselect_hyperslab(file_space, H5S_SELECT_SET, offset, nullptr, count, nullptr);
+  h5::Id memory_space(H5Screate_simple(4, count, nullptr), H5Sclose);
+  std::vector<std::uint8_t> out(dims[1] * dims[2] * dims[3] * element);
+  const hid_t memory_type = element == 2 ? H5T_NATIVE_UINT16 : H5T_NATIVE_UINT8;
+  if (H5Dread(dataset, memory_type, memory_space, file_space, H5P_DEFAULT, out.data()) < 0)
+    throw Error("HDF5: cannot read frame", GT_CODE_LOCATION);
+  return out;
+}
+
+}  // namespace graintwin::ingest

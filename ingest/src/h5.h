@@ -1,0 +1,98 @@
+// A thin RAII layer over the HDF5 C API (private to ingest). Every failure becomes a
+// graintwin::Error naming the HDF5 path; reading a file that is not HDF5 is an InputError.
+#pragma once
+
+#include <hdf5.h>
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace graintwin::ingest::h5 {
+
+class Id {
+ public:
+  Id() = default;
+  Id(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+  ~Id() { reset(); }
+  Id(Id&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = H5I_INVALID_HID; }
+  Id& operator=(Id&& o) noexcept {
+    if (this != &o) {
+      reset();
+      id_ = o.id_;
+      close_ = o.close_;
+      o.id_ = H5I_INVALID_HID;
+    }
+    return *this;
+  }
+  Id(const Id&) = delete;
+  Id& operator=(const Id&) = delete;
+  hid_t get() const { return id_; }
+  operator hid_t() const { return id_; }
+  hid_t release() {
+    const hid_t id = id_;
+    id_ = H5I_INVALID_HID;
+    return id;
+  }
+  void reset() {
+    if (id_ >= 0 && close_) close_(id_);
+    id_ = H5I_INVALID_HID;
+  }
+
+ private:
+  hid_t id_ = H5I_INVALID_HID;
+  herr_t (*close_)(hid_t) = nullptr;
+};
+
+void silenceErrors();  // HDF5 prints nothing; errors come back as exceptions
+
+Id createFile(const std::string& path);
+Id openFile(const std::string& path);  // read-only; InputError when not HDF5 or unreadable
+void closeFile(Id& file, const std::string& path);  // flushes; throws on failure
+
+Id createGroup(hid_t parent, const std::string& name);
+Id openGroup(hid_t parent, const std::string& name, const std::string& file);
+bool exists(hid_t parent, const std::string& path);  // every link along the path
+std::vector<std::string> children(hid_t group);       // names, in creation/name order
+bool isGroup(hid_t parent, const std::string& name);
+
+void writeAttr(hid_t object, const std::string& name, const std::string& value);
+void writeAttr(hid_t object, const std::string& name, double value);
+void writeAttr(hid_t object, const std::string& name, long long value);
+bool hasAttr(hid_t object, const std::string& name);
+std::string readStringAttr(hid_t object, const std::string& name, const std::string& where);
+double readDoubleAttr(hid_t object, const std::string& name, const std::string& where);
+long long readIntAttr(hid_t object, const std::string& name, const std::string& where);
+
+// 1-D chunked, shuffled and deflated datasets.
+void writeDoubles(hid_t parent, const std::string& name, std::span<const double> values,
+                  const std::string& unit);
+void writeInt64s(hid_t parent, const std::string& name, std::span<const std::int64_t> values,
+                 const std::string& unit);
+void writeScalar(hid_t parent, const std::string& name, double value, const std::string& unit);
+void writeString(hid_t parent, const std::string& name, const std::string& value);
+void writeStrings(hid_t parent, const std::string& name, const std::vector<std::string>& values);
+
+std::vector<double> readDoubles(hid_t parent, const std::string& name, const std::string& where);
+std::vector<std::int64_t> readInt64s(hid_t parent, const std::string& name, const std::string& where);
+double readScalar(hid_t parent, const std::string& name, const std::string& where);
+std::string readString(hid_t parent, const std::string& name, const std::string& where);
+std::vector<std::string> readStrings(hid_t parent, const std::string& name, const std::string& where);
+// Rank and dimensions of a dataset.
+std::vector<hsize_t> shape(hid_t parent, const std::string& name, const std::string& where);
+
+// An extendible 1-D uint8 dataset filled block by block (for embedded files).
+class ByteWriter {
+ public:
+  ByteWriter(hid_t parent, const std::string& name);
+  void append(const void* data, size_t size);
+  hid_t dataset() const { return dataset_; }
+
+ private:
+  Id dataset_;
+  hsize_t size_ = 0;
+};
+std::string readBytes(hid_t parent, const std::string& name, const std::string& where);
+
+}  // namespace graintwin::ingest::h5

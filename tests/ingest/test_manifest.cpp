@@ -1,0 +1,147 @@
+// The experiment manifest: the examples validate; each bad manifest names its key.
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "graintwin/core/error.h"
+#include "graintwin/ingest/manifest.h"
+
+using namespace graintwin;
+using namespace graintwin::ingest;
+
+namespace {
+
+const std::string kHopper = R"(schema_version = 1
+[experiment]
+id = "h1"
+date = "2026-03-01"
+[rig]
+type = "hopper"
+hopper_inner_diameter_mm = 150
+opening_diameter_mm = 40
+drop_height_mm = 200
+[material]
+name = "washed coal"
+moisture_wb_percent = 7.5
+[load_cell]
+reading_unit = "mV"
+calibration_factor = 2.5
+calibration_unit = "N/mV"
+[load_cell.repair]
+duplicate_time = "average"
+[files]
+load_cell_csv = "cell.csv"
+)";
+
+InputError manifestError(const std::string& text) {
+  try {
+    parseManifest(text, "m.toml");
+  } catch (const InputError& e) {
+    return e;
+  }
+  FAIL("expected an InputError for:\n" << text);
+  throw;
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+TEST_CASE("a hopper manifest converts to SI", "[manifest]") {
+  const auto m = parseManifest(kHopper, "m.toml");
+  CHECK(m.rig.type == RigType::hopper);
+  CHECK(m.rig.drop_height == Approx(0.2));
+  CHECK(m.rig.opening_diameter == Approx(0.04));
+  CHECK(m.material.moisture_wb == Approx(0.075));
+  CHECK(m.load_cell.calibration_factor == 2.5);
+  CHECK(m.load_cell.csv.reading_unit == "mV");
+  CHECK(m.load_cell.csv.repair.duplicate_time == DuplicateTimeRepair::average);
+  CHECK(m.load_cell.csv.repair.backward_time == BackwardTimeRepair::error);
+  REQUIRE(m.rig.parameters.size() == 3);
+  CHECK(m.rig.parameters[2].key == "drop_height_mm");
+  CHECK(m.rig.parameters[2].value == 200);
+  CHECK(m.text == kHopper);
+}
+
+TEST_CASE("the example manifests validate", "[manifest][examples]") {
+  const std::string root = GRAINTWIN_SOURCE_DIR "/datasets/examples/";
+  const auto hopper = readManifest(root + "hopper-synthetic/manifest.toml");
+  CHECK(hopper.rig.type == RigType::hopper);
+  CHECK(hopper.events.gate_open_time == 1.0);
+  CHECK(hopper.load_cell.csv.dialect.decimal == ',');
+  const auto slump = readManifest(root + "slump-synthetic/manifest.toml");
+  CHECK(slump.rig.type == RigType::slump_swing_arm);
+  CHECK(slump.rig.tube_inner_diameter == Approx(0.06));
+  // 150 mm over 300 px
+  CHECK(slump.camera.scale.m_per_px == Approx(0.0005));
+  CHECK(slump.camera.has_roi);
+}
+
+TEST_CASE("bad manifests name file, line and key", "[manifest][errors]") {
+  auto e = manifestError(replaced(kHopper, "drop_height_mm = 200", "drop_height_mm = -5"));
+  CHECK(e.location().file == "m.toml");
+  CHECK(e.location().line == 9);
+  CHECK(e.location().key == "rig.drop_height_mm");
+  CHECK_THAT(e.detail(), Catch::Contains("out of range"));
+
+  e = manifestError(replaced(kHopper, "drop_height_mm = 200\n", ""));
+  CHECK(e.location().key == "rig.drop_height_mm");
+  CHECK_THAT(e.detail(), Catch::Contains("required key is missing"));
+
+  e = manifestError(replaced(kHopper, "drop_height_mm = 200", "drop_height_mm = 200\ndrop_hieght_mm = 3"));
+  CHECK(e.location().key == "rig.drop_hieght_mm");
+  CHECK(e.location().line == 10);
+  CHECK_THAT(e.detail(), Catch::Contains("unknown key"));
+
+  e = manifestError(replaced(kHopper, "type = \"hopper\"", "type = \"silo\""));
+  CHECK_THAT(e.detail(), Catch::Contains("expected one of 'hopper'"));
+
+  e = manifestError(replaced(kHopper, "schema_version = 1", "schema_version = 3"));
+  CHECK_THAT(e.detail(), Catch::Contains("manifest schema version 3 is not supported"));
+
+  e = manifestError(replaced(kHopper, "\"N/mV\"", "\"furlong/mV\""));
+  CHECK(e.location().key == "load_cell.calibration_unit");
+
+  e = manifestError(replaced(kHopper, "reading_unit = \"mV\"", "reading_unit = \"ms\""));
+  CHECK_THAT(e.detail(), Catch::Contains("'ms' is a time unit"));
+
+  e = manifestError(replaced(kHopper, "\"average\"", "\"guess\""));
+  CHECK(e.location().key == "load_cell.repair.duplicate_time");
+
+  e = manifestError(replaced(kHopper, "opening_diameter_mm = 40", "opening_diameter_mm = 400"));
+  CHECK_THAT(e.detail(), Catch::Contains("opening must be smaller"));
+
+  e = manifestError(replaced(kHopper, "date = \"2026-03-01\"", "date = \"yesterday\""));
+  CHECK(e.location().key == "experiment.date");
+
+  e = manifestError(replaced(kHopper, "load_cell_csv = \"cell.csv\"", "frames = \"f_%d_%d.png\""));
+  CHECK(e.location().key == "files.frames");
+
+  e = manifestError(replaced(kHopper, "[rig]", "[rig\n"));
+  CHECK_THAT(e.detail(), Catch::Contains("invalid TOML"));
+  CHECK(e.location().line >= 5);
+}
+
+TEST_CASE("a hopper without a load cell is incomplete", "[manifest][errors]") {
+  const auto e = manifestError(replaced(kHopper, "load_cell_csv = \"cell.csv\"", ""));
+  CHECK_THAT(e.detail(), Catch::Contains("needs files.load_cell_csv"));
+}
+
+TEST_CASE("camera scale: direct or from two points, not both", "[manifest]") {
+  const std::string camera = "[camera]\nfps = 100\nresolution_px = [200, 100]\n";
+  auto m = parseManifest(kHopper + camera + "mm_per_px = 0.25\n", "m.toml");
+  CHECK(m.camera.scale.m_per_px == Approx(0.25e-3));
+  m = parseManifest(kHopper + camera +
+                        "[camera.scale_reference]\nkind = \"points\"\nlength_mm = 50\n"
+                        "points_px = [10, 10, 40, 50]\n",
+                    "m.toml");
+  CHECK(m.camera.scale.m_per_px == Approx(0.05 / 50.0));  // 3-4-5 triangle: 50 px
+  auto e = manifestError(kHopper + camera);
+  CHECK_THAT(e.detail(), Catch::Contains("exactly one of camera.mm_per_px"));
+  e = manifestError(kHopper + camera + "mm_per_px = 0.25\nroi_px = [150, 0, 100, 10]\n");
+  CHECK_THAT(e.detail(), Catch::Contains("extends outside"));
+}

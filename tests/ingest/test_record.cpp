@@ -1,0 +1,365 @@
+// Ingest to an HDF5 record and back: raw values bit-identical, repairs listed, frames stored,
+// schema versions checked, outputs atomic, the layout readable from Python.
+#include <catch2/catch.hpp>
+
+#include <hdf5.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <random>
+#include <sstream>
+
+#include "graintwin/core/error.h"
+#include "graintwin/core/sha256.h"
+#include "graintwin/ingest/experiment.h"
+#include "graintwin/ingest/record.h"
+
+using namespace graintwin;
+using namespace graintwin::ingest;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double g = 9.80665;
+
+// A fresh, empty folder for one test.
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("graintwin-ingest-test-" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+void writeText(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+std::string readText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const char* kManifest = R"(schema_version = 1
+[experiment]
+id = "roundtrip"
+date = "2026-03-01T09:30:00Z"
+operator = "test"
+[rig]
+type = "hopper"
+hopper_inner_width_mm = 120
+opening_diameter_mm = 40
+drop_height_mm = 200
+[material]
+name = "washed coal"
+moisture_wb_percent = 7.5
+[camera]
+fps = 250
+resolution_px = [32, 24]
+mm_per_px = 0.5
+[load_cell]
+sampling_rate_hz = 1000
+reading_unit = "mV"
+calibration_factor = 20.0
+calibration_unit = "N/mV"
+calibration_offset = 0.125
+[files]
+load_cell_csv = "cell.csv"
+frames = "frames/f_%03d.png"
+[events]
+gate_open_time_s = 0.5
+)";
+
+struct Generated {
+  std::vector<double> time_ms, reading_mV;
+  std::vector<cv::Mat> frames;
+};
+
+// A hopper signal in mV (20 N/mV, offset 0.125 mV) written with 17 significant digits.
+Generated makeExperiment(const fs::path& dir) {
+  Generated out;
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0, 0.002);
+  const double flow = 0.3, mass = 1.2, tf = std::sqrt(2 * 0.2 / g);
+  std::string csv = "# roundtrip\ntime (ms),bridge (mV)\n";
+  char line[96];
+  for (int i = 0; i < 6000; ++i) {
+    const double t = i * 1e-3, s = t - 0.5;
+    double f = 0;
+    if (s >= tf) f = s < mass / flow + tf ? flow * g * s : mass * g;
+    out.time_ms.push_back(i);
+    out.reading_mV.push_back(0.125 + f / 20.0 + noise(rng));
+    std::snprintf(line, sizeof line, "%d,%.17g\n", i, out.reading_mV.back());
+    csv += line;
+  }
+  writeText(dir / "cell.csv", csv);
+  writeText(dir / "manifest.toml", kManifest);
+  fs::create_directories(dir / "frames");
+  for (int k = 0; k < 3; ++k) {
+    cv::Mat image(24, 32, CV_8UC3);
+    cv::randu(image, cv::Scalar::all(0), cv::Scalar::all(255));
+    cv::imwrite((dir / "frames" / ("f_00" + std::to_string(k) + ".png")).string(), image);
+    out.frames.push_back(image);
+  }
+  return out;
+}
+
+bool noTemporaryFiles(const fs::path& dir) {
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.path().filename().string().find(".tmp.") != std::string::npos) return false;
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("round trip: raw values and files bit-identical, observables in place", "[record]") {
+  const fs::path dir = freshDir("roundtrip");
+  const Generated input = makeExperiment(dir);
+  const std::string output = (dir / "record.h5").string();
+  ingestExperiment(dir.string(), output);
+  CHECK(noTemporaryFiles(dir));
+
+  const ExperimentRecord r = readRecord(output);
+  CHECK(r.schema_version == kRecordSchemaVersion);
+  CHECK(r.manifest.text == kManifest);
+  CHECK(r.manifest.id == "roundtrip");
+  REQUIRE(r.load_cell.present);
+  CHECK(r.load_cell.reading_raw == input.reading_mV);  // exact doubles
+  CHECK(r.load_cell.time_raw == input.time_ms);
+  CHECK(r.load_cell.reading_unit == "mV");
+  CHECK(r.load_cell.time_unit == "ms");
+  CHECK(readEmbeddedLoadCellFile(output) == readText(dir / "cell.csv"));
+
+  // Converted: 20 N/mV * (reading - 0.125 mV).
+  REQUIRE(r.load_cell.force.size() == input.reading_mV.size());
+  CHECK(r.load_cell.force.value[100] == Approx(20.0 * (input.reading_mV[100] - 0.125)));
+  CHECK(r.load_cell.force.time[100] == Approx(0.1));
+
+  // Provenance: SHA-256 of the inputs as computed independently here.
+  bool csv_listed = false;
+  for (const auto& i : r.inputs)
+    if (i.role == "load_cell_csv") {
+      csv_listed = true;
+      CHECK(i.sha256 == sha256Hex(readText(dir / "cell.csv")));
+      CHECK(i.size == fs::file_size(dir / "cell.csv"));
+      CHECK(i.embedded);
+    }
+  CHECK(csv_listed);
+
+  // Frames: hashes and pixels.
+  REQUIRE(r.frames.present);
+  REQUIRE(r.frames.files.size() == 3);
+  CHECK(r.frames.sha256[1] == sha256Hex(readText(dir / r.frames.files[1])));
+  CHECK(r.frames.pixel_shape == std::vector<std::uint64_t>{3, 24, 32, 3});
+  const auto pixels = readEmbeddedFrame(output, 2);
+  REQUIRE(pixels.size() == 24 * 32 * 3);
+  CHECK(std::equal(pixels.begin(), pixels.end(), input.frames[2].data));
+
+  // Observables.
+  const auto* arrival = r.observable("arrival_time_s");
+  REQUIRE(arrival);
+  CHECK(arrival->unit == "s");
+  CHECK(std::abs(arrival->value - std::sqrt(2 * 0.2 / g)) < 2e-3);
+  CHECK(arrival->attributes.at("uncertainty") > 0);
+  const auto* flow = r.observable("mass_flow_rate_kg_s");
+  REQUIRE(flow);
+  CHECK(flow->value == Approx(0.3).epsilon(0.01));
+  CHECK(flow->attributes.count("fit_window_start_s"));
+  REQUIRE(r.observable("discharged_mass_kg"));
+  CHECK(r.observable("discharged_mass_kg")->value == Approx(1.2).epsilon(0.005));
+  const auto* force_time = r.seriesObservable("force_time");
+  REQUIRE(force_time);
+  CHECK(force_time->series.unit == "N");
+  CHECK(force_time->series.time.front() == Approx(-0.5));
+  CHECK(r.events.at("gate_open_time_s") == 0.5);
+  const std::string summary = describeRecord(r);
+  CHECK_THAT(summary, Catch::Contains("mass_flow_rate_kg_s") && Catch::Contains("hopper") &&
+                          Catch::Contains("sha256"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("the synthetic hopper example gives the physics it was made with", "[record][examples]") {
+  const fs::path dir = freshDir("example");
+  const std::string output = (dir / "hopper.h5").string();
+  const auto r = ingestExperiment(GRAINTWIN_SOURCE_DIR "/datasets/examples/hopper-synthetic", output);
+  const double tf = std::sqrt(2 * 0.2 / g);
+  REQUIRE(r.observable("arrival_time_s"));
+  CHECK(std::abs(r.observable("arrival_time_s")->value - tf) < 2e-3);
+  CHECK(r.observable("mass_flow_rate_kg_s")->value == Approx(0.25).epsilon(0.01));
+  CHECK(r.observable("discharged_mass_kg")->value == Approx(2.0).epsilon(0.005));
+  CHECK(r.observable("discharge_time_s")->value == Approx(7.2).epsilon(0.01));
+  CHECK(r.events.at("tare_offset_N") == Approx(3.2).margin(0.01));
+  CHECK(r.warnings.empty());
+  fs::remove_all(dir);
+}
+
+TEST_CASE("the slump example manifest ingests without frames", "[record][examples]") {
+  const fs::path dir = freshDir("slump");
+  const auto r = ingestExperiment(GRAINTWIN_SOURCE_DIR "/datasets/examples/slump-synthetic",
+                                  (dir / "slump.h5").string());
+  CHECK_FALSE(r.frames.present);
+  REQUIRE(r.warnings.size() == 1);
+  CHECK_THAT(r.warnings[0], Catch::Contains("no frames"));
+  const auto back = readRecord((dir / "slump.h5").string());
+  CHECK(back.manifest.rig.type == RigType::slump_swing_arm);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("allowed repairs are listed in the record", "[record][repair]") {
+  const fs::path dir = freshDir("repairs");
+  makeExperiment(dir);
+  std::string csv = readText(dir / "cell.csv");
+  csv.insert(csv.find("\n10,") + 1, "9,0.125\n");  // duplicates the time of line 12
+  writeText(dir / "cell.csv", csv);
+  const std::string output = (dir / "r.h5").string();
+  auto e = [&] {
+    try {
+      ingestExperiment(dir.string(), output);
+    } catch (const InputError& error) {
+      return std::string(error.what());
+    }
+    return std::string();
+  }();
+  CHECK_THAT(e, Catch::Contains("cell.csv:13:1") && Catch::Contains("duplicated time"));
+  CHECK_FALSE(fs::exists(output));
+  CHECK(noTemporaryFiles(dir));
+
+  std::string manifest = kManifest;
+  manifest += "[load_cell.repair]\nduplicate_time = \"drop\"\n";
+  manifest.replace(manifest.find("[events]"), 0, "");
+  // [load_cell.repair] after [events] is still valid TOML (a sub-table of load_cell).
+  writeText(dir / "manifest.toml", manifest);
+  ingestExperiment(dir.string(), output);
+  const auto r = readRecord(output);
+  REQUIRE(r.load_cell.repairs.size() == 1);
+  CHECK_THAT(r.load_cell.repairs[0], Catch::StartsWith("line 13: duplicate_time_dropped"));
+  CHECK(r.load_cell.reading_raw.size() == 6001);  // raw keeps the repaired row
+  CHECK(r.load_cell.force.size() == 6000);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("records of another schema or version are refused", "[record][errors]") {
+  const fs::path dir = freshDir("schema");
+  const std::string path = (dir / "x.h5").string();
+  auto makeFile = [&](const char* schema, long long version) {
+    const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, H5T_VARIABLE);
+    const hid_t a = H5Acreate2(file, "schema", type, space, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, type, &schema);
+    const hid_t b = H5Acreate2(file, "schema_version", H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(b, H5T_NATIVE_LLONG, &version);
+    H5Aclose(a);
+    H5Aclose(b);
+    H5Tclose(type);
+    H5Sclose(space);
+    H5Fclose(file);
+  };
+  auto message = [&] {
+    try {
+      readRecord(path);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  makeFile(kRecordSchema, 99);
+  CHECK_THAT(message(), Catch::Contains("record schema version 99 is not supported; this graintwin "
+                                        "reads version 1"));
+  makeFile("someone.else", 1);
+  CHECK_THAT(message(), Catch::Contains("not a graintwin experiment record"));
+  writeText(path, "not hdf5 at all");
+  CHECK_THAT(message(), Catch::Contains("not an HDF5 file"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("bad experiment folders name what is missing", "[record][errors]") {
+  const fs::path dir = freshDir("missing");
+  CHECK_THROWS_WITH(buildRecord((dir / "nope").string()), Catch::Contains("not a directory"));
+  CHECK_THROWS_WITH(buildRecord(dir.string()), Catch::Contains("has no manifest"));
+  makeExperiment(dir);
+  fs::remove(dir / "cell.csv");
+  CHECK_THROWS_WITH(buildRecord(dir.string()),
+                    Catch::Contains("files.load_cell_csv") && Catch::Contains("no such file"));
+  makeExperiment(dir);
+  fs::remove(dir / "frames" / "f_000.png");
+  fs::remove(dir / "frames" / "f_001.png");
+  fs::remove(dir / "frames" / "f_002.png");
+  CHECK_THROWS_WITH(buildRecord(dir.string()), Catch::Contains("no frame found"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("the record reads in Python with h5py as documented", "[record][python]") {
+  std::string python;
+  for (const char* candidate : {"/usr/bin/python3", "python3"})
+    if (std::system((std::string(candidate) + " -c \"import h5py\" > /dev/null 2>&1").c_str()) == 0) {
+      python = candidate;
+      break;
+    }
+  if (python.empty()) {
+    WARN("skipped: python3 with h5py not found (scripts/setup.sh installs python3-h5py)");
+    return;
+  }
+  const fs::path dir = freshDir("python");
+  makeExperiment(dir);
+  const std::string output = (dir / "record.h5").string();
+  const auto r = ingestExperiment(dir.string(), output);
+  // The documented example of docs/record-schema.md, printing what C++ checks.
+  const std::string script = R"(
+import sys, h5py
+with h5py.File(sys.argv[1], "r") as f:
+    assert f.attrs["schema"] == "graintwin.experiment-record", f.attrs["schema"]
+    assert int(f.attrs["schema_version"]) == 1
+    obs = f["observables"]
+    a = obs["arrival_time_s"]
+    print("arrival", repr(float(a[()])), a.attrs["unit"], repr(float(a.attrs["uncertainty"])))
+    ft = obs["force_time"]
+    print("force_time", ft["time"].shape[0], ft["value"].attrs["unit"], repr(float(ft["value"][1000])))
+    raw = f["raw/load_cell"]
+    print("raw", raw["reading"].attrs["unit"], repr(float(raw["reading"][123])))
+    print("rig", f["rig"].attrs["type"], repr(float(f["rig/drop_height_mm"][()])))
+    print("frames", f["frames/pixels"].shape)
+    manifest = f["manifest"][()].decode()
+    print("manifest_lines", len(manifest.splitlines()))
+)";
+  writeText(dir / "read.py", script);
+  const std::string out_file = (dir / "py.txt").string();
+  const int rc = std::system((python + " " + (dir / "read.py").string() + " " + output + " > " +
+                              out_file + " 2>&1").c_str());
+  const std::string printed = readText(out_file);
+  INFO(printed);
+  REQUIRE(rc == 0);
+  auto expect = [](double v) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.17g", v);
+    return std::stod(text);
+  };
+  std::istringstream in(printed);
+  std::string word, unit;
+  double value = 0, uncertainty = 0;
+  in >> word >> value >> unit >> uncertainty;
+  CHECK(word == "arrival");
+  CHECK(value == expect(r.observable("arrival_time_s")->value));
+  CHECK(unit == "s");
+  CHECK(uncertainty == expect(r.observable("arrival_time_s")->attributes.at("uncertainty")));
+  size_t samples = 0;
+  in >> word >> samples >> unit >> value;
+  CHECK(samples == r.seriesObservable("force_time")->series.size());
+  CHECK(unit == "N");
+  CHECK(value == r.seriesObservable("force_time")->series.value[1000]);
+  in >> word >> unit >> value;
+  CHECK(unit == "mV");
+  CHECK(value == r.load_cell.reading_raw[123]);
+  const std::string_view manifest_text = kManifest;
+  const auto manifest_lines = std::count(manifest_text.begin(), manifest_text.end(), '\n');
+  CHECK_THAT(printed, Catch::Contains("rig hopper 200.0") && Catch::Contains("(3, 24, 32, 3)") &&
+                          Catch::Contains("manifest_lines " + std::to_string(manifest_lines)));
+  fs::remove_all(dir);
+}
