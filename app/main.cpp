@@ -9,7 +9,6 @@ int main(int argc, char** argv) {
   CLI::App app{"graintwin: a digital twin of granular-material bench tests (DEM + vision)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("graintwin ") + GRAINTWIN_VERSION);
-  graintwin::app::addSimCommand(app);
   graintwin::app::addBenchCommand(app);
   try {
     app.parse(argc, argv);

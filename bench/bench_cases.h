@@ -1,0 +1,37 @@
+// graintwin bench: speed and memory figures of the engine, one line per case and thread count:
+// case=<name> particles=<N> threads=<T> steps=<S> seconds=<wall> particle_steps_per_s_per_core=<X> peak_rss_mb=<M>
+#pragma once
+
+#include <cstdint>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace graintwin::bench {
+
+struct BenchResult {
+  std::string name;
+  size_t particles = 0;
+  int threads = 1;
+  std::int64_t steps = 0;
+  double seconds = 0;          // s, wall time of the timed steps
+  double peak_rss_mb = 0;      // MiB, process peak resident memory so far
+  double per_core() const { return particles * static_cast<double>(steps) / seconds / threads; }
+};
+
+std::string formatBenchLine(const BenchResult& r);
+double peakRssMb();
+
+struct BenchOptions {
+  std::vector<std::string> cases{"settle10k"};  // which cases to run
+  std::vector<int> threads{1, 2};               // thread counts to time
+  std::int64_t steps = 20000;                   // timed steps per run
+  bool verbose = true;                          // progress lines on stderr
+};
+
+// The case names that exist.
+std::vector<std::string> benchCaseNames();
+// Runs the cases, printing one line per case and thread count to `out`.
+void runBench(const BenchOptions& options, std::ostream& out);
+
+}  // namespace graintwin::bench

@@ -1,0 +1,13 @@
+// The settle10k scene: spheres poured into a 0.1 m x 0.1 m box and settled into a dense bed.
+#pragma once
+
+#include "graintwin/sim/simulation.h"
+
+namespace graintwin::bench {
+
+// r = 2.5 mm, rho 1430 kg/m^3, E 1e7 Pa, nu 0.35, CoR 0.55, mu_s 0.6, mu_r 0.1 (EDEM), dt 1e-5 s.
+sim::SimulationDef settleBedDef(size_t particles, double box_side = 0.1);
+// Runs the scene until the bed is at rest (mean speed below 1 mm/s) or 1.5 s.
+void settle(sim::Simulation& simulation, bool verbose);
+
+}  // namespace graintwin::bench

@@ -1,0 +1,13 @@
+add_library(graintwin_sim
+  src/particles.cpp
+  src/size_distribution.cpp
+  src/wall.cpp
+  src/timestep.cpp
+  src/neighbor_list.cpp
+  src/simulation.cpp
+  src/validation.cpp
+  src/scene_config.cpp
+)
+add_library(graintwin::sim ALIAS graintwin_sim)
+target_include_directories(graintwin_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(graintwin_sim PUBLIC graintwin::core PRIVATE OpenMP::OpenMP_CXX)

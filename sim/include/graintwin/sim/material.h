@@ -1,0 +1,27 @@
+// Materials and the interactions between them (definition structs with units, after Box2D).
+#pragma once
+
+#include <string>
+
+#include "graintwin/sim/contact/contact_registry.h"
+
+namespace graintwin::sim {
+
+struct MaterialDef {
+  std::string name;               // referenced by particles, walls and interactions
+  double youngs_modulus = 1e7;    // Pa, > 0 (a reduced modulus is standard practice)
+  double poisson_ratio = 0.35;    // -, in (-1, 0.5)
+  double density = 1430;          // kg/m^3, > 0 (solid density of the particles)
+};
+
+// Coefficients between two materials (particle-particle or particle-wall).
+struct InteractionDef {
+  std::string material_a;        // name of a MaterialDef
+  std::string material_b;        // name of a MaterialDef (may equal material_a)
+  double static_friction = 0.5;  // -, mu_s >= 0
+  double rolling_friction = 0;   // -, mu_r >= 0, in the convention of the rolling model
+  double restitution = 0.5;      // -, CoR in (0, 1]
+  double rolling_damping = 0.3;  // -, EPSD viscous damping ratio eta_r in [0, 1]
+};
+
+}  // namespace graintwin::sim

@@ -1,0 +1,58 @@
+// Neighbour search: a cell grid built by counting sort, a half Verlet list with a skin in
+// compressed rows (pairs i < j), and the per-contact history stored beside the list and
+// carried across rebuilds. Particle-wall candidates are listed per particle the same way.
+//
+// Forces are made thread-count independent by never accumulating across threads: the pair
+// pass stores each pair's reaction on j in its slot, and a gather pass sums, for every
+// particle, its own pairs then its reverse slots, always in slot order.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "graintwin/sim/particles.h"
+#include "graintwin/sim/wall.h"
+
+namespace graintwin::sim {
+
+class NeighborList {
+ public:
+  // Pair slots, rows by first particle i: slots offsets[i] .. offsets[i+1] hold j > i.
+  std::vector<std::int32_t> offsets;
+  std::vector<std::int32_t> neighbor;
+  std::vector<Vec3> shear;        // m, tangential spring per slot
+  std::vector<Vec3> rolling;      // N m, rolling spring per slot (only with rolling history)
+  std::vector<Vec3> reaction_force;   // N, force on j from the slot's contact
+  std::vector<Vec3> reaction_torque;  // N m, torque on j from the slot's contact
+  std::vector<double> reaction_spin_resistance;  // N m, EDEM rolling magnitude on j
+  // Reverse rows: for particle j, the slots in which it is the second particle, ascending.
+  std::vector<std::int32_t> reverse_offsets;
+  std::vector<std::int32_t> reverse_slots;
+
+  // Wall slots, rows by particle.
+  std::vector<std::int32_t> wall_offsets;
+  std::vector<std::int32_t> wall_index;
+  std::vector<Vec3> wall_shear;    // m
+  std::vector<Vec3> wall_rolling;  // N m
+  std::vector<Vec3> wall_force;    // N, force on the wall from the slot's contact
+  std::vector<Vec3> wall_torque;   // N m, torque on the wall about its reference point
+
+  int builds = 0;  // number of builds so far
+
+  // Rebuilds the lists for `particles` (reordered by cell when `reorder`), carrying the
+  // history of pairs and wall contacts that persist. `skin` [m] is the Verlet skin.
+  void build(ParticleArrays& particles, const std::vector<WallState>& walls, double skin,
+             bool rolling_history, bool spin_resistance, bool reorder, int threads);
+
+  size_t pairSlots() const { return neighbor.size(); }
+  size_t wallSlots() const { return wall_index.size(); }
+  // Bytes held by the lists (for memory figures).
+  size_t bytes() const;
+
+ private:
+  std::vector<std::int32_t> cell_of_;    // per particle, scratch
+  std::vector<std::int32_t> cell_start_;  // per cell + 1, scratch
+  std::vector<std::int32_t> order_;      // particles sorted by cell, scratch
+};
+
+}  // namespace graintwin::sim

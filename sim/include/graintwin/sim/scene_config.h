@@ -1,0 +1,34 @@
+// Reads a simulation definition from TOML (the one place where config keys meet the
+// definition structs). Keys carry their unit in the name (dt_s, radius_m, density_kg_m3).
+// Unknown keys and out-of-range values are refused with file, line and key.
+//
+// [simulation]  dt_s, end_time_s, gravity_m_s2, domain_min_m, domain_max_m, skin_m, threads,
+//               seed, rolling_model, snapshot_interval_s, wall_record_interval_s,
+//               wall_force_sampling, max_speed_m_s, expected_impact_speed_m_s,
+//               allow_unsafe_dt, rest_kinetic_energy_j, rest_min_time_s
+// [[material]]  name, youngs_modulus_pa, poisson_ratio, density_kg_m3
+// [[interaction]] materials = ["a", "b"], static_friction, rolling_friction, restitution,
+//               rolling_damping
+// [[sphere]]    material, position_m, radius_m, velocity_m_s, angular_velocity_rad_s, frozen
+// [[fill]]      material, count, region_min_m, region_max_m, spacing_factor, velocity_m_s,
+//               velocity_jitter_m_s, [fill.size] (see size distribution keys in docs/config.md)
+// [[wall]]      name, type (plane|disk|annulus|cylinder), material, point_m, normal, radius_m,
+//               inner_radius_m, length_m, inside, [[wall.motion]] start_s, end_s,
+//               velocity_m_s, angular_velocity_rad_s, pivot_m
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "graintwin/core/config.h"
+#include "graintwin/sim/simulation_def.h"
+
+namespace graintwin::sim {
+
+SimulationDef readSimulationDef(const ConfigTable& root);
+SizeDistributionDef readSizeDistribution(const ConfigTable& table);
+MaterialDef readMaterial(const ConfigTable& table);
+InteractionDef readInteraction(const ConfigTable& table);
+WallDef readWall(const ConfigTable& table);
+
+}  // namespace graintwin::sim

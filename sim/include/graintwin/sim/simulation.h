@@ -1,0 +1,115 @@
+// The DEM engine: spheres, walls, Hertz-Mindlin with rolling resistance, velocity Verlet.
+//
+// Integration (kick-drift-kick velocity Verlet): v_half = v + dt/2 a(t); x += dt v_half; the
+// contact law at t + dt sees every velocity at the same level, the predicted full-step value
+// v_half + dt/2 a(t) (never half-step for some terms and full-step for others); then
+// v = v_half + dt/2 a(t + dt). Angular velocities alike; the EDEM rolling torque acts in each
+// half kick as a friction on the spin that can stop it but never reverse it.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "graintwin/core/state_hash.h"
+#include "graintwin/sim/contact/contact_evaluator.h"
+#include "graintwin/sim/neighbor_list.h"
+#include "graintwin/sim/particles.h"
+#include "graintwin/sim/simulation_def.h"
+#include "graintwin/sim/timestep.h"
+
+namespace graintwin::sim {
+
+// Force and torque that the particles exert on one wall, against time.
+struct WallForceHistory {
+  std::string name;           // the wall's name
+  std::vector<double> time;   // s
+  std::vector<Vec3> force;    // N, on the wall
+  std::vector<Vec3> torque;   // N m, on the wall about its reference point (its `point`)
+};
+
+// Particle state in id order, for outputs.
+struct Snapshot {
+  double time = 0;                 // s
+  std::vector<std::int64_t> id;
+  std::vector<Vec3> position;      // m
+  std::vector<Vec3> velocity;      // m/s
+  std::vector<Vec3> omega;         // rad/s
+  std::vector<double> radius;      // m
+  std::vector<std::int32_t> material;
+};
+
+class Simulation {
+ public:
+  // Validates the definition (InputError naming the field) and places the particles.
+  explicit Simulation(SimulationDef def);
+
+  // Advances one time step. Throws SimulationError on a blow-up, naming particle and step.
+  void step();
+  // Advances until `time` [s] (or rest, if configured); `progress` is called every
+  // `progress_every` steps with the current simulation.
+  void run(double until, const std::function<void(const Simulation&)>& progress = {},
+           std::int64_t progress_every = 1000);
+  bool atRest() const;
+
+  double time() const { return time_; }                // s
+  std::int64_t stepCount() const { return step_; }
+  double dt() const { return def_.dt; }               // s
+  const SimulationDef& def() const { return def_; }
+  const TimeStepAdvice& timeStepAdvice() const { return advice_; }
+  const ParticleArrays& particles() const { return particles_; }
+  ParticleArrays& mutableParticles() { return particles_; }
+  const NeighborList& neighbors() const { return neighbors_; }
+  const std::vector<WallState>& walls() const { return walls_; }
+  const std::vector<WallForceHistory>& wallForces() const { return wall_history_; }
+  int threads() const { return threads_; }
+  void setThreads(int threads);
+
+  double kineticEnergy() const;  // J, translational + rotational, summed in id order
+  Snapshot snapshot() const;     // state in id order
+  // Hash of positions, velocities and angular velocities in id order (determinism tests).
+  StateHash stateHash() const;
+  // Live contacts (overlapping pairs) and mean coordination number.
+  size_t contactCount() const;
+
+ private:
+  void placeParticles();
+  void resolveCoefficients();
+  void computeForces();
+  template <class Evaluator> void computeForcesWith();
+  void drift();
+  void finalKick();
+  void rebuildIfNeeded();
+  void recordWalls();
+  void checkBlowUp(std::int32_t bad_index, int reason) const;
+
+  SimulationDef def_;
+  TimeStepAdvice advice_;
+  ParticleArrays particles_;
+  std::vector<WallState> walls_;
+  NeighborList neighbors_;
+  std::vector<InteractionCoefficients> pair_coefficients_;  // [material_i * n + material_j]
+  std::vector<InteractionCoefficients> wall_coefficients_;  // [wall * n + material]
+  std::vector<WallForceHistory> wall_history_;
+  std::vector<Vec3> wall_force_accum_, wall_torque_accum_;  // over the recording interval
+  std::vector<Vec3> wall_force_step_, wall_torque_step_;    // scratch: this step's totals
+  int wall_accum_steps_ = 0;
+  double next_wall_record_ = 0;
+  double skin_ = 0;
+  double wall_reach_ = 0;              // m, for rotating-wall displacement bounds
+  double max_displacement_ = 0;        // m, of any particle since the last build
+  double wall_displacement_ = 0;       // m, of any wall surface since the last build
+  double time_ = 0;
+  std::int64_t step_ = 0;
+  int threads_ = 1;
+  bool rolling_history_ = false;
+  bool spin_resistance_ = false;  // EDEM rolling: per-particle resisting torque magnitudes
+};
+
+// Checks a definition without running it; throws InputError naming the bad field.
+void validate(const SimulationDef& def);
+// Time-step advice for a definition (Rayleigh and Hertz times over its materials and sizes).
+TimeStepAdvice adviseTimeStep(const SimulationDef& def);
+
+}  // namespace graintwin::sim

@@ -1,0 +1,223 @@
+#include "graintwin/sim/neighbor_list.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace graintwin::sim {
+
+namespace {
+
+struct Grid {
+  Vec3 origin;
+  double cell = 1;
+  int nx = 1, ny = 1, nz = 1;
+
+  int coord(double v, double o, int n) const {
+    return std::clamp(static_cast<int>((v - o) / cell), 0, n - 1);
+  }
+  int index(int ix, int iy, int iz) const { return (iz * ny + iy) * nx + ix; }
+  int cellOf(const Vec3& p) const {
+    return index(coord(p.x, origin.x, nx), coord(p.y, origin.y, ny), coord(p.z, origin.z, nz));
+  }
+  size_t cells() const { return static_cast<size_t>(nx) * ny * nz; }
+};
+
+// A grid over the particles' bounding box with cells no smaller than `min_cell`, coarsened
+// when the box would need more than ~4 cells per particle.
+Grid makeGrid(const ParticleArrays& p, double min_cell) {
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (const Vec3& x : p.position) {
+    lo = {std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z)};
+    hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
+  }
+  Grid g;
+  g.origin = lo;
+  g.cell = min_cell;
+  const double budget = 4.0 * std::max<size_t>(p.size(), 1) + 64;
+  for (;;) {
+    g.nx = std::max(1, static_cast<int>((hi.x - lo.x) / g.cell) + 1);
+    g.ny = std::max(1, static_cast<int>((hi.y - lo.y) / g.cell) + 1);
+    g.nz = std::max(1, static_cast<int>((hi.z - lo.z) / g.cell) + 1);
+    if (static_cast<double>(g.nx) * g.ny * g.nz <= budget) break;
+    g.cell *= 1.25;
+  }
+  return g;
+}
+
+// Slot of pair (a, b), a < b, in the old list, or -1.
+std::int32_t findSlot(const std::vector<std::int32_t>& offsets, const std::vector<std::int32_t>& neighbor,
+                      std::int32_t a, std::int32_t b) {
+  for (std::int32_t s = offsets[a]; s < offsets[a + 1]; ++s)
+    if (neighbor[s] == b) return s;
+  return -1;
+}
+
+}  // namespace
+
+void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls, double skin,
+                         bool rolling_history, bool spin_resistance, bool reorder, int threads) {
+  const auto n = static_cast<std::int32_t>(p.size());
+  double max_radius = 0;
+  for (double r : p.radius) max_radius = std::max(max_radius, r);
+  const Grid grid = makeGrid(p, 2 * max_radius + skin);
+
+  // Counting sort of particles by cell (stable in index).
+  cell_of_.resize(n);
+  cell_start_.assign(grid.cells() + 1, 0);
+  for (std::int32_t i = 0; i < n; ++i) {
+    cell_of_[i] = grid.cellOf(p.position[i]);
+    ++cell_start_[cell_of_[i] + 1];
+  }
+  std::partial_sum(cell_start_.begin(), cell_start_.end(), cell_start_.begin());
+  order_.resize(n);
+  {
+    std::vector<std::int32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::int32_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = i;
+  }
+
+  // Old lists, indexed by old particle index, for carrying history.
+  std::vector<std::int32_t> old_offsets = std::move(offsets), old_neighbor = std::move(neighbor);
+  std::vector<Vec3> old_shear = std::move(shear), old_rolling = std::move(rolling);
+  std::vector<std::int32_t> old_wall_offsets = std::move(wall_offsets),
+                            old_wall_index = std::move(wall_index);
+  std::vector<Vec3> old_wall_shear = std::move(wall_shear), old_wall_rolling = std::move(wall_rolling);
+  const bool have_old = old_offsets.size() == static_cast<size_t>(n) + 1;
+
+  std::vector<std::int32_t> old_of(n);
+  if (reorder) {
+    old_of = order_;
+    p.permute(order_);
+    for (std::int32_t k = 0; k < n; ++k) cell_of_[k] = grid.cellOf(p.position[k]);
+  } else {
+    std::iota(old_of.begin(), old_of.end(), 0);
+    // Cell membership lists still come from order_.
+  }
+  // Particles of cell c in ascending (new) index: with reordering they are contiguous.
+  std::vector<std::int32_t> members(n);
+  if (reorder) {
+    std::iota(members.begin(), members.end(), 0);
+  } else {
+    members = order_;
+  }
+
+  auto forEachCandidate = [&](std::int32_t i, auto&& visit) {
+    const Vec3& xi = p.position[i];
+    const int cx = grid.coord(xi.x, grid.origin.x, grid.nx);
+    const int cy = grid.coord(xi.y, grid.origin.y, grid.ny);
+    const int cz = grid.coord(xi.z, grid.origin.z, grid.nz);
+    const bool frozen_i = p.inv_mass[i] == 0;
+    for (int dz = -1; dz <= 1; ++dz) {
+      const int z = cz + dz;
+      if (z < 0 || z >= grid.nz) continue;
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int y = cy + dy;
+        if (y < 0 || y >= grid.ny) continue;
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int x = cx + dx;
+          if (x < 0 || x >= grid.nx) continue;
+          const int c = grid.index(x, y, z);
+          for (std::int32_t m = cell_start_[c]; m < cell_start_[c + 1]; ++m) {
+            const std::int32_t j = members[m];
+            if (j <= i || (frozen_i && p.inv_mass[j] == 0)) continue;
+            const double cut = p.radius[i] + p.radius[j] + skin;
+            if (norm2(p.position[j] - xi) < cut * cut) visit(j);
+          }
+        }
+      }
+    }
+  };
+
+  // Pass 1: counts. Pass 2: fill (each row sorted so the order never depends on cell layout).
+  offsets.assign(n + 1, 0);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::int32_t i = 0; i < n; ++i) {
+    std::int32_t count = 0;
+    forEachCandidate(i, [&](std::int32_t) { ++count; });
+    offsets[i + 1] = count;
+  }
+  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+  const size_t slots = offsets[n];
+  neighbor.resize(slots);
+  shear.assign(slots, Vec3{});
+  rolling.assign(rolling_history ? slots : 0, Vec3{});
+  reaction_force.assign(slots, Vec3{});
+  reaction_torque.assign(slots, Vec3{});
+  reaction_spin_resistance.assign(spin_resistance ? slots : 0, 0.0);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::int32_t i = 0; i < n; ++i) {
+    std::int32_t s = offsets[i];
+    forEachCandidate(i, [&](std::int32_t j) { neighbor[s++] = j; });
+    std::sort(neighbor.begin() + offsets[i], neighbor.begin() + offsets[i + 1]);
+    if (!have_old) continue;
+    for (std::int32_t t = offsets[i]; t < offsets[i + 1]; ++t) {
+      const std::int32_t oi = old_of[i], oj = old_of[neighbor[t]];
+      const std::int32_t a = std::min(oi, oj), b = std::max(oi, oj);
+      const std::int32_t old = findSlot(old_offsets, old_neighbor, a, b);
+      if (old < 0) continue;
+      const double sign = oi < oj ? 1.0 : -1.0;  // history is kept from the first particle's side
+      shear[t] = old_shear[old] * sign;
+      if (rolling_history && !old_rolling.empty()) rolling[t] = old_rolling[old] * sign;
+    }
+  }
+
+  // Reverse rows: slots where j is second, ascending.
+  reverse_offsets.assign(n + 1, 0);
+  for (size_t s = 0; s < slots; ++s) ++reverse_offsets[neighbor[s] + 1];
+  std::partial_sum(reverse_offsets.begin(), reverse_offsets.end(), reverse_offsets.begin());
+  reverse_slots.resize(slots);
+  {
+    std::vector<std::int32_t> fill(reverse_offsets.begin(), reverse_offsets.end() - 1);
+    for (size_t s = 0; s < slots; ++s) reverse_slots[fill[neighbor[s]]++] = static_cast<std::int32_t>(s);
+  }
+
+  // Wall candidates per particle.
+  const auto nw = static_cast<std::int32_t>(walls.size());
+  wall_offsets.assign(n + 1, 0);
+  for (std::int32_t i = 0; i < n; ++i) {
+    if (p.inv_mass[i] == 0) continue;
+    Vec3 nrm;
+    double d;
+    for (std::int32_t w = 0; w < nw; ++w)
+      if (wallDistance(walls[w].def, p.position[i], p.radius[i] + skin, nrm, d)) ++wall_offsets[i + 1];
+  }
+  std::partial_sum(wall_offsets.begin(), wall_offsets.end(), wall_offsets.begin());
+  const size_t wslots = wall_offsets[n];
+  wall_index.resize(wslots);
+  wall_shear.assign(wslots, Vec3{});
+  wall_rolling.assign(rolling_history ? wslots : 0, Vec3{});
+  wall_force.assign(wslots, Vec3{});
+  wall_torque.assign(wslots, Vec3{});
+  const bool have_old_walls = old_wall_offsets.size() == static_cast<size_t>(n) + 1;
+  for (std::int32_t i = 0; i < n; ++i) {
+    if (p.inv_mass[i] == 0) continue;
+    std::int32_t s = wall_offsets[i];
+    Vec3 nrm;
+    double d;
+    for (std::int32_t w = 0; w < nw; ++w) {
+      if (!wallDistance(walls[w].def, p.position[i], p.radius[i] + skin, nrm, d)) continue;
+      wall_index[s] = w;
+      if (have_old_walls) {
+        const std::int32_t oi = old_of[i];
+        for (std::int32_t t = old_wall_offsets[oi]; t < old_wall_offsets[oi + 1]; ++t) {
+          if (old_wall_index[t] != w) continue;
+          wall_shear[s] = old_wall_shear[t];
+          if (rolling_history && !old_wall_rolling.empty()) wall_rolling[s] = old_wall_rolling[t];
+        }
+      }
+      ++s;
+    }
+  }
+
+  for (std::int32_t i = 0; i < n; ++i) p.reference_position[i] = p.position[i];
+  ++builds;
+}
+
+size_t NeighborList::bytes() const {
+  auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  return b(offsets) + b(neighbor) + b(shear) + b(rolling) + b(reaction_force) + b(reaction_torque) + b(reaction_spin_resistance) +
+         b(reverse_offsets) + b(reverse_slots) + b(wall_offsets) + b(wall_index) + b(wall_shear) +
+         b(wall_rolling) + b(wall_force) + b(wall_torque) + b(cell_of_) + b(cell_start_) + b(order_);
+}
+
+}  // namespace graintwin::sim

@@ -1,0 +1,65 @@
+#include "graintwin/sim/particles.h"
+
+#include <numbers>
+
+namespace graintwin::sim {
+
+namespace {
+template <class T>
+void permuteArray(std::vector<T>& a, const std::vector<std::int32_t>& new_to_old, std::vector<T>& scratch) {
+  scratch.resize(a.size());
+  for (size_t k = 0; k < new_to_old.size(); ++k) scratch[k] = a[new_to_old[k]];
+  a.swap(scratch);
+}
+template <class T>
+void permuteArray(std::vector<T>& a, const std::vector<std::int32_t>& new_to_old) {
+  std::vector<T> scratch;
+  permuteArray(a, new_to_old, scratch);
+}
+}  // namespace
+
+void ParticleArrays::resize(size_t n) {
+  for (auto* v : {&position, &velocity, &omega, &velocity_half, &omega_half, &force, &torque,
+                  &reference_position})
+    v->resize(n);
+  for (auto* v : {&radius, &inv_mass, &inv_inertia, &mass, &inv_rolling_inertia, &spin_resistance})
+    v->resize(n);
+  material.resize(n);
+  id.resize(n);
+}
+
+void ParticleArrays::permute(const std::vector<std::int32_t>& new_to_old) {
+  std::vector<Vec3> scratch3;
+  for (auto* v : {&position, &velocity, &omega, &velocity_half, &omega_half, &force, &torque,
+                  &reference_position})
+    permuteArray(*v, new_to_old, scratch3);
+  std::vector<double> scratch1;
+  for (auto* v : {&radius, &inv_mass, &inv_inertia, &mass, &inv_rolling_inertia, &spin_resistance})
+    permuteArray(*v, new_to_old, scratch1);
+  permuteArray(material, new_to_old);
+  permuteArray(id, new_to_old);
+}
+
+void ParticleArrays::add(std::int64_t new_id, const Vec3& x, const Vec3& v, const Vec3& w, double r,
+                         double density, std::int32_t mat, bool frozen) {
+  const double m = density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  const double inertia = 0.4 * m * r * r;
+  position.push_back(x);
+  velocity.push_back(v);
+  omega.push_back(w);
+  velocity_half.push_back(v);
+  omega_half.push_back(w);
+  force.push_back({});
+  torque.push_back({});
+  spin_resistance.push_back(0);
+  reference_position.push_back(x);
+  radius.push_back(r);
+  mass.push_back(m);
+  inv_mass.push_back(frozen ? 0.0 : 1.0 / m);
+  inv_inertia.push_back(frozen ? 0.0 : 1.0 / inertia);
+  inv_rolling_inertia.push_back(frozen ? 0.0 : 1.0 / (inertia + m * r * r));
+  material.push_back(mat);
+  id.push_back(new_id);
+}
+
+}  // namespace graintwin::sim

@@ -1,0 +1,466 @@
+#include "graintwin/sim/simulation.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <sstream>
+
+#include "graintwin/core/error.h"
+
+namespace graintwin::sim {
+
+namespace {
+
+std::string vecText(const Vec3& v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "(" << v.x << ", " << v.y << ", " << v.z << ")";
+  return s.str();
+}
+
+bool inside(const Vec3& x, const Vec3& lo, const Vec3& hi) {
+  return x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z && x.z <= hi.z;
+}
+
+enum BlowUpReason { kNotFinite = 1, kOutsideDomain = 2, kTooFast = 3 };
+
+}  // namespace
+
+Simulation::Simulation(SimulationDef def) : def_(std::move(def)) {
+  validate(def_);
+  setThreads(def_.threads);
+  rolling_history_ = def_.rolling_model == RollingModelKind::epsd;
+  spin_resistance_ = def_.rolling_model == RollingModelKind::edem;
+  advice_ = adviseTimeStep(def_);
+  if (advice_.unsafe && !def_.allow_unsafe_dt) {
+    std::ostringstream s;
+    s << "time step " << def_.dt << " s is unsafe: Rayleigh time " << advice_.rayleigh_time
+      << " s, Hertz collision time " << advice_.collision_time << " s; use dt <= "
+      << advice_.suggested_dt << " s (or set allow_unsafe_dt = true)";
+    GT_INPUT_ERROR((InputLocation{"", 0, 0, "simulation.dt_s"}), s.str());
+  }
+  placeParticles();
+  resolveCoefficients();
+  for (const auto& w : def_.walls) {
+    WallState state;
+    state.def = w;
+    state.def.normal = normalizedOrZero(w.normal);
+    walls_.push_back(state);
+    wall_history_.push_back(WallForceHistory{w.name, {}, {}, {}});
+  }
+  wall_force_accum_.assign(walls_.size(), Vec3{});
+  wall_torque_accum_.assign(walls_.size(), Vec3{});
+  double max_radius = 0;
+  for (double r : particles_.radius) max_radius = std::max(max_radius, r);
+  skin_ = def_.skin > 0 ? def_.skin : 0.2 * max_radius;
+  wall_reach_ = norm(def_.domain_max - def_.domain_min);
+  if (particles_.size() > 0)
+    neighbors_.build(particles_, walls_, skin_, rolling_history_, spin_resistance_, true, threads_);
+  computeForces();
+  recordWalls();
+}
+
+void Simulation::setThreads(int threads) {
+  threads_ = threads > 0 ? threads : omp_get_max_threads();
+}
+
+void Simulation::placeParticles() {
+  std::map<std::string, std::int32_t> material_index;
+  for (size_t m = 0; m < def_.materials.size(); ++m)
+    material_index[def_.materials[m].name] = static_cast<std::int32_t>(m);
+  std::int64_t next_id = 0;
+  for (const auto& s : def_.spheres) {
+    const std::int32_t m = material_index.at(s.material);
+    particles_.add(next_id++, s.position, s.velocity, s.angular_velocity, s.radius,
+                   def_.materials[m].density, m, s.frozen);
+  }
+  Random random(def_.seed);
+  for (size_t f = 0; f < def_.fills.size(); ++f) {
+    const LatticeFillDef& fill = def_.fills[f];
+    const std::int32_t m = material_index.at(fill.material);
+    const std::vector<double> radii = sampleRadii(fill.size, fill.count, random);
+    const double pitch = fill.spacing_factor * 2 * maxRadius(fill.size);
+    const Vec3 extent = fill.region_max - fill.region_min;
+    const long nx = static_cast<long>(std::floor(extent.x / pitch));
+    const long ny = static_cast<long>(std::floor(extent.y / pitch));
+    const long nz = static_cast<long>(std::floor(extent.z / pitch));
+    const long sites = std::max(0L, nx) * std::max(0L, ny) * std::max(0L, nz);
+    if (sites < static_cast<long>(fill.count))
+      GT_INPUT_ERROR((InputLocation{"", 0, 0, "fill[" + std::to_string(f) + "].count"}),
+                     "the fill region holds " + std::to_string(sites) + " lattice sites at pitch " +
+                         std::to_string(pitch) + " m, fewer than count = " + std::to_string(fill.count) +
+                         "; enlarge the region");
+    for (size_t k = 0; k < fill.count; ++k) {
+      const long ix = static_cast<long>(k) % nx, iy = (static_cast<long>(k) / nx) % ny,
+                 iz = static_cast<long>(k) / (nx * ny);
+      const double r = radii[k];
+      const double play = 0.5 * (pitch - 2 * r);  // room to jitter without overlap
+      Vec3 x = fill.region_min + Vec3{(ix + 0.5) * pitch, (iy + 0.5) * pitch, (iz + 0.5) * pitch};
+      x += Vec3{random.uniform(-play, play), random.uniform(-play, play), random.uniform(-play, play)};
+      const double j = fill.velocity_jitter;
+      const Vec3 v = fill.velocity + Vec3{random.uniform(-j, j), random.uniform(-j, j), random.uniform(-j, j)};
+      particles_.add(next_id++, x, v, {}, r, def_.materials[m].density, m, false);
+    }
+  }
+}
+
+void Simulation::resolveCoefficients() {
+  const size_t nm = def_.materials.size();
+  auto find = [&](const std::string& a, const std::string& b) -> const InteractionDef* {
+    for (const auto& i : def_.interactions)
+      if ((i.material_a == a && i.material_b == b) || (i.material_a == b && i.material_b == a)) return &i;
+    return nullptr;
+  };
+  auto coefficients = [&](const MaterialDef& a, const MaterialDef& b, const InteractionDef& i) {
+    InteractionCoefficients c;
+    c.hertz.E_star = effectiveYoungsModulus(a.youngs_modulus, a.poisson_ratio, b.youngs_modulus, b.poisson_ratio);
+    c.hertz.G_star = effectiveShearModulus(a.youngs_modulus, a.poisson_ratio, b.youngs_modulus, b.poisson_ratio);
+    c.hertz.beta = dampingRatio(i.restitution);
+    c.hertz.mu_s = i.static_friction;
+    c.mu_r = i.rolling_friction;
+    c.rolling_damping = i.rolling_damping;
+    return c;
+  };
+  // Which particle materials are in use: only their interactions are required.
+  std::vector<bool> used(nm, false);
+  for (std::int32_t m : particles_.material) used[m] = true;
+  pair_coefficients_.assign(nm * nm, InteractionCoefficients{});
+  for (size_t a = 0; a < nm; ++a)
+    for (size_t b = 0; b < nm; ++b) {
+      if (!used[a] || !used[b]) continue;
+      const InteractionDef* i = find(def_.materials[a].name, def_.materials[b].name);
+      if (!i)
+        GT_INPUT_ERROR((InputLocation{"", 0, 0, "interaction"}),
+                       "no [[interaction]] between '" + def_.materials[a].name + "' and '" +
+                           def_.materials[b].name + "'");
+      pair_coefficients_[a * nm + b] = coefficients(def_.materials[a], def_.materials[b], *i);
+    }
+  wall_coefficients_.assign(def_.walls.size() * nm, InteractionCoefficients{});
+  for (size_t w = 0; w < def_.walls.size(); ++w) {
+    const auto wm = std::find_if(def_.materials.begin(), def_.materials.end(),
+                                 [&](const MaterialDef& m) { return m.name == def_.walls[w].material; });
+    for (size_t a = 0; a < nm; ++a) {
+      if (!used[a]) continue;
+      const InteractionDef* i = find(def_.materials[a].name, wm->name);
+      if (!i)
+        GT_INPUT_ERROR((InputLocation{"", 0, 0, "interaction"}),
+                       "no [[interaction]] between '" + def_.materials[a].name + "' and '" + wm->name +
+                           "' (wall '" + def_.walls[w].name + "')");
+      wall_coefficients_[w * nm + a] = coefficients(def_.materials[a], *wm, *i);
+    }
+  }
+}
+
+void Simulation::computeForces() {
+  withContactModel(def_.rolling_model, [this]<class Evaluator>() { computeForcesWith<Evaluator>(); });
+}
+
+template <class Evaluator>
+void Simulation::computeForcesWith() {
+  ParticleArrays& p = particles_;
+  NeighborList& nl = neighbors_;
+  const auto n = static_cast<std::int32_t>(p.size());
+  const size_t nm = def_.materials.size();
+  const double dt = def_.dt;
+  const Vec3 g = def_.gravity;
+  const InteractionCoefficients* pair_c = pair_coefficients_.data();
+  const InteractionCoefficients* wall_c = wall_coefficients_.data();
+  constexpr bool epsd = Evaluator::rolling_history;
+  constexpr bool resist = Evaluator::resists_spin;
+  Vec3 unused_rolling;
+
+#pragma omp parallel for num_threads(threads_) schedule(static, 256)
+  for (std::int32_t i = 0; i < n; ++i) {
+    const Vec3 xi = p.position[i], vi = p.velocity[i], wi = p.omega[i];
+    const double ri = p.radius[i], inv_mi = p.inv_mass[i];
+    const std::int32_t mi = p.material[i];
+    Vec3 f = p.mass[i] * g;
+    Vec3 t;
+    double spin = 0;
+    for (std::int32_t s = nl.offsets[i], end = nl.offsets[i + 1]; s < end; ++s) {
+      const std::int32_t j = nl.neighbor[s];
+      const Vec3 d = xi - p.position[j];
+      const double rsum = ri + p.radius[j];
+      const double d2 = norm2(d);
+      if (d2 >= rsum * rsum) {
+        nl.shear[s] = {};
+        if constexpr (epsd) nl.rolling[s] = {};
+        nl.reaction_force[s] = {};
+        nl.reaction_torque[s] = {};
+        if constexpr (resist) nl.reaction_spin_resistance[s] = 0;
+        continue;
+      }
+      const double dist = std::sqrt(d2);
+      ContactInput in;
+      in.n = d * (1.0 / dist);
+      in.delta = rsum - dist;
+      in.radius_i = ri;
+      in.radius_j = p.radius[j];
+      in.R_star = ri * in.radius_j / rsum;
+      in.m_star = 1.0 / (inv_mi + p.inv_mass[j]);
+      if constexpr (epsd) in.I_r = 1.0 / (p.inv_rolling_inertia[i] + p.inv_rolling_inertia[j]);
+      in.v_rel = vi - p.velocity[j];
+      in.omega_i = wi;
+      in.omega_j = p.omega[j];
+      const ContactHistory history{&nl.shear[s], epsd ? &nl.rolling[s] : &unused_rolling};
+      const ContactOutput out = Evaluator::evaluate(pair_c[mi * nm + p.material[j]], in, dt, history);
+      f += out.force_i;
+      t += out.torque_i;
+      nl.reaction_force[s] = -out.force_i;
+      nl.reaction_torque[s] = out.torque_j;
+      if constexpr (resist) {
+        spin += out.rolling_i;
+        nl.reaction_spin_resistance[s] = out.rolling_j;
+      }
+    }
+    for (std::int32_t s = nl.wall_offsets[i], end = nl.wall_offsets[i + 1]; s < end; ++s) {
+      const std::int32_t w = nl.wall_index[s];
+      const WallState& wall = walls_[w];
+      Vec3 normal;
+      double dist;
+      if (!wallDistance(wall.def, xi, ri, normal, dist) || dist >= ri) {
+        nl.wall_shear[s] = {};
+        if constexpr (epsd) nl.wall_rolling[s] = {};
+        nl.wall_force[s] = {};
+        nl.wall_torque[s] = {};
+        continue;
+      }
+      ContactInput in;
+      in.n = normal;
+      in.delta = ri - dist;
+      in.radius_i = ri;
+      in.radius_j = 0;
+      in.R_star = ri;
+      in.m_star = p.mass[i];
+      if constexpr (epsd) in.I_r = 1.0 / p.inv_rolling_inertia[i];
+      const Vec3 contact = xi - (ri - 0.5 * in.delta) * normal;
+      in.v_rel = vi - wallVelocityAt(wall, contact);
+      in.omega_i = wi;
+      in.omega_j = wall.angular_velocity;
+      const ContactHistory history{&nl.wall_shear[s], epsd ? &nl.wall_rolling[s] : &unused_rolling};
+      const ContactOutput out = Evaluator::evaluate(wall_c[w * nm + mi], in, dt, history);
+      f += out.force_i;
+      t += out.torque_i;
+      nl.wall_force[s] = -out.force_i;
+      nl.wall_torque[s] = cross(contact - wall.def.point, -out.force_i);
+      if constexpr (resist) spin += out.rolling_i;
+    }
+    p.force[i] = f;
+    p.torque[i] = t;
+    if constexpr (resist) p.spin_resistance[i] = spin;
+  }
+
+  // Reactions on the second particle of each pair, always in slot order.
+#pragma omp parallel for num_threads(threads_) schedule(static, 256)
+  for (std::int32_t j = 0; j < n; ++j) {
+    Vec3 f = p.force[j], t = p.torque[j];
+    double spin = resist ? p.spin_resistance[j] : 0.0;
+    for (std::int32_t k = nl.reverse_offsets[j], end = nl.reverse_offsets[j + 1]; k < end; ++k) {
+      const std::int32_t s = nl.reverse_slots[k];
+      f += nl.reaction_force[s];
+      t += nl.reaction_torque[s];
+      if constexpr (resist) spin += nl.reaction_spin_resistance[s];
+    }
+    p.force[j] = f;
+    p.torque[j] = t;
+    if constexpr (resist) p.spin_resistance[j] = spin;
+  }
+}
+
+void Simulation::drift() {
+  ParticleArrays& p = particles_;
+  const auto n = static_cast<std::int32_t>(p.size());
+  const double dt = def_.dt, half = 0.5 * def_.dt;
+  const Vec3 lo = def_.domain_min, hi = def_.domain_max;
+  const double vmax2 = def_.max_speed * def_.max_speed;
+  double max_disp2 = 0;
+  std::int32_t bad = std::numeric_limits<std::int32_t>::max();
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max : max_disp2) reduction(min : bad)
+  for (std::int32_t i = 0; i < n; ++i) {
+    const double inv_m = p.inv_mass[i];
+    if (inv_m == 0) continue;
+    const Vec3 a = p.force[i] * inv_m;
+    const Vec3 alpha = p.torque[i] * p.inv_inertia[i];
+    const double inv_i = p.inv_inertia[i], spin = p.spin_resistance[i];
+    const Vec3 vh = p.velocity[i] + half * a;
+    Vec3 wh = p.omega[i] + half * alpha;
+    applyRollingResistance(wh, spin, inv_i, half);
+    const Vec3 x = p.position[i] + dt * vh;
+    p.position[i] = x;
+    p.velocity_half[i] = vh;
+    p.omega_half[i] = wh;
+    p.velocity[i] = vh + half * a;  // predicted full-step velocity for the contact law
+    Vec3 w_pred = wh + half * alpha;
+    applyRollingResistance(w_pred, spin, inv_i, half);
+    p.omega[i] = w_pred;
+    max_disp2 = std::max(max_disp2, norm2(x - p.reference_position[i]));
+    const bool finite = std::isfinite(x.x + x.y + x.z + vh.x + vh.y + vh.z + wh.x + wh.y + wh.z);
+    if (!finite || !inside(x, lo, hi) || norm2(vh) > vmax2) bad = std::min(bad, i);
+  }
+  max_displacement_ = std::sqrt(max_disp2);
+  if (bad != std::numeric_limits<std::int32_t>::max()) {
+    const Vec3& x = p.position[bad];
+    const Vec3& v = p.velocity_half[bad];
+    const bool finite = std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z);
+    checkBlowUp(bad, !finite ? kNotFinite : !inside(x, lo, hi) ? kOutsideDomain : kTooFast);
+  }
+}
+
+void Simulation::checkBlowUp(std::int32_t i, int reason) const {
+  const ParticleArrays& p = particles_;
+  std::ostringstream s;
+  s.precision(6);
+  s << "simulation blew up at step " << step_ + 1 << " (t = " << (step_ + 1) * def_.dt << " s): particle "
+    << p.id[i] << " at " << vecText(p.position[i]) << " m, velocity " << vecText(p.velocity_half[i])
+    << " m/s ";
+  switch (reason) {
+    case kNotFinite: s << "is not finite (NaN or inf)"; break;
+    case kOutsideDomain:
+      s << "left the domain " << vecText(def_.domain_min) << " - " << vecText(def_.domain_max) << " m";
+      break;
+    default: s << "exceeds max_speed " << def_.max_speed << " m/s"; break;
+  }
+  s << "; reduce dt (suggested " << advice_.suggested_dt << " s) or check the walls and overlaps";
+  throw SimulationError(s.str(), GT_CODE_LOCATION);
+}
+
+void Simulation::finalKick() {
+  ParticleArrays& p = particles_;
+  const auto n = static_cast<std::int32_t>(p.size());
+  const double half = 0.5 * def_.dt;
+#pragma omp parallel for num_threads(threads_) schedule(static, 256)
+  for (std::int32_t i = 0; i < n; ++i) {
+    const double inv_m = p.inv_mass[i];
+    if (inv_m == 0) continue;
+    p.velocity[i] = p.velocity_half[i] + (half * inv_m) * p.force[i];
+    Vec3 w = p.omega_half[i] + (half * p.inv_inertia[i]) * p.torque[i];
+    applyRollingResistance(w, p.spin_resistance[i], p.inv_inertia[i], half);
+    p.omega[i] = w;
+  }
+}
+
+void Simulation::rebuildIfNeeded() {
+  if (2 * max_displacement_ < skin_ && max_displacement_ + wall_displacement_ < skin_) return;
+  neighbors_.build(particles_, walls_, skin_, rolling_history_, spin_resistance_, true, threads_);
+  max_displacement_ = 0;
+  wall_displacement_ = 0;
+}
+
+void Simulation::step() {
+  drift();
+  double moved = 0;
+  for (auto& w : walls_) moved = std::max(moved, advanceWall(w, time_, def_.dt, wall_reach_));
+  wall_displacement_ += moved;
+  ++step_;
+  time_ = static_cast<double>(step_) * def_.dt;
+  if (particles_.size() > 0) rebuildIfNeeded();
+  computeForces();
+  finalKick();
+  recordWalls();
+}
+
+void Simulation::recordWalls() {
+  if (walls_.empty()) return;
+  std::vector<Vec3>& force = wall_force_step_;
+  std::vector<Vec3>& torque = wall_torque_step_;
+  force.assign(walls_.size(), Vec3{});
+  torque.assign(walls_.size(), Vec3{});
+  const NeighborList& nl = neighbors_;
+  for (size_t s = 0; s < nl.wall_index.size(); ++s) {
+    force[nl.wall_index[s]] += nl.wall_force[s];
+    torque[nl.wall_index[s]] += nl.wall_torque[s];
+  }
+  const bool mean = def_.wall_force_sampling == WallForceSampling::mean;
+  for (size_t w = 0; w < walls_.size(); ++w) {
+    if (mean) {
+      wall_force_accum_[w] += force[w];
+      wall_torque_accum_[w] += torque[w];
+    } else {
+      wall_force_accum_[w] = force[w];
+      wall_torque_accum_[w] = torque[w];
+    }
+  }
+  ++wall_accum_steps_;
+  if (time_ + 0.5 * def_.dt < next_wall_record_) return;
+  const double scale = mean ? 1.0 / wall_accum_steps_ : 1.0;
+  for (size_t w = 0; w < walls_.size(); ++w) {
+    wall_history_[w].time.push_back(time_);
+    wall_history_[w].force.push_back(wall_force_accum_[w] * scale);
+    wall_history_[w].torque.push_back(wall_torque_accum_[w] * scale);
+    wall_force_accum_[w] = {};
+    wall_torque_accum_[w] = {};
+  }
+  wall_accum_steps_ = 0;
+  next_wall_record_ += def_.wall_record_interval;
+}
+
+bool Simulation::atRest() const {
+  return def_.rest_kinetic_energy > 0 && time_ >= def_.rest_min_time &&
+         kineticEnergy() < def_.rest_kinetic_energy;
+}
+
+void Simulation::run(double until, const std::function<void(const Simulation&)>& progress,
+                     std::int64_t progress_every) {
+  while (time_ + 0.5 * def_.dt < until) {
+    step();
+    if (progress && step_ % progress_every == 0) progress(*this);
+    if (def_.rest_kinetic_energy > 0 && step_ % 100 == 0 && atRest()) break;
+  }
+  if (progress) progress(*this);
+}
+
+double Simulation::kineticEnergy() const {
+  const ParticleArrays& p = particles_;
+  double e = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (p.inv_mass[i] == 0) continue;
+    e += 0.5 * p.mass[i] * norm2(p.velocity[i]) + 0.5 * norm2(p.omega[i]) / p.inv_inertia[i];
+  }
+  return e;
+}
+
+Snapshot Simulation::snapshot() const {
+  const ParticleArrays& p = particles_;
+  std::vector<size_t> order(p.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return p.id[a] < p.id[b]; });
+  Snapshot s;
+  s.time = time_;
+  for (size_t k : order) {
+    s.id.push_back(p.id[k]);
+    s.position.push_back(p.position[k]);
+    s.velocity.push_back(p.velocity[k]);
+    s.omega.push_back(p.omega[k]);
+    s.radius.push_back(p.radius[k]);
+    s.material.push_back(p.material[k]);
+  }
+  return s;
+}
+
+StateHash Simulation::stateHash() const {
+  const Snapshot s = snapshot();
+  StateHash h;
+  h.addBytes(s.position.data(), s.position.size() * sizeof(Vec3));
+  h.addBytes(s.velocity.data(), s.velocity.size() * sizeof(Vec3));
+  h.addBytes(s.omega.data(), s.omega.size() * sizeof(Vec3));
+  return h;
+}
+
+size_t Simulation::contactCount() const {
+  const ParticleArrays& p = particles_;
+  const NeighborList& nl = neighbors_;
+  size_t count = 0;
+  for (size_t i = 0; i < p.size(); ++i)
+    for (std::int32_t s = nl.offsets[i]; s < nl.offsets[i + 1]; ++s) {
+      const std::int32_t j = nl.neighbor[s];
+      const double rsum = p.radius[i] + p.radius[j];
+      if (norm2(p.position[i] - p.position[j]) < rsum * rsum) ++count;
+    }
+  return count;
+}
+
+}  // namespace graintwin::sim

@@ -1,0 +1,161 @@
+// Checks of a SimulationDef that do not depend on where it came from, and time-step advice.
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "graintwin/core/config.h"
+#include "graintwin/core/error.h"
+#include "graintwin/sim/simulation.h"
+
+namespace graintwin::sim {
+
+namespace {
+
+[[noreturn]] void refuse(const std::string& key, const std::string& message) {
+  GT_INPUT_ERROR((InputLocation{"", 0, 0, key}), message);
+}
+
+void requireRange(const std::string& key, double v, Range range) {
+  if (!range.contains(v)) {
+    std::ostringstream s;
+    s << "value " << v << " is out of range; valid range " << range.describe();
+    refuse(key, s.str());
+  }
+}
+
+const MaterialDef* findMaterial(const SimulationDef& def, const std::string& name) {
+  for (const auto& m : def.materials)
+    if (m.name == name) return &m;
+  return nullptr;
+}
+
+void requireMaterial(const SimulationDef& def, const std::string& key, const std::string& name) {
+  if (findMaterial(def, name)) return;
+  std::string list;
+  for (const auto& m : def.materials) list += (list.empty() ? "'" : ", '") + m.name + "'";
+  refuse(key, "unknown material '" + name + "'; defined: " + (list.empty() ? "none" : list));
+}
+
+}  // namespace
+
+void validate(const SimulationDef& def) {
+  requireRange("simulation.dt_s", def.dt, Range::positive());
+  requireRange("simulation.end_time_s", def.end_time, Range::positive());
+  requireRange("simulation.skin_m", def.skin, Range::nonNegative());
+  requireRange("simulation.max_speed_m_s", def.max_speed, Range::positive());
+  requireRange("simulation.wall_record_interval_s", def.wall_record_interval, Range::positive());
+  if (!(def.domain_min.x < def.domain_max.x && def.domain_min.y < def.domain_max.y &&
+        def.domain_min.z < def.domain_max.z))
+    refuse("simulation.domain_max_m", "domain_max must exceed domain_min in every component");
+  std::set<std::string> names;
+  for (size_t m = 0; m < def.materials.size(); ++m) {
+    const auto& mat = def.materials[m];
+    const std::string key = "material[" + std::to_string(m) + "]";
+    if (mat.name.empty()) refuse(key + ".name", "a material needs a name");
+    if (!names.insert(mat.name).second) refuse(key + ".name", "duplicate material '" + mat.name + "'");
+    requireRange(key + ".youngs_modulus_pa", mat.youngs_modulus, Range::positive());
+    requireRange(key + ".poisson_ratio", mat.poisson_ratio, Range::open(-1, 0.5));
+    requireRange(key + ".density_kg_m3", mat.density, Range::positive());
+  }
+  for (size_t k = 0; k < def.interactions.size(); ++k) {
+    const auto& i = def.interactions[k];
+    const std::string key = "interaction[" + std::to_string(k) + "]";
+    requireMaterial(def, key + ".materials", i.material_a);
+    requireMaterial(def, key + ".materials", i.material_b);
+    requireRange(key + ".static_friction", i.static_friction, Range::nonNegative());
+    requireRange(key + ".rolling_friction", i.rolling_friction, Range::nonNegative());
+    requireRange(key + ".restitution", i.restitution, Range::leftOpen(0, 1));
+    requireRange(key + ".rolling_damping", i.rolling_damping, Range::closed(0, 1));
+  }
+  for (size_t k = 0; k < def.spheres.size(); ++k) {
+    const auto& s = def.spheres[k];
+    const std::string key = "sphere[" + std::to_string(k) + "]";
+    requireMaterial(def, key + ".material", s.material);
+    requireRange(key + ".radius_m", s.radius, Range::positive());
+  }
+  for (size_t k = 0; k < def.fills.size(); ++k) {
+    const auto& f = def.fills[k];
+    const std::string key = "fill[" + std::to_string(k) + "]";
+    requireMaterial(def, key + ".material", f.material);
+    requireRange(key + ".count", static_cast<double>(f.count), Range::positive());
+    requireRange(key + ".spacing_factor", f.spacing_factor, Range::closed(1, 100));
+    requireRange(key + ".velocity_jitter_m_s", f.velocity_jitter, Range::nonNegative());
+    const std::string problem = validate(f.size);
+    if (!problem.empty()) refuse(key + ".size", problem);
+  }
+  names.clear();
+  for (size_t k = 0; k < def.walls.size(); ++k) {
+    const auto& w = def.walls[k];
+    const std::string key = "wall[" + std::to_string(k) + "]";
+    if (w.name.empty()) refuse(key + ".name", "a wall needs a name");
+    if (!names.insert(w.name).second) refuse(key + ".name", "duplicate wall '" + w.name + "'");
+    requireMaterial(def, key + ".material", w.material);
+    if (norm(w.normal) == 0) refuse(key + ".normal", "the normal (axis) must not be zero");
+    if (w.type != WallType::plane) requireRange(key + ".radius_m", w.radius, Range::positive());
+    if (w.type == WallType::annulus)
+      requireRange(key + ".inner_radius_m", w.inner_radius, Range::rightOpen(0, w.radius));
+    if (w.type == WallType::cylinder) requireRange(key + ".length_m", w.length, Range::positive());
+    for (size_t s = 0; s < w.motion.size(); ++s)
+      if (!(w.motion[s].end > w.motion[s].start))
+        refuse(key + ".motion[" + std::to_string(s) + "].end_s", "end must be after start");
+  }
+}
+
+TimeStepAdvice adviseTimeStep(const SimulationDef& def) {
+  TimeStepAdvice a;
+  a.rayleigh_time = a.collision_time = std::numeric_limits<double>::infinity();
+  double speed = def.expected_impact_speed;
+  if (speed <= 0) {
+    // Free fall over the domain height, at least 0.5 m/s.
+    const double height = def.domain_max.z - def.domain_min.z;
+    speed = std::max(0.5, std::sqrt(2 * norm(def.gravity) * height));
+  }
+  auto consider = [&](const std::string& material, double r, double v0) {
+    const MaterialDef* m = findMaterial(def, material);
+    if (!m) return;
+    a.rayleigh_time = std::min(a.rayleigh_time, rayleighTime(r, m->density, m->youngs_modulus, m->poisson_ratio));
+    const double mass = m->density * 4.0 / 3.0 * M_PI * r * r * r;
+    const double E_pp = effectiveYoungsModulus(m->youngs_modulus, m->poisson_ratio, m->youngs_modulus, m->poisson_ratio);
+    const double v = std::max(speed, v0);
+    a.collision_time = std::min(a.collision_time, hertzCollisionTime(0.5 * mass, 0.5 * r, E_pp, v));
+    for (const auto& w : def.walls) {
+      const MaterialDef* wm = findMaterial(def, w.material);
+      if (!wm) continue;
+      const double E_pw = effectiveYoungsModulus(m->youngs_modulus, m->poisson_ratio, wm->youngs_modulus, wm->poisson_ratio);
+      a.collision_time = std::min(a.collision_time, hertzCollisionTime(mass, r, E_pw, v));
+    }
+  };
+  for (const auto& s : def.spheres) consider(s.material, s.radius, norm(s.velocity));
+  for (const auto& f : def.fills) {
+    if (!validate(f.size).empty()) continue;
+    const double r_min = f.size.kind == SizeDistributionDef::Kind::constant ? f.size.radius
+                         : f.size.kind == SizeDistributionDef::Kind::discrete
+                             ? *std::min_element(f.size.radii.begin(), f.size.radii.end())
+                             : f.size.min_radius;
+    consider(f.material, r_min, norm(f.velocity) + std::sqrt(3.0) * f.velocity_jitter);
+  }
+  if (!std::isfinite(a.rayleigh_time)) {
+    a.rayleigh_time = a.collision_time = 0;
+    a.suggested_dt = def.dt;
+    return a;
+  }
+  a.suggested_dt = std::min(0.2 * a.rayleigh_time, a.collision_time / 50);
+  const double steps_per_collision = a.collision_time / def.dt;
+  std::ostringstream s;
+  if (def.dt > a.rayleigh_time || steps_per_collision < 10) a.unsafe = true;
+  if (def.dt > 0.3 * a.rayleigh_time) {
+    s << "dt = " << def.dt << " s is " << 100 * def.dt / a.rayleigh_time
+      << " % of the Rayleigh time (usual: 10-30 %)";
+    a.warnings.push_back(s.str());
+    s.str("");
+  }
+  if (steps_per_collision < 20) {
+    s << "a collision at " << speed << " m/s lasts only " << steps_per_collision
+      << " steps (resolve it with 20-50)";
+    a.warnings.push_back(s.str());
+  }
+  return a;
+}
+
+}  // namespace graintwin::sim
