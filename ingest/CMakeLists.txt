@@ -27,3 +27,12 @@ target_include_directories(graintwin_ingest PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/i
   PRIVATE ${GRAINTWIN_LIBCSV_INCLUDE} ${HDF5_C_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(graintwin_ingest PUBLIC graintwin::core
   PRIVATE ${GRAINTWIN_LIBCSV} ${HDF5_C_LIBRARIES} opencv_core opencv_imgcodecs)
+
+# The CSV throughput benchmark (a figure, not a test): built here so that it does not wait for
+# the bench/ library, which needs the simulator.
+if(EXISTS ${PROJECT_SOURCE_DIR}/bench/ingest_bench.cpp)
+  add_executable(bench_csv ${PROJECT_SOURCE_DIR}/bench/bench_csv_main.cpp
+                           ${PROJECT_SOURCE_DIR}/bench/ingest_bench.cpp)
+  target_include_directories(bench_csv PRIVATE ${PROJECT_SOURCE_DIR}/bench)
+  target_link_libraries(bench_csv PRIVATE graintwin::ingest)
+endif()

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <numeric>
 #include <sstream>
@@ -51,7 +52,7 @@ class CsvStream {
       : options_(options), policy_(options.repair) {
     table_.source = std::move(source);
     table_.repairs = RepairLog(options.max_listed_repairs);
-    if (csv_init(&parser_, CSV_APPEND_NULL) != 0) throw Error("csv_init failed", GT_CODE_LOCATION);
+    if (csv_init(&parser_, CSV_REPALL_NL) != 0) throw Error("csv_init failed", GT_CODE_LOCATION);
     parser_initialised_ = true;
   }
   ~CsvStream() {
@@ -68,6 +69,16 @@ class CsvStream {
     if (head.substr(0, 3) == "\xEF\xBB\xBF") skip_bytes_ = 3;
   }
 
+  // Reserves the output arrays for a file of `total_bytes` whose head is `head`, so that they
+  // grow once rather than by doubling (memory is still bounded by the output arrays).
+  void reserveFor(std::string_view head, std::uint64_t total_bytes) {
+    const size_t newlines = static_cast<size_t>(std::count(head.begin(), head.end(), '\n'));
+    if (newlines < 2 || total_bytes <= head.size()) return;
+    const double bytes_per_line = static_cast<double>(head.size()) / static_cast<double>(newlines);
+    const auto rows = static_cast<size_t>(1.02 * static_cast<double>(total_bytes) / bytes_per_line) + 16;
+    for (auto* v : {&table_.time_raw, &table_.reading_raw, &table_.time, &table_.reading}) v->reserve(rows);
+  }
+
   void feed(const char* data, size_t size) {
     table_.bytes += size;
     if (skip_bytes_ > 0) {
@@ -76,18 +87,12 @@ class CsvStream {
       size -= skip;
       skip_bytes_ -= skip;
     }
-    while (size > 0) {
-      const char* newline = static_cast<const char*>(std::memchr(data, '\n', size));
-      const size_t length = newline ? static_cast<size_t>(newline - data) + 1 : size;
-      feedLinePart(data, length, newline != nullptr);
-      data += length;
-      size -= length;
-    }
+    if (size > 0 && csv_parse(&parser_, data, size, onField, onRow, this) != size) libcsvFailed();
   }
 
   LoadCellTable finish() {
     if (csv_fini(&parser_, onField, onRow, this) != 0) libcsvFailed();
-    if (at_line_start_ == false) ++table_.lines;  // a last line without a newline
+    if (!at_line_start_) ++table_.lines;  // a last line without a newline
     if (!header_decided_ || table_.time_raw.size() + table_.timestamp_ns.size() == 0)
       GT_INPUT_ERROR((InputLocation{table_.source, 0, 0, ""}),
                      table_.has_header ? "the file has a header but no data rows"
@@ -106,29 +111,26 @@ class CsvStream {
   static void onField(void* field, size_t size, void* self) {
     static_cast<CsvStream*>(self)->field(static_cast<const char*>(field), size);
   }
-  static void onRow(int terminator, void* self) { static_cast<CsvStream*>(self)->row(); }
+  static void onRow(int terminator, void* self) { static_cast<CsvStream*>(self)->endOfRow(terminator); }
 
-  void feedLinePart(const char* data, size_t size, bool ends_line) {
-    if (at_line_start_) {
-      current_line_ = table_.lines + 1;
-      skipping_comment_ = false;
-      if (!quoted_ && table_.dialect.comment != 0) {
-        size_t i = 0;
-        while (i < size && (data[i] == ' ' || data[i] == '\t')) ++i;
-        if (i < size && data[i] == table_.dialect.comment) {
-          skipping_comment_ = true;
-          ++table_.comment_lines;
-        }
+  // libcsv reports every unquoted CR and LF (CSV_REPALL_NL), so lines are counted here: a row
+  // ends on line lines + 1; newlines inside quoted fields are counted as the fields arrive.
+  void endOfRow(int terminator) {
+    current_line_ = table_.lines + 1;
+    if (field_count_ > 0) {
+      if (row_is_comment_) {
+        ++table_.comment_lines;
+        field_count_ = 0;
+        if (!header_decided_) first_row_.clear();
+      } else {
+        row();
       }
     }
-    if (!skipping_comment_) {
-      for (const char* q = data; (q = static_cast<const char*>(std::memchr(q, '"', data + size - q)));
-           ++q)
-        quoted_ = !quoted_;
-      if (csv_parse(&parser_, data, size, onField, onRow, this) != size) libcsvFailed();
+    row_is_comment_ = false;
+    if (terminator == '\n') {
+      ++table_.lines;
+      at_line_start_ = true;
     }
-    at_line_start_ = ends_line;
-    if (ends_line) ++table_.lines;
   }
 
   [[noreturn]] void libcsvFailed() {
@@ -146,7 +148,30 @@ class CsvStream {
 
   void field(const char* data, size_t size) {
     ++field_count_;
+    at_line_start_ = false;
     const std::string_view cell(data, size);
+    if (size > 0 && std::memchr(data, '\n', size))
+      table_.lines += std::count(cell.begin(), cell.end(), '\n');  // a quoted newline
+    if (field_count_ == 1 && table_.dialect.comment != 0) {
+      const std::string_view first = trimBlanks(cell);
+      row_is_comment_ = !first.empty() && first.front() == table_.dialect.comment;
+    }
+    if (row_is_comment_) return;
+    if (field_count_ == 1) fast_row_ = units_resolved_;
+    if (fast_row_) {  // parse in place; keep the text only for an error message
+      if (field_count_ == table_.time_column) {
+        if (timestamps_) {
+          time_cell_.assign(cell);
+        } else {
+          time_status_ = parseCellNumber(cell, table_.dialect.decimal, time_number_);
+          if (time_status_ == CellNumber::invalid) time_cell_.assign(cell);
+        }
+      } else if (field_count_ == table_.reading_column) {
+        reading_status_ = parseCellNumber(cell, table_.dialect.decimal, reading_number_);
+        if (reading_status_ == CellNumber::invalid) reading_cell_.assign(cell);
+      }
+      return;
+    }
     if (!header_decided_) first_row_.emplace_back(cell);
     if (field_count_ == table_.time_column) time_cell_.assign(cell);
     if (field_count_ == table_.reading_column) reading_cell_.assign(cell);
@@ -318,7 +343,11 @@ class CsvStream {
   }
 
   void addRow() {
-    double time_value = 0, reading_value = 0;
+    if (!fast_row_) {
+      if (!timestamps_) time_status_ = parseCellNumber(time_cell_, table_.dialect.decimal, time_number_);
+      reading_status_ = parseCellNumber(reading_cell_, table_.dialect.decimal, reading_number_);
+    }
+    double time_value = time_number_, reading_value = reading_number_;
     std::int64_t stamp = INT64_MIN;
     bool time_ok = true, reading_ok = true;
     if (timestamps_) {
@@ -334,7 +363,7 @@ class CsvStream {
       }
       time_value = std::nan("");
     } else {
-      const CellNumber t = parseCellNumber(time_cell_, table_.dialect.decimal, time_value);
+      const CellNumber t = time_status_;
       if (t == CellNumber::invalid)
         return malformed(table_.time_column, "expected a number (decimal mark '" +
                                                  std::string(1, table_.dialect.decimal) +
@@ -342,7 +371,7 @@ class CsvStream {
       time_ok = t == CellNumber::ok;
       if (!time_ok) time_value = std::nan("");
     }
-    const CellNumber r = parseCellNumber(reading_cell_, table_.dialect.decimal, reading_value);
+    const CellNumber r = reading_status_;
     if (r == CellNumber::invalid)
       return malformed(table_.reading_column, "expected a number (decimal mark '" +
                                                   std::string(1, table_.dialect.decimal) +
@@ -489,9 +518,8 @@ class CsvStream {
   bool parser_initialised_ = false;
   size_t skip_bytes_ = 0;
 
-  bool at_line_start_ = true;
-  bool skipping_comment_ = false;
-  bool quoted_ = false;
+  bool at_line_start_ = true;   // nothing of the current line seen yet
+  bool row_is_comment_ = false;  // the current row's first field starts with the comment char
   long long current_line_ = 1;
   long long header_line_ = 1;
   long long last_line_ = 0;
@@ -504,7 +532,10 @@ class CsvStream {
   int field_count_ = 0;
   long long data_rows_ = 0;
   size_t duplicates_ = 1;
-  std::string time_cell_, reading_cell_;
+  std::string time_cell_, reading_cell_;  // cell text (slow path, timestamps, errors)
+  bool fast_row_ = false;                  // this row's numbers were parsed as they came
+  CellNumber time_status_ = CellNumber::missing, reading_status_ = CellNumber::missing;
+  double time_number_ = 0, reading_number_ = 0;
 };
 
 }  // namespace
@@ -528,6 +559,9 @@ LoadCellTable readLoadCellCsv(const std::string& path, const LoadCellCsvOptions&
   // Detect from whole lines of the head.
   std::string_view head(block.data(), std::min(n, kSniffBytes));
   stream.start(head);
+  std::error_code size_error;
+  const auto total = std::filesystem::file_size(path, size_error);
+  if (!size_error) stream.reserveFor(head, total);
   while (n > 0) {
     stream.feed(block.data(), n);
     n = std::fread(block.data(), 1, block.size(), file.get());
