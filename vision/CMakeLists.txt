@@ -18,6 +18,7 @@ add_library(graintwin_vision
   src/line_fit.cpp
   src/frame_source.cpp
   src/motion_onset.cpp
+  src/video_analysis.cpp
   src/renderer.cpp
   src/render_effects.cpp
   src/overlay.cpp

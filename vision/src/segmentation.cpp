@@ -85,9 +85,11 @@ Segmentation fromEvidence(const cv::Mat& evidence, const SegmentationOptions& o)
   return s;
 }
 
-// Material pixels that are only a darker copy of the background (same chromaticity) are shadow.
+// Material pixels that are only a darker copy of the background (same chromaticity) and look
+// less like the material than like the background are shadow. The last condition keeps dark grey
+// material in front of a grey base: it is as dark a copy of the base as a shadow would be.
 int removeShadows(const cv::Mat& image, const cv::Mat& background, cv::Mat& mask,
-                  const SegmentationOptions& o) {
+                  const cv::Scalar& material, const SegmentationOptions& o) {
   if (image.channels() != 3) return 0;
   int removed = 0;
   for (int y = 0; y < mask.rows; ++y) {
@@ -103,6 +105,12 @@ int removeShadows(const cv::Mat& image, const cv::Mat& background, cv::Mat& mask
       double chroma = 0;
       for (int c = 0; c < 3; ++c) chroma += std::abs(a[x][c] / sa - b[x][c] / sb);
       if (chroma > o.shadow_max_chroma) continue;
+      double to_material = 0, to_background = 0;
+      for (int c = 0; c < 3; ++c) {
+        to_material += std::abs(a[x][c] - material[c]);
+        to_background += std::abs(double(a[x][c]) - b[x][c]);
+      }
+      if (to_material < 0.5 * to_background) continue;
       m[x] = 0;
       ++removed;
     }
@@ -139,7 +147,7 @@ Segmentation byBackground(const cv::Mat& image, const cv::Mat& background,
   cv::compare(s.fraction, s.threshold, above_half, cv::CMP_GT);
   cv::compare(evidence, noise_floor, above_noise, cv::CMP_GT);
   cv::bitwise_and(above_half, above_noise, s.mask);
-  if (o.suppress_shadows) s.shadow_pixels = removeShadows(a, b, s.mask, o);
+  if (o.suppress_shadows) s.shadow_pixels = removeShadows(a, b, s.mask, material_colour, o);
   return s;
 }
 
