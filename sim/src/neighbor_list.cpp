@@ -171,15 +171,18 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
     for (size_t s = 0; s < slots; ++s) reverse_slots[fill[neighbor[s]]++] = static_cast<std::int32_t>(s);
   }
 
-  // Wall candidates per particle.
+  // Wall candidates per particle: counts, then rows filled in wall order.
   const auto nw = static_cast<std::int32_t>(walls.size());
   wall_offsets.assign(n + 1, 0);
+#pragma omp parallel for num_threads(threads) schedule(static)
   for (std::int32_t i = 0; i < n; ++i) {
     if (p.inv_mass[i] == 0) continue;
     Vec3 nrm;
     double d;
+    std::int32_t count = 0;
     for (std::int32_t w = 0; w < nw; ++w)
-      if (wallDistance(walls[w].def, p.position[i], p.radius[i] + skin, nrm, d)) ++wall_offsets[i + 1];
+      if (wallDistance(walls[w].def, p.position[i], p.radius[i] + skin, nrm, d)) ++count;
+    wall_offsets[i + 1] = count;
   }
   std::partial_sum(wall_offsets.begin(), wall_offsets.end(), wall_offsets.begin());
   const size_t wslots = wall_offsets[n];
@@ -189,6 +192,7 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
   wall_force.assign(wslots, Vec3{});
   wall_torque.assign(wslots, Vec3{});
   const bool have_old_walls = old_wall_offsets.size() == static_cast<size_t>(n) + 1;
+#pragma omp parallel for num_threads(threads) schedule(static)
   for (std::int32_t i = 0; i < n; ++i) {
     if (p.inv_mass[i] == 0) continue;
     std::int32_t s = wall_offsets[i];

@@ -26,7 +26,12 @@ bool inside(const Vec3& x, const Vec3& lo, const Vec3& hi) {
   return x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z && x.z <= hi.z;
 }
 
-enum BlowUpReason { kNotFinite = 1, kOutsideDomain = 2, kTooFast = 3 };
+enum BlowUpReason { kNotFinite = 1, kOutsideDomain = 2, kTooFast = 3, kEnergyJump = 4 };
+
+// Steps between kinetic-energy checks, and the growth between two checks that counts as a jump
+// (beyond what gravity and the walls can supply).
+constexpr std::int64_t kEnergyCheckEvery = 100;
+constexpr double kEnergyJumpFactor = 100;
 
 }  // namespace
 
@@ -306,21 +311,25 @@ void Simulation::drift() {
     const Vec3& x = p.position[bad];
     const Vec3& v = p.velocity_half[bad];
     const bool finite = std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z);
-    checkBlowUp(bad, !finite ? kNotFinite : !inside(x, lo, hi) ? kOutsideDomain : kTooFast);
+    checkBlowUp(bad, !finite ? kNotFinite : !inside(x, lo, hi) ? kOutsideDomain : kTooFast, step_ + 1);
   }
 }
 
-void Simulation::checkBlowUp(std::int32_t i, int reason) const {
+void Simulation::checkBlowUp(std::int32_t i, int reason, std::int64_t step) const {
   const ParticleArrays& p = particles_;
   std::ostringstream s;
   s.precision(6);
-  s << "simulation blew up at step " << step_ + 1 << " (t = " << (step_ + 1) * def_.dt << " s): particle "
+  s << "simulation blew up at step " << step << " (t = " << step * def_.dt << " s): particle "
     << p.id[i] << " at " << vecText(p.position[i]) << " m, velocity " << vecText(p.velocity_half[i])
     << " m/s ";
   switch (reason) {
     case kNotFinite: s << "is not finite (NaN or inf)"; break;
     case kOutsideDomain:
       s << "left the domain " << vecText(def_.domain_min) << " - " << vecText(def_.domain_max) << " m";
+      break;
+    case kEnergyJump:
+      s << "carries the most energy after the kinetic energy jumped from " << last_kinetic_energy_
+        << " J to " << kineticEnergy() << " J within " << kEnergyCheckEvery << " steps";
       break;
     default: s << "exceeds max_speed " << def_.max_speed << " m/s"; break;
   }
@@ -361,6 +370,32 @@ void Simulation::step() {
   computeForces();
   finalKick();
   recordWalls();
+  if (step_ % kEnergyCheckEvery == 0) checkEnergy();
+}
+
+void Simulation::checkEnergy() {
+  const double e = kineticEnergy();
+  // What gravity and the walls could add over the interval: every particle falling across the
+  // domain or moving at the fastest wall speed.
+  double total_mass = 0, wall_speed = 0;
+  for (size_t i = 0; i < particles_.size(); ++i)
+    if (particles_.inv_mass[i] > 0) total_mass += particles_.mass[i];
+  for (const auto& w : walls_) wall_speed = std::max(wall_speed, norm(w.velocity) + norm(w.angular_velocity) * wall_reach_);
+  const double supply = total_mass * (norm(def_.gravity) * (def_.domain_max.z - def_.domain_min.z) + wall_speed * wall_speed);
+  const bool jumped = last_kinetic_energy_ >= 0 && e > kEnergyJumpFactor * (last_kinetic_energy_ + supply);
+  if (jumped) {
+    std::int32_t worst = 0;
+    double worst_e = -1;
+    for (size_t i = 0; i < particles_.size(); ++i) {
+      const double ei = particles_.inv_mass[i] > 0 ? particles_.mass[i] * norm2(particles_.velocity[i]) : 0;
+      if (ei > worst_e) {
+        worst_e = ei;
+        worst = static_cast<std::int32_t>(i);
+      }
+    }
+    checkBlowUp(worst, kEnergyJump, step_);
+  }
+  last_kinetic_energy_ = e;
 }
 
 void Simulation::recordWalls() {

@@ -82,7 +82,8 @@ class Simulation {
   void finalKick();
   void rebuildIfNeeded();
   void recordWalls();
-  void checkBlowUp(std::int32_t bad_index, int reason) const;
+  [[noreturn]] void checkBlowUp(std::int32_t bad_index, int reason, std::int64_t step) const;
+  void checkEnergy();
 
   SimulationDef def_;
   TimeStepAdvice advice_;
@@ -100,6 +101,7 @@ class Simulation {
   double wall_reach_ = 0;              // m, for rotating-wall displacement bounds
   double max_displacement_ = 0;        // m, of any particle since the last build
   double wall_displacement_ = 0;       // m, of any wall surface since the last build
+  double last_kinetic_energy_ = -1;   // J, at the previous energy check (-1: none yet)
   double time_ = 0;
   std::int64_t step_ = 0;
   int threads_ = 1;
