@@ -21,9 +21,9 @@ TEST_CASE("camera table: scale, resolution, roi, base row and intrinsics", "[vis
 type = "slump"
 [camera]
 fps = 500
-resolution = [1920, 1080]
+resolution_px = [1920, 1080]
 mm_per_px = 0.25
-roi = [100, 50, 1600, 900]
+roi_px = [100, 50, 1600, 900]
 base_row_px = 812.5
 [camera.intrinsics]
 fx = 2000
@@ -49,19 +49,36 @@ distortion = [-0.1, 0.01, 0, 0, 0]
   CHECK(c.intrinsics->distortion.size() == 5);
 }
 
-TEST_CASE("camera table: px_per_mm and scale targets", "[vision][config]") {
+TEST_CASE("camera table: px_per_mm and scale references", "[vision][config]") {
   CHECK(parse("[camera]\npx_per_mm = 8\n").mapping.pxPerMetreAt({0, 0}) == Approx(8000));
+  // ingest's two-point reference: 300 px for 150 mm.
+  const CameraModel p = parse(
+      "[camera]\n[camera.scale_reference]\nkind = \"points\"\nlength_mm = 150\n"
+      "points_px = [170, 420, 470, 420]\n");
+  CHECK(p.mapping.pxPerMetreAt({0, 0}) == Approx(2000));
   const CameraModel c = parse(
-      "[camera]\n[camera.scale_target]\nkind = \"checkerboard\"\ninner_corners = [9, 6]\n"
+      "[camera]\n[camera.scale_reference]\nkind = \"checkerboard\"\ninner_corners = [9, 6]\n"
       "square_mm = 12.5\n");
   CHECK_FALSE(c.mapping.valid());
   CHECK(c.scale_target.kind == ScaleTarget::Kind::checkerboard);
   CHECK(c.scale_target.inner_corners == cv::Size(9, 6));
   CHECK(c.scale_target.square_size == Approx(0.0125));
+  const CameraModel a = parse("[camera]\n[camera.scale_reference]\nkind = \"aruco\"\nlength_mm = 40\n");
+  CHECK(a.scale_target.kind == ScaleTarget::Kind::aruco);
+  CHECK(a.scale_target.marker_size == Approx(0.040));
   const CameraModel r = parse(
-      "[camera]\n[camera.scale_target]\nkind = \"reference\"\nwidth_mm = 160\nband = [0, 900, 1920, 40]\n");
+      "[camera]\n[camera.scale_reference]\nkind = \"reference_width\"\nlength_mm = 160\n"
+      "band_px = [0, 900, 1920, 40]\n");
   CHECK(r.scale_target.reference_width == Approx(0.160));
   CHECK(r.scale_target.reference_band == cv::Rect(0, 900, 1920, 40));
+}
+
+TEST_CASE("the slump example's manifest (written for ingest) reads", "[vision][config]") {
+  const CameraModel c = cameraFromManifest(std::string(GRAINTWIN_SOURCE_DIR) +
+                                           "/datasets/examples/slump-synthetic/manifest.toml");
+  CHECK(c.fps > 0);
+  CHECK(c.resolution.has_value());
+  CHECK(c.mapping.valid());
 }
 
 TEST_CASE("camera table errors are located and explain themselves", "[vision][config]") {
@@ -71,10 +88,13 @@ TEST_CASE("camera table errors are located and explain themselves", "[vision][co
                       Catch::Contains("unknown key") && Catch::Contains("mm_per_px") &&
                           Catch::Contains("manifest.toml:2"));
   REQUIRE_THROWS_WITH(parse("[camera]\nmm_per_px = -1\n"), Catch::Contains("camera.mm_per_px"));
-  REQUIRE_THROWS_WITH(parse("[camera]\nresolution = [1920]\n"), Catch::Contains("expected 2"));
-  REQUIRE_THROWS_WITH(parse("[camera]\nresolution = [640, 480]\nroi = [0, 0, 700, 100]\n"),
+  REQUIRE_THROWS_WITH(parse("[camera]\nresolution_px = [1920]\n"), Catch::Contains("expected 2"));
+  REQUIRE_THROWS_WITH(parse("[camera]\nresolution_px = [640, 480]\nroi_px = [0, 0, 700, 100]\n"),
                       Catch::Contains("beyond"));
-  REQUIRE_THROWS_WITH(parse("[camera]\n[camera.scale_target]\nkind = \"ruler\"\n"),
+  REQUIRE_THROWS_WITH(parse("[camera]\n[camera.scale_reference]\nkind = \"ruler\"\n"),
                       Catch::Contains("checkerboard"));
+  REQUIRE_THROWS_WITH(parse("[camera]\nmm_per_px = 0.5\n[camera.scale_reference]\nkind = \"aruco\"\n"
+                            "length_mm = 40\n"),
+                      Catch::Contains("once"));
   REQUIRE_THROWS_AS(parse("[camera]\n[camera.intrinsics]\nfx = 1\n"), InputError);
 }

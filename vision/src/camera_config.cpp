@@ -9,14 +9,16 @@
 namespace graintwin::vision {
 namespace {
 
-// Keys the vision reader uses, and descriptive keys it accepts and ignores.
+// Keys of the [camera] table. The names follow ingest's manifest reader (docs/manifest.md:
+// fps, resolution_px, roi_px, mm_per_px, [camera.scale_reference] with kind "points" or
+// "aruco"); the rest are vision's additions (docs/vision.md).
 const std::vector<std::string> kCameraKeys = {
-    "fps", "resolution", "px_per_mm", "mm_per_px", "roi", "base_row_px", "origin_px",
-    "intrinsics", "scale_target", "model", "serial", "lens", "exposure_us", "notes"};
+    "fps", "resolution_px", "mm_per_px", "px_per_mm", "roi_px", "base_row_px", "origin_px",
+    "intrinsics", "scale_reference", "model", "serial", "lens", "exposure_us", "notes"};
 const std::vector<std::string> kIntrinsicsKeys = {"fx", "fy", "cx", "cy", "distortion"};
-const std::vector<std::string> kTargetKeys = {"kind",      "inner_corners", "square_mm",
-                                              "dictionary", "marker_mm",     "width_mm",
-                                              "band",       "image"};
+const std::vector<std::string> kReferenceKeys = {"kind",          "length_mm",  "points_px",
+                                                 "dictionary",    "image",      "inner_corners",
+                                                 "square_mm",     "band_px"};
 
 void refuseUnknown(const ConfigTable& t, const std::vector<std::string>& valid) {
   for (const std::string& k : t.keys()) {
@@ -65,23 +67,32 @@ Intrinsics intrinsicsFrom(const ConfigTable& t) {
   return in;
 }
 
-ScaleTarget targetFrom(const ConfigTable& t, const std::string& base_dir) {
-  refuseUnknown(t, kTargetKeys);
+// [camera.scale_reference]: either a scale now (two points a known length apart) or a target to
+// measure in an image (ArUco marker, checkerboard, object of known width).
+ScaleTarget targetFrom(const ConfigTable& t, const std::string& base_dir, double& px_per_m) {
+  refuseUnknown(t, kReferenceKeys);
   ScaleTarget s;
-  const std::string kind = t.choice("kind", {"checkerboard", "aruco", "reference"});
-  if (kind == "checkerboard") {
+  const std::string kind = t.choice("kind", {"points", "aruco", "checkerboard", "reference_width"});
+  if (kind == "points") {
+    const double length = t.number("length_mm", Range::positive()) * units::mm;
+    const std::vector<double> p = t.numbers("points_px", Range::nonNegative());
+    if (p.size() != 4) t.fail("points_px", "expected [x1, y1, x2, y2], found " + std::to_string(p.size()) + " numbers");
+    const double distance = std::hypot(p[2] - p[0], p[3] - p[1]);
+    if (distance < 1) t.fail("points_px", "the two points must be at least 1 px apart");
+    px_per_m = distance / length;
+  } else if (kind == "aruco") {
+    s.kind = ScaleTarget::Kind::aruco;
+    s.aruco_dictionary = t.string("dictionary", "DICT_4X4_50");
+    s.marker_size = t.number("length_mm", Range::positive()) * units::mm;
+  } else if (kind == "checkerboard") {
     s.kind = ScaleTarget::Kind::checkerboard;
     const std::vector<int> c = integers(t, "inner_corners", 2, Range::closed(2, 1000));
     s.inner_corners = {c[0], c[1]};
     s.square_size = t.number("square_mm", Range::positive()) * units::mm;
-  } else if (kind == "aruco") {
-    s.kind = ScaleTarget::Kind::aruco;
-    s.aruco_dictionary = t.string("dictionary", "DICT_4X4_50");
-    s.marker_size = t.number("marker_mm", Range::positive()) * units::mm;
   } else {
     s.kind = ScaleTarget::Kind::reference;
-    s.reference_width = t.number("width_mm", Range::positive()) * units::mm;
-    s.reference_band = rectKey(t, "band");
+    s.reference_width = t.number("length_mm", Range::positive()) * units::mm;
+    s.reference_band = rectKey(t, "band_px");
   }
   if (t.contains("image")) {
     std::filesystem::path p = t.string("image");
@@ -100,20 +111,23 @@ CameraModel cameraFromConfig(const ConfigTable& t, const std::string& base_dir) 
   for (const char* k : {"model", "serial", "lens", "notes"})
     if (t.contains(k)) (void)t.string(k);
   if (t.contains("exposure_us")) (void)t.number("exposure_us", Range::positive());
-  if (t.contains("resolution")) {
-    const std::vector<int> r = integers(t, "resolution", 2, Range::closed(1, 100000));
+  if (t.contains("resolution_px")) {
+    const std::vector<int> r = integers(t, "resolution_px", 2, Range::closed(1, 65536));
     cam.resolution = cv::Size(r[0], r[1]);
   }
-  if (t.contains("roi")) {
-    cam.roi = rectKey(t, "roi");
+  if (t.contains("roi_px")) {
+    cam.roi = rectKey(t, "roi_px");
     if (cam.resolution && (cam.roi->br().x > cam.resolution->width ||
                            cam.roi->br().y > cam.resolution->height))
-      t.fail("roi", "region of interest extends beyond camera.resolution");
+      t.fail("roi_px", "region of interest extends beyond camera.resolution_px");
   }
   if (t.contains("base_row_px")) cam.base_row = t.number("base_row_px", Range::nonNegative());
   if (t.contains("intrinsics")) cam.intrinsics = intrinsicsFrom(t.table("intrinsics"));
-  if (t.contains("px_per_mm") && t.contains("mm_per_px"))
-    t.fail("mm_per_px", "give the scale once: px_per_mm or mm_per_px, not both");
+  const int given = int(t.contains("px_per_mm")) + int(t.contains("mm_per_px")) +
+                    int(t.contains("scale_reference"));
+  if (given > 1)
+    t.fail("mm_per_px", "give the scale once, not both: mm_per_px, px_per_mm or a "
+                        "[camera.scale_reference] table");
   cv::Point2d origin{0, 0};
   if (t.contains("origin_px")) {
     const std::vector<double> o = t.numbers("origin_px");
@@ -123,12 +137,9 @@ CameraModel cameraFromConfig(const ConfigTable& t, const std::string& base_dir) 
   double px_per_m = 0;
   if (t.contains("px_per_mm")) px_per_m = t.number("px_per_mm", Range::positive()) / units::mm;
   if (t.contains("mm_per_px")) px_per_m = 1.0 / (t.number("mm_per_px", Range::positive()) * units::mm);
+  if (t.contains("scale_reference"))
+    cam.scale_target = targetFrom(t.table("scale_reference"), base_dir, px_per_m);
   if (px_per_m > 0) cam.mapping = PlaneMapping::fromScale(px_per_m, origin);
-  if (t.contains("scale_target")) {
-    if (px_per_m > 0)
-      t.fail("scale_target", "give either a scale (px_per_mm/mm_per_px) or a scale_target");
-    cam.scale_target = targetFrom(t.table("scale_target"), base_dir);
-  }
   return cam;
 }
 

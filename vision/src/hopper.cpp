@@ -33,8 +33,8 @@ DrainedAngle measureDrainedAngle(const PileProfile& surface, const FlankWindow& 
 HopperImageResult measureHopperImage(const cv::Mat& image, const cv::Mat& background,
                                      const CameraModel& camera, const PileImageOptions& options) {
   if (!camera.mapping.valid())
-    GT_INPUT_ERROR(atKey("camera.px_per_mm"),
-                   "no scale given or found: set camera.px_per_mm, a camera.scale_target or "
+    GT_INPUT_ERROR(atKey("camera.mm_per_px"),
+                   "no scale given or found: set camera.mm_per_px, a camera.scale_reference or "
                    "--scale PX_PER_MM");
   const cv::Rect roi = camera.roi.value_or(cv::Rect(0, 0, image.cols, image.rows));
   HopperImageResult r;

@@ -82,7 +82,7 @@ PlaneMapping mappingFromCheckerboard(const cv::Mat& image, cv::Size inner_corner
                        {cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 1e-3});
   }
   if (!found)
-    GT_INPUT_ERROR(atKey("camera.scale_target"),
+    GT_INPUT_ERROR(atKey("camera.scale_reference"),
                    "no checkerboard with " + std::to_string(inner_corners.width) + "x" +
                        std::to_string(inner_corners.height) + " inner corners found in the image");
   std::vector<cv::Point2f> board;
@@ -102,7 +102,7 @@ double scaleFromAruco(const cv::Mat& image, const std::string& dictionary, doubl
   if (it == arucoDictionaries().end()) {
     std::string list;
     for (const auto& [name, id] : arucoDictionaries()) list += (list.empty() ? "" : ", ") + name;
-    GT_INPUT_ERROR(atKey("camera.scale_target.dictionary"),
+    GT_INPUT_ERROR(atKey("camera.scale_reference.dictionary"),
                    "unknown ArUco dictionary '" + dictionary + "'; known: " + list);
   }
   auto dict = cv::aruco::getPredefinedDictionary(it->second);
@@ -112,7 +112,7 @@ double scaleFromAruco(const cv::Mat& image, const std::string& dictionary, doubl
   std::vector<int> ids;
   cv::aruco::detectMarkers(toGrey(image), dict, corners, ids, params);
   if (ids.empty())
-    GT_INPUT_ERROR(atKey("camera.scale_target"),
+    GT_INPUT_ERROR(atKey("camera.scale_reference"),
                    "no ArUco marker of " + dictionary + " found in the image");
   double side_sum = 0;
   int sides = 0;
@@ -126,7 +126,7 @@ double scaleFromAruco(const cv::Mat& image, const std::string& dictionary, doubl
 
 double scaleFromReferenceWidth(const cv::Mat& image, cv::Rect band, double true_width) {
   GT_ASSERT(true_width > 0);
-  const InputLocation where{"", 0, 0, "camera.scale_target.band"};
+  const InputLocation where = atKey("camera.scale_reference.band_px");
   if ((band & cv::Rect(0, 0, image.cols, image.rows)) != band || band.width < 8)
     GT_INPUT_ERROR(where, "reference band lies outside the image or is narrower than 8 px");
   cv::Mat column_mean;
@@ -171,9 +171,9 @@ void resolveScale(CameraModel& camera, const cv::Mat& image) {
   if (camera.mapping.valid()) return;
   const ScaleTarget& t = camera.scale_target;
   if (t.kind == ScaleTarget::Kind::none)
-    GT_INPUT_ERROR(atKey("camera.px_per_mm"),
-                   "no scale given or found: set camera.px_per_mm (or mm_per_px) or a "
-                   "camera.scale_target in the manifest, or pass --scale PX_PER_MM");
+    GT_INPUT_ERROR(atKey("camera.mm_per_px"),
+                   "no scale given or found: set camera.mm_per_px (or px_per_mm) or a "
+                   "camera.scale_reference in the manifest, or pass --scale PX_PER_MM");
   const cv::Mat target_image = t.image.empty() ? image : loadImage(t.image);
   switch (t.kind) {
     case ScaleTarget::Kind::checkerboard:

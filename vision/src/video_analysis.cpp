@@ -55,8 +55,8 @@ VideoAnalysis analyseVideo(FrameSource& source, const CameraModel& camera,
                                         "--fps (an image sequence carries none)");
   const bool needs_scale = options.mode != VideoMode::onset;
   if (needs_scale && !camera.mapping.valid())
-    GT_INPUT_ERROR(atKey("camera.px_per_mm"), "no scale given or found: set camera.px_per_mm, a "
-                                              "camera.scale_target or --scale PX_PER_MM");
+    GT_INPUT_ERROR(atKey("camera.mm_per_px"), "no scale given or found: set camera.mm_per_px, a "
+                                              "camera.scale_reference or --scale PX_PER_MM");
   std::optional<Undistorter> undistort;
   if (camera.intrinsics && !camera.intrinsics->distortion.empty()) undistort.emplace(*camera.intrinsics);
   const cv::Mat bg = background.empty() || !undistort ? background : undistort->apply(background);

@@ -1,4 +1,5 @@
-// Reads a manifest's [camera] table (keys documented in docs/vision.md and docs/manifest.md).
+// Reads a manifest's [camera] table: ingest's keys (fps, resolution_px, roi_px, mm_per_px,
+// [camera.scale_reference]) and vision's additions, all documented in docs/vision.md.
 #pragma once
 
 #include "graintwin/core/config.h"
@@ -6,7 +7,7 @@
 
 namespace graintwin::vision {
 
-// Parses the camera table. Relative paths (scale_target.image) are resolved against
+// Parses the camera table. Relative paths (scale_reference.image) are resolved against
 // `base_dir`. Unknown keys, both px_per_mm and mm_per_px, and out-of-range values are
 // InputErrors located in the manifest.
 CameraModel cameraFromConfig(const ConfigTable& camera, const std::string& base_dir = "");
