@@ -2,5 +2,6 @@ add_executable(graintwin
   main.cpp
   cmd_bench.cpp
   cmd_ingest.cpp
+  cmd_vision.cpp
 )
-target_link_libraries(graintwin PRIVATE graintwin::core graintwin::sim graintwin::bench graintwin::ingest CLI11::CLI11)
+target_link_libraries(graintwin PRIVATE graintwin::core graintwin::sim graintwin::bench graintwin::ingest graintwin::vision CLI11::CLI11)

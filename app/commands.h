@@ -10,5 +10,7 @@ void addSimCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);
 // graintwin ingest EXPERIMENT_DIR -o record.h5, graintwin inspect FILE.h5
 void addIngestCommands(CLI::App& app);
+// graintwin vision profile|video|drum|hopper (docs/vision.md)
+void addVisionCommands(CLI::App& app);
 
 }  // namespace graintwin::app

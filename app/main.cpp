@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("graintwin ") + GRAINTWIN_VERSION);
   graintwin::app::addBenchCommand(app);
   graintwin::app::addIngestCommands(app);
+  graintwin::app::addVisionCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -11,3 +11,10 @@ graintwin_add_test(test_vision
     test_drum.cpp
     test_video.cpp
   LIBS graintwin::vision)
+
+# The `graintwin vision` sub-commands, tested through CLI11 without the rest of the app (which
+# also needs sim): app/cmd_vision.cpp is compiled into this test.
+graintwin_add_test(test_vision_cli
+  SOURCES test_cli.cpp scenes.cpp ${PROJECT_SOURCE_DIR}/app/cmd_vision.cpp
+  LIBS graintwin::vision CLI11::CLI11)
+target_include_directories(test_vision_cli PRIVATE ${PROJECT_SOURCE_DIR}/app)

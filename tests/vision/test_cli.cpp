@@ -1,0 +1,145 @@
+// `graintwin vision ...` end to end: files in, JSON on stdout, tables and overlays out.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "graintwin/core/error.h"
+#include "graintwin/core/units.h"
+#include "graintwin/vision/image_io.h"
+#include "scenes.h"
+
+using namespace graintwin;
+using namespace graintwin::vision;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path tempDir() {
+  const fs::path d = fs::temp_directory_path() / ("graintwin_vision_cli_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+// Runs `graintwin vision ARGS...`, returns what it printed on stdout.
+std::string run(std::vector<std::string> args) {
+  CLI::App app{"graintwin"};
+  app.require_subcommand(1);
+  graintwin::app::addVisionCommands(app);
+  std::vector<std::string> reversed(args.rbegin(), args.rend());
+  reversed.push_back("vision");
+  std::ostringstream out;
+  auto* old = std::cout.rdbuf(out.rdbuf());
+  try {
+    app.parse(reversed);  // CLI11 takes the arguments reversed
+  } catch (...) {
+    std::cout.rdbuf(old);
+    throw;
+  }
+  std::cout.rdbuf(old);
+  return out.str();
+}
+
+void writePile(const fs::path& photo, const fs::path& background) {
+  const auto pile = scenes::conePile(34 * units::deg, 37 * units::deg, 0.040, 1e-3, 3);
+  const auto cam = scenes::sideCamera(600, 300, 4000, 1.0, 0.012, 250);
+  writeImageAtomically(photo.string(), scenes::render(pile, scenes::slumpWalls(), cam, {}));
+  writeImageAtomically(background.string(), scenes::render({}, scenes::slumpWalls(), cam, {}));
+}
+
+}  // namespace
+
+TEST_CASE("vision profile: JSON observables, profile CSV and overlay", "[vision][cli]") {
+  const fs::path d = tempDir();
+  writePile(d / "pile.png", d / "bg.png");
+  const std::string out = run({"profile", (d / "pile.png").string(), "--scale", "4", "--background",
+                               (d / "bg.png").string(), "-o", (d / "profile.csv").string(),
+                               "--overlay", (d / "overlay.png").string()});
+  const nlohmann::json j = nlohmann::json::parse(out);
+  CHECK(j["angle_left_deg"].get<double>() == Approx(34).margin(0.5));
+  CHECK(j["angle_right_deg"].get<double>() == Approx(37).margin(0.5));
+  CHECK(j["pile_height_mm"].get<double>() == Approx(40).margin(1));
+  CHECK(fs::file_size(d / "profile.csv") > 1000);
+  CHECK(loadImage((d / "overlay.png").string()).size() == cv::Size(600, 300));
+  // Through a manifest with ingest's keys.
+  {
+    std::ofstream m(d / "m.toml");
+    m << "[camera]\nfps = 500\nresolution_px = [600, 300]\nmm_per_px = 0.25\n";
+  }
+  const nlohmann::json k = nlohmann::json::parse(
+      run({"profile", (d / "pile.png").string(), "--manifest", (d / "m.toml").string(), "--background",
+           (d / "bg.png").string()}));
+  CHECK(k["angle_of_repose_deg"].get<double>() == Approx(35.5).margin(0.5));
+}
+
+TEST_CASE("vision profile: bad input is an InputError with a clear message", "[vision][cli]") {
+  const fs::path d = tempDir();
+  writePile(d / "pile.png", d / "bg.png");
+  REQUIRE_THROWS_WITH(run({"profile", (d / "pile.png").string(), "--background", (d / "bg.png").string()}),
+                      Catch::Contains("no scale"));
+  {
+    std::ofstream m(d / "wrong.toml");
+    m << "[camera]\nfps = 500\nresolution_px = [1920, 1080]\nmm_per_px = 0.25\n";
+  }
+  REQUIRE_THROWS_WITH(run({"profile", (d / "pile.png").string(), "--manifest", (d / "wrong.toml").string()}),
+                      Catch::Contains("600x300") && Catch::Contains("1920x1080"));
+  REQUIRE_THROWS_AS(run({"profile", (d / "bg.png").string(), "--scale", "4", "--background",
+                         (d / "bg.png").string()}),
+                    InputError);
+  REQUIRE_THROWS_WITH(run({"profile", (d / "pile.png").string(), "--scale", "4", "--method", "background"}),
+                      Catch::Contains("--background"));
+  REQUIRE_THROWS_WITH(run({"profile", (d / "nope.png").string(), "--scale", "4"}),
+                      Catch::Contains("does not exist"));
+}
+
+TEST_CASE("vision video: release frame and time series from an image sequence", "[vision][cli]") {
+  const fs::path d = tempDir() / "seq";
+  fs::create_directories(d);
+  const auto cam = scenes::sideCamera(200, 150, 1500, 1.0, 0.02, 140);
+  const auto pile = scenes::conePile(35 * units::deg, 35 * units::deg, 0.03, 2e-3, 4);
+  for (int i = 0; i < 10; ++i) {
+    // The pile slides 3 mm to the right per frame from frame 6 on.
+    scenes::Spheres moved = pile;
+    for (auto& c : moved.centres) c.x += i >= 6 ? 0.003 * (i - 5) : 0.0;
+    CameraEffects fx;
+    fx.noise_sigma = 3.0 / 255;
+    fx.noise_seed = i + 1;
+    char name[32];
+    std::snprintf(name, sizeof name, "f_%03d.png", i);
+    writeImageAtomically((d / name).string(), scenes::render(moved, scenes::slumpWalls(), cam, fx, 1));
+  }
+  writeImageAtomically((d / "bg.png").string(), scenes::render({}, scenes::slumpWalls(), cam, {}, 1));
+  const nlohmann::json j = nlohmann::json::parse(
+      run({"video", (d / "f_%03d.png").string(), "--scale", "1.5", "--fps", "1000", "--background",
+           (d / "bg.png").string(), "-o", (d / "series.csv").string()}));
+  CHECK(j["frames"] == 10);
+  CHECK(std::abs(j["release_frame"].get<int>() - 6) <= 1);
+  CHECK(j["release_time_s"].get<double>() == Approx(j["release_frame"].get<int>() / 1000.0));
+  std::ifstream csv(d / "series.csv");
+  std::string header;
+  std::getline(csv, header);
+  CHECK(header.find("angle_of_repose_deg") != std::string::npos);
+  REQUIRE_THROWS_WITH(run({"video", (d / "f_%03d.png").string(), "--mode", "onset"}),
+                      Catch::Contains("frame rate unknown"));
+}
+
+TEST_CASE("vision drum: dynamic angle from an image with the circle found", "[vision][cli]") {
+  const fs::path d = tempDir();
+  RenderCamera cam;
+  cam.width = 420;
+  cam.height = 420;
+  cam.position = {0, -1.0, 0};
+  cam.focal_px = 2400;
+  const auto fill = scenes::drumFill(0.075, 30 * units::deg, -0.005, 1.5e-3, 9);
+  writeImageAtomically((d / "drum.png").string(), scenes::render(fill, scenes::drumWalls(0.075), cam, {}, 2));
+  const nlohmann::json j = nlohmann::json::parse(
+      run({"drum", (d / "drum.png").string(), "--scale", "2.4", "--radius-range", "150", "200",
+           "-o", (d / "surface.csv").string(), "--overlay", (d / "drum_overlay.png").string()}));
+  CHECK(j["dynamic_angle_deg"].get<double>() == Approx(30).margin(1.0));
+  CHECK(j["surface_rises_to"] == "right");
+  CHECK(fs::exists(d / "drum_overlay.png"));
+}
