@@ -56,7 +56,8 @@ std::int32_t findSlot(const std::vector<std::int32_t>& offsets, const std::vecto
 }  // namespace
 
 void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls, double skin,
-                         bool rolling_history, bool spin_resistance, bool reorder, int threads) {
+                         const HistoryLayout& layout, bool reorder, int threads) {
+  const bool rolling_history = layout.rolling;
   const auto n = static_cast<std::int32_t>(p.size());
   double max_radius = 0;
   for (double r : p.radius) max_radius = std::max(max_radius, r);
@@ -79,6 +80,7 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
   // Old lists, indexed by old particle index, for carrying history.
   std::vector<std::int32_t> old_offsets = std::move(offsets), old_neighbor = std::move(neighbor);
   std::vector<Vec3> old_shear = std::move(shear), old_rolling = std::move(rolling);
+  std::vector<std::uint8_t> old_bridge = std::move(bridge), old_wall_bridge = std::move(wall_bridge);
   std::vector<std::int32_t> old_wall_offsets = std::move(wall_offsets),
                             old_wall_index = std::move(wall_index);
   std::vector<Vec3> old_wall_shear = std::move(wall_shear), old_wall_rolling = std::move(wall_rolling);
@@ -130,7 +132,7 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
 
   // Pass 1: counts. Pass 2: fill (each row sorted so the order never depends on cell layout).
   offsets.assign(n + 1, 0);
-#pragma omp parallel for num_threads(threads) schedule(static)
+#pragma omp parallel for num_threads(threads) schedule(static) if (n >= 512)
   for (std::int32_t i = 0; i < n; ++i) {
     std::int32_t count = 0;
     forEachCandidate(i, [&](std::int32_t) { ++count; });
@@ -143,8 +145,9 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
   rolling.assign(rolling_history ? slots : 0, Vec3{});
   reaction_force.assign(slots, Vec3{});
   reaction_torque.assign(slots, Vec3{});
-  reaction_spin_resistance.assign(spin_resistance ? slots : 0, 0.0);
-#pragma omp parallel for num_threads(threads) schedule(static)
+  reaction_spin_resistance.assign(layout.spin_resistance ? slots : 0, 0.0);
+  bridge.assign(layout.bridges ? slots : 0, 0);
+#pragma omp parallel for num_threads(threads) schedule(static) if (n >= 512)
   for (std::int32_t i = 0; i < n; ++i) {
     std::int32_t s = offsets[i];
     forEachCandidate(i, [&](std::int32_t j) { neighbor[s++] = j; });
@@ -158,6 +161,7 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
       const double sign = oi < oj ? 1.0 : -1.0;  // history is kept from the first particle's side
       shear[t] = old_shear[old] * sign;
       if (rolling_history && !old_rolling.empty()) rolling[t] = old_rolling[old] * sign;
+      if (layout.bridges && !old_bridge.empty()) bridge[t] = old_bridge[old];
     }
   }
 
@@ -174,7 +178,7 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
   // Wall candidates per particle: counts, then rows filled in wall order.
   const auto nw = static_cast<std::int32_t>(walls.size());
   wall_offsets.assign(n + 1, 0);
-#pragma omp parallel for num_threads(threads) schedule(static)
+#pragma omp parallel for num_threads(threads) schedule(static) if (n >= 512)
   for (std::int32_t i = 0; i < n; ++i) {
     if (p.inv_mass[i] == 0) continue;
     Vec3 nrm;
@@ -191,8 +195,9 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
   wall_rolling.assign(rolling_history ? wslots : 0, Vec3{});
   wall_force.assign(wslots, Vec3{});
   wall_torque.assign(wslots, Vec3{});
+  wall_bridge.assign(layout.bridges ? wslots : 0, 0);
   const bool have_old_walls = old_wall_offsets.size() == static_cast<size_t>(n) + 1;
-#pragma omp parallel for num_threads(threads) schedule(static)
+#pragma omp parallel for num_threads(threads) schedule(static) if (n >= 512)
   for (std::int32_t i = 0; i < n; ++i) {
     if (p.inv_mass[i] == 0) continue;
     std::int32_t s = wall_offsets[i];
@@ -207,6 +212,7 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
           if (old_wall_index[t] != w) continue;
           wall_shear[s] = old_wall_shear[t];
           if (rolling_history && !old_wall_rolling.empty()) wall_rolling[s] = old_wall_rolling[t];
+          if (layout.bridges && !old_wall_bridge.empty()) wall_bridge[s] = old_wall_bridge[t];
         }
       }
       ++s;
@@ -221,7 +227,7 @@ size_t NeighborList::bytes() const {
   auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   return b(offsets) + b(neighbor) + b(shear) + b(rolling) + b(reaction_force) + b(reaction_torque) + b(reaction_spin_resistance) +
          b(reverse_offsets) + b(reverse_slots) + b(wall_offsets) + b(wall_index) + b(wall_shear) +
-         b(wall_rolling) + b(wall_force) + b(wall_torque) + b(cell_of_) + b(cell_start_) + b(order_);
+         b(wall_rolling) + b(bridge) + b(wall_bridge) + b(wall_force) + b(wall_torque) + b(cell_of_) + b(cell_start_) + b(order_);
 }
 
 }  // namespace graintwin::sim

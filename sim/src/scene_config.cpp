@@ -40,6 +40,13 @@ InteractionDef readInteraction(const ConfigTable& t) {
   i.rolling_friction = t.number("rolling_friction", 0.0, Range::nonNegative());
   i.restitution = t.number("restitution", Range::leftOpen(0, 1));
   i.rolling_damping = t.number("rolling_damping", 0.3, Range::closed(0, 1));
+  i.cohesion_energy_density = t.number("cohesion_energy_density_j_m3", 0.0, Range::nonNegative());
+  i.surface_tension = t.number("surface_tension_n_m", i.surface_tension, Range::nonNegative());
+  i.contact_angle = t.number("contact_angle_deg", 0.0, Range::rightOpen(0, 90)) * M_PI / 180.0;
+  i.bridge_volume = t.number("bridge_volume_m3", 0.0, Range::nonNegative());
+  i.moisture_content = t.number("moisture_content_wb", 0.0, Range::rightOpen(0, 1));
+  i.liquid_density = t.number("liquid_density_kg_m3", i.liquid_density, Range::positive());
+  i.bridges_per_particle = t.number("bridges_per_particle", i.bridges_per_particle, Range::positive());
   return i;
 }
 
@@ -116,6 +123,8 @@ SimulationDef readSimulationDef(const ConfigTable& root) {
   d.seed = static_cast<std::uint64_t>(s.integer("seed", 1, Range::nonNegative()));
   const std::string rolling = s.choice("rolling_model", "edem", {"edem", "cdt", "epsd", "none"});
   d.rolling_model = *rollingModelFromName(rolling);
+  const std::string cohesion = s.choice("cohesion_model", "none", {"none", "linear", "capillary"});
+  d.cohesion_model = *cohesionModelFromName(cohesion);
   d.snapshot_interval = s.number("snapshot_interval_s", 0.0, Range::nonNegative());
   d.wall_record_interval = s.number("wall_record_interval_s", 1e-3, Range::positive());
   d.wall_force_sampling =

@@ -32,14 +32,17 @@ enum BlowUpReason { kNotFinite = 1, kOutsideDomain = 2, kTooFast = 3, kEnergyJum
 // (beyond what gravity and the walls can supply).
 constexpr std::int64_t kEnergyCheckEvery = 100;
 constexpr double kEnergyJumpFactor = 100;
+// Below this many particles the loops run on one thread: forking costs more than it saves.
+constexpr std::int32_t kMinParallel = 512;
 
 }  // namespace
 
 Simulation::Simulation(SimulationDef def) : def_(std::move(def)) {
   validate(def_);
   setThreads(def_.threads);
-  rolling_history_ = def_.rolling_model == RollingModelKind::epsd;
-  spin_resistance_ = def_.rolling_model == RollingModelKind::edem;
+  layout_.rolling = def_.rolling_model == RollingModelKind::epsd;
+  layout_.spin_resistance = def_.rolling_model == RollingModelKind::edem;
+  layout_.bridges = def_.cohesion_model == CohesionModelKind::capillary;
   advice_ = adviseTimeStep(def_);
   if (advice_.unsafe && !def_.allow_unsafe_dt) {
     std::ostringstream s;
@@ -64,7 +67,7 @@ Simulation::Simulation(SimulationDef def) : def_(std::move(def)) {
   skin_ = def_.skin > 0 ? def_.skin : 0.2 * max_radius;
   wall_reach_ = norm(def_.domain_max - def_.domain_min);
   if (particles_.size() > 0)
-    neighbors_.build(particles_, walls_, skin_, rolling_history_, spin_resistance_, true, threads_);
+    neighbors_.build(particles_, walls_, skin_ + interaction_range_, layout_, true, threads_);
   computeForces();
   recordWalls();
 }
@@ -128,6 +131,15 @@ void Simulation::resolveCoefficients() {
     c.hertz.mu_s = i.static_friction;
     c.mu_r = i.rolling_friction;
     c.rolling_damping = i.rolling_damping;
+    c.cohesion_energy_density = i.cohesion_energy_density;
+    c.surface_tension = i.surface_tension;
+    c.contact_angle = i.contact_angle;
+    c.bridge_volume = i.bridge_volume;
+    c.bridge_liquid_ratio =
+        i.bridge_volume > 0 || i.moisture_content <= 0
+            ? 0.0
+            : bridgeVolumeFromMoisture(1.0, 0.0, a.density, i.liquid_density, i.moisture_content,
+                                       i.bridges_per_particle);
     return c;
   };
   // Which particle materials are in use: only their interactions are required.
@@ -158,10 +170,32 @@ void Simulation::resolveCoefficients() {
       wall_coefficients_[w * nm + a] = coefficients(def_.materials[a], *wm, *i);
     }
   }
+  if (def_.cohesion_model == CohesionModelKind::capillary) {
+    // The longest bridge: the largest volume any pair can have.
+    double r_max = 0;
+    for (double r : particles_.radius) r_max = std::max(r_max, r);
+    const double v_max = 2 * 4.0 / 3.0 * M_PI * r_max * r_max * r_max;
+    for (const auto* table : {&pair_coefficients_, &wall_coefficients_})
+      for (const auto& c : *table) {
+        const double volume = c.bridge_volume > 0 ? c.bridge_volume : v_max * c.bridge_liquid_ratio;
+        if (volume > 0 && c.surface_tension > 0)
+          interaction_range_ = std::max(interaction_range_, capillaryRuptureDistance(c.contact_angle, volume));
+      }
+  }
 }
 
+namespace {
+// Volume [m^3] of the bridge between spheres of radii r_i and r_j (r_j = 0: a wall).
+inline double bridgeVolume(const InteractionCoefficients& c, double r_i, double r_j) {
+  if (c.bridge_volume > 0) return c.bridge_volume;
+  constexpr double k = 4.0 / 3.0 * M_PI;
+  return k * (r_i * r_i * r_i + r_j * r_j * r_j) * c.bridge_liquid_ratio;
+}
+}  // namespace
+
 void Simulation::computeForces() {
-  withContactModel(def_.rolling_model, [this]<class Evaluator>() { computeForcesWith<Evaluator>(); });
+  withContactModel(def_.rolling_model, def_.cohesion_model,
+                   [this]<class Evaluator>() { computeForcesWith<Evaluator>(); });
 }
 
 template <class Evaluator>
@@ -176,9 +210,10 @@ void Simulation::computeForcesWith() {
   const InteractionCoefficients* wall_c = wall_coefficients_.data();
   constexpr bool epsd = Evaluator::rolling_history;
   constexpr bool resist = Evaluator::resists_spin;
+  constexpr bool capillary = Evaluator::capillary;
   Vec3 unused_rolling;
 
-#pragma omp parallel for num_threads(threads_) schedule(static, 256)
+#pragma omp parallel for num_threads(threads_) schedule(static) if (n >= kMinParallel)
   for (std::int32_t i = 0; i < n; ++i) {
     const Vec3 xi = p.position[i], vi = p.velocity[i], wi = p.omega[i];
     const double ri = p.radius[i], inv_mi = p.inv_mass[i];
@@ -191,7 +226,30 @@ void Simulation::computeForcesWith() {
       const Vec3 d = xi - p.position[j];
       const double rsum = ri + p.radius[j];
       const double d2 = norm2(d);
+      const InteractionCoefficients& coef = pair_c[mi * nm + p.material[j]];
       if (d2 >= rsum * rsum) {
+        if constexpr (capillary) {
+          if (nl.bridge[s]) {
+            const double dist = std::sqrt(d2);
+            ContactInput in;
+            in.gap = dist - rsum;
+            in.bridge_volume = bridgeVolume(coef, ri, p.radius[j]);
+            if (in.gap < capillaryRuptureDistance(coef.contact_angle, in.bridge_volume)) {
+              in.n = d * (1.0 / dist);
+              in.radius_i = ri;
+              in.radius_j = p.radius[j];
+              in.R_star = ri * in.radius_j / rsum;
+              const ContactOutput out = Evaluator::evaluateBridge(coef, in);
+              f += out.force_i;
+              nl.shear[s] = {};
+              nl.reaction_force[s] = -out.force_i;
+              nl.reaction_torque[s] = {};
+              if constexpr (resist) nl.reaction_spin_resistance[s] = 0;
+              continue;
+            }
+            nl.bridge[s] = 0;  // ruptured
+          }
+        }
         nl.shear[s] = {};
         if constexpr (epsd) nl.rolling[s] = {};
         nl.reaction_force[s] = {};
@@ -211,8 +269,12 @@ void Simulation::computeForcesWith() {
       in.v_rel = vi - p.velocity[j];
       in.omega_i = wi;
       in.omega_j = p.omega[j];
+      if constexpr (capillary) {
+        nl.bridge[s] = 1;
+        in.bridge_volume = bridgeVolume(coef, ri, in.radius_j);
+      }
       const ContactHistory history{&nl.shear[s], epsd ? &nl.rolling[s] : &unused_rolling};
-      const ContactOutput out = Evaluator::evaluate(pair_c[mi * nm + p.material[j]], in, dt, history);
+      const ContactOutput out = Evaluator::evaluate(coef, in, dt, history);
       f += out.force_i;
       t += out.torque_i;
       nl.reaction_force[s] = -out.force_i;
@@ -227,7 +289,28 @@ void Simulation::computeForcesWith() {
       const WallState& wall = walls_[w];
       Vec3 normal;
       double dist;
-      if (!wallDistance(wall.def, xi, ri, normal, dist) || dist >= ri) {
+      const InteractionCoefficients& coef = wall_c[w * nm + mi];
+      const bool near = wallDistance(wall.def, xi, ri + interaction_range_, normal, dist);
+      if (!near || dist >= ri) {
+        if constexpr (capillary) {
+          if (near && nl.wall_bridge[s]) {
+            ContactInput in;
+            in.gap = dist - ri;
+            in.bridge_volume = bridgeVolume(coef, ri, 0.0);
+            if (in.gap < capillaryRuptureDistance(coef.contact_angle, in.bridge_volume)) {
+              in.n = normal;
+              in.radius_i = ri;
+              in.R_star = ri;
+              const ContactOutput out = Evaluator::evaluateBridge(coef, in);
+              f += out.force_i;
+              nl.wall_shear[s] = {};
+              nl.wall_force[s] = -out.force_i;
+              nl.wall_torque[s] = cross(xi - dist * normal - wall.def.point, -out.force_i);
+              continue;
+            }
+          }
+          nl.wall_bridge[s] = 0;
+        }
         nl.wall_shear[s] = {};
         if constexpr (epsd) nl.wall_rolling[s] = {};
         nl.wall_force[s] = {};
@@ -246,8 +329,12 @@ void Simulation::computeForcesWith() {
       in.v_rel = vi - wallVelocityAt(wall, contact);
       in.omega_i = wi;
       in.omega_j = wall.angular_velocity;
+      if constexpr (capillary) {
+        nl.wall_bridge[s] = 1;
+        in.bridge_volume = bridgeVolume(coef, ri, 0.0);
+      }
       const ContactHistory history{&nl.wall_shear[s], epsd ? &nl.wall_rolling[s] : &unused_rolling};
-      const ContactOutput out = Evaluator::evaluate(wall_c[w * nm + mi], in, dt, history);
+      const ContactOutput out = Evaluator::evaluate(coef, in, dt, history);
       f += out.force_i;
       t += out.torque_i;
       nl.wall_force[s] = -out.force_i;
@@ -260,7 +347,7 @@ void Simulation::computeForcesWith() {
   }
 
   // Reactions on the second particle of each pair, always in slot order.
-#pragma omp parallel for num_threads(threads_) schedule(static, 256)
+#pragma omp parallel for num_threads(threads_) schedule(static) if (n >= kMinParallel)
   for (std::int32_t j = 0; j < n; ++j) {
     Vec3 f = p.force[j], t = p.torque[j];
     double spin = resist ? p.spin_resistance[j] : 0.0;
@@ -284,7 +371,8 @@ void Simulation::drift() {
   const double vmax2 = def_.max_speed * def_.max_speed;
   double max_disp2 = 0;
   std::int32_t bad = std::numeric_limits<std::int32_t>::max();
-#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max : max_disp2) reduction(min : bad)
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max : max_disp2) \
+    reduction(min : bad) if (n >= kMinParallel)
   for (std::int32_t i = 0; i < n; ++i) {
     const double inv_m = p.inv_mass[i];
     if (inv_m == 0) continue;
@@ -341,7 +429,7 @@ void Simulation::finalKick() {
   ParticleArrays& p = particles_;
   const auto n = static_cast<std::int32_t>(p.size());
   const double half = 0.5 * def_.dt;
-#pragma omp parallel for num_threads(threads_) schedule(static, 256)
+#pragma omp parallel for num_threads(threads_) schedule(static) if (n >= kMinParallel)
   for (std::int32_t i = 0; i < n; ++i) {
     const double inv_m = p.inv_mass[i];
     if (inv_m == 0) continue;
@@ -354,7 +442,7 @@ void Simulation::finalKick() {
 
 void Simulation::rebuildIfNeeded() {
   if (2 * max_displacement_ < skin_ && max_displacement_ + wall_displacement_ < skin_) return;
-  neighbors_.build(particles_, walls_, skin_, rolling_history_, spin_resistance_, true, threads_);
+  neighbors_.build(particles_, walls_, skin_ + interaction_range_, layout_, true, threads_);
   max_displacement_ = 0;
   wall_displacement_ = 0;
 }
@@ -381,7 +469,9 @@ void Simulation::checkEnergy() {
   for (size_t i = 0; i < particles_.size(); ++i)
     if (particles_.inv_mass[i] > 0) total_mass += particles_.mass[i];
   for (const auto& w : walls_) wall_speed = std::max(wall_speed, norm(w.velocity) + norm(w.angular_velocity) * wall_reach_);
-  const double supply = total_mass * (norm(def_.gravity) * (def_.domain_max.z - def_.domain_min.z) + wall_speed * wall_speed);
+  // Floor: every particle at 0.1 m/s, so that a bed at rest with numerical jitter never trips it.
+  const double supply = total_mass * (norm(def_.gravity) * (def_.domain_max.z - def_.domain_min.z) +
+                                      wall_speed * wall_speed + 0.5 * 0.1 * 0.1);
   const bool jumped = last_kinetic_energy_ >= 0 && e > kEnergyJumpFactor * (last_kinetic_energy_ + supply);
   if (jumped) {
     std::int32_t worst = 0;

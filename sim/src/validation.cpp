@@ -67,6 +67,17 @@ void validate(const SimulationDef& def) {
     requireRange(key + ".rolling_friction", i.rolling_friction, Range::nonNegative());
     requireRange(key + ".restitution", i.restitution, Range::leftOpen(0, 1));
     requireRange(key + ".rolling_damping", i.rolling_damping, Range::closed(0, 1));
+    requireRange(key + ".cohesion_energy_density_j_m3", i.cohesion_energy_density, Range::nonNegative());
+    requireRange(key + ".surface_tension_n_m", i.surface_tension, Range::nonNegative());
+    requireRange(key + ".contact_angle_deg", i.contact_angle * 180 / M_PI, Range::rightOpen(0, 90));
+    requireRange(key + ".bridge_volume_m3", i.bridge_volume, Range::nonNegative());
+    requireRange(key + ".moisture_content_wb", i.moisture_content, Range::rightOpen(0, 1));
+    requireRange(key + ".liquid_density_kg_m3", i.liquid_density, Range::positive());
+    requireRange(key + ".bridges_per_particle", i.bridges_per_particle, Range::positive());
+    if (def.cohesion_model == CohesionModelKind::capillary && i.surface_tension > 0 &&
+        i.bridge_volume <= 0 && i.moisture_content <= 0)
+      refuse(key + ".bridge_volume_m3",
+             "the capillary model needs a bridge volume (bridge_volume_m3) or a moisture content (moisture_content_wb)");
   }
   for (size_t k = 0; k < def.spheres.size(); ++k) {
     const auto& s = def.spheres[k];

@@ -22,6 +22,14 @@ struct InteractionDef {
   double rolling_friction = 0;   // -, mu_r >= 0, in the convention of the rolling model
   double restitution = 0.5;      // -, CoR in (0, 1]
   double rolling_damping = 0.3;  // -, EPSD viscous damping ratio eta_r in [0, 1]
+  double cohesion_energy_density = 0;  // J/m^3, linear cohesion C_e >= 0
+  // Capillary bridge (cohesion model "capillary").
+  double surface_tension = 0.072;      // N/m, gamma (water at 25 C), >= 0
+  double contact_angle = 0;            // rad, theta in [0, pi/2)
+  double bridge_volume = 0;            // m^3, fixed volume per bridge; 0: from moisture
+  double moisture_content = 0;         // -, wet basis (liquid / total mass) in [0, 1)
+  double liquid_density = 1000;        // kg/m^3, > 0
+  double bridges_per_particle = 6;     // -, bridges sharing a particle's liquid, > 0
 };
 
 }  // namespace graintwin::sim

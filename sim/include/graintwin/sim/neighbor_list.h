@@ -15,6 +15,13 @@
 
 namespace graintwin::sim {
 
+// Which per-contact state the contact model keeps (sized only when used).
+struct HistoryLayout {
+  bool rolling = false;          // EPSD rolling spring per slot
+  bool spin_resistance = false;  // EDEM rolling magnitude per slot
+  bool bridges = false;          // capillary bridge formed, per slot
+};
+
 class NeighborList {
  public:
   // Pair slots, rows by first particle i: slots offsets[i] .. offsets[i+1] hold j > i.
@@ -25,6 +32,7 @@ class NeighborList {
   std::vector<Vec3> reaction_force;   // N, force on j from the slot's contact
   std::vector<Vec3> reaction_torque;  // N m, torque on j from the slot's contact
   std::vector<double> reaction_spin_resistance;  // N m, EDEM rolling magnitude on j
+  std::vector<std::uint8_t> bridge;   // 1 while a capillary bridge joins the pair
   // Reverse rows: for particle j, the slots in which it is the second particle, ascending.
   std::vector<std::int32_t> reverse_offsets;
   std::vector<std::int32_t> reverse_slots;
@@ -36,13 +44,15 @@ class NeighborList {
   std::vector<Vec3> wall_rolling;  // N m
   std::vector<Vec3> wall_force;    // N, force on the wall from the slot's contact
   std::vector<Vec3> wall_torque;   // N m, torque on the wall about its reference point
+  std::vector<std::uint8_t> wall_bridge;  // 1 while a capillary bridge joins particle and wall
 
   int builds = 0;  // number of builds so far
 
   // Rebuilds the lists for `particles` (reordered by cell when `reorder`), carrying the
-  // history of pairs and wall contacts that persist. `skin` [m] is the Verlet skin.
-  void build(ParticleArrays& particles, const std::vector<WallState>& walls, double skin,
-             bool rolling_history, bool spin_resistance, bool reorder, int threads);
+  // history of pairs and wall contacts that persist. Pairs are listed when their surfaces are
+  // closer than `reach` [m]: the Verlet skin plus any range of action across a gap.
+  void build(ParticleArrays& particles, const std::vector<WallState>& walls, double reach,
+             const HistoryLayout& layout, bool reorder, int threads);
 
   size_t pairSlots() const { return neighbor.size(); }
   size_t wallSlots() const { return wall_index.size(); }

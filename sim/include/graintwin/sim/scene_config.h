@@ -3,12 +3,15 @@
 // Unknown keys and out-of-range values are refused with file, line and key.
 //
 // [simulation]  dt_s, end_time_s, gravity_m_s2, domain_min_m, domain_max_m, skin_m, threads,
-//               seed, rolling_model, snapshot_interval_s, wall_record_interval_s,
+//               seed, rolling_model (edem|cdt|epsd|none), cohesion_model (none|linear|capillary),
+//               snapshot_interval_s, wall_record_interval_s,
 //               wall_force_sampling, max_speed_m_s, expected_impact_speed_m_s,
 //               allow_unsafe_dt, rest_kinetic_energy_j, rest_min_time_s
 // [[material]]  name, youngs_modulus_pa, poisson_ratio, density_kg_m3
 // [[interaction]] materials = ["a", "b"], static_friction, rolling_friction, restitution,
-//               rolling_damping
+//               rolling_damping, cohesion_energy_density_j_m3, surface_tension_n_m,
+//               contact_angle_deg, bridge_volume_m3, moisture_content_wb, liquid_density_kg_m3,
+//               bridges_per_particle
 // [[sphere]]    material, position_m, radius_m, velocity_m_s, angular_velocity_rad_s, frozen
 // [[fill]]      material, count, region_min_m, region_max_m, spacing_factor, velocity_m_s,
 //               velocity_jitter_m_s, [fill.size] (see size distribution keys in docs/config.md)

@@ -105,8 +105,8 @@ class Simulation {
   double time_ = 0;
   std::int64_t step_ = 0;
   int threads_ = 1;
-  bool rolling_history_ = false;
-  bool spin_resistance_ = false;  // EDEM rolling: per-particle resisting torque magnitudes
+  HistoryLayout layout_;           // per-contact state the contact model keeps
+  double interaction_range_ = 0;   // m, largest gap across which a force acts (capillary)
 };
 
 // Checks a definition without running it; throws InputError naming the bad field.

@@ -46,6 +46,7 @@ struct SimulationDef {
   int threads = 0;                  // OpenMP threads; 0: all available
   std::uint64_t seed = 1;           // random seed (sizes, placement, jitter)
   RollingModelKind rolling_model = RollingModelKind::edem;  // one for all interactions
+  CohesionModelKind cohesion_model = CohesionModelKind::none;  // one for all interactions
   double snapshot_interval = 0;     // s, particle snapshots; 0: first and last only
   double wall_record_interval = 1e-3;  // s, wall force sampling (1 kHz, a load cell's rate)
   WallForceSampling wall_force_sampling = WallForceSampling::mean;

@@ -3,6 +3,8 @@
 // over the evaluator, after HOOMD-blue's PotentialPair<Evaluator>).
 #pragma once
 
+#include "graintwin/sim/contact/capillary_willett.h"
+#include "graintwin/sim/contact/cohesion_linear.h"
 #include "graintwin/sim/contact/hertz_mindlin.h"
 #include "graintwin/sim/contact/rolling_cdt.h"
 #include "graintwin/sim/contact/rolling_edem.h"
@@ -15,6 +17,11 @@ struct InteractionCoefficients {
   HertzMindlinCoefficients hertz;  // E*, G*, beta, mu_s
   double mu_r = 0;                 // -, rolling friction coefficient
   double rolling_damping = 0;      // -, EPSD viscous damping ratio eta_r
+  double cohesion_energy_density = 0;  // J/m^3, linear cohesion C_e
+  double surface_tension = 0;      // N/m, capillary bridge gamma
+  double contact_angle = 0;        // rad, capillary bridge theta
+  double bridge_volume = 0;        // m^3, fixed volume per bridge; 0: from moisture
+  double bridge_liquid_ratio = 0;  // -, bridge volume per solid volume of the two particles
 };
 
 // Geometry and kinematics of one contact, seen from particle i.
@@ -29,6 +36,8 @@ struct ContactInput {
   Vec3 v_rel;          // m/s, v_i - v_j, or v_i minus the wall's velocity at the contact point
   Vec3 omega_i;        // rad/s
   Vec3 omega_j;        // rad/s, of j or of the wall
+  double gap = 0;      // m, surface separation (capillary only; -delta when overlapping)
+  double bridge_volume = 0;  // m^3, capillary bridge volume of this pair
 };
 
 struct ContactOutput {
@@ -48,11 +57,39 @@ struct ContactHistory {
   Vec3* rolling = nullptr;
 };
 
-template <class Rolling>
+template <class Rolling, class Cohesion = CohesionNone>
 struct ContactEvaluator {
   using RollingModel = Rolling;
+  using CohesionModel = Cohesion;
   static constexpr bool rolling_history = Rolling::has_history;
   static constexpr bool resists_spin = std::is_same_v<Rolling, RollingEdem>;
+  static constexpr bool capillary = std::is_same_v<Cohesion, CapillaryWillett>;
+
+  // Radius in the cohesion laws: 2 R* between particles, the particle's radius at a wall.
+  static double cohesionRadius(const ContactInput& in) {
+    return in.radius_j > 0 ? 2.0 * in.R_star : in.radius_i;
+  }
+
+  // Attractive normal force [N] of the cohesion model while the surfaces overlap.
+  static double cohesionForce(const InteractionCoefficients& c, const ContactInput& in) {
+    if constexpr (std::is_same_v<Cohesion, CohesionLinear>) {
+      return linearCohesionForce(c.cohesion_energy_density, cohesionRadius(in), in.delta);
+    } else if constexpr (capillary) {
+      const double radius = in.radius_j > 0 ? 2.0 * in.R_star : 2.0 * in.radius_i;
+      return capillaryBridgeForce(c.surface_tension, c.contact_angle, radius, in.bridge_volume, 0.0);
+    }
+    return 0.0;
+  }
+
+  // A capillary bridge across a gap (no contact): attractive force along n, no friction.
+  static ContactOutput evaluateBridge(const InteractionCoefficients& c, const ContactInput& in) {
+    const double radius = in.radius_j > 0 ? 2.0 * in.R_star : 2.0 * in.radius_i;
+    const double f = capillaryBridgeForce(c.surface_tension, c.contact_angle, radius, in.bridge_volume, in.gap);
+    ContactOutput out;
+    out.normal_force = -f;
+    out.force_i = -f * in.n;
+    return out;
+  }
 
   static ContactOutput evaluate(const InteractionCoefficients& c, const ContactInput& in, double dt,
                                 const ContactHistory& history) {
@@ -60,12 +97,14 @@ struct ContactEvaluator {
     const double arm_i = in.radius_i - 0.5 * in.delta;
     const double arm_j = in.radius_j > 0 ? in.radius_j - 0.5 * in.delta : 0.0;
     const Vec3 v_contact = in.v_rel - cross(arm_i * in.omega_i + arm_j * in.omega_j, in.n);
-    const HertzMindlinForce hm =
-        hertzMindlin(c.hertz, in.delta, in.n, v_contact, in.R_star, in.m_star, dt, *history.shear);
+    // Cohesion pulls the surfaces together and, as a normal load, raises the friction limit.
+    const double attraction = cohesionForce(c, in);
+    const HertzMindlinForce hm = hertzMindlin(c.hertz, in.delta, in.n, v_contact, in.R_star,
+                                              in.m_star, dt, *history.shear, attraction);
 
     ContactOutput out;
-    out.normal_force = hm.normal;
-    out.force_i = hm.normal * in.n + hm.tangential;
+    out.normal_force = hm.normal - attraction;
+    out.force_i = out.normal_force * in.n + hm.tangential;
     const Vec3 n_cross_ft = cross(in.n, hm.tangential);
     out.torque_i = -arm_i * n_cross_ft;
     out.torque_j = -arm_j * n_cross_ft;

@@ -32,16 +32,51 @@ inline std::string_view rollingModelName(RollingModelKind kind) {
   return "?";
 }
 
-// Calls f.template operator()<Evaluator>() with the evaluator type for `kind`.
+enum class CohesionModelKind { none, linear, capillary };
+
+inline constexpr std::array<std::pair<std::string_view, CohesionModelKind>, 3> kCohesionModels{{
+    {"none", CohesionModelKind::none},
+    {"linear", CohesionModelKind::linear},        // EDEM linear cohesion V1, the seed's
+    {"capillary", CohesionModelKind::capillary},  // Willett liquid bridge acting over a gap
+}};
+
+inline std::optional<CohesionModelKind> cohesionModelFromName(std::string_view name) {
+  for (const auto& [n, k] : kCohesionModels)
+    if (n == name) return k;
+  return std::nullopt;
+}
+
+inline std::string_view cohesionModelName(CohesionModelKind kind) {
+  for (const auto& [n, k] : kCohesionModels)
+    if (k == kind) return n;
+  return "?";
+}
+
+namespace detail {
+template <class Rolling, class F>
+decltype(auto) withCohesion(CohesionModelKind cohesion, F&& f) {
+  switch (cohesion) {
+    case CohesionModelKind::linear:
+      return f.template operator()<ContactEvaluator<Rolling, CohesionLinear>>();
+    case CohesionModelKind::capillary:
+      return f.template operator()<ContactEvaluator<Rolling, CapillaryWillett>>();
+    case CohesionModelKind::none: break;
+  }
+  return f.template operator()<ContactEvaluator<Rolling, CohesionNone>>();
+}
+}  // namespace detail
+
+// Calls f.template operator()<Evaluator>() with the evaluator for the rolling and cohesion
+// models: every combination of the two lists above, and nothing else, is instantiated.
 template <class F>
-decltype(auto) withContactModel(RollingModelKind kind, F&& f) {
-  switch (kind) {
-    case RollingModelKind::edem: return f.template operator()<ContactEvaluator<RollingEdem>>();
-    case RollingModelKind::cdt: return f.template operator()<ContactEvaluator<RollingCdt>>();
-    case RollingModelKind::epsd: return f.template operator()<ContactEvaluator<RollingEpsd>>();
+decltype(auto) withContactModel(RollingModelKind rolling, CohesionModelKind cohesion, F&& f) {
+  switch (rolling) {
+    case RollingModelKind::edem: return detail::withCohesion<RollingEdem>(cohesion, f);
+    case RollingModelKind::cdt: return detail::withCohesion<RollingCdt>(cohesion, f);
+    case RollingModelKind::epsd: return detail::withCohesion<RollingEpsd>(cohesion, f);
     case RollingModelKind::none: break;
   }
-  return f.template operator()<ContactEvaluator<RollingNone>>();
+  return detail::withCohesion<RollingNone>(cohesion, f);
 }
 
 }  // namespace graintwin::sim

@@ -56,10 +56,11 @@ struct HertzMindlinForce {
 // normal `n` (unit, from j to i), relative velocity of i's contact point to j's `v_rel`
 // [m/s], effective radius `R_star` [m] and mass `m_star` [kg], and time step `dt` [s].
 // `shear` [m] is the tangential spring's history: rotated into the current tangent plane,
-// incremented by v_t dt, and rescaled when the Coulomb cap |F_t| <= mu_s |F_n| is reached.
+// incremented by v_t dt, and rescaled when the Coulomb cap |F_t| <= mu_s (|F_n| + F_c) is
+// reached, F_c >= 0 [N] being an attractive (cohesive) normal load.
 inline HertzMindlinForce hertzMindlin(const HertzMindlinCoefficients& c, double delta, const Vec3& n,
                                       const Vec3& v_rel, double R_star, double m_star, double dt,
-                                      Vec3& shear) {
+                                      Vec3& shear, double cohesive_load = 0.0) {
   HertzMindlinForce out;
   const double a = std::sqrt(R_star * delta);  // contact radius
   const double S_n = 2.0 * c.E_star * a;
@@ -81,7 +82,7 @@ inline HertzMindlinForce hertzMindlin(const HertzMindlinCoefficients& c, double 
   const Vec3 f_damp = -hertzDampingCoefficient(c.beta, S_t, m_star) * v_t;
   Vec3 ft = f_spring + f_damp;
   const double ft2 = norm2(ft);
-  const double cap = c.mu_s * std::abs(out.normal);
+  const double cap = c.mu_s * (std::abs(out.normal) + cohesive_load);
   if (ft2 > cap * cap) {
     // Sliding: the force is capped at mu |F_n| and the spring shortened to carry it alone.
     ft *= cap / std::sqrt(ft2);
