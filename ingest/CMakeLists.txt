@@ -36,3 +36,14 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/bench/ingest_bench.cpp)
   target_include_directories(bench_csv PRIVATE ${PROJECT_SOURCE_DIR}/bench)
   target_link_libraries(bench_csv PRIVATE graintwin::ingest)
 endif()
+
+# libFuzzer targets (clang; scripts/fuzz-ingest.sh builds them with sanitizer flags for the
+# whole tree and runs each for a bounded time).
+if(GRAINTWIN_FUZZ)
+  foreach(target csv manifest)
+    add_executable(fuzz_ingest_${target} fuzz/fuzz_${target}.cpp)
+    target_link_libraries(fuzz_ingest_${target} PRIVATE graintwin::ingest)
+    target_compile_options(fuzz_ingest_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(fuzz_ingest_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  endforeach()
+endif()

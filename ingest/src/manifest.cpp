@@ -106,6 +106,54 @@ int pixelCount(const ConfigTable& t, const char* key, const std::vector<double>&
   return static_cast<int>(v[i]);
 }
 
+void readScaleReference(const ConfigTable& r, const CameraInfo& c, PixelScale& scale) {
+  scale.reference = r.choice("kind", {"points", "aruco", "checkerboard", "reference_width"});
+  if (scale.reference == "points") {
+    scale.reference_length = r.number("length_mm", Range::positive()) * units::mm;
+    const auto p = r.numbers("points_px", Range::nonNegative());
+    if (p.size() != 4)
+      r.fail("points_px", "expected [x1, y1, x2, y2], found " + std::to_string(p.size()) + " numbers");
+    for (int i = 0; i < 4; ++i) scale.reference_points_px[i] = p[i];
+    if (p[0] > c.width_px || p[2] > c.width_px || p[1] > c.height_px || p[3] > c.height_px)
+      r.fail("points_px", "a point lies outside the image");
+    const double distance = std::hypot(p[2] - p[0], p[3] - p[1]);
+    if (distance < 1) r.fail("points_px", "the two points must be at least 1 px apart");
+    scale.m_per_px = scale.reference_length / distance;
+  } else if (scale.reference == "aruco") {
+    scale.aruco_dictionary = r.string("dictionary", "DICT_4X4_50");
+    scale.reference_length = r.number("length_mm", Range::positive()) * units::mm;
+  } else if (scale.reference == "checkerboard") {
+    const auto corners = r.numbers("inner_corners", Range::closed(2, 1000));
+    if (corners.size() != 2) r.fail("inner_corners", "expected [columns, rows]");
+    for (size_t i = 0; i < 2; ++i) scale.inner_corners[i] = pixelCount(r, "inner_corners", corners, i);
+    scale.square_size = r.number("square_mm", Range::positive()) * units::mm;
+  } else {
+    scale.reference_length = r.number("length_mm", Range::positive()) * units::mm;
+    const auto band = r.numbers("band_px", Range::nonNegative());
+    if (band.size() != 4) r.fail("band_px", "expected [x, y, width, height]");
+    for (size_t i = 0; i < 4; ++i) scale.band_px[i] = pixelCount(r, "band_px", band, i);
+    if (scale.band_px[2] < 1 || scale.band_px[3] < 1) r.fail("band_px", "expected a positive size");
+  }
+  scale.image = r.string("image", "");
+}
+
+CameraIntrinsics readIntrinsics(const ConfigTable& t) {
+  CameraIntrinsics in;
+  in.present = true;
+  in.fx = t.number("fx", Range::positive());
+  in.fy = t.number("fy", Range::positive());
+  in.cx = t.number("cx", Range::any());
+  in.cy = t.number("cy", Range::any());
+  if (t.contains("distortion")) {
+    in.distortion = t.numbers("distortion");
+    const size_t n = in.distortion.size();
+    if (n != 4 && n != 5 && n != 8 && n != 12 && n != 14)
+      t.fail("distortion", "expected 4, 5, 8, 12 or 14 coefficients, found " + std::to_string(n));
+  }
+  return in;
+}
+
+// The [camera] table; the keys are shared with vision's camera reader (docs/manifest.md).
 CameraInfo readCamera(const ConfigTable& root) {
   CameraInfo c;
   const auto t = root.optionalTable("camera");
@@ -117,28 +165,21 @@ CameraInfo readCamera(const ConfigTable& root) {
     t->fail("resolution_px", "expected [width, height], found " + std::to_string(resolution.size()) + " numbers");
   c.width_px = pixelCount(*t, "resolution_px", resolution, 0);
   c.height_px = pixelCount(*t, "resolution_px", resolution, 1);
+  c.model = t->string("model", "");
+  c.serial = t->string("serial", "");
+  c.lens = t->string("lens", "");
+  c.notes = t->string("notes", "");
+  c.exposure = t->number("exposure_us", 0.0, Range::nonNegative()) * units::us;
 
-  const bool direct = t->contains("mm_per_px");
-  const auto reference = t->optionalTable("scale_reference");
-  if (direct == reference.has_value())
-    t->fail("mm_per_px", "give exactly one of camera.mm_per_px or a [camera.scale_reference] table");
-  if (direct) {
-    c.scale.m_per_px = t->number("mm_per_px", Range::positive()) * units::mm;
-  } else {
-    c.scale.reference = reference->choice("kind", {"points", "aruco"});
-    c.scale.reference_length = reference->number("length_mm", Range::positive()) * units::mm;
-    if (c.scale.reference == "points") {
-      const auto p = reference->numbers("points_px", Range::nonNegative());
-      if (p.size() != 4)
-        reference->fail("points_px", "expected [x1, y1, x2, y2], found " + std::to_string(p.size()) + " numbers");
-      for (int i = 0; i < 4; ++i) c.scale.reference_points_px[i] = p[i];
-      if (p[0] > c.width_px || p[2] > c.width_px || p[1] > c.height_px || p[3] > c.height_px)
-        reference->fail("points_px", "a point lies outside the image");
-      const double distance = std::hypot(p[2] - p[0], p[3] - p[1]);
-      if (distance < 1) reference->fail("points_px", "the two points must be at least 1 px apart");
-      c.scale.m_per_px = c.scale.reference_length / distance;
-    }
-  }
+  const int given = int(t->contains("mm_per_px")) + int(t->contains("px_per_mm")) +
+                    int(t->contains("scale_reference"));
+  if (given != 1)
+    t->fail("mm_per_px", "give the pixel scale exactly once: camera.mm_per_px, camera.px_per_mm "
+                         "or a [camera.scale_reference] table");
+  if (t->contains("mm_per_px")) c.scale.m_per_px = t->number("mm_per_px", Range::positive()) * units::mm;
+  if (t->contains("px_per_mm")) c.scale.m_per_px = units::mm / t->number("px_per_mm", Range::positive());
+  if (const auto reference = t->optionalTable("scale_reference")) readScaleReference(*reference, c, c.scale);
+
   if (t->contains("roi_px")) {
     const auto roi = t->numbers("roi_px", Range::nonNegative());
     if (roi.size() != 4)
@@ -150,6 +191,16 @@ CameraInfo readCamera(const ConfigTable& root) {
                             std::to_string(c.width_px) + " x " + std::to_string(c.height_px) + " image");
     c.has_roi = true;
   }
+  if (t->contains("base_row_px")) {
+    c.base_row_px = t->number("base_row_px", Range::nonNegative());
+    if (*c.base_row_px >= c.height_px) t->fail("base_row_px", "the base row lies below the image");
+  }
+  if (t->contains("origin_px")) {
+    const auto o = t->numbers("origin_px");
+    if (o.size() != 2) t->fail("origin_px", "expected [u, v]");
+    c.origin_px = std::array<double, 2>{o[0], o[1]};
+  }
+  if (const auto intrinsics = t->optionalTable("intrinsics")) c.intrinsics = readIntrinsics(*intrinsics);
   return c;
 }
 

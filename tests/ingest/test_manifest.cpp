@@ -141,7 +141,27 @@ TEST_CASE("camera scale: direct or from two points, not both", "[manifest]") {
                     "m.toml");
   CHECK(m.camera.scale.m_per_px == Approx(0.05 / 50.0));  // 3-4-5 triangle: 50 px
   auto e = manifestError(kHopper + camera);
-  CHECK_THAT(e.detail(), Catch::Contains("exactly one of camera.mm_per_px"));
+  CHECK_THAT(e.detail(), Catch::Contains("give the pixel scale exactly once"));
   e = manifestError(kHopper + camera + "mm_per_px = 0.25\nroi_px = [150, 0, 100, 10]\n");
   CHECK_THAT(e.detail(), Catch::Contains("extends outside"));
+}
+
+TEST_CASE("the camera keys vision reads are accepted and checked", "[manifest]") {
+  const std::string camera =
+      "[camera]\nfps = 100\nresolution_px = [200, 100]\nmodel = \"Mini AX\"\nexposure_us = 200\n"
+      "base_row_px = 90\norigin_px = [100, 90]\n"
+      "[camera.intrinsics]\nfx = 800\nfy = 800\ncx = 100\ncy = 50\ndistortion = [0, 0, 0, 0, 0]\n"
+      "[camera.scale_reference]\nkind = \"checkerboard\"\ninner_corners = [7, 5]\nsquare_mm = 10\n"
+      "image = \"calibration.png\"\n";
+  const auto m = parseManifest(kHopper + camera, "m.toml");
+  CHECK(m.camera.scale.reference == "checkerboard");
+  CHECK(m.camera.scale.square_size == Approx(0.01));
+  CHECK(m.camera.scale.inner_corners[0] == 7);
+  CHECK(m.camera.intrinsics.fx == 800);
+  CHECK(m.camera.exposure == Approx(200e-6));
+  CHECK(*m.camera.base_row_px == 90);
+  const auto e = manifestError(replaced(kHopper + camera, "base_row_px = 90", "base_row_px = 100"));
+  CHECK(e.location().key == "camera.base_row_px");
+  const auto p = parseManifest(kHopper + "[camera]\nfps = 100\nresolution_px = [200, 100]\npx_per_mm = 4\n", "m.toml");
+  CHECK(p.camera.scale.m_per_px == Approx(0.25e-3));
 }

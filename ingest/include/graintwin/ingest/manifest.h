@@ -4,6 +4,7 @@
 // line, column and key.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -60,11 +61,23 @@ struct MaterialInfo {
 };
 
 struct PixelScale {
-  double m_per_px = 0;  // m per pixel; 0 = to be measured from the reference below
-  // What to measure it from when not given directly:
-  std::string reference;             // "points" (two image points a known length apart) or "aruco"
-  double reference_length = 0;       // m, distance between the points / side of the marker
+  double m_per_px = 0;  // m per pixel; 0 = to be measured (by vision) from the reference below
+  // What to measure it from when not given directly ([camera.scale_reference]):
+  std::string reference;         // "points", "aruco", "checkerboard" or "reference_width"
+  double reference_length = 0;   // m: points apart / marker side / object width
   double reference_points_px[4] = {0, 0, 0, 0};  // px, x1 y1 x2 y2 ("points")
+  std::string aruco_dictionary;  // OpenCV dictionary name ("aruco"), default DICT_4X4_50
+  int inner_corners[2] = {0, 0}; // checkerboard inner corners (columns, rows)
+  double square_size = 0;        // m, checkerboard square side
+  int band_px[4] = {0, 0, 0, 0}; // px, x y width height of the band holding the reference width
+  std::string image;             // image to measure the reference in (relative to the folder)
+};
+
+struct CameraIntrinsics {
+  bool present = false;
+  double fx = 0, fy = 0;  // px, focal lengths
+  double cx = 0, cy = 0;  // px, principal point
+  std::vector<double> distortion;  // -, OpenCV distortion coefficients
 };
 
 struct CameraInfo {
@@ -75,6 +88,11 @@ struct CameraInfo {
   PixelScale scale;          // pixel scale or how to measure it
   bool has_roi = false;
   int roi_px[4] = {0, 0, 0, 0};  // px, x y width height of the region of interest
+  std::optional<double> base_row_px;       // px, image row of the base (vision's hint)
+  std::optional<std::array<double, 2>> origin_px;  // px, image point of the world origin
+  CameraIntrinsics intrinsics;             // optional lens model
+  double exposure = 0;                     // s, exposure time; 0 = not stated
+  std::string model, serial, lens, notes;  // free text
 };
 
 struct LoadCellInfo {
