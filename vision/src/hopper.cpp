@@ -40,15 +40,15 @@ HopperImageResult measureHopperImage(const cv::Mat& image, const cv::Mat& backgr
   HopperImageResult r;
   r.segmentation = segmentMaterial(image, background, options.segmentation, roi);
   // The material left on the base may be two heaps (one at each wall): keep every large part.
-  if (removeSmallComponents(r.segmentation.mask, 0.05) == 0)
+  if (removeSmallComponents(r.segmentation, 0.05) < 1)
     GT_INPUT_ERROR(InputLocation{}, "no material found in the hopper's region of interest");
-  r.top_edge = topEdge(r.segmentation.mask, r.segmentation.fraction);
+  r.top_edge = topEdge(r.segmentation);
   if (camera.base_row) {
     r.base_left_px = {double(roi.x), *camera.base_row};
     r.base_right_px = {double(roi.x + roi.width - 1), *camera.base_row};
   } else {
     // The material lies on the flat base: the base is the median bottom edge of each half.
-    const std::vector<EdgePoint> bottom = bottomEdge(r.segmentation.mask, r.segmentation.fraction);
+    const std::vector<EdgePoint> bottom = bottomEdge(r.segmentation);
     const double mid = 0.5 * (bottom.front().u + bottom.back().u);
     std::vector<double> left, right;
     for (const EdgePoint& p : bottom) (p.u < mid ? left : right).push_back(p.v);

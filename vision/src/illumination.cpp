@@ -9,11 +9,14 @@
 namespace graintwin::vision {
 namespace {
 
-// Monomials u^i v^j with i + j <= degree, in normalised coordinates [-1, 1].
+// Monomials u^i v^j with i + j <= degree (u, v normalised to [-1, 1]), in a fixed order.
 void monomials(double u, double v, int degree, std::vector<double>& out) {
   out.clear();
-  for (int i = 0; i <= degree; ++i)
-    for (int j = 0; i + j <= degree; ++j) out.push_back(std::pow(u, i) * std::pow(v, j));
+  double ui = 1;
+  for (int i = 0; i <= degree; ++i, ui *= u) {
+    double vj = 1;
+    for (int j = 0; i + j <= degree; ++j, vj *= v) out.push_back(ui * vj);
+  }
 }
 
 }  // namespace
@@ -44,12 +47,21 @@ cv::Mat fitIllumination(const cv::Mat& grey, const cv::Mat& weight_mask, int deg
     field.setTo(cv::mean(grey, weight_mask)[0]);
     return field;
   }
+  // Evaluate row by row: a_i(v) = sum_j c_ij v^j, then Horner in u.
+  std::vector<double> a(degree + 1);
   for (int y = 0; y < grey.rows; ++y) {
+    const double v = y * sv - 1;
+    int k = 0;
+    for (int i = 0; i <= degree; ++i) {
+      double vj = 1;
+      a[i] = 0;
+      for (int j = 0; i + j <= degree; ++j, vj *= v) a[i] += coef.at<double>(k++) * vj;
+    }
     float* row = field.ptr<float>(y);
     for (int x = 0; x < grey.cols; ++x) {
-      monomials(x * su - 1, y * sv - 1, degree, basis);
-      double f = 0;
-      for (int a = 0; a < n; ++a) f += coef.at<double>(a) * basis[a];
+      const double u = x * su - 1;
+      double f = a[degree];
+      for (int i = degree - 1; i >= 0; --i) f = f * u + a[i];
       row[x] = static_cast<float>(f);
     }
   }

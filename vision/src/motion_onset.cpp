@@ -14,21 +14,27 @@ MotionOnsetDetector::MotionOnsetDetector(MotionOnsetOptions options, cv::Rect ro
   GT_ASSERT(options_.still_frames >= 2 && options_.persistence >= 1);
 }
 
+// 8-bit grey, smoothed: the per-frame cost is a few passes over the frame (no float images).
 cv::Mat MotionOnsetDetector::prepare(const cv::Mat& frame) const {
   cv::Mat part = roi_.area() > 0 ? frame(roi_ & cv::Rect(0, 0, frame.cols, frame.rows)) : frame;
   cv::Mat grey = part;
   if (part.channels() == 3) cv::cvtColor(part, grey, cv::COLOR_BGR2GRAY);
-  cv::Mat f;
-  grey.convertTo(f, CV_32F);
-  if (options_.blur_sigma > 0) cv::GaussianBlur(f, f, cv::Size(0, 0), options_.blur_sigma);
-  return f;
+  if (options_.blur_sigma > 0) {
+    const int k = std::max(3, 2 * static_cast<int>(std::ceil(2.5 * options_.blur_sigma)) + 1);
+    cv::Mat out;
+    cv::GaussianBlur(grey, out, cv::Size(k, k), options_.blur_sigma, options_.blur_sigma);
+    return out;
+  }
+  return grey.clone();
 }
 
 double MotionOnsetDetector::changedFractionOf(const cv::Mat& grey) const {
   cv::Mat diff, changed;
   cv::absdiff(grey, reference_, diff);
-  cv::threshold(diff, changed, options_.pixel_sigmas * noise_sigma_, 1.0, cv::THRESH_BINARY);
-  return cv::mean(changed)[0];
+  // Changed: |frame - reference| > pixel_sigmas x noise (at least one grey level).
+  const double t = std::max(1.0, std::floor(options_.pixel_sigmas * noise_sigma_));
+  cv::threshold(diff, changed, t, 1, cv::THRESH_BINARY);
+  return static_cast<double>(cv::countNonZero(changed)) / changed.total();
 }
 
 void MotionOnsetDetector::add(const cv::Mat& frame) {
@@ -48,13 +54,15 @@ void MotionOnsetDetector::add(const cv::Mat& frame) {
     // Noise of a difference of two still frames, robustly (median absolute deviation).
     std::vector<float> samples;
     for (size_t k = 1; k < still_.size(); ++k) {
-      cv::Mat d = still_[k] - reference_;
+      cv::Mat d;
+      cv::subtract(still_[k], reference_, d, cv::noArray(), CV_16S);
       const int step = std::max(1, static_cast<int>(d.total() / 20000));
-      const float* p = d.ptr<float>();
-      for (size_t i = 0; i < d.total(); i += step) samples.push_back(std::abs(p[i]));
+      const short* p = d.ptr<short>();
+      for (size_t i = 0; i < d.total(); i += step) samples.push_back(std::abs(float(p[i])));
     }
     std::nth_element(samples.begin(), samples.begin() + samples.size() / 2, samples.end());
-    noise_sigma_ = std::max(0.25, 1.4826 * samples[samples.size() / 2]);
+    // Grey levels are integers: the median of |d| is coarse, so half a level is added.
+    noise_sigma_ = std::max(0.25, 1.4826 * (samples[samples.size() / 2] + 0.5));
     for (const cv::Mat& s : still_) changed_.push_back(changedFractionOf(s));
     still_.clear();
     return;

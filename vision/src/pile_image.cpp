@@ -126,15 +126,16 @@ PileImageResult measurePileImage(const cv::Mat& image, const cv::Mat& background
   const cv::Rect roi = camera.roi.value_or(cv::Rect(0, 0, image.cols, image.rows));
   PileImageResult r;
   r.segmentation = segmentMaterial(image, background, options.segmentation, roi);
-  const int area = keepLargestComponent(r.segmentation.mask);
-  if (area == 0) GT_INPUT_ERROR(InputLocation{}, "no pile found: the segmentation is empty");
+  const double area = keepLargestComponent(r.segmentation);
+  if (r.segmentation.regions.empty() || area < 1)
+    GT_INPUT_ERROR(InputLocation{}, "no pile found: the segmentation is empty");
   if (area > 0.9 * roi.area())
     GT_INPUT_ERROR(InputLocation{},
                    "segmentation failed: material fills " +
                        std::to_string(int(100.0 * area / roi.area())) +
                        " % of the region of interest (wrong background or threshold?)");
-  r.top_edge = topEdge(r.segmentation.mask, r.segmentation.fraction);
-  const std::vector<EdgePoint> bottom = bottomEdge(r.segmentation.mask, r.segmentation.fraction);
+  r.top_edge = topEdge(r.segmentation);
+  const std::vector<EdgePoint> bottom = bottomEdge(r.segmentation);
   const BaseLine base = findBase(bottom, camera, roi, options.toe_fraction);
   r.base_left_px = base.a;
   r.base_right_px = base.b;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include <opencv2/imgproc.hpp>
 
@@ -26,29 +27,64 @@ cv::Mat smoothed(const cv::Mat& image, double sigma) {
   return out;
 }
 
-// Median of an 8-bit image over `mask` (or all pixels when mask is empty), from its histogram.
-double median8u(const cv::Mat& img, const cv::Mat& mask) {
-  const int channels[] = {0};
-  const int bins[] = {256};
-  float range[] = {0, 256};
-  const float* ranges[] = {range};
-  cv::Mat hist;
-  cv::calcHist(&img, 1, channels, mask, hist, 1, bins, ranges);
-  const double total = cv::sum(hist)[0];
-  if (total <= 0) return 0;
-  double acc = 0;
-  for (int i = 0; i < 256; ++i) {
-    acc += hist.at<float>(i);
-    if (acc >= 0.5 * total) return i;
-  }
-  return 255;
-}
+// Statistics of an 8-bit evidence image from one histogram: Otsu's split, and the median and
+// robust spread of the background class and the median of the material class.
+struct EvidenceStats {
+  double otsu = 0, bg_median = 0, bg_sigma = 0, material_median = 0;
+};
 
-// Median absolute deviation, scaled to a Gaussian sigma.
-double robustSigma8u(const cv::Mat& img, const cv::Mat& mask, double median) {
-  cv::Mat dev;
-  cv::absdiff(img, cv::Scalar(median), dev);
-  return 1.4826 * median8u(dev, mask);
+EvidenceStats evidenceStats(const cv::Mat& evidence) {
+  // Histogram of every second row (the statistics do not need every pixel), four interleaved
+  // sub-histograms so consecutive equal values do not stall on one counter.
+  std::vector<double> h(256, 0);
+  std::uint32_t sub[4][256] = {};
+  for (int y = 0; y < evidence.rows; y += 2) {
+    const uchar* p = evidence.ptr<uchar>(y);
+    int x = 0;
+    for (; x + 4 <= evidence.cols; x += 4) ++sub[0][p[x]], ++sub[1][p[x + 1]], ++sub[2][p[x + 2]], ++sub[3][p[x + 3]];
+    for (; x < evidence.cols; ++x) ++sub[0][p[x]];
+  }
+  double total = 0, sum = 0;
+  for (int i = 0; i < 256; ++i) {
+    h[i] = double(sub[0][i]) + sub[1][i] + sub[2][i] + sub[3][i];
+    total += h[i];
+    sum += i * h[i];
+  }
+  // Otsu: the split maximising the between-class variance.
+  double w0 = 0, s0 = 0, best = -1;
+  int split = 0;
+  for (int t = 0; t < 255; ++t) {
+    w0 += h[t];
+    s0 += t * h[t];
+    const double w1 = total - w0;
+    if (w0 <= 0 || w1 <= 0) continue;
+    const double m0 = s0 / w0, m1 = (sum - s0) / w1;
+    const double between = w0 * w1 * (m0 - m1) * (m0 - m1);
+    if (between > best) best = between, split = t;
+  }
+  auto median = [&](int lo, int hi) {  // over bins [lo, hi]
+    double n = 0;
+    for (int i = lo; i <= hi; ++i) n += h[i];
+    double acc = 0;
+    for (int i = lo; i <= hi; ++i)
+      if ((acc += h[i]) >= 0.5 * n) return double(i);
+    return double(hi);
+  };
+  EvidenceStats st;
+  st.otsu = split;
+  st.bg_median = median(0, split);
+  st.material_median = median(split + 1, 255);
+  // Median absolute deviation of the background class, from the same histogram.
+  std::vector<double> dev(256, 0);
+  double n = 0;
+  for (int i = 0; i <= split; ++i) dev[static_cast<int>(std::abs(i - st.bg_median))] += h[i], n += h[i];
+  double acc = 0;
+  for (int d = 0; d < 256; ++d)
+    if ((acc += dev[d]) >= 0.5 * n) {
+      st.bg_sigma = 1.4826 * d;
+      break;
+    }
+  return st;
 }
 
 void openClose(cv::Mat& mask, int radius) {
@@ -63,25 +99,27 @@ void openClose(cv::Mat& mask, int radius) {
   GT_INPUT_ERROR(InputLocation{}, "no material found: " + why);
 }
 
-// Turns a material-evidence image (8-bit, 0 = like the background) into mask and fraction.
-Segmentation fromEvidence(const cv::Mat& evidence, const SegmentationOptions& o) {
-  Segmentation s;
-  cv::Mat otsu_mask;
-  const double t_otsu = cv::threshold(evidence, otsu_mask, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
-  const cv::Mat not_material = ~otsu_mask;
-  const double bg_median = median8u(evidence, not_material);
-  const double bg_sigma = std::max(0.5, robustSigma8u(evidence, not_material, bg_median));
-  const double material = median8u(evidence, otsu_mask);
-  s.contrast = material - bg_median;
-  if (s.contrast < o.min_contrast)
+double noiseFloor(const EvidenceStats& st) { return st.bg_median + 5.0 * std::max(0.5, st.bg_sigma); }
+
+void requireContrast(const EvidenceStats& st, const SegmentationOptions& o) {
+  const double c = st.material_median - st.bg_median;
+  if (c < o.min_contrast)
     noMaterial("the largest step between material and background is " +
-               std::to_string(static_cast<int>(s.contrast)) + " grey levels, below the " +
+               std::to_string(static_cast<int>(c)) + " grey levels, below the " +
                std::to_string(static_cast<int>(o.min_contrast)) + " required");
-  const double noise_floor = bg_median + 5.0 * bg_sigma;
-  const double t = std::max(noise_floor, std::min(t_otsu, bg_median + 0.5 * s.contrast));
+}
+
+// Mask and fraction from an evidence image with one contrast for the whole image.
+Segmentation fromEvidence(const cv::Mat& evidence, const SegmentationOptions& o) {
+  const EvidenceStats st = evidenceStats(evidence);
+  requireContrast(st, o);
+  Segmentation s;
+  s.evidence = evidence;
+  s.offset = st.bg_median;
+  s.contrast = st.material_median - st.bg_median;
+  const double t = std::max(noiseFloor(st), std::min(st.otsu, st.bg_median + 0.5 * s.contrast));
   cv::threshold(evidence, s.mask, t, 255, cv::THRESH_BINARY);
-  evidence.convertTo(s.fraction, CV_32F, 1.0 / s.contrast, -bg_median / s.contrast);
-  s.threshold = (t - bg_median) / s.contrast;
+  s.threshold = (t - st.bg_median) / s.contrast;
   return s;
 }
 
@@ -102,15 +140,13 @@ int removeShadows(const cv::Mat& image, const cv::Mat& background, cv::Mat& mask
       if (sb < 60 || sa < 15) continue;
       const double ratio = sa / sb;
       if (ratio < o.shadow_min_ratio || ratio > o.shadow_max_ratio) continue;
-      double chroma = 0;
-      for (int c = 0; c < 3; ++c) chroma += std::abs(a[x][c] / sa - b[x][c] / sb);
-      if (chroma > o.shadow_max_chroma) continue;
-      double to_material = 0, to_background = 0;
+      double chroma = 0, to_material = 0, to_background = 0;
       for (int c = 0; c < 3; ++c) {
+        chroma += std::abs(a[x][c] / sa - b[x][c] / sb);
         to_material += std::abs(a[x][c] - material[c]);
         to_background += std::abs(double(a[x][c]) - b[x][c]);
       }
-      if (to_material < 0.5 * to_background) continue;
+      if (chroma > o.shadow_max_chroma || to_material < 0.5 * to_background) continue;
       m[x] = 0;
       ++removed;
     }
@@ -118,36 +154,64 @@ int removeShadows(const cv::Mat& image, const cv::Mat& background, cv::Mat& mask
   return removed;
 }
 
+// Mean colour over the mask from every fourth row, rounded to whole grey levels (an integer
+// scalar keeps OpenCV's arithmetic on its 8-bit path).
+cv::Scalar meanColour(const cv::Mat& image, const cv::Mat& mask) {
+  const int cn = image.channels();
+  double sum[3] = {0, 0, 0}, n = 0;
+  for (int y = 0; y < image.rows; y += 4) {
+    const uchar* p = image.ptr<uchar>(y);
+    const uchar* m = mask.ptr<uchar>(y);
+    for (int x = 0; x < image.cols; ++x)
+      if (m[x]) {
+        for (int c = 0; c < cn; ++c) sum[c] += p[x * cn + c];
+        ++n;
+      }
+  }
+  if (n == 0) return cv::mean(image, mask);
+  cv::Scalar s;
+  for (int c = 0; c < cn; ++c) s[c] = std::round(sum[c] / n);
+  return s;
+}
+
+cv::Mat smoothedEvidence(const cv::Mat& diff_colour, double sigma) {
+  cv::Mat e = greyOf(diff_colour);
+  if (sigma > 0) {
+    const int k = std::max(3, 2 * static_cast<int>(std::ceil(2.5 * sigma)) + 1);
+    cv::GaussianBlur(e, e, cv::Size(k, k), sigma, sigma, cv::BORDER_REPLICATE);
+  }
+  return e;
+}
+
 // The difference to the background is normalised by the difference the material would make at
 // that pixel (|background - material colour|), so the material is found as well against a dark
 // base as against a bright backdrop; 0.5 of it is the edge.
 Segmentation byBackground(const cv::Mat& image, const cv::Mat& background,
                           const SegmentationOptions& o) {
-  const cv::Mat a = smoothed(image, o.pre_blur_sigma), b = smoothed(background, o.pre_blur_sigma);
   cv::Mat diff;
-  cv::absdiff(a, b, diff);
-  const cv::Mat evidence = greyOf(diff);
-  Segmentation first = fromEvidence(evidence, o);  // Otsu split, noise floor, contrast check
-  const cv::Scalar material_colour = cv::mean(a, first.mask);
-  cv::Mat expected_diff;
-  cv::absdiff(b, material_colour, expected_diff);
-  cv::Mat expected = greyOf(expected_diff);
+  cv::absdiff(image, background, diff);
   Segmentation s;
-  s.contrast = median8u(expected, first.mask);
-  cv::Mat expected_f, evidence_f;
-  cv::max(expected, o.min_contrast, expected);
-  expected.convertTo(expected_f, CV_32F);
-  evidence.convertTo(evidence_f, CV_32F);
-  cv::divide(evidence_f, expected_f, s.fraction);
-  const cv::Mat not_material = ~first.mask;
-  const double bg_median = median8u(evidence, not_material);
-  const double noise_floor = bg_median + 5.0 * std::max(0.5, robustSigma8u(evidence, not_material, bg_median));
+  s.evidence = smoothedEvidence(diff, o.pre_blur_sigma);
+  const EvidenceStats st = evidenceStats(s.evidence);
+  requireContrast(st, o);
+  cv::Mat first;
+  cv::threshold(s.evidence, first, st.otsu, 255, cv::THRESH_BINARY);
+  const cv::Scalar material_colour = meanColour(image, first);
+  cv::Mat expected_diff;
+  cv::absdiff(background, material_colour, expected_diff);  // integer scalar: the 8-bit path
+  s.expected = greyOf(expected_diff);
+  s.offset = st.bg_median;
+  s.min_scale = o.min_contrast;
+  s.contrast = st.material_median - st.bg_median;
   s.threshold = 0.5;
-  cv::Mat above_half, above_noise;
-  cv::compare(s.fraction, s.threshold, above_half, cv::CMP_GT);
-  cv::compare(evidence, noise_floor, above_noise, cv::CMP_GT);
+  // fraction > 0.5  <=>  evidence > offset + 0.5 max(expected, min_scale)
+  cv::Mat floor_scale, half, above_half, above_noise;
+  cv::max(s.expected, o.min_contrast, floor_scale);
+  floor_scale.convertTo(half, CV_8U, 0.5, s.offset);
+  cv::compare(s.evidence, half, above_half, cv::CMP_GT);
+  cv::threshold(s.evidence, above_noise, noiseFloor(st), 255, cv::THRESH_BINARY);
   cv::bitwise_and(above_half, above_noise, s.mask);
-  if (o.suppress_shadows) s.shadow_pixels = removeShadows(a, b, s.mask, material_colour, o);
+  if (o.suppress_shadows) s.shadow_pixels = removeShadows(image, background, s.mask, material_colour, o);
   return s;
 }
 
@@ -191,38 +255,34 @@ Segmentation byAdaptive(const cv::Mat& image, const SegmentationOptions& o) {
 
 }  // namespace
 
-int keepLargestComponent(cv::Mat& mask) {
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
-  int best = 0, best_area = 0;
-  for (int i = 1; i < n; ++i)
-    if (stats.at<int>(i, cv::CC_STAT_AREA) > best_area)
-      best = i, best_area = stats.at<int>(i, cv::CC_STAT_AREA);
-  if (best == 0) {
-    mask.setTo(0);
-    return 0;
+namespace {
+
+double keepRegions(Segmentation& s, double fraction_of_largest) {
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(s.mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  std::vector<double> areas;
+  double largest = 0;
+  for (const auto& c : contours) {
+    areas.push_back(cv::contourArea(c) + 0.5 * c.size());  // pixel area incl. the boundary
+    largest = std::max(largest, areas.back());
   }
-  cv::compare(labels, best, mask, cv::CMP_EQ);
-  return best_area;
+  s.regions.clear();
+  double kept = 0;
+  for (size_t i = 0; i < contours.size(); ++i)
+    if (areas[i] >= fraction_of_largest * largest && largest > 0) {
+      s.regions.push_back(std::move(contours[i]));
+      kept += areas[i];
+    }
+  s.mask.setTo(0);
+  if (!s.regions.empty()) cv::drawContours(s.mask, s.regions, -1, 255, cv::FILLED);
+  return kept;
 }
 
-int removeSmallComponents(cv::Mat& mask, double fraction) {
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
-  int largest = 0;
-  for (int i = 1; i < n; ++i) largest = std::max(largest, stats.at<int>(i, cv::CC_STAT_AREA));
-  std::vector<uchar> keep(n, 0);
-  int left = 0;
-  for (int i = 1; i < n; ++i)
-    if (stats.at<int>(i, cv::CC_STAT_AREA) >= fraction * largest)
-      keep[i] = 255, left += stats.at<int>(i, cv::CC_STAT_AREA);
-  for (int y = 0; y < mask.rows; ++y) {
-    const int* l = labels.ptr<int>(y);
-    uchar* m = mask.ptr<uchar>(y);
-    for (int x = 0; x < mask.cols; ++x) m[x] = keep[l[x]];
-  }
-  return left;
-}
+}  // namespace
+
+double keepLargestComponent(Segmentation& s) { return keepRegions(s, 1.0); }
+
+double removeSmallComponents(Segmentation& s, double fraction) { return keepRegions(s, fraction); }
 
 Segmentation segmentMaterial(const cv::Mat& image, const cv::Mat& background,
                              const SegmentationOptions& options, cv::Rect roi) {
@@ -254,12 +314,18 @@ Segmentation segmentMaterial(const cv::Mat& image, const cv::Mat& background,
       break;
   }
   openClose(part.mask, options.morph_radius);
+  part.roi = roi;
   if (roi == full) return part;
   Segmentation s = part;
-  s.mask = cv::Mat::zeros(image.size(), CV_8U);
-  s.fraction = cv::Mat::zeros(image.size(), CV_32F);
-  part.mask.copyTo(s.mask(roi));
-  part.fraction.copyTo(s.fraction(roi));
+  auto place = [&](const cv::Mat& m) {
+    if (m.empty()) return m;
+    cv::Mat out = cv::Mat::zeros(image.size(), m.type());
+    m.copyTo(out(roi));
+    return out;
+  };
+  s.mask = place(part.mask);
+  s.evidence = place(part.evidence);
+  s.expected = place(part.expected);
   return s;
 }
 

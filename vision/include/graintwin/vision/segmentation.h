@@ -2,7 +2,9 @@
 // level is the edge (used for sub-pixel profiles).
 #pragma once
 
+#include <algorithm>
 #include <optional>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -30,24 +32,39 @@ struct SegmentationOptions {
                                    // refused as "no material found"
 };
 
+// The result of a segmentation. The material fraction is evaluated on demand (only edge pixels
+// need it): fraction = (evidence - offset) / scale, with scale the per-pixel `expected` image
+// (the difference the material makes against this pixel's background) or the constant `contrast`.
 struct Segmentation {
-  cv::Mat mask;          // CV_8U, 255 = material (largest component only when asked)
-  cv::Mat fraction;      // CV_32F, 0 = background level, 1 = material level; 0.5 = edge
+  cv::Mat mask;          // CV_8U, 255 = material (the kept regions, holes filled, once selected)
+  cv::Mat evidence;      // CV_8U, grey levels of material evidence (0 = like the background)
+  cv::Mat expected;      // CV_8U, evidence the material gives at each pixel (empty: constant)
+  double offset = 0;     // grey levels, evidence of the background
   double contrast = 0;   // grey levels (0-255), median step between material and background
-  double threshold = 0;  // -, threshold in `fraction` units that made the mask
+  double min_scale = 1;  // grey levels, floor of the per-pixel scale
+  double threshold = 0;  // -, threshold in fraction units that made the mask
   int shadow_pixels = 0; // pixels reclassified from material to shadow
+  cv::Rect roi;          // px, region that was segmented
+  std::vector<std::vector<cv::Point>> regions;  // px, outer contours of the kept regions
+
+  // Material fraction at a pixel: 0 background, 1 material, 0.5 the edge.
+  double fractionAt(int y, int x) const {
+    const double scale = expected.empty() ? contrast
+                                          : std::max<double>(expected.at<uchar>(y, x), min_scale);
+    return (evidence.at<uchar>(y, x) - offset) / scale;
+  }
 };
 
 // Segments `image` (8-bit BGR or grey) inside `roi` (whole image when empty). `background` is
 // required for the background method. Throws InputError on a size mismatch or when no
-// material/background contrast is found.
+// material/background contrast is found. All images of the result have the full image size.
 Segmentation segmentMaterial(const cv::Mat& image, const cv::Mat& background,
                              const SegmentationOptions& options, cv::Rect roi = {});
 
-// Keeps the largest 8-connected component of `mask` (in place); returns its pixel count.
-int keepLargestComponent(cv::Mat& mask);
-// Removes the 8-connected components smaller than `fraction` of the largest (in place); returns
-// the pixel count left.
-int removeSmallComponents(cv::Mat& mask, double fraction);
+// Keeps the largest 8-connected region of `s.mask` (outer contour, holes filled); fills
+// s.regions; returns its area in pixels (0 when the mask is empty).
+double keepLargestComponent(Segmentation& s);
+// Keeps the regions of at least `fraction` of the largest one's area; returns their total area.
+double removeSmallComponents(Segmentation& s, double fraction);
 
 }  // namespace graintwin::vision

@@ -1,9 +1,11 @@
-// The top edge of a segmented region, column by column, at sub-pixel precision.
+// The top and bottom edges of segmented regions, column by column, at sub-pixel precision.
 #pragma once
 
 #include <vector>
 
 #include <opencv2/core.hpp>
+
+#include "graintwin/vision/segmentation.h"
 
 namespace graintwin::vision {
 
@@ -12,10 +14,11 @@ struct EdgePoint {
   double v = 0;  // px, row of the edge (sub-pixel; 0.5 level of the material fraction)
 };
 
-// For each column of `mask` with material: the topmost material pixel, refined to where
-// `fraction` crosses 0.5 between it and the pixels above. Columns without material are skipped.
-std::vector<EdgePoint> topEdge(const cv::Mat& mask, const cv::Mat& fraction);
+// For each column of the kept regions (s.regions): the topmost material pixel (read off the
+// outer contours, so no full-image scan), refined to where the material fraction crosses 0.5
+// between it and the pixels above. Columns without material are skipped; sorted by column.
+std::vector<EdgePoint> topEdge(const Segmentation& s);
 // The same for the lowest material pixel (the bottom edge).
-std::vector<EdgePoint> bottomEdge(const cv::Mat& mask, const cv::Mat& fraction);
+std::vector<EdgePoint> bottomEdge(const Segmentation& s);
 
 }  // namespace graintwin::vision
