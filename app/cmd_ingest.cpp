@@ -22,10 +22,12 @@ struct IngestOptions {
 void addIngestCommands(CLI::App& app) {
   auto options = std::make_shared<IngestOptions>();
   auto* ingest = app.add_subcommand(
-      "ingest", "Turn a lab recording (manifest.toml, load-cell CSV, frames) into one validated "
-                "HDF5 experiment record");
-  ingest->add_option("EXPERIMENT_DIR", options->experiment_dir,
-                     "experiment folder holding manifest.toml (docs/manifest.md)")
+      "ingest",
+      "Turn a lab recording (manifest.toml, load-cell CSV, frames) into one validated "
+      "HDF5 experiment record");
+  ingest
+      ->add_option("EXPERIMENT_DIR", options->experiment_dir,
+                   "experiment folder holding manifest.toml (docs/manifest.md)")
       ->required();
   ingest->add_option("-o,--output", options->output, "record to write (docs/record-schema.md)")
       ->required();
@@ -39,8 +41,9 @@ void addIngestCommands(CLI::App& app) {
 
   auto file = std::make_shared<std::string>();
   auto* inspect = app.add_subcommand(
-      "inspect", "Summarise an experiment record: rig, material, signals, events, observables, "
-                 "provenance");
+      "inspect",
+      "Summarise an experiment record: rig, material, signals, events, observables, "
+      "provenance");
   inspect->add_option("FILE", *file, "record written by graintwin ingest")->required();
   inspect->callback([file] { std::cout << ingest::describeRecord(ingest::readRecord(*file)); });
 }

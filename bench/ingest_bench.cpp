@@ -3,8 +3,8 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <cstdio>
+#include <ctime>
 #include <memory>
 #include <ostream>
 #include <random>
@@ -48,7 +48,8 @@ std::uint64_t writeCsv(const std::string& path, std::uint64_t target_bytes) {
 
 }  // namespace
 
-IngestBenchResult runIngestBench(const std::string& path, std::uint64_t target_bytes, std::ostream& out) {
+IngestBenchResult runIngestBench(const std::string& path, std::uint64_t target_bytes,
+                                 std::ostream& out) {
   IngestBenchResult result;
   result.bytes = writeCsv(path, target_bytes);
   const auto start = std::chrono::steady_clock::now();
@@ -63,8 +64,8 @@ IngestBenchResult runIngestBench(const std::string& path, std::uint64_t target_b
   result.megabytes_per_second = static_cast<double>(result.bytes) / 1e6 / result.seconds;
   out << "ingest CSV benchmark: " << result.bytes / 1e6 << " MB, " << result.rows << " rows, "
       << result.seconds << " s wall, " << result.megabytes_per_second << " MB/s (one thread); "
-      << result.cpu_seconds << " s CPU, " << static_cast<double>(result.bytes) / 1e6 / result.cpu_seconds
-      << " MB/s of CPU time\n";
+      << result.cpu_seconds << " s CPU, "
+      << static_cast<double>(result.bytes) / 1e6 / result.cpu_seconds << " MB/s of CPU time\n";
   return result;
 }
 

@@ -39,13 +39,17 @@ size_t countOutsideQuotes(std::string_view line, char c) {
   size_t count = 0;
   bool quoted = false;
   for (char ch : line) {
-    if (ch == '"') quoted = !quoted;
-    else if (ch == c && !quoted) ++count;
+    if (ch == '"')
+      quoted = !quoted;
+    else if (ch == c && !quoted)
+      ++count;
   }
   return count;
 }
 
-bool isDigit(char c) { return c >= '0' && c <= '9'; }
+bool isDigit(char c) {
+  return c >= '0' && c <= '9';
+}
 
 // True when the line holds a "digits,digits" number outside or (for comma delimiters) inside
 // quotes, i.e. a decimal comma.
@@ -63,10 +67,14 @@ bool hasDecimalComma(std::string_view line, char delimiter) {
 
 std::string delimiterName(char delimiter) {
   switch (delimiter) {
-    case ',': return "comma";
-    case ';': return "semicolon";
-    case '\t': return "tab";
-    default: return std::string("'") + delimiter + "'";
+    case ',':
+      return "comma";
+    case ';':
+      return "semicolon";
+    case '\t':
+      return "tab";
+    default:
+      return std::string("'") + delimiter + "'";
   }
 }
 

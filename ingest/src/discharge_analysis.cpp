@@ -74,11 +74,12 @@ DischargeResult analyseDischarge(const TimeSeries& force, const DischargeSetting
     gate_index = indexAtOrAfter(t, *settings.gate_open_time);
   }
   const size_t min_baseline = std::max<size_t>(16, n / 50);
-  const size_t baseline_end = settings.gate_open_time ? std::max(gate_index, size_t{16})
-                                                      : std::min(min_baseline, n / 4);
+  const size_t baseline_end =
+      settings.gate_open_time ? std::max(gate_index, size_t{16}) : std::min(min_baseline, n / 4);
   if (settings.gate_open_time && gate_index < 16)
-    out.warnings.push_back("fewer than 16 samples before the gate opens: the baseline uses the "
-                           "first 16 samples");
+    out.warnings.push_back(
+        "fewer than 16 samples before the gate opens: the baseline uses the "
+        "first 16 samples");
   out.arrival = detectOnset(f, t.front(), dt, baseline_end, baseline_end, settings.onset);
 
   if (settings.gate_open_time) {
@@ -87,24 +88,27 @@ DischargeResult analyseDischarge(const TimeSeries& force, const DischargeSetting
   } else if (out.arrival.found && settings.drop_height > 0) {
     out.gate_open_time = out.arrival.time - std::sqrt(2 * settings.drop_height / settings.gravity);
     out.gate_open_source = "estimated: arrival minus free-fall time sqrt(2 h / g)";
-    out.warnings.push_back("no gate-opening time in the manifest: estimated from the arrival and "
-                           "the free-fall time, so arrival_time_s is not measured");
+    out.warnings.push_back(
+        "no gate-opening time in the manifest: estimated from the arrival and "
+        "the free-fall time, so arrival_time_s is not measured");
   } else {
     out.gate_open_time = t.front();
     out.gate_open_source = "unknown: first sample";
-    out.warnings.push_back("no gate-opening time in the manifest: times are from the first "
-                           "sample, and arrival_time_s is not measured");
+    out.warnings.push_back(
+        "no gate-opening time in the manifest: times are from the first "
+        "sample, and arrival_time_s is not measured");
   }
   if (!out.arrival.found)
     out.warnings.push_back("no arrival found: the platform force never rises " +
                            fmt(settings.onset.threshold_sigma, "sigma") +
-                           " above the baseline for " +
-                           std::to_string(settings.onset.persistence) + " samples");
+                           " above the baseline for " + std::to_string(settings.onset.persistence) +
+                           " samples");
 
   // Tare: median of the samples before the gate and before the arrival.
   const size_t guard = static_cast<size_t>(settings.onset.median_window);
   size_t tare_end = settings.gate_open_time ? gate_index : baseline_end;
-  if (out.arrival.found) tare_end = std::min(tare_end, out.arrival.index > guard ? out.arrival.index - guard : 0);
+  if (out.arrival.found)
+    tare_end = std::min(tare_end, out.arrival.index > guard ? out.arrival.index - guard : 0);
   if (tare_end < 1) {
     out.warnings.push_back("no samples before the event to tare on: no tare applied");
   } else {
@@ -113,8 +117,7 @@ DischargeResult analyseDischarge(const TimeSeries& force, const DischargeSetting
     out.tare_window_start = t.front();
     out.tare_window_end = t[tare_end - 1];
     if (std::abs(out.arrival.baseline_drift) * (t.back() - t.front()) > 3 * out.arrival.noise_sigma)
-      out.warnings.push_back("the baseline drifts by " +
-                             fmt(out.arrival.baseline_drift, "N/s") +
+      out.warnings.push_back("the baseline drifts by " + fmt(out.arrival.baseline_drift, "N/s") +
                              "; the tare is the level before the event");
   }
 
@@ -145,20 +148,23 @@ DischargeResult analyseDischarge(const TimeSeries& force, const DischargeSetting
   const std::vector<double>& mass = out.mass_time.value;
   const size_t after = n - out.arrival.index;
   size_t settle_start = n - std::max<size_t>(std::min<size_t>(after, 10), after / 10);
-  if (settings.settle_window > 0) settle_start = indexAtOrAfter(time, time.back() - settings.settle_window);
+  if (settings.settle_window > 0)
+    settle_start = indexAtOrAfter(time, time.back() - settings.settle_window);
   settle_start = std::clamp(settle_start, out.arrival.index, n - std::min<size_t>(n, 3));
   const std::vector<double> tail(mass.begin() + settle_start, mass.end());
   out.discharged_mass = median(tail);
-  out.discharged_mass_stderr =
-      robustSigma(tail) / std::sqrt(static_cast<double>(tail.size()));
+  out.discharged_mass_stderr = robustSigma(tail) / std::sqrt(static_cast<double>(tail.size()));
   out.settle_window_start = time[settle_start];
   out.settle_window_end = time.back();
   if (tail.size() >= 3) {
     const LineFit trend = fitLine(time, mass, settle_start, n);
     const double change = std::abs(trend.slope) * (time.back() - time[settle_start]);
-    if (change > 0.01 * std::abs(out.discharged_mass) + 3 * out.arrival.noise_sigma / settings.gravity)
-      out.warnings.push_back("the reading has not settled by the end of the recording: it changes "
-                             "by " + fmt(change, "kg") + " over the settle window");
+    if (change >
+        0.01 * std::abs(out.discharged_mass) + 3 * out.arrival.noise_sigma / settings.gravity)
+      out.warnings.push_back(
+          "the reading has not settled by the end of the recording: it changes "
+          "by " +
+          fmt(change, "kg") + " over the settle window");
   }
   out.mass_valid = out.discharged_mass > 0;
   if (!out.mass_valid) {
@@ -172,10 +178,13 @@ DischargeResult analyseDischarge(const TimeSeries& force, const DischargeSetting
   out.time_5 = firstCrossing(smooth, time, out.arrival.index, 0.05 * m);
   out.time_95 = firstCrossing(smooth, time, out.arrival.index, 0.95 * m);
   out.discharge_time_valid = out.time_5 >= time.front() && out.time_95 > out.time_5;
-  if (out.discharge_time_valid) out.discharge_time = out.time_95 - out.time_5;
-  else out.warnings.push_back("the mass never crosses 5 % and 95 % of the final reading in order");
+  if (out.discharge_time_valid)
+    out.discharge_time = out.time_95 - out.time_5;
+  else
+    out.warnings.push_back("the mass never crosses 5 % and 95 % of the final reading in order");
 
-  const double fit_start = firstCrossing(smooth, time, out.arrival.index, settings.flow_fit_low * m);
+  const double fit_start =
+      firstCrossing(smooth, time, out.arrival.index, settings.flow_fit_low * m);
   const double fit_end = firstCrossing(smooth, time, out.arrival.index, settings.flow_fit_high * m);
   const size_t a = fit_start >= time.front() ? indexAtOrAfter(time, fit_start) : n;
   const size_t b = fit_end >= time.front() ? indexAtOrAfter(time, fit_end) : n;

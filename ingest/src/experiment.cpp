@@ -29,10 +29,11 @@ std::string resolveInput(const std::string& dir, const std::string& relative,
   return path.string();
 }
 
-InputFileRecord inputFile(const std::string& role, const std::string& dir, const std::string& relative,
-                          bool embedded) {
+InputFileRecord inputFile(const std::string& role, const std::string& dir,
+                          const std::string& relative, bool embedded) {
   const fs::path path = fs::path(dir) / relative;
-  return {role, relative, sha256File(path.string()), static_cast<std::uint64_t>(fs::file_size(path)), embedded};
+  return {role, relative, sha256File(path.string()),
+          static_cast<std::uint64_t>(fs::file_size(path)), embedded};
 }
 
 std::string columnLabel(const LoadCellTable& t, int column, const std::string& header) {
@@ -48,7 +49,8 @@ void addScalar(ExperimentRecord& r, std::string key, double value, std::string u
 void ingestLoadCell(ExperimentRecord& r, const std::string& dir) {
   const ExperimentManifest& m = r.manifest;
   const std::string csv_path = resolveInput(dir, m.files.load_cell_csv, m, "files.load_cell_csv");
-  r.inputs.push_back(inputFile("load_cell_csv", dir, m.files.load_cell_csv, m.record.embed_load_cell_file));
+  r.inputs.push_back(
+      inputFile("load_cell_csv", dir, m.files.load_cell_csv, m.record.embed_load_cell_file));
   LoadCellTable table = readLoadCellCsv(csv_path, m.load_cell.csv);
   const ForceConversion conversion = forceConversion(table, m.load_cell, m.source);
 
@@ -89,14 +91,16 @@ void ingestLoadCell(ExperimentRecord& r, const std::string& dir) {
     if (table.time_unit.quantity != Quantity::timestamp)
       GT_INPUT_ERROR((InputLocation{m.source, 0, 0, "events.gate_open_timestamp"}),
                      "the load-cell time column is not a timestamp; give events.gate_open_time_s");
-    settings.gate_open_time = double(*parseIso8601Ns(*m.events.gate_open_timestamp) - table.timestamp_origin_ns) * 1e-9;
+    settings.gate_open_time =
+        double(*parseIso8601Ns(*m.events.gate_open_timestamp) - table.timestamp_origin_ns) * 1e-9;
   }
   DischargeResult d;
   try {
     d = analyseDischarge(lc.force, settings);
   } catch (const InputError& e) {
     InputLocation at = e.location();
-    at.file = at.key.rfind("load_cell", 0) == 0 || at.key.rfind("events", 0) == 0 ? m.source : csv_path;
+    at.file =
+        at.key.rfind("load_cell", 0) == 0 || at.key.rfind("events", 0) == 0 ? m.source : csv_path;
     throw InputError(at, e.detail(), e.codeLocation());
   }
   r.events["gate_open_time_s"] = d.gate_open_time;
@@ -111,29 +115,41 @@ void ingestLoadCell(ExperimentRecord& r, const std::string& dir) {
     r.events["arrival_logger_time_s"] = d.arrival.time;
     r.events["arrival_uncertainty_s"] = d.arrival.uncertainty;
   }
-  r.event_notes["time_origin"] = "t = 0 of force_time is the gate opening (" + d.gate_open_source + ")";
-  SeriesObservable force_time{"force_time", d.force_time, {{"origin", "gate opening"}, {"tare", "subtracted"}},
-                              {{"sample_interval_s", d.sample_interval}, {"tare_offset_N", d.tare_offset}}};
+  r.event_notes["time_origin"] =
+      "t = 0 of force_time is the gate opening (" + d.gate_open_source + ")";
+  SeriesObservable force_time{
+      "force_time",
+      d.force_time,
+      {{"origin", "gate opening"}, {"tare", "subtracted"}},
+      {{"sample_interval_s", d.sample_interval}, {"tare_offset_N", d.tare_offset}}};
   r.series.push_back(std::move(force_time));
-  r.derived.push_back({"discharged_mass_time", d.mass_time,
-                       {{"definition", "tared platform force / gravity; equals the mass that has left the hopper during steady flow"}},
+  r.derived.push_back({"discharged_mass_time",
+                       d.mass_time,
+                       {{"definition",
+                         "tared platform force / gravity; equals the mass that has left the hopper "
+                         "during steady flow"}},
                        {{"gravity_m_s2", settings.gravity}}});
   if (d.arrival_valid)
     addScalar(r, "arrival_time_s", d.arrival_time, "s", {{"uncertainty", d.arrival_uncertainty}});
   if (d.mass_valid)
     addScalar(r, "discharged_mass_kg", d.discharged_mass, "kg",
-              {{"stderr", d.discharged_mass_stderr}, {"window_start_s", d.settle_window_start},
+              {{"stderr", d.discharged_mass_stderr},
+               {"window_start_s", d.settle_window_start},
                {"window_end_s", d.settle_window_end}});
   if (d.discharge_time_valid)
-    addScalar(r, "discharge_time_s", d.discharge_time, "s", {{"time_5_percent_s", d.time_5}, {"time_95_percent_s", d.time_95}});
+    addScalar(r, "discharge_time_s", d.discharge_time, "s",
+              {{"time_5_percent_s", d.time_5}, {"time_95_percent_s", d.time_95}});
   if (d.flow_valid)
     addScalar(r, "mass_flow_rate_kg_s", d.mass_flow_rate, "kg/s",
-              {{"stderr", d.mass_flow_rate_stderr}, {"fit_window_start_s", d.flow_fit_start},
-               {"fit_window_end_s", d.flow_fit_end}, {"fit_low_fraction", settings.flow_fit_low},
+              {{"stderr", d.mass_flow_rate_stderr},
+               {"fit_window_start_s", d.flow_fit_start},
+               {"fit_window_end_s", d.flow_fit_end},
+               {"fit_low_fraction", settings.flow_fit_low},
                {"fit_high_fraction", settings.flow_fit_high}});
   for (auto& w : d.warnings) r.warnings.push_back(std::move(w));
   if (m.rig.fill_mass > 0 && d.mass_valid && d.discharged_mass > m.rig.fill_mass * 1.02)
-    r.warnings.push_back("the discharged mass exceeds the filled mass (rig.fill_mass_kg) by more than 2 %");
+    r.warnings.push_back(
+        "the discharged mass exceeds the filled mass (rig.fill_mass_kg) by more than 2 %");
 }
 
 void ingestFrames(ExperimentRecord& r, const std::string& dir) {
@@ -151,7 +167,8 @@ void ingestFrames(ExperimentRecord& r, const std::string& dir) {
     return;
   }
   if (m.files.frames.empty()) {
-    if (m.camera.present) r.warnings.push_back("a camera is described but no frames or video are given");
+    if (m.camera.present)
+      r.warnings.push_back("a camera is described but no frames or video are given");
     return;
   }
   f.present = true;
@@ -160,11 +177,15 @@ void ingestFrames(ExperimentRecord& r, const std::string& dir) {
   for (const auto& file : f.files) f.sha256.push_back(sha256File((fs::path(dir) / file).string()));
   f.pixels_embedded = m.record.embed_frames;
   if (m.events.release_frame) {
-    const long long first = m.files.first_frame >= 0 ? m.files.first_frame : (f.files.front() == framePath(m.files.frames, 0) ? 0 : 1);
-    if (*m.events.release_frame < first || *m.events.release_frame >= first + (long long)f.files.size())
+    const long long first = m.files.first_frame >= 0
+                                ? m.files.first_frame
+                                : (f.files.front() == framePath(m.files.frames, 0) ? 0 : 1);
+    if (*m.events.release_frame < first ||
+        *m.events.release_frame >= first + (long long)f.files.size())
       GT_INPUT_ERROR((InputLocation{m.source, 0, 0, "events.release_frame"}),
-                     "release frame " + std::to_string(*m.events.release_frame) + " is not among the " +
-                         std::to_string(f.files.size()) + " frames from " + std::to_string(first));
+                     "release frame " + std::to_string(*m.events.release_frame) +
+                         " is not among the " + std::to_string(f.files.size()) + " frames from " +
+                         std::to_string(first));
     r.events["release_frame"] = double(*m.events.release_frame);
     r.events["release_time_s"] = double(*m.events.release_frame - first) / m.camera.fps;
   }
@@ -183,11 +204,13 @@ std::string utcNow() {
 
 ExperimentRecord buildRecord(const std::string& dir) {
   if (!fs::is_directory(dir))
-    GT_INPUT_ERROR((InputLocation{dir, 0, 0, ""}), "not a directory (expected an experiment folder with " +
-                                                       std::string(kManifestFileName) + ")");
+    GT_INPUT_ERROR((InputLocation{dir, 0, 0, ""}),
+                   "not a directory (expected an experiment folder with " +
+                       std::string(kManifestFileName) + ")");
   const std::string manifest_path = (fs::path(dir) / kManifestFileName).string();
   if (!fs::is_regular_file(manifest_path))
-    GT_INPUT_ERROR((InputLocation{manifest_path, 0, 0, ""}), "the experiment folder has no manifest");
+    GT_INPUT_ERROR((InputLocation{manifest_path, 0, 0, ""}),
+                   "the experiment folder has no manifest");
   ExperimentRecord r;
   r.graintwin_version = GRAINTWIN_VERSION;
   r.created_utc = utcNow();

@@ -28,7 +28,8 @@ std::vector<std::uint64_t> writeFramePixels(hid_t parent, const std::string& nam
         GT_INPUT_ERROR((InputLocation{path, 0, 0, "camera.resolution_px"}),
                        "the frame is " + std::to_string(image.cols) + " x " +
                            std::to_string(image.rows) + " px but the manifest says " +
-                           std::to_string(expected_width) + " x " + std::to_string(expected_height));
+                           std::to_string(expected_width) + " x " +
+                           std::to_string(expected_height));
       cv_type = image.type();
       if (image.depth() == CV_16U) {
         type = H5T_STD_U16LE;
@@ -44,7 +45,8 @@ std::vector<std::uint64_t> writeFramePixels(hid_t parent, const std::string& nam
       h5::Id dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
       H5Pset_chunk(dcpl, 4, chunk);
       if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0) H5Pset_deflate(dcpl, 4);
-      dataset = h5::Id(H5Dcreate2(parent, name.c_str(), type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose);
+      dataset = h5::Id(
+          H5Dcreate2(parent, name.c_str(), type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose);
       if (dataset.get() < 0) throw Error("HDF5: cannot create " + name, GT_CODE_LOCATION);
     } else if (image.type() != cv_type || static_cast<hsize_t>(image.rows) != dims[1] ||
                static_cast<hsize_t>(image.cols) != dims[2]) {
@@ -53,7 +55,8 @@ std::vector<std::uint64_t> writeFramePixels(hid_t parent, const std::string& nam
     }
     const cv::Mat pixels = image.isContinuous() ? image : image.clone();
     dims[0] = i + 1;
-    if (H5Dset_extent(dataset, dims) < 0) throw Error("HDF5: cannot extend " + name, GT_CODE_LOCATION);
+    if (H5Dset_extent(dataset, dims) < 0)
+      throw Error("HDF5: cannot extend " + name, GT_CODE_LOCATION);
     h5::Id file_space(H5Dget_space(dataset), H5Sclose);
     const hsize_t offset[4] = {i, 0, 0, 0};
     const hsize_t count[4] = {1, dims[1], dims[2], dims[3]};
@@ -63,7 +66,8 @@ std::vector<std::uint64_t> writeFramePixels(hid_t parent, const std::string& nam
       throw Error("HDF5: cannot write frame " + std::to_string(i), GT_CODE_LOCATION);
   }
   if (dataset.get() >= 0) {
-    h5::writeAttr(dataset, "layout", std::string("frame, row, column, channel (OpenCV order: BGR)"));
+    h5::writeAttr(dataset, "layout",
+                  std::string("frame, row, column, channel (OpenCV order: BGR)"));
     h5::writeAttr(dataset, "unit", std::string("-"));
   }
   return {dims[0], dims[1], dims[2], dims[3]};
@@ -74,7 +78,8 @@ std::vector<std::uint8_t> readFramePixels(hid_t parent, const std::string& name,
   if (dataset.get() < 0) throw Error("HDF5: no " + name, GT_CODE_LOCATION);
   h5::Id file_space(H5Dget_space(dataset), H5Sclose);
   hsize_t dims[4];
-  if (H5Sget_simple_extent_ndims(file_space) != 4) throw Error("HDF5: " + name + " is not 4-D", GT_CODE_LOCATION);
+  if (H5Sget_simple_extent_ndims(file_space) != 4)
+    throw Error("HDF5: " + name + " is not 4-D", GT_CODE_LOCATION);
   H5Sget_simple_extent_dims(file_space, dims, nullptr);
   if (index >= dims[0]) throw Error("frame index out of range", GT_CODE_LOCATION);
   h5::Id type(H5Dget_type(dataset), H5Tclose);

@@ -44,11 +44,14 @@ std::string framePath(const std::string& pattern, long long index) {
 std::vector<std::string> listFrames(const std::string& directory, const std::string& pattern,
                                     int first, const std::string& manifest_source) {
   namespace fs = std::filesystem;
-  const auto present = [&](long long i) { return fs::is_regular_file(fs::path(directory) / framePath(pattern, i)); };
+  const auto present = [&](long long i) {
+    return fs::is_regular_file(fs::path(directory) / framePath(pattern, i));
+  };
   long long start = first;
   if (first < 0) start = present(0) ? 0 : 1;
   std::vector<std::string> out;
-  for (long long i = start; i < start + kMaxFrames && present(i); ++i) out.push_back(framePath(pattern, i));
+  for (long long i = start; i < start + kMaxFrames && present(i); ++i)
+    out.push_back(framePath(pattern, i));
   if (out.empty())
     GT_INPUT_ERROR((InputLocation{manifest_source, 0, 0, "files.frames"}),
                    "no frame found: " + (fs::path(directory) / framePath(pattern, start)).string() +

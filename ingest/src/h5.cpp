@@ -54,24 +54,30 @@ void writeArray(hid_t parent, const std::string& name, std::span<const T> values
   Id set(check(H5Dcreate2(parent, name.c_str(), type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
                "create dataset '" + name + "'"),
          H5Dclose);
-  if (n > 0) check(H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "write", name);
+  if (n > 0)
+    check(H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "write", name);
   if (!unit.empty()) writeAttr(set, "unit", unit);
 }
 
 Id openDataset(hid_t parent, const std::string& name, const std::string& where) {
-  if (!exists(parent, name)) throw Error("record: missing dataset " + where + "/" + name, GT_CODE_LOCATION);
-  return Id(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "open " + where + "/" + name), H5Dclose);
+  if (!exists(parent, name))
+    throw Error("record: missing dataset " + where + "/" + name, GT_CODE_LOCATION);
+  return Id(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "open " + where + "/" + name),
+            H5Dclose);
 }
 
 template <typename T>
-std::vector<T> readArray(hid_t parent, const std::string& name, hid_t type, const std::string& where) {
+std::vector<T> readArray(hid_t parent, const std::string& name, hid_t type,
+                         const std::string& where) {
   Id set = openDataset(parent, name, where);
   Id space(H5Dget_space(set), H5Sclose);
   if (H5Sget_simple_extent_ndims(space) != 1) fail(where + "/" + name + " is not 1-D");
   hsize_t n = 0;
   H5Sget_simple_extent_dims(space, &n, nullptr);
   std::vector<T> out(n);
-  if (n > 0) check(H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read", where + "/" + name);
+  if (n > 0)
+    check(H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read",
+          where + "/" + name);
   return out;
 }
 
@@ -83,7 +89,9 @@ Id openAttr(hid_t object, const std::string& name, const std::string& where) {
 
 }  // namespace
 
-void silenceErrors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+void silenceErrors() {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
 
 Id createFile(const std::string& path) {
   silenceErrors();
@@ -149,13 +157,16 @@ std::vector<std::string> children(hid_t group) {
   H5_index_t index = H5_INDEX_CRT_ORDER;
   Id gcpl(H5Gget_create_plist(group), H5Pclose);
   unsigned flags = 0;
-  if (gcpl.get() < 0 || H5Pget_link_creation_order(gcpl, &flags) < 0 || !(flags & H5P_CRT_ORDER_INDEXED))
+  if (gcpl.get() < 0 || H5Pget_link_creation_order(gcpl, &flags) < 0 ||
+      !(flags & H5P_CRT_ORDER_INDEXED))
     index = H5_INDEX_NAME;
   for (hsize_t i = 0; i < info.nlinks; ++i) {
-    const ssize_t size = H5Lget_name_by_idx(group, ".", index, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+    const ssize_t size =
+        H5Lget_name_by_idx(group, ".", index, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
     if (size < 0) continue;
     std::string name(static_cast<size_t>(size), '\0');
-    H5Lget_name_by_idx(group, ".", index, H5_ITER_INC, i, name.data(), name.size() + 1, H5P_DEFAULT);
+    H5Lget_name_by_idx(group, ".", index, H5_ITER_INC, i, name.data(), name.size() + 1,
+                       H5P_DEFAULT);
     out.push_back(name);
   }
   return out;
@@ -187,12 +198,15 @@ void writeAttr(hid_t object, const std::string& name, long long value) {
   check(H5Awrite(attr, H5T_NATIVE_LLONG, &value), "write attribute", name);
 }
 
-bool hasAttr(hid_t object, const std::string& name) { return H5Aexists(object, name.c_str()) > 0; }
+bool hasAttr(hid_t object, const std::string& name) {
+  return H5Aexists(object, name.c_str()) > 0;
+}
 
 std::string readStringAttr(hid_t object, const std::string& name, const std::string& where) {
   Id attr = openAttr(object, name, where);
   Id file_type(H5Aget_type(attr), H5Tclose);
-  if (H5Tget_class(file_type) != H5T_STRING) fail("attribute '" + name + "' on " + where + " is not a string");
+  if (H5Tget_class(file_type) != H5T_STRING)
+    fail("attribute '" + name + "' on " + where + " is not a string");
   if (H5Tis_variable_str(file_type) > 0) {
     Id type = readStringType(file_type);
     char* text = nullptr;
@@ -218,7 +232,8 @@ double readDoubleAttr(hid_t object, const std::string& name, const std::string& 
 long long readIntAttr(hid_t object, const std::string& name, const std::string& where) {
   Id attr = openAttr(object, name, where);
   Id type(H5Aget_type(attr), H5Tclose);
-  if (H5Tget_class(type) != H5T_INTEGER) fail("attribute '" + name + "' on " + where + " is not an integer");
+  if (H5Tget_class(type) != H5T_INTEGER)
+    fail("attribute '" + name + "' on " + where + " is not an integer");
   long long v = 0;
   check(H5Aread(attr, H5T_NATIVE_LLONG, &v), "read attribute", name);
   return v;
@@ -270,7 +285,8 @@ std::vector<double> readDoubles(hid_t parent, const std::string& name, const std
   return readArray<double>(parent, name, H5T_NATIVE_DOUBLE, where);
 }
 
-std::vector<std::int64_t> readInt64s(hid_t parent, const std::string& name, const std::string& where) {
+std::vector<std::int64_t> readInt64s(hid_t parent, const std::string& name,
+                                     const std::string& where) {
   return readArray<std::int64_t>(parent, name, H5T_NATIVE_INT64, where);
 }
 
@@ -296,7 +312,8 @@ std::string readString(hid_t parent, const std::string& name, const std::string&
   return out;
 }
 
-std::vector<std::string> readStrings(hid_t parent, const std::string& name, const std::string& where) {
+std::vector<std::string> readStrings(hid_t parent, const std::string& name,
+                                     const std::string& where) {
   Id set = openDataset(parent, name, where);
   Id space(H5Dget_space(set), H5Sclose);
   const hssize_t n = H5Sget_simple_extent_npoints(space);
@@ -307,7 +324,8 @@ std::vector<std::string> readStrings(hid_t parent, const std::string& name, cons
   if (H5Tget_class(stored) != H5T_STRING || H5Tis_variable_str(stored) <= 0)
     fail(where + "/" + name + " is not a list of variable-length strings");
   Id type = readStringType(stored);
-  check(H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, texts.data()), "read", where + "/" + name);
+  check(H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, texts.data()), "read",
+        where + "/" + name);
   for (char* t : texts) {
     out.emplace_back(t ? t : "");
     H5free_memory(t);
@@ -330,10 +348,10 @@ ByteWriter::ByteWriter(hid_t parent, const std::string& name) {
   Id dcpl(check(H5Pcreate(H5P_DATASET_CREATE), "dataset properties"), H5Pclose);
   H5Pset_chunk(dcpl, 1, &chunk);
   if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0) H5Pset_deflate(dcpl, 4);
-  dataset_ = Id(check(H5Dcreate2(parent, name.c_str(), H5T_STD_U8LE, space, H5P_DEFAULT, dcpl,
-                                 H5P_DEFAULT),
-                      "create dataset '" + name + "'"),
-                H5Dclose);
+  dataset_ = Id(
+      check(H5Dcreate2(parent, name.c_str(), H5T_STD_U8LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
+            "create dataset '" + name + "'"),
+      H5Dclose);
 }
 
 void ByteWriter::append(const void* data, size_t size) {
@@ -343,7 +361,8 @@ void ByteWriter::append(const void* data, size_t size) {
   Id file_space(H5Dget_space(dataset_), H5Sclose);
   H5Sselect_hyperslab(file_space, H5S_SELECT_SET, &offset, nullptr, &count, nullptr);
   Id memory_space(check(H5Screate_simple(1, &count, nullptr), "dataspace"), H5Sclose);
-  check(H5Dwrite(dataset_, H5T_NATIVE_UINT8, memory_space, file_space, H5P_DEFAULT, data), "write", "bytes");
+  check(H5Dwrite(dataset_, H5T_NATIVE_UINT8, memory_space, file_space, H5P_DEFAULT, data), "write",
+        "bytes");
   size_ = total;
 }
 
@@ -352,7 +371,8 @@ std::string readBytes(hid_t parent, const std::string& name, const std::string& 
   Id space(H5Dget_space(set), H5Sclose);
   const hssize_t n = H5Sget_simple_extent_npoints(space);
   std::string out(static_cast<size_t>(std::max<hssize_t>(n, 0)), '\0');
-  if (n > 0) check(H5Dread(set, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read", name);
+  if (n > 0)
+    check(H5Dread(set, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read", name);
   return out;
 }
 

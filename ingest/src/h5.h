@@ -54,7 +54,7 @@ void closeFile(Id& file, const std::string& path);  // flushes; throws on failur
 Id createGroup(hid_t parent, const std::string& name);
 Id openGroup(hid_t parent, const std::string& name, const std::string& file);
 bool exists(hid_t parent, const std::string& path);  // every link along the path
-std::vector<std::string> children(hid_t group);       // names, in creation/name order
+std::vector<std::string> children(hid_t group);      // names, in creation/name order
 bool isGroup(hid_t parent, const std::string& name);
 
 void writeAttr(hid_t object, const std::string& name, const std::string& value);
@@ -75,10 +75,12 @@ void writeString(hid_t parent, const std::string& name, const std::string& value
 void writeStrings(hid_t parent, const std::string& name, const std::vector<std::string>& values);
 
 std::vector<double> readDoubles(hid_t parent, const std::string& name, const std::string& where);
-std::vector<std::int64_t> readInt64s(hid_t parent, const std::string& name, const std::string& where);
+std::vector<std::int64_t> readInt64s(hid_t parent, const std::string& name,
+                                     const std::string& where);
 double readScalar(hid_t parent, const std::string& name, const std::string& where);
 std::string readString(hid_t parent, const std::string& name, const std::string& where);
-std::vector<std::string> readStrings(hid_t parent, const std::string& name, const std::string& where);
+std::vector<std::string> readStrings(hid_t parent, const std::string& name,
+                                     const std::string& where);
 // Rank and dimensions of a dataset.
 std::vector<hsize_t> shape(hid_t parent, const std::string& name, const std::string& where);
 

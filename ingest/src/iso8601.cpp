@@ -14,7 +14,9 @@ bool digits(std::string_view s, size_t at, size_t n, int& value) {
   return true;
 }
 
-bool leapYear(int y) { return (y % 4 == 0 && y % 100 != 0) || y % 400 == 0; }
+bool leapYear(int y) {
+  return (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
+}
 
 int daysInMonth(int y, int m) {
   static const int days[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
@@ -34,8 +36,8 @@ std::int64_t daysFromCivil(std::int64_t y, unsigned m, unsigned d) {
 
 bool looksLikeIso8601(std::string_view s) {
   int v;
-  return digits(s, 0, 4, v) && s.size() > 4 && s[4] == '-' && digits(s, 5, 2, v) &&
-         s.size() > 7 && s[7] == '-' && digits(s, 8, 2, v);
+  return digits(s, 0, 4, v) && s.size() > 4 && s[4] == '-' && digits(s, 5, 2, v) && s.size() > 7 &&
+         s[7] == '-' && digits(s, 8, 2, v);
 }
 
 std::optional<std::int64_t> parseIso8601Ns(std::string_view s) {
@@ -88,8 +90,8 @@ std::optional<std::int64_t> parseIso8601Ns(std::string_view s) {
     }
   }
   if (at != s.size()) return std::nullopt;
-  const std::int64_t seconds = daysFromCivil(year, month, day) * 86400 + hour * 3600 +
-                               minute * 60 + second - offset_s;
+  const std::int64_t seconds =
+      daysFromCivil(year, month, day) * 86400 + hour * 3600 + minute * 60 + second - offset_s;
   return seconds * 1000000000 + fraction_ns;
 }
 

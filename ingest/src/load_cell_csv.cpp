@@ -21,7 +21,7 @@ namespace graintwin::ingest {
 
 namespace {
 
-constexpr size_t kBlockBytes = 4 << 20;  // read size
+constexpr size_t kBlockBytes = 4 << 20;   // read size
 constexpr size_t kSniffBytes = 64 << 10;  // head used to detect the dialect
 
 std::string lower(std::string_view s) {
@@ -75,8 +75,10 @@ class CsvStream {
     const size_t newlines = static_cast<size_t>(std::count(head.begin(), head.end(), '\n'));
     if (newlines < 2 || total_bytes <= head.size()) return;
     const double bytes_per_line = static_cast<double>(head.size()) / static_cast<double>(newlines);
-    const auto rows = static_cast<size_t>(1.02 * static_cast<double>(total_bytes) / bytes_per_line) + 16;
-    for (auto* v : {&table_.time_raw, &table_.reading_raw, &table_.time, &table_.reading}) v->reserve(rows);
+    const auto rows =
+        static_cast<size_t>(1.02 * static_cast<double>(total_bytes) / bytes_per_line) + 16;
+    for (auto* v : {&table_.time_raw, &table_.reading_raw, &table_.time, &table_.reading})
+      v->reserve(rows);
   }
 
   void feed(const char* data, size_t size) {
@@ -111,7 +113,9 @@ class CsvStream {
   static void onField(void* field, size_t size, void* self) {
     static_cast<CsvStream*>(self)->field(static_cast<const char*>(field), size);
   }
-  static void onRow(int terminator, void* self) { static_cast<CsvStream*>(self)->endOfRow(terminator); }
+  static void onRow(int terminator, void* self) {
+    static_cast<CsvStream*>(self)->endOfRow(terminator);
+  }
 
   // libcsv reports every unquoted CR and LF (CSV_REPALL_NL), so lines are counted here: a row
   // ends on line lines + 1; newlines inside quoted fields are counted as the fields arrive.
@@ -190,9 +194,9 @@ class CsvStream {
     ++data_rows_;
     if (fields != table_.column_count) {
       const int column = fields < table_.column_count ? fields + 1 : table_.column_count + 1;
-      malformed(column, "expected " + std::to_string(table_.column_count) + " fields separated by " +
-                            delimiterName(table_.dialect.delimiter) + ", found " +
-                            std::to_string(fields));
+      malformed(column, "expected " + std::to_string(table_.column_count) +
+                            " fields separated by " + delimiterName(table_.dialect.delimiter) +
+                            ", found " + std::to_string(fields));
       return;
     }
     if (!units_resolved_) resolveUnits();
@@ -204,7 +208,8 @@ class CsvStream {
   bool cellIsData(std::string_view cell) const {
     double v;
     cell = trimBlanks(cell);
-    return cell.empty() || parseCellNumber(cell, table_.dialect.decimal, v) != CellNumber::invalid ||
+    return cell.empty() ||
+           parseCellNumber(cell, table_.dialect.decimal, v) != CellNumber::invalid ||
            parseIso8601Ns(cell).has_value();
   }
 
@@ -212,8 +217,12 @@ class CsvStream {
     header_decided_ = true;
     table_.column_count = static_cast<int>(first_row_.size());
     switch (table_.dialect.header) {
-      case HeaderMode::present: table_.has_header = true; break;
-      case HeaderMode::absent: table_.has_header = false; break;
+      case HeaderMode::present:
+        table_.has_header = true;
+        break;
+      case HeaderMode::absent:
+        table_.has_header = false;
+        break;
       case HeaderMode::detect:
         table_.has_header = !std::all_of(first_row_.begin(), first_row_.end(),
                                          [&](const std::string& c) { return cellIsData(c); });
@@ -255,7 +264,8 @@ class CsvStream {
 
   void resolveColumns() {
     table_.time_column = findColumn(options_.time_column, "time", "load_cell.time_column");
-    table_.reading_column = findColumn(options_.reading_column, "reading", "load_cell.reading_column");
+    table_.reading_column =
+        findColumn(options_.reading_column, "reading", "load_cell.reading_column");
     if (table_.time_column == table_.reading_column)
       GT_INPUT_ERROR(where(table_.time_column), "the time and reading columns are the same column");
     if (table_.has_header) {
@@ -282,8 +292,8 @@ class CsvStream {
         GT_INPUT_ERROR(at, std::string("unknown unit '") + manifest_unit + "' given as " +
                                manifest_key + "; known units: " + knownUnitSymbols());
       if (from_header && from_header->symbol != from_manifest->symbol)
-        GT_INPUT_ERROR(at, "the header says the unit is '" + header_unit + "' but " +
-                               manifest_key + " says '" + manifest_unit + "'");
+        GT_INPUT_ERROR(at, "the header says the unit is '" + header_unit + "' but " + manifest_key +
+                               " says '" + manifest_unit + "'");
     }
     std::optional<ReadingUnit> unit = from_manifest ? from_manifest : from_header;
     if (!unit && is_time && looksLikeIso8601(trimBlanks(time_cell_)))
@@ -291,8 +301,10 @@ class CsvStream {
     if (!unit)
       GT_INPUT_ERROR(at, std::string("unknown unit: the ") + (is_time ? "time" : "reading") +
                              " column states no unit; write it in the header ('Force (N)') or "
-                             "give " + manifest_key + "; known units: " + knownUnitSymbols());
-    const bool time_quantity = unit->quantity == Quantity::time || unit->quantity == Quantity::timestamp;
+                             "give " +
+                             manifest_key + "; known units: " + knownUnitSymbols());
+    const bool time_quantity =
+        unit->quantity == Quantity::time || unit->quantity == Quantity::timestamp;
     if (is_time != time_quantity)
       GT_INPUT_ERROR(at, "unit '" + unit->symbol + "' is a " + quantityName(unit->quantity) +
                              " unit; the " + (is_time ? "time" : "reading") + " column needs " +
@@ -315,14 +327,16 @@ class CsvStream {
   void malformed(int column, const std::string& message) {
     if (policy_.malformed_row == MalformedRowRepair::error)
       GT_INPUT_ERROR(where(column), "malformed row: " + message);
-    table_.repairs.add("malformed_row_dropped", current_line_, "column " + std::to_string(column) +
-                                                                   ": " + message + "; row dropped");
+    table_.repairs.add("malformed_row_dropped", current_line_,
+                       "column " + std::to_string(column) + ": " + message + "; row dropped");
     pushRaw(std::nan(""), INT64_MIN, std::nan(""));
   }
 
   void pushRaw(double time, std::int64_t stamp, double reading) {
-    if (timestamps_) table_.timestamp_ns.push_back(stamp);
-    else table_.time_raw.push_back(time);
+    if (timestamps_)
+      table_.timestamp_ns.push_back(stamp);
+    else
+      table_.time_raw.push_back(time);
     table_.reading_raw.push_back(reading);
   }
 
@@ -344,7 +358,8 @@ class CsvStream {
 
   void addRow() {
     if (!fast_row_) {
-      if (!timestamps_) time_status_ = parseCellNumber(time_cell_, table_.dialect.decimal, time_number_);
+      if (!timestamps_)
+        time_status_ = parseCellNumber(time_cell_, table_.dialect.decimal, time_number_);
       reading_status_ = parseCellNumber(reading_cell_, table_.dialect.decimal, reading_number_);
     }
     double time_value = time_number_, reading_value = reading_number_;
@@ -473,8 +488,10 @@ class CsvStream {
                            "time " + formatSeconds(t[i]) + " repeats after sorting; " +
                                (average ? "readings averaged" : "row dropped, first kept"));
         if (average && !std::isnan(v[i])) {
-          if (std::isnan(vs.back())) vs.back() = v[i];
-          else vs.back() += (v[i] - vs.back()) / static_cast<double>(++run);
+          if (std::isnan(vs.back()))
+            vs.back() = v[i];
+          else
+            vs.back() += (v[i] - vs.back()) / static_cast<double>(++run);
         }
         continue;
       }
@@ -504,8 +521,9 @@ class CsvStream {
     }
     if (previous == n) {
       if (n > 0)
-        GT_INPUT_ERROR((InputLocation{table_.source, 0, table_.reading_column, table_.reading_header}),
-                       "every reading is missing");
+        GT_INPUT_ERROR(
+            (InputLocation{table_.source, 0, table_.reading_column, table_.reading_header}),
+            "every reading is missing");
       return;
     }
     for (size_t j = previous + 1; j < n; ++j) v[j] = v[previous];
@@ -518,7 +536,7 @@ class CsvStream {
   bool parser_initialised_ = false;
   size_t skip_bytes_ = 0;
 
-  bool at_line_start_ = true;   // nothing of the current line seen yet
+  bool at_line_start_ = true;    // nothing of the current line seen yet
   bool row_is_comment_ = false;  // the current row's first field starts with the comment char
   long long current_line_ = 1;
   long long header_line_ = 1;
@@ -533,7 +551,7 @@ class CsvStream {
   long long data_rows_ = 0;
   size_t duplicates_ = 1;
   std::string time_cell_, reading_cell_;  // cell text (slow path, timestamps, errors)
-  bool fast_row_ = false;                  // this row's numbers were parsed as they came
+  bool fast_row_ = false;                 // this row's numbers were parsed as they came
   CellNumber time_status_ = CellNumber::missing, reading_status_ = CellNumber::missing;
   double time_number_ = 0, reading_number_ = 0;
 };

@@ -28,13 +28,15 @@ ForceConversion forceConversion(const LoadCellTable& table, const LoadCellInfo& 
     if (unit.quantity == Quantity::voltage || unit.quantity == Quantity::counts)
       GT_INPUT_ERROR(at, "the reading is in " + unit.symbol +
                              "; give load_cell.calibration_factor with load_cell.calibration_unit "
-                             "(e.g. 'N/" + unit.symbol + "') to turn it into a force");
+                             "(e.g. 'N/" +
+                             unit.symbol + "') to turn it into a force");
     // A dimensionless gain on a force or mass reading.
     const double gravity = unit.quantity == Quantity::mass ? lc.gravity : 1.0;
     c.scale = lc.calibration_factor * unit.to_si * gravity;
-    formula = number(lc.calibration_factor) + " * " + number(unit.to_si) +
-              (unit.quantity == Quantity::mass ? " kg/" + unit.symbol + " * " + number(gravity) + " m/s^2"
-                                               : " N/" + unit.symbol);
+    formula =
+        number(lc.calibration_factor) + " * " + number(unit.to_si) +
+        (unit.quantity == Quantity::mass ? " kg/" + unit.symbol + " * " + number(gravity) + " m/s^2"
+                                         : " N/" + unit.symbol);
   } else {
     const auto slash = lc.calibration_unit.find('/');
     const auto out = findReadingUnit(lc.calibration_unit.substr(0, slash));
@@ -52,7 +54,8 @@ ForceConversion forceConversion(const LoadCellTable& table, const LoadCellInfo& 
               number(out->to_si / in->to_si * unit.to_si) + " (" + out->symbol + " SI per " +
               unit.symbol + ")" + (gravity != 1.0 ? " * " + number(gravity) + " m/s^2" : "");
   }
-  c.description = "force_N = " + formula + " * (reading_" + unit.symbol + " - " + number(c.offset) + ")";
+  c.description =
+      "force_N = " + formula + " * (reading_" + unit.symbol + " - " + number(c.offset) + ")";
   return c;
 }
 

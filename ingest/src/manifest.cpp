@@ -46,17 +46,21 @@ void readHopper(const ConfigTable& t, RigDescription& rig) {
   const bool round = t.contains("hopper_inner_diameter_mm");
   const bool square = t.contains("hopper_inner_width_mm");
   if (round == square)
-    t.fail(round ? "hopper_inner_width_mm" : "hopper_inner_diameter_mm",
-           "give exactly one of hopper_inner_diameter_mm (round) or hopper_inner_width_mm (square)");
-  if (round) rig.hopper_inner_diameter = lengthMm(t, rig, "hopper_inner_diameter_mm", Range::positive());
-  else rig.hopper_inner_width = lengthMm(t, rig, "hopper_inner_width_mm", Range::positive());
+    t.fail(
+        round ? "hopper_inner_width_mm" : "hopper_inner_diameter_mm",
+        "give exactly one of hopper_inner_diameter_mm (round) or hopper_inner_width_mm (square)");
+  if (round)
+    rig.hopper_inner_diameter = lengthMm(t, rig, "hopper_inner_diameter_mm", Range::positive());
+  else
+    rig.hopper_inner_width = lengthMm(t, rig, "hopper_inner_width_mm", Range::positive());
   rig.opening_diameter = lengthMm(t, rig, "opening_diameter_mm", Range::positive());
   const double size = round ? rig.hopper_inner_diameter : rig.hopper_inner_width;
   if (rig.opening_diameter >= size)
     t.fail("opening_diameter_mm", "the opening must be smaller than the hopper (" +
                                       std::to_string(size / units::mm) + " mm)");
   rig.drop_height = lengthMm(t, rig, "drop_height_mm", Range::positive());
-  if (t.contains("fill_height_mm")) rig.fill_height = lengthMm(t, rig, "fill_height_mm", Range::positive());
+  if (t.contains("fill_height_mm"))
+    rig.fill_height = lengthMm(t, rig, "fill_height_mm", Range::positive());
   if (t.contains("fill_mass_kg")) {
     rig.fill_mass = t.number("fill_mass_kg", Range::positive());
     rig.parameters.push_back({"fill_mass_kg", rig.fill_mass, "kg"});
@@ -81,11 +85,21 @@ RigDescription readRig(const ConfigTable& root) {
     if (rigTypeNames()[i] == type) rig.type = static_cast<RigType>(i);
   switch (rig.type) {
     case RigType::slump_swing_arm:
-    case RigType::slump_lift: readSlump(t, rig); break;
-    case RigType::hopper: readHopper(t, rig); break;
-    case RigType::drop_test: rig.drop_height = lengthMm(t, rig, "drop_height_mm", Range::positive()); break;
-    case RigType::inclined_plane: rig.surface = t.string("surface", ""); break;
-    case RigType::rotating_drum: readDrum(t, rig); break;
+    case RigType::slump_lift:
+      readSlump(t, rig);
+      break;
+    case RigType::hopper:
+      readHopper(t, rig);
+      break;
+    case RigType::drop_test:
+      rig.drop_height = lengthMm(t, rig, "drop_height_mm", Range::positive());
+      break;
+    case RigType::inclined_plane:
+      rig.surface = t.string("surface", "");
+      break;
+    case RigType::rotating_drum:
+      readDrum(t, rig);
+      break;
   }
   return rig;
 }
@@ -101,8 +115,7 @@ MaterialInfo readMaterial(const ConfigTable& root) {
 }
 
 int pixelCount(const ConfigTable& t, const char* key, const std::vector<double>& v, size_t i) {
-  if (v[i] != std::floor(v[i]))
-    t.fail(key, "expected whole pixels, found " + std::to_string(v[i]));
+  if (v[i] != std::floor(v[i])) t.fail(key, "expected whole pixels, found " + std::to_string(v[i]));
   return static_cast<int>(v[i]);
 }
 
@@ -112,7 +125,8 @@ void readScaleReference(const ConfigTable& r, const CameraInfo& c, PixelScale& s
     scale.reference_length = r.number("length_mm", Range::positive()) * units::mm;
     const auto p = r.numbers("points_px", Range::nonNegative());
     if (p.size() != 4)
-      r.fail("points_px", "expected [x1, y1, x2, y2], found " + std::to_string(p.size()) + " numbers");
+      r.fail("points_px",
+             "expected [x1, y1, x2, y2], found " + std::to_string(p.size()) + " numbers");
     for (int i = 0; i < 4; ++i) scale.reference_points_px[i] = p[i];
     if (p[0] > c.width_px || p[2] > c.width_px || p[1] > c.height_px || p[3] > c.height_px)
       r.fail("points_px", "a point lies outside the image");
@@ -125,7 +139,8 @@ void readScaleReference(const ConfigTable& r, const CameraInfo& c, PixelScale& s
   } else if (scale.reference == "checkerboard") {
     const auto corners = r.numbers("inner_corners", Range::closed(2, 1000));
     if (corners.size() != 2) r.fail("inner_corners", "expected [columns, rows]");
-    for (size_t i = 0; i < 2; ++i) scale.inner_corners[i] = pixelCount(r, "inner_corners", corners, i);
+    for (size_t i = 0; i < 2; ++i)
+      scale.inner_corners[i] = pixelCount(r, "inner_corners", corners, i);
     scale.square_size = r.number("square_mm", Range::positive()) * units::mm;
   } else {
     scale.reference_length = r.number("length_mm", Range::positive()) * units::mm;
@@ -162,7 +177,8 @@ CameraInfo readCamera(const ConfigTable& root) {
   c.fps = t->number("fps", Range::positive());
   const auto resolution = t->numbers("resolution_px", Range::closed(1, 65536));
   if (resolution.size() != 2)
-    t->fail("resolution_px", "expected [width, height], found " + std::to_string(resolution.size()) + " numbers");
+    t->fail("resolution_px",
+            "expected [width, height], found " + std::to_string(resolution.size()) + " numbers");
   c.width_px = pixelCount(*t, "resolution_px", resolution, 0);
   c.height_px = pixelCount(*t, "resolution_px", resolution, 1);
   c.model = t->string("model", "");
@@ -174,21 +190,28 @@ CameraInfo readCamera(const ConfigTable& root) {
   const int given = int(t->contains("mm_per_px")) + int(t->contains("px_per_mm")) +
                     int(t->contains("scale_reference"));
   if (given != 1)
-    t->fail("mm_per_px", "give the pixel scale exactly once: camera.mm_per_px, camera.px_per_mm "
-                         "or a [camera.scale_reference] table");
-  if (t->contains("mm_per_px")) c.scale.m_per_px = t->number("mm_per_px", Range::positive()) * units::mm;
-  if (t->contains("px_per_mm")) c.scale.m_per_px = units::mm / t->number("px_per_mm", Range::positive());
-  if (const auto reference = t->optionalTable("scale_reference")) readScaleReference(*reference, c, c.scale);
+    t->fail("mm_per_px",
+            "give the pixel scale exactly once: camera.mm_per_px, camera.px_per_mm "
+            "or a [camera.scale_reference] table");
+  if (t->contains("mm_per_px"))
+    c.scale.m_per_px = t->number("mm_per_px", Range::positive()) * units::mm;
+  if (t->contains("px_per_mm"))
+    c.scale.m_per_px = units::mm / t->number("px_per_mm", Range::positive());
+  if (const auto reference = t->optionalTable("scale_reference"))
+    readScaleReference(*reference, c, c.scale);
 
   if (t->contains("roi_px")) {
     const auto roi = t->numbers("roi_px", Range::nonNegative());
     if (roi.size() != 4)
-      t->fail("roi_px", "expected [x, y, width, height], found " + std::to_string(roi.size()) + " numbers");
+      t->fail("roi_px",
+              "expected [x, y, width, height], found " + std::to_string(roi.size()) + " numbers");
     for (size_t i = 0; i < 4; ++i) c.roi_px[i] = pixelCount(*t, "roi_px", roi, i);
-    if (c.roi_px[2] < 1 || c.roi_px[3] < 1) t->fail("roi_px", "the region must be at least 1 px wide and high");
+    if (c.roi_px[2] < 1 || c.roi_px[3] < 1)
+      t->fail("roi_px", "the region must be at least 1 px wide and high");
     if (c.roi_px[0] + c.roi_px[2] > c.width_px || c.roi_px[1] + c.roi_px[3] > c.height_px)
       t->fail("roi_px", "the region [x, y, width, height] extends outside the " +
-                            std::to_string(c.width_px) + " x " + std::to_string(c.height_px) + " image");
+                            std::to_string(c.width_px) + " x " + std::to_string(c.height_px) +
+                            " image");
     c.has_roi = true;
   }
   if (t->contains("base_row_px")) {
@@ -200,7 +223,8 @@ CameraInfo readCamera(const ConfigTable& root) {
     if (o.size() != 2) t->fail("origin_px", "expected [u, v]");
     c.origin_px = std::array<double, 2>{o[0], o[1]};
   }
-  if (const auto intrinsics = t->optionalTable("intrinsics")) c.intrinsics = readIntrinsics(*intrinsics);
+  if (const auto intrinsics = t->optionalTable("intrinsics"))
+    c.intrinsics = readIntrinsics(*intrinsics);
   return c;
 }
 
@@ -215,15 +239,17 @@ void readCsvDialect(const ConfigTable& t, CsvDialect& d) {
   const std::string decimal = t.choice("decimal", "auto", {"auto", ".", ","});
   d.decimal = decimal == "auto" ? 0 : decimal[0];
   const std::string header = t.choice("header", "auto", {"auto", "present", "absent"});
-  d.header = header == "auto" ? HeaderMode::detect
-                              : header == "present" ? HeaderMode::present : HeaderMode::absent;
+  d.header = header == "auto"      ? HeaderMode::detect
+             : header == "present" ? HeaderMode::present
+                                   : HeaderMode::absent;
   const std::string comment = t.string("comment", "#");
   d.comment = comment.empty() ? 0 : singleChar(t, "comment", comment);
   if (d.comment == '"' || (d.delimiter != 0 && d.comment == d.delimiter))
     t.fail("comment", "the comment character must differ from the quote and the delimiter");
   if (d.delimiter == ',' && d.decimal == ',')
-    t.fail("decimal", "a decimal comma with a comma delimiter needs quoted numbers; set "
-                      "decimal = \"auto\" to detect it from quoted fields");
+    t.fail("decimal",
+           "a decimal comma with a comma delimiter needs quoted numbers; set "
+           "decimal = \"auto\" to detect it from quoted fields");
 }
 
 ColumnSelector readColumn(const ConfigTable& t, const char* name_key, const char* number_key,
@@ -241,10 +267,14 @@ ColumnSelector readColumn(const ConfigTable& t, const char* name_key, const char
 void readRepairs(const ConfigTable& t, RepairPolicy& r) {
   const auto repair = t.optionalTable("repair");
   if (!repair) return;
-  r.missing_value = missingValueRepairFromName(repair->choice("missing_value", "error", missingValueRepairNames()));
-  r.duplicate_time = duplicateTimeRepairFromName(repair->choice("duplicate_time", "error", duplicateTimeRepairNames()));
-  r.backward_time = backwardTimeRepairFromName(repair->choice("backward_time", "error", backwardTimeRepairNames()));
-  r.malformed_row = malformedRowRepairFromName(repair->choice("malformed_row", "error", malformedRowRepairNames()));
+  r.missing_value = missingValueRepairFromName(
+      repair->choice("missing_value", "error", missingValueRepairNames()));
+  r.duplicate_time = duplicateTimeRepairFromName(
+      repair->choice("duplicate_time", "error", duplicateTimeRepairNames()));
+  r.backward_time = backwardTimeRepairFromName(
+      repair->choice("backward_time", "error", backwardTimeRepairNames()));
+  r.malformed_row = malformedRowRepairFromName(
+      repair->choice("malformed_row", "error", malformedRowRepairNames()));
 }
 
 void checkUnitKey(const ConfigTable& t, const char* key, const std::string& symbol, bool time) {
@@ -260,20 +290,24 @@ void checkUnitKey(const ConfigTable& t, const char* key, const std::string& symb
 void readCalibration(const ConfigTable& t, LoadCellInfo& lc) {
   lc.has_calibration = t.contains("calibration_factor");
   lc.calibration_factor = t.number("calibration_factor", 1.0, Range::any());
-  if (lc.calibration_factor == 0) t.fail("calibration_factor", "the calibration factor cannot be 0");
+  if (lc.calibration_factor == 0)
+    t.fail("calibration_factor", "the calibration factor cannot be 0");
   lc.calibration_unit = t.string("calibration_unit", "");
   lc.calibration_offset = t.number("calibration_offset", 0.0, Range::any());
   if (!lc.calibration_unit.empty()) {
-    if (!lc.has_calibration) t.fail("calibration_unit", "calibration_unit without calibration_factor");
+    if (!lc.has_calibration)
+      t.fail("calibration_unit", "calibration_unit without calibration_factor");
     const auto slash = lc.calibration_unit.find('/');
     const auto out = findReadingUnit(lc.calibration_unit.substr(0, slash));
-    const auto in = slash == std::string::npos ? std::nullopt
-                                               : findReadingUnit(lc.calibration_unit.substr(slash + 1));
+    const auto in = slash == std::string::npos
+                        ? std::nullopt
+                        : findReadingUnit(lc.calibration_unit.substr(slash + 1));
     if (!out || !in || (out->quantity != Quantity::force && out->quantity != Quantity::mass) ||
         in->quantity == Quantity::time || in->quantity == Quantity::timestamp)
-      t.fail("calibration_unit", "expected OUTPUT/INPUT with a force or mass unit over a reading "
-                                 "unit, e.g. 'N/mV', 'kg/V', 'N/counts'; found '" +
-                                     lc.calibration_unit + "'");
+      t.fail("calibration_unit",
+             "expected OUTPUT/INPUT with a force or mass unit over a reading "
+             "unit, e.g. 'N/mV', 'kg/V', 'N/counts'; found '" +
+                 lc.calibration_unit + "'");
   }
   lc.gravity = t.number("gravity_m_s2", units::standard_gravity, Range::closed(9.7, 9.9));
 }
@@ -312,12 +346,14 @@ FileRefs readFiles(const ConfigTable& root) {
                                      std::sregex_iterator());
     rest = std::regex_replace(rest, conversion, "");
     if (count != 1 || rest.find('%') != std::string::npos)
-      t->fail("frames", "expected exactly one %d or %0Nd conversion and no other '%' "
-                        "(e.g. frames/frame_%05d.png)");
+      t->fail("frames",
+              "expected exactly one %d or %0Nd conversion and no other '%' "
+              "(e.g. frames/frame_%05d.png)");
   }
   if (!f.frames.empty() && !f.video.empty())
     t->fail("video", "give either files.frames or files.video, not both");
-  if (f.first_frame >= 0 && f.frames.empty()) t->fail("first_frame", "first_frame without files.frames");
+  if (f.first_frame >= 0 && f.frames.empty())
+    t->fail("first_frame", "first_frame without files.frames");
   return f;
 }
 
@@ -325,15 +361,20 @@ EventHints readEvents(const ConfigTable& root) {
   EventHints e;
   const auto t = root.optionalTable("events");
   if (!t) return e;
-  if (t->contains("gate_open_time_s")) e.gate_open_time = t->number("gate_open_time_s", Range::any());
+  if (t->contains("gate_open_time_s"))
+    e.gate_open_time = t->number("gate_open_time_s", Range::any());
   if (t->contains("gate_open_timestamp")) {
     e.gate_open_timestamp = t->string("gate_open_timestamp");
     if (!parseIso8601Ns(*e.gate_open_timestamp))
-      t->fail("gate_open_timestamp", "expected an ISO-8601 date-time such as 2026-03-01T12:00:00.250Z");
-    if (e.gate_open_time) t->fail("gate_open_timestamp", "give either gate_open_time_s or gate_open_timestamp");
+      t->fail("gate_open_timestamp",
+              "expected an ISO-8601 date-time such as 2026-03-01T12:00:00.250Z");
+    if (e.gate_open_time)
+      t->fail("gate_open_timestamp", "give either gate_open_time_s or gate_open_timestamp");
   }
-  if (t->contains("release_frame")) e.release_frame = t->integer("release_frame", Range::nonNegative());
-  if (t->contains("release_time_s")) e.release_time = t->number("release_time_s", Range::nonNegative());
+  if (t->contains("release_frame"))
+    e.release_frame = t->integer("release_frame", Range::nonNegative());
+  if (t->contains("release_time_s"))
+    e.release_time = t->number("release_time_s", Range::nonNegative());
   return e;
 }
 
@@ -348,7 +389,8 @@ AnalysisSettings readAnalysis(const ConfigTable& root) {
   if (t->contains("flow_fit_window")) {
     const auto w = t->numbers("flow_fit_window", Range::open(0, 1));
     if (w.size() != 2 || w[0] >= w[1])
-      t->fail("flow_fit_window", "expected [low, high] fractions of the discharged mass, 0 < low < high < 1");
+      t->fail("flow_fit_window",
+              "expected [low, high] fractions of the discharged mass, 0 < low < high < 1");
     a.flow_fit_low = w[0];
     a.flow_fit_high = w[1];
   }
@@ -367,7 +409,8 @@ void checkDate(const ConfigTable& t, const std::string& date) {
 
 void checkConsistency(const ConfigTable& root, const ExperimentManifest& m) {
   if (m.rig.type == RigType::hopper) {
-    if (!m.load_cell.present) root.fail("load_cell", "a hopper experiment needs a [load_cell] table");
+    if (!m.load_cell.present)
+      root.fail("load_cell", "a hopper experiment needs a [load_cell] table");
     if (m.files.load_cell_csv.empty())
       root.fail("files", "a hopper experiment needs files.load_cell_csv");
   }
@@ -382,10 +425,13 @@ void checkConsistency(const ConfigTable& root, const ExperimentManifest& m) {
 }  // namespace
 
 std::vector<std::string> rigTypeNames() {
-  return {"hopper", "slump_swing_arm", "slump_lift", "drop_test", "inclined_plane", "rotating_drum"};
+  return {"hopper",    "slump_swing_arm", "slump_lift",
+          "drop_test", "inclined_plane",  "rotating_drum"};
 }
 
-std::string rigTypeName(RigType type) { return rigTypeNames()[static_cast<size_t>(type)]; }
+std::string rigTypeName(RigType type) {
+  return rigTypeNames()[static_cast<size_t>(type)];
+}
 
 ExperimentManifest parseManifest(std::string_view text, const std::string& source) {
   if (text.size() > kMaxManifestBytes)

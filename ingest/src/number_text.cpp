@@ -16,7 +16,7 @@ std::string_view trimBlanks(std::string_view s) {
 namespace {
 
 bool isMissingToken(std::string_view s) {
-  static constexpr std::string_view tokens[] = {"nan", "NaN", "NAN", "-nan", "+nan", "NA",
+  static constexpr std::string_view tokens[] = {"nan", "NaN", "NAN",  "-nan", "+nan", "NA",
                                                 "N/A", "n/a", "null", "NULL", "-"};
   for (auto t : tokens)
     if (s == t) return true;

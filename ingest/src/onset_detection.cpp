@@ -93,8 +93,8 @@ Onset detectOnset(std::span<const double> values, double t0, double dt, size_t b
   size_t last_low = detected;
   while (last_low > search_from && d[last_low - 1] > 0) --last_low;
   const size_t lo = last_low > search_from + margin ? last_low - margin : search_from;
-  const size_t hi = std::min(n, detected + persistence +
-                                    static_cast<size_t>(std::max(settings.refine_after, 4)));
+  const size_t hi =
+      std::min(n, detected + persistence + static_cast<size_t>(std::max(settings.refine_after, 4)));
   const std::span<const double> window(d.data() + lo, hi - lo);
   const PrefixSums sums(window);
   // Onset candidate k (window index): samples before k at the baseline (0), from k on a line.

@@ -55,12 +55,18 @@ std::string_view trim(std::string_view s) {
 
 std::string quantityName(Quantity quantity) {
   switch (quantity) {
-    case Quantity::time: return "time";
-    case Quantity::timestamp: return "timestamp";
-    case Quantity::force: return "force";
-    case Quantity::mass: return "mass";
-    case Quantity::voltage: return "voltage";
-    case Quantity::counts: return "counts";
+    case Quantity::time:
+      return "time";
+    case Quantity::timestamp:
+      return "timestamp";
+    case Quantity::force:
+      return "force";
+    case Quantity::mass:
+      return "mass";
+    case Quantity::voltage:
+      return "voltage";
+    case Quantity::counts:
+      return "counts";
   }
   return "unknown";
 }

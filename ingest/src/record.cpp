@@ -36,11 +36,14 @@ void writeScalarObservable(hid_t parent, const ScalarObservable& o) {
 
 void writeEmbeddedFile(hid_t parent, const std::string& name, const std::string& path) {
   std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!file) GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}), std::string("cannot read: ") + std::strerror(errno));
+  if (!file)
+    GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}),
+                   std::string("cannot read: ") + std::strerror(errno));
   h5::ByteWriter writer(parent, name);
   std::vector<char> block(4 << 20);
   size_t n;
-  while ((n = std::fread(block.data(), 1, block.size(), file.get())) > 0) writer.append(block.data(), n);
+  while ((n = std::fread(block.data(), 1, block.size(), file.get())) > 0)
+    writer.append(block.data(), n);
   if (std::ferror(file.get())) GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}), "read error");
 }
 
@@ -72,18 +75,22 @@ void writeHeader(hid_t file, const ExperimentRecord& r) {
 
   h5::Id material = h5::createGroup(file, "material");
   h5::writeAttr(material, "name", m.material.name);
-  if (!m.material.material_file.empty()) h5::writeAttr(material, "material_file", m.material.material_file);
+  if (!m.material.material_file.empty())
+    h5::writeAttr(material, "material_file", m.material.material_file);
   h5::writeScalar(material, "moisture_wb_percent", m.material.moisture_wb * 100.0, "%");
-  if (m.material.top_size > 0) h5::writeScalar(material, "top_size_mm", m.material.top_size * 1e3, "mm");
+  if (m.material.top_size > 0)
+    h5::writeScalar(material, "top_size_mm", m.material.top_size * 1e3, "mm");
 
   if (m.camera.present) {
     h5::Id camera = h5::createGroup(file, "camera");
     h5::writeScalar(camera, "fps", m.camera.fps, "1/s");
     h5::writeScalar(camera, "width_px", m.camera.width_px, "px");
     h5::writeScalar(camera, "height_px", m.camera.height_px, "px");
-    if (m.camera.scale.m_per_px > 0) h5::writeScalar(camera, "mm_per_px", m.camera.scale.m_per_px * 1e3, "mm/px");
-    h5::writeAttr(camera, "scale_source", m.camera.scale.reference.empty() ? std::string("manifest")
-                                                                           : m.camera.scale.reference);
+    if (m.camera.scale.m_per_px > 0)
+      h5::writeScalar(camera, "mm_per_px", m.camera.scale.m_per_px * 1e3, "mm/px");
+    h5::writeAttr(
+        camera, "scale_source",
+        m.camera.scale.reference.empty() ? std::string("manifest") : m.camera.scale.reference);
     if (m.camera.has_roi) {
       const double roi[4] = {double(m.camera.roi_px[0]), double(m.camera.roi_px[1]),
                              double(m.camera.roi_px[2]), double(m.camera.roi_px[3])};
@@ -117,7 +124,8 @@ void writeLoadCell(hid_t file, const ExperimentRecord& r, const std::string& dir
     h5::writeAttr(set, "path", input.path);
   }
   h5::Id signals = h5::createGroup(file, "signals");
-  SeriesObservable force{"platform_force", lc.force, {{"origin", "logger clock"}, {"conversion", lc.conversion}}, {}};
+  SeriesObservable force{
+      "platform_force", lc.force, {{"origin", "logger clock"}, {"conversion", lc.conversion}}, {}};
   writeSeries(signals, force);
 }
 
@@ -130,16 +138,17 @@ void writeFrames(hid_t file, const ExperimentRecord& r, const std::string& dir) 
   h5::writeStrings(frames, "files", f.files);
   h5::writeStrings(frames, "sha256", f.sha256);
   if (f.pixels_embedded)
-    writeFramePixels(frames, "pixels", dir, f.files, r.manifest.camera.width_px, r.manifest.camera.height_px);
+    writeFramePixels(frames, "pixels", dir, f.files, r.manifest.camera.width_px,
+                     r.manifest.camera.height_px);
 }
 
 void writeProvenance(hid_t file, const ExperimentRecord& r) {
   h5::Id provenance = h5::createGroup(file, "provenance");
   h5::writeAttr(provenance, "graintwin_version", r.graintwin_version);
   h5::writeAttr(provenance, "created_utc", r.created_utc);
-  h5::writeAttr(provenance, "hdf5_version", std::to_string(H5_VERS_MAJOR) + "." +
-                                                std::to_string(H5_VERS_MINOR) + "." +
-                                                std::to_string(H5_VERS_RELEASE));
+  h5::writeAttr(provenance, "hdf5_version",
+                std::to_string(H5_VERS_MAJOR) + "." + std::to_string(H5_VERS_MINOR) + "." +
+                    std::to_string(H5_VERS_RELEASE));
   std::vector<std::string> role, path, sha;
   std::vector<std::int64_t> size, embedded;
   for (const auto& i : r.inputs) {
@@ -186,7 +195,9 @@ void writeRecord(const ExperimentRecord& r, const std::string& dir, const std::s
     if (r.load_cell.present) writeLoadCell(file, r, dir);
     if (r.frames.present) writeFrames(file, r, dir);
     h5::Id observables = h5::createGroup(file, "observables");
-    h5::writeAttr(observables, "layout", std::string("scalars: scalar dataset + 'unit'; time series: group with 1-D 'time' (s) and 'value'"));
+    h5::writeAttr(observables, "layout",
+                  std::string("scalars: scalar dataset + 'unit'; time series: group with 1-D "
+                              "'time' (s) and 'value'"));
     for (const auto& o : r.observables) writeScalarObservable(observables, o);
     for (const auto& s : r.series) writeSeries(observables, s);
     h5::Id derived = h5::createGroup(file, "derived");
@@ -197,7 +208,8 @@ void writeRecord(const ExperimentRecord& r, const std::string& dir, const std::s
     h5::Id quality = h5::createGroup(file, "quality");
     h5::writeStrings(quality, "repairs", r.load_cell.repairs);
     h5::writeStrings(quality, "warnings", r.warnings);
-    for (const auto& [kind, count] : r.load_cell.repair_counts) h5::writeAttr(quality, "repairs_" + kind, count);
+    for (const auto& [kind, count] : r.load_cell.repair_counts)
+      h5::writeAttr(quality, "repairs_" + kind, count);
     writeProvenance(file, r);
     quality.reset();
     events.reset();
@@ -225,7 +237,8 @@ SeriesObservable readSeries(hid_t parent, const std::string& key, const std::str
   return s;
 }
 
-ScalarObservable readScalarObservable(hid_t parent, const std::string& key, const std::string& where) {
+ScalarObservable readScalarObservable(hid_t parent, const std::string& key,
+                                      const std::string& where) {
   ScalarObservable o;
   o.key = key;
   o.value = h5::readScalar(parent, key, where);
@@ -233,7 +246,9 @@ ScalarObservable readScalarObservable(hid_t parent, const std::string& key, cons
   o.unit = h5::readStringAttr(set, "unit", where + "/" + key);
   const int count = H5Aget_num_attrs(set);
   for (int i = 0; i < count; ++i) {
-    h5::Id attr(H5Aopen_by_idx(set, ".", H5_INDEX_NAME, H5_ITER_INC, hsize_t(i), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+    h5::Id attr(
+        H5Aopen_by_idx(set, ".", H5_INDEX_NAME, H5_ITER_INC, hsize_t(i), H5P_DEFAULT, H5P_DEFAULT),
+        H5Aclose);
     char name[256] = {0};
     H5Aget_name(attr, sizeof name, name);
     h5::Id type(H5Aget_type(attr), H5Tclose);
@@ -246,10 +261,12 @@ h5::Id openRecord(const std::string& path) {
   h5::Id file = h5::openFile(path);
   const InputLocation at{path, 0, 0, "/schema"};
   if (!h5::hasAttr(file, "schema") || h5::readStringAttr(file, "schema", path) != kRecordSchema)
-    GT_INPUT_ERROR(at, std::string("not a graintwin experiment record (no root attribute schema = '") +
-                           kRecordSchema + "')");
+    GT_INPUT_ERROR(at,
+                   std::string("not a graintwin experiment record (no root attribute schema = '") +
+                       kRecordSchema + "')");
   if (!h5::hasAttr(file, "schema_version"))
-    GT_INPUT_ERROR((InputLocation{path, 0, 0, "/schema_version"}), "the record has no schema_version");
+    GT_INPUT_ERROR((InputLocation{path, 0, 0, "/schema_version"}),
+                   "the record has no schema_version");
   const long long version = h5::readIntAttr(file, "schema_version", path);
   if (version != kRecordSchemaVersion)
     GT_INPUT_ERROR((InputLocation{path, 0, 0, "/schema_version"}),
@@ -269,7 +286,8 @@ ExperimentRecord readRecord(const std::string& path) {
   r.created_utc = h5::readStringAttr(file, "created_utc", path);
   {
     h5::Id set(H5Dopen2(file, "manifest", H5P_DEFAULT), H5Dclose);
-    const std::string source = set.get() >= 0 ? h5::readStringAttr(set, "source", "/manifest") : path;
+    const std::string source =
+        set.get() >= 0 ? h5::readStringAttr(set, "source", "/manifest") : path;
     r.manifest = parseManifest(h5::readString(file, "manifest", ""), path + ":/manifest");
     r.manifest.source = source;
   }
@@ -319,20 +337,27 @@ ExperimentRecord readRecord(const std::string& path) {
   }
   h5::Id observables = h5::openGroup(file, "observables", path);
   for (const auto& key : h5::children(observables)) {
-    if (h5::isGroup(observables, key)) r.series.push_back(readSeries(observables, key, "/observables"));
-    else r.observables.push_back(readScalarObservable(observables, key, "/observables"));
+    if (h5::isGroup(observables, key))
+      r.series.push_back(readSeries(observables, key, "/observables"));
+    else
+      r.observables.push_back(readScalarObservable(observables, key, "/observables"));
   }
   h5::Id derived = h5::openGroup(file, "derived", path);
-  for (const auto& key : h5::children(derived)) r.derived.push_back(readSeries(derived, key, "/derived"));
+  for (const auto& key : h5::children(derived))
+    r.derived.push_back(readSeries(derived, key, "/derived"));
   h5::Id events = h5::openGroup(file, "events", path);
   const int count = H5Aget_num_attrs(events);
   for (int i = 0; i < count; ++i) {
-    h5::Id attr(H5Aopen_by_idx(events, ".", H5_INDEX_NAME, H5_ITER_INC, hsize_t(i), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+    h5::Id attr(H5Aopen_by_idx(events, ".", H5_INDEX_NAME, H5_ITER_INC, hsize_t(i), H5P_DEFAULT,
+                               H5P_DEFAULT),
+                H5Aclose);
     char name[256] = {0};
     H5Aget_name(attr, sizeof name, name);
     h5::Id type(H5Aget_type(attr), H5Tclose);
-    if (H5Tget_class(type) == H5T_STRING) r.event_notes[name] = h5::readStringAttr(events, name, "/events");
-    else r.events[name] = h5::readDoubleAttr(events, name, "/events");
+    if (H5Tget_class(type) == H5T_STRING)
+      r.event_notes[name] = h5::readStringAttr(events, name, "/events");
+    else
+      r.events[name] = h5::readDoubleAttr(events, name, "/events");
   }
   h5::Id quality = h5::openGroup(file, "quality", path);
   r.load_cell.repairs = h5::readStrings(quality, "repairs", "/quality");
@@ -345,9 +370,11 @@ ExperimentRecord readRecord(const std::string& path) {
   const auto embedded = h5::readInt64s(inputs, "embedded", "/provenance/inputs");
   if (in_path.size() != role.size() || sha.size() != role.size() || size.size() != role.size() ||
       embedded.size() != role.size())
-    GT_INPUT_ERROR((InputLocation{path, 0, 0, "/provenance/inputs"}), "the input lists differ in length");
+    GT_INPUT_ERROR((InputLocation{path, 0, 0, "/provenance/inputs"}),
+                   "the input lists differ in length");
   for (size_t i = 0; i < role.size(); ++i)
-    r.inputs.push_back({role[i], in_path[i], sha[i], static_cast<std::uint64_t>(size[i]), embedded[i] != 0});
+    r.inputs.push_back(
+        {role[i], in_path[i], sha[i], static_cast<std::uint64_t>(size[i]), embedded[i] != 0});
   return r;
 }
 
@@ -355,7 +382,8 @@ std::string readEmbeddedLoadCellFile(const std::string& path) {
   h5::Id file = openRecord(path);
   h5::Id raw = h5::openGroup(file, "raw/load_cell", path);
   if (!h5::exists(raw, "file_bytes"))
-    GT_INPUT_ERROR((InputLocation{path, 0, 0, "/raw/load_cell/file_bytes"}), "the load-cell file is not embedded");
+    GT_INPUT_ERROR((InputLocation{path, 0, 0, "/raw/load_cell/file_bytes"}),
+                   "the load-cell file is not embedded");
   return h5::readBytes(raw, "file_bytes", "/raw/load_cell");
 }
 
@@ -370,7 +398,8 @@ std::vector<std::uint8_t> readEmbeddedFrame(const std::string& path, size_t inde
 std::string describeRecord(const ExperimentRecord& r) {
   std::ostringstream s;
   const auto& m = r.manifest;
-  s << "graintwin experiment record, schema " << kRecordSchema << " version " << r.schema_version << "\n";
+  s << "graintwin experiment record, schema " << kRecordSchema << " version " << r.schema_version
+    << "\n";
   s << "experiment  " << m.id << "  date " << m.date;
   if (!m.operator_name.empty()) s << "  operator " << m.operator_name;
   s << "\n";
@@ -385,7 +414,8 @@ std::string describeRecord(const ExperimentRecord& r) {
   if (m.camera.present)
     s << "camera      " << number(m.camera.fps) << " fps, " << m.camera.width_px << " x "
       << m.camera.height_px << " px"
-      << (m.camera.scale.m_per_px > 0 ? ", " + number(m.camera.scale.m_per_px * 1e3) + " mm/px" : ", scale from " + m.camera.scale.reference)
+      << (m.camera.scale.m_per_px > 0 ? ", " + number(m.camera.scale.m_per_px * 1e3) + " mm/px"
+                                      : ", scale from " + m.camera.scale.reference)
       << "\n";
   s << "signals\n";
   if (r.load_cell.present) {
@@ -416,13 +446,14 @@ std::string describeRecord(const ExperimentRecord& r) {
       lo = std::min(lo, v);
       hi = std::max(hi, v);
     }
-    s << "  " << series.key << "  " << t.size() << " samples, t " << number(t.time.front()) << " .. "
-      << number(t.time.back()) << " s, " << number(double(t.size() - 1) / (t.time.back() - t.time.front()))
-      << " Hz, " << number(lo) << " .. " << number(hi) << " " << t.unit << "\n";
+    s << "  " << series.key << "  " << t.size() << " samples, t " << number(t.time.front())
+      << " .. " << number(t.time.back()) << " s, "
+      << number(double(t.size() - 1) / (t.time.back() - t.time.front())) << " Hz, " << number(lo)
+      << " .. " << number(hi) << " " << t.unit << "\n";
   }
   if (r.frames.present)
-    s << "  frames         " << r.frames.files.size() << (r.frames.video ? " video file" : " images")
-      << " (" << r.frames.pattern << ")"
+    s << "  frames         " << r.frames.files.size()
+      << (r.frames.video ? " video file" : " images") << " (" << r.frames.pattern << ")"
       << (r.frames.pixels_embedded ? ", pixels embedded" : ", referenced by SHA-256") << "\n";
   s << "events\n";
   for (const auto& [k, v] : r.events) s << "  " << k << " = " << number(v, 9) << "\n";

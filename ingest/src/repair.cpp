@@ -15,10 +15,18 @@ E fromName(const std::string& name, const std::vector<std::string>& names) {
 
 }  // namespace
 
-std::vector<std::string> missingValueRepairNames() { return {"error", "drop", "interpolate"}; }
-std::vector<std::string> duplicateTimeRepairNames() { return {"error", "drop", "average"}; }
-std::vector<std::string> backwardTimeRepairNames() { return {"error", "drop", "sort"}; }
-std::vector<std::string> malformedRowRepairNames() { return {"error", "drop"}; }
+std::vector<std::string> missingValueRepairNames() {
+  return {"error", "drop", "interpolate"};
+}
+std::vector<std::string> duplicateTimeRepairNames() {
+  return {"error", "drop", "average"};
+}
+std::vector<std::string> backwardTimeRepairNames() {
+  return {"error", "drop", "sort"};
+}
+std::vector<std::string> malformedRowRepairNames() {
+  return {"error", "drop"};
+}
 
 MissingValueRepair missingValueRepairFromName(const std::string& name) {
   return fromName<MissingValueRepair>(name, missingValueRepairNames());

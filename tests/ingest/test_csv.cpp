@@ -55,7 +55,8 @@ TEST_CASE("ISO-8601 timestamps convert to nanoseconds since 1970", "[csv][iso860
   CHECK(parseIso8601Ns("1970-01-01T00:00:00Z") == 0);
   // 2000-03-01 is day 11017 after the epoch (30 years, 7 leap days, Jan+Feb of a leap year).
   CHECK(daysFromCivil(2000, 3, 1) == 11017);
-  CHECK(parseIso8601Ns("2000-03-01T00:00:01.5Z") == (11017LL * 86400 + 1) * 1000000000LL + 500000000);
+  CHECK(parseIso8601Ns("2000-03-01T00:00:01.5Z") ==
+        (11017LL * 86400 + 1) * 1000000000LL + 500000000);
   CHECK(parseIso8601Ns("2000-03-01 01:00:00+01:00") == 11017LL * 86400 * 1000000000LL);
   CHECK(parseIso8601Ns("2000-03-01T00:00:00,000000001") == 11017LL * 86400 * 1000000000LL + 1);
   CHECK_FALSE(parseIso8601Ns("2001-02-29T00:00:00Z"));  // not a leap year
@@ -179,8 +180,7 @@ TEST_CASE("a row with a missing field names where the field is missing", "[csv][
 }
 
 TEST_CASE("line numbers count quoted newlines and comments", "[csv][errors]") {
-  const auto e = inputErrorOf(
-      [] { read("# c\n\"time\n(s)\",force (N)\n0,1\n\n# c\n1,x\n"); });
+  const auto e = inputErrorOf([] { read("# c\n\"time\n(s)\",force (N)\n0,1\n\n# c\n1,x\n"); });
   CHECK(e.location().line == 7);
 }
 
@@ -261,7 +261,7 @@ TEST_CASE("allowed repairs are made and listed", "[csv][repair]") {
       "2,nan\n"    // interpolated between 3 (t=1) and 7 (t=3) -> 5
       "0.5,100\n"  // backwards: dropped
       "3,7\n"
-      "4,x\n",     // malformed: dropped
+      "4,x\n",  // malformed: dropped
       options);
   REQUIRE(t.time.size() == 4);
   CHECK(t.time == std::vector<double>{0, 1, 2, 3});

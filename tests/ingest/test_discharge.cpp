@@ -16,16 +16,16 @@ namespace {
 constexpr double g = 9.80665;
 
 struct Hopper {
-  double flow = 0.25;       // kg/s
-  double mass = 2.0;        // kg
-  double drop = 0.2;        // m
-  double gate = 1.0;        // s
-  double rate = 1000;       // Hz
-  double duration = 12;     // s
-  double tare = 3.2;        // N
-  double noise = 0.05;      // N
-  double drift = 0;         // N/s
-  double spikes = 0;        // fraction of samples with a spike
+  double flow = 0.25;    // kg/s
+  double mass = 2.0;     // kg
+  double drop = 0.2;     // m
+  double gate = 1.0;     // s
+  double rate = 1000;    // Hz
+  double duration = 12;  // s
+  double tare = 3.2;     // N
+  double noise = 0.05;   // N
+  double drift = 0;      // N/s
+  double spikes = 0;     // fraction of samples with a spike
   double fallTime() const { return std::sqrt(2 * drop / g); }
   double force(double t) const {
     const double s = t - gate, tf = fallTime();
@@ -97,7 +97,7 @@ TEST_CASE("onset error below 2 samples at 20 dB SNR, with drift and spikes", "[o
     std::normal_distribution<double> noise(0, sigma);
     std::uniform_real_distribution<double> u(0, 1);
     const double onset = where(rng);
-    const double slope = trial % 2 ? 5.0 : 0.0;  // N/s after the step (a ramp, or flat)
+    const double slope = trial % 2 ? 5.0 : 0.0;        // N/s after the step (a ramp, or flat)
     const double drift = trial % 3 == 0 ? 0.2 : -0.1;  // N/s baseline drift
     std::vector<double> v(1000);
     for (size_t i = 0; i < v.size(); ++i) {
@@ -124,7 +124,8 @@ TEST_CASE("no onset is reported for noise alone", "[onset]") {
   CHECK_FALSE(detectOnset(v, 0.0, 1e-3, 500, 500).found);
 }
 
-TEST_CASE("a synthetic discharge gives arrival, mass, flow rate and discharge time", "[discharge]") {
+TEST_CASE("a synthetic discharge gives arrival, mass, flow rate and discharge time",
+          "[discharge]") {
   Hopper h;
   DischargeSettings settings;
   settings.gate_open_time = h.gate;
@@ -162,7 +163,8 @@ TEST_CASE("the flow rate stays within 1 % with drift and spikes", "[discharge]")
   }
 }
 
-TEST_CASE("without a gate time the origin is estimated and the arrival not claimed", "[discharge]") {
+TEST_CASE("without a gate time the origin is estimated and the arrival not claimed",
+          "[discharge]") {
   Hopper h;
   DischargeSettings settings;
   settings.drop_height = h.drop;

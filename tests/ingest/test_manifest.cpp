@@ -92,7 +92,8 @@ TEST_CASE("bad manifests name file, line and key", "[manifest][errors]") {
   CHECK(e.location().key == "rig.drop_height_mm");
   CHECK_THAT(e.detail(), Catch::Contains("required key is missing"));
 
-  e = manifestError(replaced(kHopper, "drop_height_mm = 200", "drop_height_mm = 200\ndrop_hieght_mm = 3"));
+  e = manifestError(
+      replaced(kHopper, "drop_height_mm = 200", "drop_height_mm = 200\ndrop_hieght_mm = 3"));
   CHECK(e.location().key == "rig.drop_hieght_mm");
   CHECK(e.location().line == 10);
   CHECK_THAT(e.detail(), Catch::Contains("unknown key"));
@@ -162,6 +163,7 @@ TEST_CASE("the camera keys vision reads are accepted and checked", "[manifest]")
   CHECK(*m.camera.base_row_px == 90);
   const auto e = manifestError(replaced(kHopper + camera, "base_row_px = 90", "base_row_px = 100"));
   CHECK(e.location().key == "camera.base_row_px");
-  const auto p = parseManifest(kHopper + "[camera]\nfps = 100\nresolution_px = [200, 100]\npx_per_mm = 4\n", "m.toml");
+  const auto p = parseManifest(
+      kHopper + "[camera]\nfps = 100\nresolution_px = [200, 100]\npx_per_mm = 4\n", "m.toml");
   CHECK(p.camera.scale.m_per_px == Approx(0.25e-3));
 }

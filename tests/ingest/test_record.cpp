@@ -187,7 +187,8 @@ TEST_CASE("round trip: raw values and files bit-identical, observables in place"
 TEST_CASE("the synthetic hopper example gives the physics it was made with", "[record][examples]") {
   const fs::path dir = freshDir("example");
   const std::string output = (dir / "hopper.h5").string();
-  const auto r = ingestExperiment(GRAINTWIN_SOURCE_DIR "/datasets/examples/hopper-synthetic", output);
+  const auto r =
+      ingestExperiment(GRAINTWIN_SOURCE_DIR "/datasets/examples/hopper-synthetic", output);
   const double tf = std::sqrt(2 * 0.2 / g);
   REQUIRE(r.observable("arrival_time_s"));
   CHECK(std::abs(r.observable("arrival_time_s")->value - tf) < 2e-3);
@@ -254,7 +255,8 @@ TEST_CASE("records of another schema or version are refused", "[record][errors]"
     H5Tset_size(type, H5T_VARIABLE);
     const hid_t a = H5Acreate2(file, "schema", type, space, H5P_DEFAULT, H5P_DEFAULT);
     H5Awrite(a, type, &schema);
-    const hid_t b = H5Acreate2(file, "schema_version", H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT);
+    const hid_t b =
+        H5Acreate2(file, "schema_version", H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT);
     H5Awrite(b, H5T_NATIVE_LLONG, &version);
     H5Aclose(a);
     H5Aclose(b);
@@ -299,7 +301,8 @@ TEST_CASE("bad experiment folders name what is missing", "[record][errors]") {
 TEST_CASE("the record reads in Python with h5py as documented", "[record][python]") {
   std::string python;
   for (const char* candidate : {"/usr/bin/python3", "python3"})
-    if (std::system((std::string(candidate) + " -c \"import h5py\" > /dev/null 2>&1").c_str()) == 0) {
+    if (std::system((std::string(candidate) + " -c \"import h5py\" > /dev/null 2>&1").c_str()) ==
+        0) {
       python = candidate;
       break;
     }
@@ -331,8 +334,9 @@ with h5py.File(sys.argv[1], "r") as f:
 )";
   writeText(dir / "read.py", script);
   const std::string out_file = (dir / "py.txt").string();
-  const int rc = std::system((python + " " + (dir / "read.py").string() + " " + output + " > " +
-                              out_file + " 2>&1").c_str());
+  const int rc = std::system(
+      (python + " " + (dir / "read.py").string() + " " + output + " > " + out_file + " 2>&1")
+          .c_str());
   const std::string printed = readText(out_file);
   INFO(printed);
   REQUIRE(rc == 0);
@@ -361,5 +365,51 @@ with h5py.File(sys.argv[1], "r") as f:
   const auto manifest_lines = std::count(manifest_text.begin(), manifest_text.end(), '\n');
   CHECK_THAT(printed, Catch::Contains("rig hopper 200.0") && Catch::Contains("(3, 24, 32, 3)") &&
                           Catch::Contains("manifest_lines " + std::to_string(manifest_lines)));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("ISO-8601 timestamps and a mass reading in g ingest end to end", "[record]") {
+  const fs::path dir = freshDir("iso");
+  std::string manifest = kManifest;
+  manifest.replace(manifest.find("reading_unit = \"mV\""),
+                   std::string("reading_unit = \"mV\"").size(), "");
+  for (const char* key :
+       {"calibration_factor = 20.0\n", "calibration_unit = \"N/mV\"\n",
+        "calibration_offset = 0.125\n", "[camera]\n", "fps = 250\n", "resolution_px = [32, 24]\n",
+        "mm_per_px = 0.5\n", "frames = \"frames/f_%03d.png\"\n"})
+    manifest.replace(manifest.find(key), std::string(key).size(), "");
+  manifest.replace(manifest.find("gate_open_time_s = 0.5"),
+                   std::string("gate_open_time_s = 0.5").size(),
+                   "gate_open_timestamp = \"2026-03-01T10:00:00.500+01:00\"");
+  writeText(dir / "manifest.toml", manifest);
+  // Mass in g at 1 kHz from 09:00:00 UTC; 0.3 kg/s from the arrival, 1.2 kg in all.
+  const double flow = 0.3, mass = 1.2, tf = std::sqrt(2 * 0.2 / g);
+  std::string csv = "Timestamp;Masse [g]\n";
+  std::vector<double> grams;
+  char line[96];
+  for (int i = 0; i < 6000; ++i) {
+    const double s = i * 1e-3 - 0.5;
+    double m = 0;
+    if (s >= tf) m = s < mass / flow + tf ? flow * s : mass;
+    grams.push_back(std::round(m * 1e6) / 1e3);  // 3 decimals of a gram
+    std::snprintf(line, sizeof line, "2026-03-01T09:00:%02d.%03dZ;%.3f\n", i / 1000, i % 1000,
+                  grams.back());
+    csv += line;
+  }
+  writeText(dir / "cell.csv", csv);
+  const std::string output = (dir / "iso.h5").string();
+  ingestExperiment(dir.string(), output);
+  const auto r = readRecord(output);
+  REQUIRE(r.load_cell.timestamp_ns.size() == 6000);
+  CHECK(r.load_cell.time_unit == "iso8601");
+  CHECK(r.load_cell.timestamp_ns[1234] - r.load_cell.timestamp_ns[0] == 1234000000LL);
+  CHECK(r.load_cell.reading_raw == grams);
+  CHECK(r.load_cell.reading_unit == "g");
+  // g -> N with the standard gravity of the manifest's default.
+  CHECK(r.load_cell.force.value[5000] == Approx(grams[5000] * 1e-3 * g));
+  CHECK(r.events.at("gate_open_time_s") == Approx(0.5).margin(1e-9));
+  REQUIRE(r.observable("arrival_time_s"));
+  CHECK(std::abs(r.observable("arrival_time_s")->value - tf) < 2e-3);
+  CHECK(r.observable("mass_flow_rate_kg_s")->value == Approx(flow).epsilon(0.01));
   fs::remove_all(dir);
 }

@@ -12,8 +12,8 @@
 namespace graintwin::ingest {
 
 struct ForceConversion {
-  double scale = 1;   // N per reading unit: force = scale * (reading - offset)
-  double offset = 0;  // reading unit, subtracted first
+  double scale = 1;         // N per reading unit: force = scale * (reading - offset)
+  double offset = 0;        // reading unit, subtracted first
   std::string description;  // e.g. "force_N = 9.80665 * 0.001 * (reading_g - 0)"
 };
 

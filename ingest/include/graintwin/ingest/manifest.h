@@ -17,7 +17,14 @@ namespace graintwin::ingest {
 
 inline constexpr int kManifestSchemaVersion = 1;
 
-enum class RigType { hopper, slump_swing_arm, slump_lift, drop_test, inclined_plane, rotating_drum };
+enum class RigType {
+  hopper,
+  slump_swing_arm,
+  slump_lift,
+  drop_test,
+  inclined_plane,
+  rotating_drum
+};
 std::vector<std::string> rigTypeNames();
 std::string rigTypeName(RigType type);
 
@@ -40,65 +47,65 @@ struct RigDescription {
   double hopper_inner_diameter = 0;  // m, of the vertical-walled hopper (0 if square)
   double hopper_inner_width = 0;     // m, side of a square hopper (0 if round)
   double opening_diameter = 0;       // m, centred opening in the flat base
-  double drop_height = 0;            // m, outlet to load platform (hopper) or drop height (drop test)
-  double fill_mass = 0;              // kg, mass filled into the hopper; 0 = not weighed
+  double drop_height = 0;  // m, outlet to load platform (hopper) or drop height (drop test)
+  double fill_mass = 0;    // kg, mass filled into the hopper; 0 = not weighed
   // Rotating drum
-  double drum_diameter = 0;  // m
-  double drum_depth = 0;     // m
-  double rotation_speed = 0; // rad/s
-  double fill_fraction = 0;  // -, of the drum volume
+  double drum_diameter = 0;   // m
+  double drum_depth = 0;      // m
+  double rotation_speed = 0;  // rad/s
+  double fill_fraction = 0;   // -, of the drum volume
   // Inclined plane
-  std::string surface;       // boundary material the particle rests on
+  std::string surface;  // boundary material the particle rests on
 
   std::vector<RigParameter> parameters;  // every dimension as given, in file order
 };
 
 struct MaterialInfo {
-  std::string name;               // e.g. "washed coal"
-  double moisture_wb = 0;         // -, wet-basis moisture fraction (manifest: percent)
-  double top_size = 0;            // m, largest particle size; 0 = not stated
-  std::string material_file;      // optional path of a material description (datasets/materials)
+  std::string name;           // e.g. "washed coal"
+  double moisture_wb = 0;     // -, wet-basis moisture fraction (manifest: percent)
+  double top_size = 0;        // m, largest particle size; 0 = not stated
+  std::string material_file;  // optional path of a material description (datasets/materials)
 };
 
 struct PixelScale {
   double m_per_px = 0;  // m per pixel; 0 = to be measured (by vision) from the reference below
   // What to measure it from when not given directly ([camera.scale_reference]):
-  std::string reference;         // "points", "aruco", "checkerboard" or "reference_width"
-  double reference_length = 0;   // m: points apart / marker side / object width
+  std::string reference;        // "points", "aruco", "checkerboard" or "reference_width"
+  double reference_length = 0;  // m: points apart / marker side / object width
   double reference_points_px[4] = {0, 0, 0, 0};  // px, x1 y1 x2 y2 ("points")
-  std::string aruco_dictionary;  // OpenCV dictionary name ("aruco"), default DICT_4X4_50
-  int inner_corners[2] = {0, 0}; // checkerboard inner corners (columns, rows)
-  double square_size = 0;        // m, checkerboard square side
-  int band_px[4] = {0, 0, 0, 0}; // px, x y width height of the band holding the reference width
-  std::string image;             // image to measure the reference in (relative to the folder)
+  std::string aruco_dictionary;   // OpenCV dictionary name ("aruco"), default DICT_4X4_50
+  int inner_corners[2] = {0, 0};  // checkerboard inner corners (columns, rows)
+  double square_size = 0;         // m, checkerboard square side
+  int band_px[4] = {0, 0, 0, 0};  // px, x y width height of the band holding the reference width
+  std::string image;              // image to measure the reference in (relative to the folder)
 };
 
 struct CameraIntrinsics {
   bool present = false;
-  double fx = 0, fy = 0;  // px, focal lengths
-  double cx = 0, cy = 0;  // px, principal point
+  double fx = 0, fy = 0;           // px, focal lengths
+  double cx = 0, cy = 0;           // px, principal point
   std::vector<double> distortion;  // -, OpenCV distortion coefficients
 };
 
 struct CameraInfo {
   bool present = false;
-  double fps = 0;            // frames per second
-  int width_px = 0;          // px, image width
-  int height_px = 0;         // px, image height
-  PixelScale scale;          // pixel scale or how to measure it
+  double fps = 0;     // frames per second
+  int width_px = 0;   // px, image width
+  int height_px = 0;  // px, image height
+  PixelScale scale;   // pixel scale or how to measure it
   bool has_roi = false;
-  int roi_px[4] = {0, 0, 0, 0};  // px, x y width height of the region of interest
-  std::optional<double> base_row_px;       // px, image row of the base (vision's hint)
+  int roi_px[4] = {0, 0, 0, 0};                    // px, x y width height of the region of interest
+  std::optional<double> base_row_px;               // px, image row of the base (vision's hint)
   std::optional<std::array<double, 2>> origin_px;  // px, image point of the world origin
-  CameraIntrinsics intrinsics;             // optional lens model
-  double exposure = 0;                     // s, exposure time; 0 = not stated
-  std::string model, serial, lens, notes;  // free text
+  CameraIntrinsics intrinsics;                     // optional lens model
+  double exposure = 0;                             // s, exposure time; 0 = not stated
+  std::string model, serial, lens, notes;          // free text
 };
 
 struct LoadCellInfo {
   bool present = false;
-  double sampling_rate = 0;       // Hz; 0 = from the logged times
-  LoadCellCsvOptions csv;         // dialect, columns, units, repairs
+  double sampling_rate = 0;  // Hz; 0 = from the logged times
+  LoadCellCsvOptions csv;    // dialect, columns, units, repairs
   bool has_calibration = false;
   double calibration_factor = 1;  // in calibration_unit (output per raw unit)
   std::string calibration_unit;   // "N/mV", "kg/V", "N/counts"; empty = a gain on N or kg readings
@@ -107,24 +114,24 @@ struct LoadCellInfo {
 };
 
 struct FileRefs {
-  std::string load_cell_csv;   // path relative to the experiment folder; empty = none
-  std::string frames;          // printf-style pattern "frames/f_%05d.png"; empty = none
-  int first_frame = -1;        // index of the first frame; -1 = 0 or 1, whichever exists
-  std::string video;           // video file; empty = none
+  std::string load_cell_csv;  // path relative to the experiment folder; empty = none
+  std::string frames;         // printf-style pattern "frames/f_%05d.png"; empty = none
+  int first_frame = -1;       // index of the first frame; -1 = 0 or 1, whichever exists
+  std::string video;          // video file; empty = none
 };
 
 struct EventHints {
-  std::optional<double> gate_open_time;       // s on the load-cell clock (numeric time columns)
+  std::optional<double> gate_open_time;  // s on the load-cell clock (numeric time columns)
   std::optional<std::string> gate_open_timestamp;  // ISO-8601, for timestamp time columns
-  std::optional<long long> release_frame;     // frame index at which the tube is released
-  std::optional<double> release_time;         // s on the camera clock
+  std::optional<long long> release_frame;          // frame index at which the tube is released
+  std::optional<double> release_time;              // s on the camera clock
 };
 
 struct AnalysisSettings {
-  OnsetSettings onset;        // arrival detection
-  double flow_fit_low = 0.2;  // -, fraction of the discharged mass where the flow fit starts
-  double flow_fit_high = 0.8; // -, where it ends
-  double settle_window = 0;   // s, tail for the final reading; 0 = last 10 % after arrival
+  OnsetSettings onset;         // arrival detection
+  double flow_fit_low = 0.2;   // -, fraction of the discharged mass where the flow fit starts
+  double flow_fit_high = 0.8;  // -, where it ends
+  double settle_window = 0;    // s, tail for the final reading; 0 = last 10 % after arrival
 };
 
 struct RecordOptions {
@@ -133,13 +140,13 @@ struct RecordOptions {
 };
 
 struct ExperimentManifest {
-  std::string source;        // manifest path as given
-  std::string text;          // the manifest verbatim
+  std::string source;  // manifest path as given
+  std::string text;    // the manifest verbatim
   int schema_version = kManifestSchemaVersion;
-  std::string id;            // experiment id
-  std::string date;          // ISO-8601 date (or date-time) of the test
-  std::string operator_name; // who ran it
-  std::string notes;         // free text
+  std::string id;             // experiment id
+  std::string date;           // ISO-8601 date (or date-time) of the test
+  std::string operator_name;  // who ran it
+  std::string notes;          // free text
   RigDescription rig;
   MaterialInfo material;
   CameraInfo camera;

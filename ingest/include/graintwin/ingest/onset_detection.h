@@ -12,22 +12,22 @@
 namespace graintwin::ingest {
 
 struct OnsetSettings {
-  int median_window = 5;          // samples, odd: running median that removes spikes
-  double threshold_sigma = 5.0;   // -, detection threshold in robust noise sigmas
-  int persistence = 5;            // samples the filtered signal must stay above the threshold
-  int refine_after = 40;          // samples after the detection used by the two-phase fit
+  int median_window = 5;         // samples, odd: running median that removes spikes
+  double threshold_sigma = 5.0;  // -, detection threshold in robust noise sigmas
+  int persistence = 5;           // samples the filtered signal must stay above the threshold
+  int refine_after = 40;         // samples after the detection used by the two-phase fit
 };
 
 struct Onset {
   bool found = false;
-  size_t index = 0;            // first sample at or after the onset
-  double time = 0;             // s, on the signal's time axis: midway between index-1 and index
-  double uncertainty = 0;      // s, one standard uncertainty of `time`
-  double noise_sigma = 0;      // signal unit, robust sigma of the raw baseline residuals
-  double threshold = 0;        // signal unit, above the baseline line
-  double baseline_level = 0;   // signal unit, baseline line at the onset
-  double baseline_drift = 0;   // signal unit per s, slope of the baseline line
-  size_t baseline_samples = 0; // samples used for the baseline
+  size_t index = 0;             // first sample at or after the onset
+  double time = 0;              // s, on the signal's time axis: midway between index-1 and index
+  double uncertainty = 0;       // s, one standard uncertainty of `time`
+  double noise_sigma = 0;       // signal unit, robust sigma of the raw baseline residuals
+  double threshold = 0;         // signal unit, above the baseline line
+  double baseline_level = 0;    // signal unit, baseline line at the onset
+  double baseline_drift = 0;    // signal unit per s, slope of the baseline line
+  size_t baseline_samples = 0;  // samples used for the baseline
 };
 
 // `values` sampled uniformly from `t0` with interval `dt`. The baseline is samples

@@ -22,9 +22,9 @@ enum class Quantity {
 std::string quantityName(Quantity quantity);
 
 struct ReadingUnit {
-  std::string symbol;     // canonical symbol as written in the record, e.g. "ms", "lbf", "mV"
+  std::string symbol;  // canonical symbol as written in the record, e.g. "ms", "lbf", "mV"
   Quantity quantity = Quantity::force;
-  double to_si = 1.0;     // SI value per unit: s, N, kg or V per unit; 1 for counts/timestamps
+  double to_si = 1.0;  // SI value per unit: s, N, kg or V per unit; 1 for counts/timestamps
 };
 
 // The unit named by `symbol` (case-sensitive for SI prefixes; "us", "µs" and "μs" are all

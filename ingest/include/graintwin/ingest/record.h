@@ -21,51 +21,51 @@ inline constexpr int kRecordSchemaVersion = 1;
 // A scalar observable: /observables/<key>, a scalar dataset with a "unit" attribute and
 // optional numeric attributes (uncertainty, fit window ...).
 struct ScalarObservable {
-  std::string key;    // observables.md key, e.g. "arrival_time_s"
-  double value = 0;   // in the unit the key names
-  std::string unit;   // "s", "kg", "kg/s", "deg", "mm", "-"
+  std::string key;                           // observables.md key, e.g. "arrival_time_s"
+  double value = 0;                          // in the unit the key names
+  std::string unit;                          // "s", "kg", "kg/s", "deg", "mm", "-"
   std::map<std::string, double> attributes;  // e.g. {"uncertainty": 0.0005}
 };
 
 // A time series observable or signal: a group with 1-D datasets "time" and "value".
 struct SeriesObservable {
-  std::string key;         // e.g. "force_time"
-  TimeSeries series;       // time in s, value in series.unit
-  std::map<std::string, std::string> text_attributes;   // e.g. {"origin": "gate opening"}
-  std::map<std::string, double> number_attributes;      // e.g. {"sample_interval_s": 0.001}
+  std::string key;                                     // e.g. "force_time"
+  TimeSeries series;                                   // time in s, value in series.unit
+  std::map<std::string, std::string> text_attributes;  // e.g. {"origin": "gate opening"}
+  std::map<std::string, double> number_attributes;     // e.g. {"sample_interval_s": 0.001}
 };
 
 struct InputFileRecord {
-  std::string role;       // "manifest", "load_cell_csv", "frame", "video"
-  std::string path;       // as found, relative to the experiment folder
-  std::string sha256;     // hex digest of the bytes
-  std::uint64_t size = 0; // bytes
-  bool embedded = false;  // bytes stored in the record
+  std::string role;        // "manifest", "load_cell_csv", "frame", "video"
+  std::string path;        // as found, relative to the experiment folder
+  std::string sha256;      // hex digest of the bytes
+  std::uint64_t size = 0;  // bytes
+  bool embedded = false;   // bytes stored in the record
 };
 
 struct LoadCellRecord {
   bool present = false;
-  std::string file;                 // CSV path relative to the experiment folder
-  std::string delimiter, decimal;   // as used ("," ";" "tab"; "." ",")
+  std::string file;                // CSV path relative to the experiment folder
+  std::string delimiter, decimal;  // as used ("," ";" "tab"; "." ",")
   bool has_header = false;
-  std::vector<std::string> header;  // header cells as written
-  std::string time_column, reading_column;  // header cells (or "column N")
-  std::string time_unit, reading_unit;      // unit symbols as given
-  std::vector<double> time_raw;             // as written, time_unit; empty for timestamps
-  std::vector<std::int64_t> timestamp_ns;   // ns since 1970 UTC (timestamp columns)
-  std::vector<double> reading_raw;          // as written, reading_unit
-  TimeSeries force;                         // converted: s on the logger's clock, N
-  std::string conversion;                   // the formula used
-  std::vector<std::string> repairs;         // one line per repair (see RepairLog::describe)
+  std::vector<std::string> header;              // header cells as written
+  std::string time_column, reading_column;      // header cells (or "column N")
+  std::string time_unit, reading_unit;          // unit symbols as given
+  std::vector<double> time_raw;                 // as written, time_unit; empty for timestamps
+  std::vector<std::int64_t> timestamp_ns;       // ns since 1970 UTC (timestamp columns)
+  std::vector<double> reading_raw;              // as written, reading_unit
+  TimeSeries force;                             // converted: s on the logger's clock, N
+  std::string conversion;                       // the formula used
+  std::vector<std::string> repairs;             // one line per repair (see RepairLog::describe)
   std::map<std::string, double> repair_counts;  // per kind
 };
 
 struct FramesRecord {
   bool present = false;
-  std::string pattern;                   // files.frames or the video path
+  std::string pattern;  // files.frames or the video path
   bool video = false;
-  std::vector<std::string> files;        // relative paths
-  std::vector<std::string> sha256;       // per file
+  std::vector<std::string> files;   // relative paths
+  std::vector<std::string> sha256;  // per file
   bool pixels_embedded = false;
   std::vector<std::uint64_t> pixel_shape;  // frames, height, width, channels
 };
@@ -79,9 +79,9 @@ struct ExperimentRecord {
   LoadCellRecord load_cell;
   FramesRecord frames;
   std::vector<ScalarObservable> observables;
-  std::vector<SeriesObservable> series;      // under /observables (force_time, ...)
-  std::vector<SeriesObservable> derived;     // under /derived (discharged mass against time)
-  std::map<std::string, double> events;      // /events attributes, s
+  std::vector<SeriesObservable> series;            // under /observables (force_time, ...)
+  std::vector<SeriesObservable> derived;           // under /derived (discharged mass against time)
+  std::map<std::string, double> events;            // /events attributes, s
   std::map<std::string, std::string> event_notes;  // /events text attributes (sources)
   std::vector<std::string> warnings;
   std::vector<InputFileRecord> inputs;
