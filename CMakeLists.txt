@@ -25,6 +25,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_compile_definitions(GRAINTWIN_VERSION="${PROJECT_VERSION}")
 

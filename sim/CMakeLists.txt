@@ -7,7 +7,9 @@ add_library(graintwin_sim
   src/simulation.cpp
   src/validation.cpp
   src/scene_config.cpp
+  src/clump.cpp
+  src/clump_dynamics.cpp
 )
 add_library(graintwin::sim ALIAS graintwin_sim)
 target_include_directories(graintwin_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(graintwin_sim PUBLIC graintwin::core PRIVATE OpenMP::OpenMP_CXX)
+target_link_libraries(graintwin_sim PUBLIC graintwin::core PRIVATE OpenMP::OpenMP_CXX Eigen3::Eigen)

@@ -84,7 +84,9 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
   std::vector<std::int32_t> old_wall_offsets = std::move(wall_offsets),
                             old_wall_index = std::move(wall_index);
   std::vector<Vec3> old_wall_shear = std::move(wall_shear), old_wall_rolling = std::move(wall_rolling);
-  const bool have_old = old_offsets.size() == static_cast<size_t>(n) + 1;
+  // Particles appended since the last build (insertion) have no old index and no history.
+  const auto n_old = static_cast<std::int32_t>(old_offsets.empty() ? 0 : old_offsets.size() - 1);
+  const bool have_old = n_old > 0;
 
   std::vector<std::int32_t> old_of(n);
   if (reorder) {
@@ -109,6 +111,7 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
     const int cy = grid.coord(xi.y, grid.origin.y, grid.ny);
     const int cz = grid.coord(xi.z, grid.origin.z, grid.nz);
     const bool frozen_i = p.inv_mass[i] == 0;
+    const std::int32_t body_i = p.body[i];
     for (int dz = -1; dz <= 1; ++dz) {
       const int z = cz + dz;
       if (z < 0 || z >= grid.nz) continue;
@@ -122,6 +125,7 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
           for (std::int32_t m = cell_start_[c]; m < cell_start_[c + 1]; ++m) {
             const std::int32_t j = members[m];
             if (j <= i || (frozen_i && p.inv_mass[j] == 0)) continue;
+            if (body_i >= 0 && p.body[j] == body_i) continue;  // members of one clump
             const double cut = p.radius[i] + p.radius[j] + skin;
             if (norm2(p.position[j] - xi) < cut * cut) visit(j);
           }
@@ -155,6 +159,7 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
     if (!have_old) continue;
     for (std::int32_t t = offsets[i]; t < offsets[i + 1]; ++t) {
       const std::int32_t oi = old_of[i], oj = old_of[neighbor[t]];
+      if (oi >= n_old || oj >= n_old) continue;
       const std::int32_t a = std::min(oi, oj), b = std::max(oi, oj);
       const std::int32_t old = findSlot(old_offsets, old_neighbor, a, b);
       if (old < 0) continue;
@@ -196,7 +201,8 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
   wall_force.assign(wslots, Vec3{});
   wall_torque.assign(wslots, Vec3{});
   wall_bridge.assign(layout.bridges ? wslots : 0, 0);
-  const bool have_old_walls = old_wall_offsets.size() == static_cast<size_t>(n) + 1;
+  const auto n_old_walls =
+      static_cast<std::int32_t>(old_wall_offsets.empty() ? 0 : old_wall_offsets.size() - 1);
 #pragma omp parallel for num_threads(threads) schedule(static) if (n >= 512)
   for (std::int32_t i = 0; i < n; ++i) {
     if (p.inv_mass[i] == 0) continue;
@@ -206,7 +212,7 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
     for (std::int32_t w = 0; w < nw; ++w) {
       if (!wallDistance(walls[w].def, p.position[i], p.radius[i] + skin, nrm, d)) continue;
       wall_index[s] = w;
-      if (have_old_walls) {
+      if (old_of[i] < n_old_walls) {
         const std::int32_t oi = old_of[i];
         for (std::int32_t t = old_wall_offsets[oi]; t < old_wall_offsets[oi + 1]; ++t) {
           if (old_wall_index[t] != w) continue;

@@ -20,8 +20,9 @@ void permuteArray(std::vector<T>& a, const std::vector<std::int32_t>& new_to_old
 
 void ParticleArrays::resize(size_t n) {
   for (auto* v : {&position, &velocity, &omega, &velocity_half, &omega_half, &force, &torque,
-                  &reference_position})
+                  &reference_position, &body_offset})
     v->resize(n);
+  body.resize(n, -1);
   for (auto* v : {&radius, &inv_mass, &inv_inertia, &mass, &inv_rolling_inertia, &spin_resistance})
     v->resize(n);
   material.resize(n);
@@ -31,8 +32,9 @@ void ParticleArrays::resize(size_t n) {
 void ParticleArrays::permute(const std::vector<std::int32_t>& new_to_old) {
   std::vector<Vec3> scratch3;
   for (auto* v : {&position, &velocity, &omega, &velocity_half, &omega_half, &force, &torque,
-                  &reference_position})
+                  &reference_position, &body_offset})
     permuteArray(*v, new_to_old, scratch3);
+  permuteArray(body, new_to_old);
   std::vector<double> scratch1;
   for (auto* v : {&radius, &inv_mass, &inv_inertia, &mass, &inv_rolling_inertia, &spin_resistance})
     permuteArray(*v, new_to_old, scratch1);
@@ -60,6 +62,20 @@ void ParticleArrays::add(std::int64_t new_id, const Vec3& x, const Vec3& v, cons
   inv_rolling_inertia.push_back(frozen ? 0.0 : 1.0 / (inertia + m * r * r));
   material.push_back(mat);
   id.push_back(new_id);
+  body.push_back(-1);
+  body_offset.push_back({});
+}
+
+void ParticleArrays::addMember(std::int64_t new_id, const Vec3& x, double r, double mass_share,
+                               double rolling_inertia, std::int32_t mat, std::int32_t b,
+                               const Vec3& offset) {
+  add(new_id, x, {}, {}, r, 1.0, mat, false);
+  mass.back() = mass_share;
+  inv_mass.back() = 1.0 / mass_share;
+  inv_inertia.back() = 0;  // the body integrates the rotation
+  inv_rolling_inertia.back() = 1.0 / rolling_inertia;
+  body.back() = b;
+  body_offset.back() = offset;
 }
 
 }  // namespace graintwin::sim

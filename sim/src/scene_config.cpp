@@ -84,6 +84,16 @@ SizeDistributionDef readSizeDistribution(const ConfigTable& t) {
   return d;
 }
 
+ClumpShapeDef readClumpShape(const ConfigTable& t) {
+  ClumpShapeDef shape;
+  shape.name = t.string("name");
+  shape.scale = t.number("scale", 1.0, Range::positive());
+  for (const auto& m : t.tables("sphere"))
+    shape.members.push_back({m.vec3("center_m", kAnyVector), m.number("radius_m", Range::positive())});
+  if (shape.members.empty()) t.fail("sphere", "a clump shape needs at least one [[shape.sphere]]");
+  return shape;
+}
+
 WallDef readWall(const ConfigTable& t) {
   WallDef w;
   w.name = t.string("name");
@@ -138,6 +148,7 @@ SimulationDef readSimulationDef(const ConfigTable& root) {
 
   for (const auto& t : root.tables("material")) d.materials.push_back(readMaterial(t));
   for (const auto& t : root.tables("interaction")) d.interactions.push_back(readInteraction(t));
+  for (const auto& t : root.tables("shape")) d.shapes.push_back(readClumpShape(t));
   for (const auto& t : root.tables("sphere")) {
     SphereDef sp;
     sp.material = t.string("material");
@@ -151,6 +162,7 @@ SimulationDef readSimulationDef(const ConfigTable& root) {
   for (const auto& t : root.tables("fill")) {
     LatticeFillDef f;
     f.material = t.string("material");
+    f.shape = t.string("shape", "");
     f.count = static_cast<size_t>(t.integer("count", Range::closed(1, 1e9)));
     f.size = readSizeDistribution(t.table("size"));
     f.region_min = t.vec3("region_min_m", kAnyVector);

@@ -66,10 +66,26 @@ Simulation::Simulation(SimulationDef def) : def_(std::move(def)) {
   for (double r : particles_.radius) max_radius = std::max(max_radius, r);
   skin_ = def_.skin > 0 ? def_.skin : 0.2 * max_radius;
   wall_reach_ = norm(def_.domain_max - def_.domain_min);
-  if (particles_.size() > 0)
+  if (particles_.size() > 0) {
     neighbors_.build(particles_, walls_, skin_ + interaction_range_, layout_, true, threads_);
+    rebuildMemberLists();
+  }
   computeForces();
   recordWalls();
+}
+
+void Simulation::particlesChanged() {
+  rebuildMemberLists();
+  double max_radius = 0;
+  for (double r : particles_.radius) max_radius = std::max(max_radius, r);
+  if (def_.skin <= 0) skin_ = std::max(skin_, 0.2 * max_radius);
+  if (particles_.size() > 0) {
+    neighbors_.build(particles_, walls_, skin_ + interaction_range_, layout_, true, threads_);
+    rebuildMemberLists();
+  }
+  max_displacement_ = 0;
+  wall_displacement_ = 0;
+  computeForces();
 }
 
 void Simulation::setThreads(int threads) {
@@ -80,6 +96,7 @@ void Simulation::placeParticles() {
   std::map<std::string, std::int32_t> material_index;
   for (size_t m = 0; m < def_.materials.size(); ++m)
     material_index[def_.materials[m].name] = static_cast<std::int32_t>(m);
+  for (const auto& shape : def_.shapes) shape_properties_.push_back(computeShapeProperties(shape));
   std::int64_t next_id = 0;
   for (const auto& s : def_.spheres) {
     const std::int32_t m = material_index.at(s.material);
@@ -91,7 +108,14 @@ void Simulation::placeParticles() {
     const LatticeFillDef& fill = def_.fills[f];
     const std::int32_t m = material_index.at(fill.material);
     const std::vector<double> radii = sampleRadii(fill.size, fill.count, random);
-    const double pitch = fill.spacing_factor * 2 * maxRadius(fill.size);
+    std::int32_t shape = -1;
+    for (size_t k = 0; k < def_.shapes.size(); ++k)
+      if (def_.shapes[k].name == fill.shape) shape = static_cast<std::int32_t>(k);
+    // The lattice pitch leaves room for the largest particle in any orientation.
+    const double largest = shape < 0 ? maxRadius(fill.size)
+                                     : maxRadius(fill.size) / shape_properties_[shape].equivalent_radius *
+                                           shape_properties_[shape].bounding_radius;
+    const double pitch = fill.spacing_factor * 2 * largest;
     const Vec3 extent = fill.region_max - fill.region_min;
     const long nx = static_cast<long>(std::floor(extent.x / pitch));
     const long ny = static_cast<long>(std::floor(extent.y / pitch));
@@ -105,15 +129,23 @@ void Simulation::placeParticles() {
     for (size_t k = 0; k < fill.count; ++k) {
       const long ix = static_cast<long>(k) % nx, iy = (static_cast<long>(k) / nx) % ny,
                  iz = static_cast<long>(k) / (nx * ny);
-      const double r = radii[k];
+      const double r = shape < 0 ? radii[k]
+                                 : radii[k] / shape_properties_[shape].equivalent_radius *
+                                       shape_properties_[shape].bounding_radius;
       const double play = 0.5 * (pitch - 2 * r);  // room to jitter without overlap
       Vec3 x = fill.region_min + Vec3{(ix + 0.5) * pitch, (iy + 0.5) * pitch, (iz + 0.5) * pitch};
       x += Vec3{random.uniform(-play, play), random.uniform(-play, play), random.uniform(-play, play)};
       const double j = fill.velocity_jitter;
       const Vec3 v = fill.velocity + Vec3{random.uniform(-j, j), random.uniform(-j, j), random.uniform(-j, j)};
-      particles_.add(next_id++, x, v, {}, r, def_.materials[m].density, m, false);
+      if (shape < 0) {
+        particles_.add(next_id++, x, v, {}, r, def_.materials[m].density, m, false);
+      } else {
+        const double factor = radii[k] / shape_properties_[shape].equivalent_radius;
+        addClump(shape, factor, m, x, randomOrientation(random), v, {}, next_id);
+      }
     }
   }
+  rebuildMemberLists();
 }
 
 void Simulation::resolveCoefficients() {
@@ -148,8 +180,8 @@ void Simulation::resolveCoefficients() {
   pair_coefficients_.assign(nm * nm, InteractionCoefficients{});
   for (size_t a = 0; a < nm; ++a)
     for (size_t b = 0; b < nm; ++b) {
-      if (!used[a] || !used[b]) continue;
       const InteractionDef* i = find(def_.materials[a].name, def_.materials[b].name);
+      if (!i && (!used[a] || !used[b])) continue;  // never needed by the particles present
       if (!i)
         GT_INPUT_ERROR((InputLocation{"", 0, 0, "interaction"}),
                        "no [[interaction]] between '" + def_.materials[a].name + "' and '" +
@@ -161,8 +193,8 @@ void Simulation::resolveCoefficients() {
     const auto wm = std::find_if(def_.materials.begin(), def_.materials.end(),
                                  [&](const MaterialDef& m) { return m.name == def_.walls[w].material; });
     for (size_t a = 0; a < nm; ++a) {
-      if (!used[a]) continue;
       const InteractionDef* i = find(def_.materials[a].name, wm->name);
+      if (!i && !used[a]) continue;
       if (!i)
         GT_INPUT_ERROR((InputLocation{"", 0, 0, "interaction"}),
                        "no [[interaction]] between '" + def_.materials[a].name + "' and '" + wm->name +
@@ -196,6 +228,7 @@ inline double bridgeVolume(const InteractionCoefficients& c, double r_i, double 
 void Simulation::computeForces() {
   withContactModel(def_.rolling_model, def_.cohesion_model,
                    [this]<class Evaluator>() { computeForcesWith<Evaluator>(); });
+  if (bodies_.size() > 0) gatherBodyForces();
 }
 
 template <class Evaluator>
@@ -218,7 +251,7 @@ void Simulation::computeForcesWith() {
     const Vec3 xi = p.position[i], vi = p.velocity[i], wi = p.omega[i];
     const double ri = p.radius[i], inv_mi = p.inv_mass[i];
     const std::int32_t mi = p.material[i];
-    Vec3 f = p.mass[i] * g;
+    Vec3 f = p.body[i] < 0 ? p.mass[i] * g : Vec3{};  // a clump's weight acts at its COM
     Vec3 t;
     double spin = 0;
     for (std::int32_t s = nl.offsets[i], end = nl.offsets[i + 1]; s < end; ++s) {
@@ -375,7 +408,7 @@ void Simulation::drift() {
     reduction(min : bad) if (n >= kMinParallel)
   for (std::int32_t i = 0; i < n; ++i) {
     const double inv_m = p.inv_mass[i];
-    if (inv_m == 0) continue;
+    if (inv_m == 0 || p.body[i] >= 0) continue;  // frozen, or moved by its clump
     const Vec3 a = p.force[i] * inv_m;
     const Vec3 alpha = p.torque[i] * p.inv_inertia[i];
     const double inv_i = p.inv_inertia[i], spin = p.spin_resistance[i];
@@ -394,6 +427,7 @@ void Simulation::drift() {
     const bool finite = std::isfinite(x.x + x.y + x.z + vh.x + vh.y + vh.z + wh.x + wh.y + wh.z);
     if (!finite || !inside(x, lo, hi) || norm2(vh) > vmax2) bad = std::min(bad, i);
   }
+  if (bodies_.size() > 0) max_disp2 = std::max(max_disp2, driftBodies(bad));
   max_displacement_ = std::sqrt(max_disp2);
   if (bad != std::numeric_limits<std::int32_t>::max()) {
     const Vec3& x = p.position[bad];
@@ -432,17 +466,19 @@ void Simulation::finalKick() {
 #pragma omp parallel for num_threads(threads_) schedule(static) if (n >= kMinParallel)
   for (std::int32_t i = 0; i < n; ++i) {
     const double inv_m = p.inv_mass[i];
-    if (inv_m == 0) continue;
+    if (inv_m == 0 || p.body[i] >= 0) continue;
     p.velocity[i] = p.velocity_half[i] + (half * inv_m) * p.force[i];
     Vec3 w = p.omega_half[i] + (half * p.inv_inertia[i]) * p.torque[i];
     applyRollingResistance(w, p.spin_resistance[i], p.inv_inertia[i], half);
     p.omega[i] = w;
   }
+  if (bodies_.size() > 0) kickBodies();
 }
 
 void Simulation::rebuildIfNeeded() {
   if (2 * max_displacement_ < skin_ && max_displacement_ + wall_displacement_ < skin_) return;
   neighbors_.build(particles_, walls_, skin_ + interaction_range_, layout_, true, threads_);
+  rebuildMemberLists();
   max_displacement_ = 0;
   wall_displacement_ = 0;
 }
@@ -542,9 +578,12 @@ double Simulation::kineticEnergy() const {
   const ParticleArrays& p = particles_;
   double e = 0;
   for (size_t i = 0; i < p.size(); ++i) {
-    if (p.inv_mass[i] == 0) continue;
+    if (p.inv_mass[i] == 0 || p.body[i] >= 0) continue;
     e += 0.5 * p.mass[i] * norm2(p.velocity[i]) + 0.5 * norm2(p.omega[i]) / p.inv_inertia[i];
   }
+  const ClumpBodies& b = bodies_;
+  for (size_t k = 0; k < b.size(); ++k)
+    e += 0.5 * b.mass[k] * norm2(b.velocity[k]) + 0.5 * dot(b.omega[k], b.angular_momentum[k]);
   return e;
 }
 
@@ -572,6 +611,8 @@ StateHash Simulation::stateHash() const {
   h.addBytes(s.position.data(), s.position.size() * sizeof(Vec3));
   h.addBytes(s.velocity.data(), s.velocity.size() * sizeof(Vec3));
   h.addBytes(s.omega.data(), s.omega.size() * sizeof(Vec3));
+  h.addBytes(bodies_.orientation.data(), bodies_.orientation.size() * sizeof(Quaternion));
+  h.addBytes(bodies_.angular_momentum.data(), bodies_.angular_momentum.size() * sizeof(Vec3));
   return h;
 }
 

@@ -79,6 +79,17 @@ void validate(const SimulationDef& def) {
       refuse(key + ".bridge_volume_m3",
              "the capillary model needs a bridge volume (bridge_volume_m3) or a moisture content (moisture_content_wb)");
   }
+  names.clear();
+  for (size_t k = 0; k < def.shapes.size(); ++k) {
+    const auto& sh = def.shapes[k];
+    const std::string key = "shape[" + std::to_string(k) + "]";
+    if (sh.name.empty()) refuse(key + ".name", "a clump shape needs a name");
+    if (!names.insert(sh.name).second) refuse(key + ".name", "duplicate shape '" + sh.name + "'");
+    requireRange(key + ".scale", sh.scale, Range::positive());
+    if (sh.members.empty()) refuse(key + ".sphere", "a clump shape needs at least one [[shape.sphere]]");
+    for (size_t m = 0; m < sh.members.size(); ++m)
+      requireRange(key + ".sphere[" + std::to_string(m) + "].radius_m", sh.members[m].radius, Range::positive());
+  }
   for (size_t k = 0; k < def.spheres.size(); ++k) {
     const auto& s = def.spheres[k];
     const std::string key = "sphere[" + std::to_string(k) + "]";
@@ -89,6 +100,9 @@ void validate(const SimulationDef& def) {
     const auto& f = def.fills[k];
     const std::string key = "fill[" + std::to_string(k) + "]";
     requireMaterial(def, key + ".material", f.material);
+    if (!f.shape.empty() && std::none_of(def.shapes.begin(), def.shapes.end(),
+                                         [&](const ClumpShapeDef& s) { return s.name == f.shape; }))
+      refuse(key + ".shape", "unknown clump shape '" + f.shape + "'");
     requireRange(key + ".count", static_cast<double>(f.count), Range::positive());
     requireRange(key + ".spacing_factor", f.spacing_factor, Range::closed(1, 100));
     requireRange(key + ".velocity_jitter_m_s", f.velocity_jitter, Range::nonNegative());

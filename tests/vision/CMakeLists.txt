@@ -10,6 +10,7 @@ graintwin_add_test(test_vision
     test_hopper.cpp
     test_drum.cpp
     test_video.cpp
+    test_example_dataset.cpp
   LIBS graintwin::vision)
 
 # The `graintwin vision` sub-commands, tested through CLI11 without the rest of the app (which

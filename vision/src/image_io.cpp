@@ -74,7 +74,9 @@ void writeImageAtomically(const std::string& path, const cv::Mat& image) {
   std::vector<unsigned char> buffer;
   bool ok = false;
   try {
-    ok = cv::imencode(ext, image, buffer);
+    std::vector<int> params;
+    if (ext == ".png" || ext == ".PNG") params = {cv::IMWRITE_PNG_COMPRESSION, 6};
+    ok = cv::imencode(ext, image, buffer, params);
   } catch (const cv::Exception& e) {
     throw Error("cannot encode image as " + ext + ": " + e.what(), GT_CODE_LOCATION);
   }

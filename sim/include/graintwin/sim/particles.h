@@ -23,7 +23,9 @@ struct ParticleArrays {
   std::vector<double> inv_mass;        // 1/kg, 0 for frozen particles
   std::vector<double> inv_inertia;     // 1/(kg m^2), 0 for frozen particles
   std::vector<std::int32_t> material;  // index into the simulation's materials
+  std::vector<std::int32_t> body;      // clump body index, -1 for a free sphere
   // Cold.
+  std::vector<Vec3> body_offset;       // m, member centre from the body's COM, principal frame
   std::vector<double> mass;            // kg (also for frozen particles)
   std::vector<double> inv_rolling_inertia;  // 1/(kg m^2): 1/(I + m r^2), EPSD, 0 if frozen
   std::vector<std::int64_t> id;        // stable particle id
@@ -36,6 +38,10 @@ struct ParticleArrays {
   // Appends a sphere; frozen spheres never move (inverse mass and inertia 0).
   void add(std::int64_t id, const Vec3& x, const Vec3& v, const Vec3& w, double radius,
            double density, std::int32_t material, bool frozen);
+  // Appends a member sphere of clump `body`: it carries `mass_share` [kg] (the body's mass over
+  // its member count) in the contact law and moves with the body.
+  void addMember(std::int64_t id, const Vec3& x, double radius, double mass_share,
+                 double rolling_inertia, std::int32_t material, std::int32_t body, const Vec3& offset);
 };
 
 }  // namespace graintwin::sim

@@ -13,7 +13,8 @@
 //               contact_angle_deg, bridge_volume_m3, moisture_content_wb, liquid_density_kg_m3,
 //               bridges_per_particle
 // [[sphere]]    material, position_m, radius_m, velocity_m_s, angular_velocity_rad_s, frozen
-// [[fill]]      material, count, region_min_m, region_max_m, spacing_factor, velocity_m_s,
+// [[shape]]     name, scale, [[shape.sphere]] center_m, radius_m (a clumped-sphere particle)
+// [[fill]]      material, shape (optional: clumps of that shape), count, region_min_m, region_max_m, spacing_factor, velocity_m_s,
 //               velocity_jitter_m_s, [fill.size] (see size distribution keys in docs/config.md)
 // [[wall]]      name, type (plane|disk|annulus|cylinder), material, point_m, normal, radius_m,
 //               inner_radius_m, length_m, inside, [[wall.motion]] start_s, end_s,
@@ -33,5 +34,6 @@ SizeDistributionDef readSizeDistribution(const ConfigTable& table);
 MaterialDef readMaterial(const ConfigTable& table);
 InteractionDef readInteraction(const ConfigTable& table);
 WallDef readWall(const ConfigTable& table);
+ClumpShapeDef readClumpShape(const ConfigTable& table);
 
 }  // namespace graintwin::sim

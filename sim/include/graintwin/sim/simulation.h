@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "graintwin/core/state_hash.h"
+#include "graintwin/sim/clump_bodies.h"
 #include "graintwin/sim/contact/contact_evaluator.h"
 #include "graintwin/sim/neighbor_list.h"
 #include "graintwin/sim/particles.h"
@@ -59,6 +60,16 @@ class Simulation {
   const SimulationDef& def() const { return def_; }
   const TimeStepAdvice& timeStepAdvice() const { return advice_; }
   const ParticleArrays& particles() const { return particles_; }
+  const ClumpBodies& bodies() const { return bodies_; }
+  const std::vector<ClumpShapeProperties>& shapeProperties() const { return shape_properties_; }
+  // After particles or clumps were added: rebuilds the lists and the forces of the current
+  // state (contact history of existing pairs is kept).
+  void particlesChanged();
+  // Adds a clump of shape `shape` scaled by `factor` with its centre of mass at `x`; call
+  // particlesChanged() once the additions are done.
+  void addClump(std::int32_t shape, double factor, std::int32_t material, const Vec3& x,
+                const Quaternion& orientation, const Vec3& velocity, const Vec3& omega,
+                std::int64_t& next_id);
   ParticleArrays& mutableParticles() { return particles_; }
   const NeighborList& neighbors() const { return neighbors_; }
   const std::vector<WallState>& walls() const { return walls_; }
@@ -84,10 +95,18 @@ class Simulation {
   void recordWalls();
   [[noreturn]] void checkBlowUp(std::int32_t bad_index, int reason, std::int64_t step) const;
   void checkEnergy();
+  // Clump bodies (clump_dynamics.cpp).
+  double driftBodies(std::int32_t& bad);  // returns the largest squared member displacement
+  void kickBodies();
+  void gatherBodyForces();
+  void rebuildMemberLists();
+  static Quaternion randomOrientation(Random& random);
 
   SimulationDef def_;
   TimeStepAdvice advice_;
   ParticleArrays particles_;
+  ClumpBodies bodies_;
+  std::vector<ClumpShapeProperties> shape_properties_;  // per shape, at the shape's scale
   std::vector<WallState> walls_;
   NeighborList neighbors_;
   std::vector<InteractionCoefficients> pair_coefficients_;  // [material_i * n + material_j]

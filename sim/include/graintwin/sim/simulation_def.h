@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "graintwin/sim/clump.h"
 #include "graintwin/sim/contact/contact_registry.h"
 #include "graintwin/sim/material.h"
 #include "graintwin/sim/size_distribution.h"
@@ -26,8 +27,9 @@ struct SphereDef {
 // Spheres placed on a jittered lattice inside a box, non-overlapping, all at once.
 struct LatticeFillDef {
   std::string material;      // name of a MaterialDef
-  size_t count = 0;          // number of spheres (> 0)
-  SizeDistributionDef size;  // radius distribution
+  std::string shape;         // name of a ClumpShapeDef; empty: spheres
+  size_t count = 0;          // number of spheres or clumps (> 0)
+  SizeDistributionDef size;  // radius distribution; for clumps, of the volume-equivalent radius
   Vec3 region_min, region_max;  // m, the box the centres are placed in
   double spacing_factor = 1.05;  // -, lattice pitch / largest diameter, >= 1
   Vec3 velocity;             // m/s, initial velocity of every sphere
@@ -57,6 +59,7 @@ struct SimulationDef {
   double rest_min_time = 0;         // s, do not stop for rest before this time
 
   std::vector<MaterialDef> materials;
+  std::vector<ClumpShapeDef> shapes;
   std::vector<InteractionDef> interactions;
   std::vector<SphereDef> spheres;
   std::vector<LatticeFillDef> fills;

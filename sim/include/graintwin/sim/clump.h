@@ -1,0 +1,57 @@
+// Clumped-sphere (multi-sphere) rigid particles: shapes, their mass properties, and the
+// rotation integrator for a full inertia tensor.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "graintwin/core/vec3.h"
+#include "graintwin/sim/quaternion.h"
+
+namespace graintwin::sim {
+
+struct ClumpMemberDef {
+  Vec3 center;        // m, in the shape's own frame (before scaling)
+  double radius = 0;  // m, > 0 (before scaling)
+};
+
+struct ClumpShapeDef {
+  std::string name;                    // referenced by fills
+  std::vector<ClumpMemberDef> members;  // at least one sphere
+  double scale = 1;                    // -, applied to centres and radii, > 0
+};
+
+// Mass properties of a shape at unit density (multiply by the density), in a principal frame.
+struct ClumpShapeProperties {
+  double volume = 0;                    // m^3, of the UNION of the member spheres
+  Vec3 principal_inertia;               // m^5, I / density about the centre of mass
+  Quaternion principal_axes;            // maps principal-frame vectors to the shape frame
+  Vec3 center_of_mass;                  // m, in the shape frame
+  std::vector<Vec3> member_offsets;     // m, member centres in the principal frame, from the COM
+  std::vector<double> member_radii;     // m
+  double bounding_radius = 0;           // m, max |offset| + radius
+  double equivalent_radius = 0;         // m, radius of the sphere of the same volume
+};
+
+// Integrates the union of the (scaled) member spheres on a grid of `resolution` cells along
+// the longest side of the bounding box (points counted once however many spheres hold them),
+// then diagonalises the inertia tensor.
+ClumpShapeProperties computeShapeProperties(const ClumpShapeDef& shape, int resolution = 160);
+
+// The same shape scaled by `factor`: volume * f^3, inertia * f^5, offsets and radii * f.
+ClumpShapeProperties scaled(const ClumpShapeProperties& p, double factor);
+
+// Torque-free rotation over `dt` [s] of a rigid body with principal moments `inertia`
+// [kg m^2], orientation `q` and space-frame angular momentum `L` [kg m^2/s] (constant): a
+// symmetric splitting into exact rotations about the principal axes (3, 2, 1, 2, 3; after
+// Dullweber, Leimkuhler and McLachlan 1997): second order, time reversible, keeps |q| = 1 and
+// conserves L exactly and the energy to O(dt^2) without drift.
+void freeRotation(Quaternion& q, const Vec3& L, const Vec3& inertia, double dt);
+
+// Space-frame angular velocity [rad/s] for angular momentum L.
+inline Vec3 angularVelocity(const Quaternion& q, const Vec3& L, const Vec3& inertia) {
+  const Vec3 lb = q.rotateInverse(L);
+  return q.rotate({lb.x / inertia.x, lb.y / inertia.y, lb.z / inertia.z});
+}
+
+}  // namespace graintwin::sim

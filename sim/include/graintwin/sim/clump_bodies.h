@@ -1,0 +1,36 @@
+// Rigid clump bodies, structure of arrays. Their member spheres live in ParticleArrays (so
+// contacts need no special case), marked with their body index; the bodies carry the mass,
+// inertia and motion, and move the members rigidly.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "graintwin/core/vec3.h"
+#include "graintwin/sim/quaternion.h"
+
+namespace graintwin::sim {
+
+struct ClumpBodies {
+  std::vector<Vec3> position;               // m, centre of mass
+  std::vector<Vec3> velocity;               // m/s; predicted full-step value in the force pass
+  std::vector<Vec3> velocity_half;          // m/s
+  std::vector<Quaternion> orientation;      // principal frame -> space frame
+  std::vector<Vec3> angular_momentum;       // kg m^2/s, space frame; predicted in the force pass
+  std::vector<Vec3> angular_momentum_half;  // kg m^2/s
+  std::vector<Vec3> omega;                  // rad/s, space frame, from the angular momentum
+  std::vector<Vec3> force;                  // N, sum over the members (and gravity)
+  std::vector<Vec3> torque;                 // N m, about the centre of mass
+  std::vector<double> spin_resistance;      // N m, EDEM rolling magnitude opposing the spin
+  std::vector<Vec3> inertia;                // kg m^2, principal moments
+  std::vector<double> mass;                 // kg
+  std::vector<std::int32_t> shape;          // index into the simulation's shapes
+  std::vector<std::int64_t> id;             // stable body id
+  // Members as particle indices, rows by body (rebuilt whenever particles are reordered).
+  std::vector<std::int32_t> member_offsets;
+  std::vector<std::int32_t> members;
+
+  size_t size() const { return position.size(); }
+};
+
+}  // namespace graintwin::sim

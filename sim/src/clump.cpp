@@ -1,0 +1,99 @@
+#include "graintwin/sim/clump.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include "graintwin/core/error.h"
+
+namespace graintwin::sim {
+
+ClumpShapeProperties computeShapeProperties(const ClumpShapeDef& shape, int resolution) {
+  GT_ASSERT(!shape.members.empty() && shape.scale > 0 && resolution > 0);
+  std::vector<Vec3> c;
+  std::vector<double> r;
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (const auto& m : shape.members) {
+    c.push_back(m.center * shape.scale);
+    r.push_back(m.radius * shape.scale);
+    lo = {std::min(lo.x, c.back().x - r.back()), std::min(lo.y, c.back().y - r.back()), std::min(lo.z, c.back().z - r.back())};
+    hi = {std::max(hi.x, c.back().x + r.back()), std::max(hi.y, c.back().y + r.back()), std::max(hi.z, c.back().z + r.back())};
+  }
+  const Vec3 extent = hi - lo;
+  const double h = std::max({extent.x, extent.y, extent.z}) / resolution;
+  const int nx = static_cast<int>(std::ceil(extent.x / h)), ny = static_cast<int>(std::ceil(extent.y / h)),
+            nz = static_cast<int>(std::ceil(extent.z / h));
+  // First and second moments of the union by the midpoint rule on cell centres.
+  double volume = 0;
+  Vec3 first;
+  double sxx = 0, syy = 0, szz = 0, sxy = 0, sxz = 0, syz = 0;
+  const double dv = h * h * h;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const Vec3 p = lo + Vec3{(i + 0.5) * h, (j + 0.5) * h, (k + 0.5) * h};
+        bool inside = false;
+        for (size_t m = 0; m < c.size() && !inside; ++m) inside = norm2(p - c[m]) <= r[m] * r[m];
+        if (!inside) continue;
+        volume += dv;
+        first += p * dv;
+        sxx += p.x * p.x * dv; syy += p.y * p.y * dv; szz += p.z * p.z * dv;
+        sxy += p.x * p.y * dv; sxz += p.x * p.z * dv; syz += p.y * p.z * dv;
+      }
+  ClumpShapeProperties out;
+  out.volume = volume;
+  out.center_of_mass = first / volume;
+  const Vec3 g = out.center_of_mass;
+  // Second moments about the centre of mass, then the inertia tensor (unit density).
+  const double cxx = sxx - volume * g.x * g.x, cyy = syy - volume * g.y * g.y, czz = szz - volume * g.z * g.z;
+  const double cxy = sxy - volume * g.x * g.y, cxz = sxz - volume * g.x * g.z, cyz = syz - volume * g.y * g.z;
+  Eigen::Matrix3d inertia;
+  inertia << cyy + czz, -cxy, -cxz, -cxy, cxx + czz, -cyz, -cxz, -cyz, cxx + cyy;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(inertia);
+  Eigen::Matrix3d axes = eig.eigenvectors();  // columns: principal axes in the shape frame
+  if (axes.determinant() < 0) axes.col(2) *= -1;  // a proper rotation
+  const Eigen::Quaterniond q(axes);
+  out.principal_axes = Quaternion{q.w(), q.x(), q.y(), q.z()}.normalized();
+  out.principal_inertia = {eig.eigenvalues()(0), eig.eigenvalues()(1), eig.eigenvalues()(2)};
+  for (size_t m = 0; m < c.size(); ++m) {
+    out.member_offsets.push_back(out.principal_axes.rotateInverse(c[m] - g));
+    out.member_radii.push_back(r[m]);
+    out.bounding_radius = std::max(out.bounding_radius, norm(c[m] - g) + r[m]);
+  }
+  out.equivalent_radius = std::cbrt(3.0 * volume / (4.0 * M_PI));
+  return out;
+}
+
+ClumpShapeProperties scaled(const ClumpShapeProperties& p, double f) {
+  ClumpShapeProperties out = p;
+  out.volume *= f * f * f;
+  out.principal_inertia *= f * f * f * f * f;
+  out.center_of_mass *= f;
+  for (auto& o : out.member_offsets) o *= f;
+  for (auto& r : out.member_radii) r *= f;
+  out.bounding_radius *= f;
+  out.equivalent_radius *= f;
+  return out;
+}
+
+namespace {
+// Exact rotation of the body about its principal axis `axis` (0, 1, 2) for `dt`.
+void rotateAbout(int axis, Quaternion& q, const Vec3& L, const Vec3& inertia, double dt) {
+  const Vec3 lb = q.rotateInverse(L);
+  const double l[3] = {lb.x, lb.y, lb.z};
+  const double moment[3] = {inertia.x, inertia.y, inertia.z};
+  const double angle = dt * l[axis] / moment[axis];
+  const Vec3 e = axis == 0 ? Vec3{1, 0, 0} : axis == 1 ? Vec3{0, 1, 0} : Vec3{0, 0, 1};
+  q = (q * Quaternion::fromAxisAngle(e, angle)).normalized();
+}
+}  // namespace
+
+void freeRotation(Quaternion& q, const Vec3& L, const Vec3& inertia, double dt) {
+  rotateAbout(2, q, L, inertia, 0.5 * dt);
+  rotateAbout(1, q, L, inertia, 0.5 * dt);
+  rotateAbout(0, q, L, inertia, dt);
+  rotateAbout(1, q, L, inertia, 0.5 * dt);
+  rotateAbout(2, q, L, inertia, 0.5 * dt);
+}
+
+}  // namespace graintwin::sim

@@ -1,0 +1,140 @@
+// Clumped-sphere particles: mass properties of the union against analytic values and a finer
+// integration, torque-free rotation, and drop tests against the input restitution.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+
+#include "graintwin/sim/clump.h"
+#include "graintwin/sim/simulation.h"
+
+using namespace graintwin;
+using namespace graintwin::sim;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+ClumpShapeDef dumbbell(double radius, double distance) {
+  return {"dumbbell", {{{-distance / 2, 0, 0}, radius}, {{distance / 2, 0, 0}, radius}}, 1.0};
+}
+
+// Sorted principal moments.
+std::array<double, 3> moments(const ClumpShapeProperties& p) {
+  std::array<double, 3> m{p.principal_inertia.x, p.principal_inertia.y, p.principal_inertia.z};
+  std::sort(m.begin(), m.end());
+  return m;
+}
+
+SimulationDef dropDef(const ClumpShapeDef& shape, double restitution) {
+  SimulationDef d;
+  d.dt = 1e-6;
+  d.end_time = 1;
+  d.gravity = {0, 0, 0};
+  d.domain_min = {-0.1, -0.1, -0.1};
+  d.domain_max = {0.1, 0.1, 0.1};
+  d.rolling_model = RollingModelKind::none;
+  d.materials = {{"coal", 1e7, 0.35, 1430}, {"plate", 1e7, 0.35, 7800}};
+  d.interactions = {{"coal", "coal", 0.0, 0, restitution}, {"coal", "plate", 0.0, 0, restitution}};
+  d.shapes = {shape};
+  WallDef floor;
+  floor.name = "floor";
+  floor.material = "plate";
+  floor.type = WallType::plane;
+  floor.normal = {0, 0, 1};
+  d.walls = {floor};
+  return d;
+}
+
+// Drops one clump at 1 m/s with orientation q (no friction, no gravity) and returns the
+// rebound/impact ratio of its centre-of-mass normal velocity.
+double dropRestitution(double restitution, const Quaternion& q) {
+  const ClumpShapeDef shape = dumbbell(2.5e-3, 5e-3);
+  Simulation s(dropDef(shape, restitution));
+  std::int64_t id = 0;
+  s.addClump(0, 1.0, 0, {0, 0, 0.02}, q, {0, 0, -1.0}, {}, id);
+  // Lower it so the lowest member is just above the floor.
+  double lowest = 1;
+  for (size_t i = 0; i < s.particles().size(); ++i)
+    lowest = std::min(lowest, s.particles().position[i].z - s.particles().radius[i]);
+  Simulation t(dropDef(shape, restitution));
+  id = 0;
+  lowest -= 0.02;
+  t.addClump(0, 1.0, 0, {0, 0, -lowest + 1e-5}, q, {0, 0, -1.0}, {}, id);
+  t.particlesChanged();
+  for (int k = 0; k < 200000; ++k) {
+    t.step();
+    if (t.bodies().velocity[0].z > 0 && t.time() > 1e-3) break;
+  }
+  t.run(t.time() + 2e-3);
+  return t.bodies().velocity[0].z / 1.0;
+}
+
+}  // namespace
+
+TEST_CASE("non-overlapping dumbbell: mass and inertia match the analytic values", "[sim][clump]") {
+  const double R = 1.0, d = 3.0;
+  const ClumpShapeProperties p = computeShapeProperties(dumbbell(R, d), 200);
+  const double v1 = 4.0 / 3.0 * kPi * R * R * R;
+  CHECK(p.volume == Approx(2 * v1).epsilon(0.003));
+  const auto m = moments(p);
+  // Along the axis: two spheres' own 2/5 m R^2; across it: plus parallel-axis terms.
+  CHECK(m[0] == Approx(2 * 0.4 * v1 * R * R).epsilon(0.006));
+  CHECK(m[1] == Approx(2 * (0.4 * v1 * R * R + v1 * d * d / 4)).epsilon(0.004));
+  CHECK(m[2] == Approx(m[1]).epsilon(1e-9));
+  CHECK(norm(p.center_of_mass) < 1e-9);
+  CHECK(p.bounding_radius == Approx(d / 2 + R));
+  CHECK(p.equivalent_radius == Approx(std::cbrt(2.0) * R).epsilon(0.002));
+}
+
+TEST_CASE("overlapping spheres: the union is counted once", "[sim][clump]") {
+  const double R = 1.0, d = 1.0;
+  const ClumpShapeProperties p = computeShapeProperties(dumbbell(R, d), 200);
+  // Union = two spheres minus the lens they share: V_lens = pi (4R + d)(2R - d)^2 / 12.
+  const double lens = kPi * (4 * R + d) * (2 * R - d) * (2 * R - d) / 12;
+  CHECK(p.volume == Approx(2 * 4.0 / 3.0 * kPi - lens).epsilon(0.003));
+  // Inertia against a finer integration of the same union.
+  const ClumpShapeProperties fine = computeShapeProperties(dumbbell(R, d), 400);
+  const auto m = moments(p), mf = moments(fine);
+  for (int k = 0; k < 3; ++k) CHECK(m[k] == Approx(mf[k]).epsilon(0.004));
+  // Summing the spheres instead would overcount: the union's axial moment is smaller.
+  CHECK(m[0] < 2 * 0.4 * (4.0 / 3.0 * kPi) * R * R * 0.97);
+}
+
+TEST_CASE("scaling a shape scales volume by f^3 and inertia by f^5", "[sim][clump]") {
+  const ClumpShapeProperties p = computeShapeProperties(dumbbell(1.0, 1.5), 120);
+  const ClumpShapeProperties q = scaled(p, 4.0);
+  CHECK(q.volume == Approx(64 * p.volume));
+  CHECK(q.principal_inertia.x == Approx(1024 * p.principal_inertia.x));
+  CHECK(q.member_radii[0] == Approx(4.0));
+}
+
+TEST_CASE("torque-free rotation of an asymmetric clump conserves momentum and energy", "[sim][clump]") {
+  const Vec3 inertia{1.0, 2.0, 3.5};
+  Quaternion q = Quaternion::fromAxisAngle(normalizedOrZero(Vec3{1, 2, 3}), 0.7);
+  // Spin near the unstable intermediate axis: the hardest case (tumbling).
+  const Vec3 L = q.rotate({0.05 * inertia.x, 3.0 * inertia.y, 0.02 * inertia.z});
+  const double energy0 = 0.5 * dot(angularVelocity(q, L, inertia), L);
+  const double dt = 1e-3;
+  double worst = 0, least_on_axis = 1;
+  for (int k = 0; k < 100000; ++k) {
+    freeRotation(q, L, inertia, dt);
+    const double e = 0.5 * dot(angularVelocity(q, L, inertia), L);
+    worst = std::max(worst, std::abs(e / energy0 - 1));
+    least_on_axis = std::min(least_on_axis, std::abs(q.rotateInverse(L).y) / norm(L));
+  }
+  CHECK(worst < 1e-4);  // bounded, no drift over 1e5 steps
+  CHECK(std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z) == Approx(1.0).epsilon(1e-12));
+  // It really tumbled: the body-frame momentum left the intermediate axis (flipped over).
+  CHECK(least_on_axis < 0.2);
+}
+
+TEST_CASE("clump dropped flat rebounds with the input CoR, tilted it rebounds lower", "[sim][clump]") {
+  const double e = 0.55;
+  // Flat: the dumbbell axis horizontal, both members strike together.
+  const double flat = dropRestitution(e, Quaternion{});
+  CHECK(flat == Approx(e).epsilon(0.02));
+  // Tilted 30 degrees: one member strikes first and energy goes into rotation.
+  const double tilted = dropRestitution(e, Quaternion::fromAxisAngle({0, 1, 0}, kPi / 6));
+  CHECK(tilted < 0.9 * e);
+  CHECK(tilted > 0);
+}
