@@ -1,5 +1,8 @@
 add_executable(graintwin
   main.cpp
+  cmd_sim.cpp
+  progress_line.cpp
+  stop_signal.cpp
   cmd_bench.cpp
   cmd_ingest.cpp
   cmd_vision.cpp

@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   CLI::App app{"graintwin: a digital twin of granular-material bench tests (DEM + vision)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("graintwin ") + GRAINTWIN_VERSION);
+  graintwin::app::addSimCommand(app);
   graintwin::app::addBenchCommand(app);
   graintwin::app::addIngestCommands(app);
   graintwin::app::addVisionCommands(app);

@@ -13,3 +13,5 @@ add_library(graintwin_sim
 add_library(graintwin::sim ALIAS graintwin_sim)
 target_include_directories(graintwin_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(graintwin_sim PUBLIC graintwin::core PRIVATE OpenMP::OpenMP_CXX Eigen3::Eigen)
+# Run outputs (result.h5, VTK, CSV, summary.json): sources listed in src/output.
+add_subdirectory(src/output)

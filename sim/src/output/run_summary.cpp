@@ -1,0 +1,99 @@
+#include "graintwin/sim/output/run_summary.h"
+
+#include "graintwin/core/atomic_file.h"
+#include "graintwin/sim/output/def_json.h"
+#include "graintwin/sim/simulation.h"
+
+namespace graintwin::sim {
+
+namespace {
+
+using nlohmann::json;
+
+json adviceJson(const TimeStepAdvice& a) {
+  return {{"rayleigh_time_s", a.rayleigh_time},
+          {"collision_time_s", a.collision_time},
+          {"suggested_dt_s", a.suggested_dt},
+          {"unsafe", a.unsafe},
+          {"warnings", a.warnings}};
+}
+
+json wallsJson(const std::vector<WallFinal>& walls) {
+  json j = json::object();
+  for (const auto& w : walls)
+    j[w.name] = {{"force_N", toJson(w.force)}, {"torque_Nm", toJson(w.torque)}};
+  return j;
+}
+
+}  // namespace
+
+const char* runStopName(RunStop stop) {
+  switch (stop) {
+    case RunStop::end_time:
+      return "end_time";
+    case RunStop::rest:
+      return "rest";
+    case RunStop::interrupted:
+      return "interrupted";
+    case RunStop::error:
+      return "error";
+  }
+  return "?";
+}
+
+RunSummary summarize(const Simulation& sim, double wall_time_s, RunStop stop, size_t snapshots) {
+  RunSummary s;
+  s.particles = sim.particles().size();
+  s.steps = sim.stepCount();
+  s.simulated_time = sim.time();
+  s.end_time = sim.def().end_time;
+  s.dt = sim.dt();
+  s.wall_time = wall_time_s;
+  s.threads = sim.threads();
+  s.kinetic_energy = sim.kineticEnergy();
+  s.contacts = sim.contactCount();
+  s.neighbor_list_builds = sim.neighbors().builds;
+  s.snapshots = snapshots;
+  s.advice = sim.timeStepAdvice();
+  s.stop = stop;
+  for (const auto& h : sim.wallForces()) {
+    WallFinal w{h.name, {}, {}};
+    if (!h.force.empty()) w.force = h.force.back();
+    if (!h.torque.empty()) w.torque = h.torque.back();
+    s.walls.push_back(w);
+  }
+  return s;
+}
+
+json toJson(const RunSummary& s) {
+  const double steps_per_s = s.wall_time > 0 ? s.steps / s.wall_time : 0.0;
+  return {{"schema", kSummarySchema},
+          {"schema_version", kSummarySchemaVersion},
+          {"graintwin_version", GRAINTWIN_VERSION},
+          {"kind", "simulation"},
+          {"config_file", s.config_file},
+          {"completed", s.stop == RunStop::end_time || s.stop == RunStop::rest},
+          {"stop_reason", runStopName(s.stop)},
+          {"message", s.message},
+          {"particles", s.particles},
+          {"steps", s.steps},
+          {"simulated_time_s", s.simulated_time},
+          {"end_time_s", s.end_time},
+          {"dt_s", s.dt},
+          {"wall_time_s", s.wall_time},
+          {"steps_per_s", steps_per_s},
+          {"particle_steps_per_s", steps_per_s * static_cast<double>(s.particles)},
+          {"threads", s.threads},
+          {"kinetic_energy_j", s.kinetic_energy},
+          {"contacts", s.contacts},
+          {"neighbor_list_builds", s.neighbor_list_builds},
+          {"snapshots", s.snapshots},
+          {"time_step", adviceJson(s.advice)},
+          {"walls", wallsJson(s.walls)}};
+}
+
+void writeSummary(const std::string& path, const RunSummary& summary) {
+  writeFileAtomically(path, toJson(summary).dump(2) + "\n");
+}
+
+}  // namespace graintwin::sim

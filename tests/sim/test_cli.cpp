@@ -1,0 +1,98 @@
+// The graintwin binary's sim command end to end: exit codes 0 and 2, and a clean stop on SIGINT.
+#include <catch2/catch.hpp>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "output_test_util.h"
+
+using namespace graintwin;
+
+namespace {
+
+// Runs the binary with `args` (output to `log`) and returns its exit code.
+int runGraintwin(const std::string& args, const std::string& log) {
+  const std::string command =
+      std::string("'") + GRAINTWIN_BINARY + "' " + args + " > '" + log + "' 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+TEST_CASE("graintwin sim runs a config and exits 0", "[sim][cli]") {
+  const std::string dir = test::scratchDir("cli-ok");
+  test::writeFile(dir + "/tiny.toml", test::tinyConfigToml());
+  const int rc = runGraintwin("sim '" + dir + "/tiny.toml' -o '" + dir + "/out' --threads 1 " +
+                                  "--set simulation.end_time_s=0.002",
+                              dir + "/log.txt");
+  INFO(test::readFile(dir + "/log.txt"));
+  REQUIRE(rc == 0);
+  for (const char* file : {"result.h5", "walls.csv", "summary.json", "vtk/particles.pvd"})
+    CHECK(std::filesystem::exists(dir + "/out/" + file));
+  const auto summary = nlohmann::json::parse(test::readFile(dir + "/out/summary.json"));
+  CHECK(summary["particles"] == 27);
+  CHECK(summary["steps"] == 200);
+  CHECK(summary["threads"] == 1);
+  CHECK(summary["snapshots"] == 3);
+}
+
+TEST_CASE("graintwin sim exits 2 on a bad config, naming file and line", "[sim][cli]") {
+  const std::string dir = test::scratchDir("cli-bad");
+  std::string text = test::tinyConfigToml();
+  text.replace(text.find("restitution = 0.5\n"), 18, "restitution = 0\n");
+  test::writeFile(dir + "/bad.toml", text);
+  CHECK(runGraintwin("sim '" + dir + "/bad.toml' -o '" + dir + "/out'", dir + "/log.txt") == 2);
+  const std::string log = test::readFile(dir + "/log.txt");
+  CHECK_THAT(log, Catch::Contains("bad.toml:") && Catch::Contains("restitution") &&
+                      Catch::Contains("(0, 1]"));
+  CHECK_FALSE(std::filesystem::exists(dir + "/out/result.h5"));
+
+  CHECK(runGraintwin("sim '" + dir + "/missing.toml' -o '" + dir + "/out'", dir + "/log2.txt") ==
+        2);
+  CHECK(runGraintwin("sim '" + dir + "/bad.toml' --set simulation.nokey=1 -o '" + dir + "/out'",
+                     dir + "/log3.txt") == 2);
+  CHECK(runGraintwin("sim", dir + "/log4.txt") == 2);  // no config, no -o
+}
+
+TEST_CASE("SIGINT stops graintwin sim cleanly with complete outputs", "[sim][cli]") {
+  const std::string dir = test::scratchDir("cli-interrupt");
+  test::writeFile(dir + "/long.toml", test::tinyConfigToml(1000.0));
+  const std::string out = dir + "/out";
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    const std::string log = dir + "/log.txt";
+    freopen(log.c_str(), "w", stderr);
+    freopen("/dev/null", "w", stdout);
+    const std::string config = dir + "/long.toml";
+    execl(GRAINTWIN_BINARY, GRAINTWIN_BINARY, "sim", config.c_str(), "-o", out.c_str(), "--threads",
+          "1", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Wait for the first snapshot (the loop is about to run), then a little longer.
+  for (int k = 0; k < 600 && !std::filesystem::exists(out + "/vtk/particles.pvd"); ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const std::string log = test::readFile(dir + "/log.txt");
+  INFO(log);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 1);
+  CHECK_THAT(log, Catch::Contains("interrupted by SIGINT at t = "));
+  const auto summary = nlohmann::json::parse(test::readFile(out + "/summary.json"));
+  CHECK(summary["stop_reason"] == "interrupted");
+  CHECK(summary["completed"] == false);
+  CHECK(summary["steps"].get<long>() > 0);
+  test::H5File f(out + "/result.h5");
+  CHECK(f.id >= 0);
+  CHECK(test::filesContaining(out, ".tmp.").empty());
+}

@@ -1,0 +1,110 @@
+// Config errors from a simulation TOML file: InputError with the file, the line and the key.
+#include <catch2/catch.hpp>
+
+#include "graintwin/sim/config_file.h"
+#include "output_test_util.h"
+
+using namespace graintwin;
+
+namespace {
+
+// 1-based line of the first occurrence of `needle` in `text`.
+int lineOf(const std::string& text, const std::string& needle) {
+  const size_t p = text.find(needle);
+  REQUIRE(p != std::string::npos);
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + p, '\n'));
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const size_t p = text.find(from);
+  REQUIRE(p != std::string::npos);
+  return text.replace(p, from.size(), to);
+}
+
+struct Failure {
+  InputLocation location;
+  std::string message;
+};
+
+Failure loadFailure(const std::string& name, const std::string& text) {
+  const std::string path = test::scratchDir("config-errors") + "/" + name;
+  test::writeFile(path, text);
+  try {
+    sim::loadSimulationConfig(path);
+  } catch (const InputError& e) {
+    return {e.location(), e.what()};
+  }
+  FAIL("no InputError for " << name);
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("a valid config loads, with overrides and its text kept verbatim", "[sim][config]") {
+  const std::string path = test::scratchDir("config-ok") + "/ok.toml";
+  test::writeFile(path, test::tinyConfigToml());
+  const auto config = sim::loadSimulationConfig(path, {"simulation.end_time_s=0.5"});
+  CHECK(config.def.end_time == 0.5);
+  CHECK(config.def.fills.at(0).count == 27);
+  CHECK(config.text == test::tinyConfigToml());
+}
+
+TEST_CASE("an unknown key is refused with file and line", "[sim][config]") {
+  const std::string text =
+      replaced(test::tinyConfigToml(), "dt_s = 1e-5\n", "dt_s = 1e-5\ndt = 1\n");
+  const Failure f = loadFailure("unknown.toml", text);
+  CHECK(f.location.file.find("unknown.toml") != std::string::npos);
+  CHECK(f.location.line == lineOf(text, "dt = 1"));
+  CHECK(f.location.key == "simulation.dt");
+  CHECK_THAT(f.message, Catch::Contains("unknown.toml:" + std::to_string(f.location.line)) &&
+                            Catch::Contains("unknown key"));
+}
+
+TEST_CASE("an out-of-range coefficient of restitution is refused with the valid range",
+          "[sim][config]") {
+  const std::string text =
+      replaced(test::tinyConfigToml(), "restitution = 0.55", "restitution = 1.5");
+  const Failure f = loadFailure("cor.toml", text);
+  CHECK(f.location.line == lineOf(text, "restitution = 1.5"));
+  CHECK(f.location.key == "interaction[0].restitution");
+  CHECK_THAT(f.message, Catch::Contains("cor.toml:") && Catch::Contains("(0, 1]"));
+}
+
+TEST_CASE("a missing material is refused where it is referenced or where its key is missing",
+          "[sim][config]") {
+  SECTION("a fill names a material that is not defined") {
+    const std::string text = replaced(test::tinyConfigToml(), "material = \"coal\"\ncount",
+                                      "material = \"coal2\"\ncount");
+    const Failure f = loadFailure("undefined.toml", text);
+    CHECK(f.location.file.find("undefined.toml") != std::string::npos);
+    CHECK(f.location.line == lineOf(text, "material = \"coal2\""));
+    CHECK_THAT(f.message,
+               Catch::Contains("unknown material 'coal2'") && Catch::Contains("'coal', 'steel'"));
+  }
+  SECTION("a material table lacks its density") {
+    const std::string text = replaced(test::tinyConfigToml(), "density_kg_m3 = 1430\n", "");
+    const Failure f = loadFailure("nodensity.toml", text);
+    CHECK(f.location.line > 0);
+    CHECK(f.location.line <= lineOf(text, "name = \"coal\""));
+    CHECK_THAT(f.message, Catch::Contains("nodensity.toml:") && Catch::Contains("density_kg_m3"));
+  }
+}
+
+TEST_CASE("a syntax error names the file and line", "[sim][config]") {
+  const std::string text = replaced(test::tinyConfigToml(), "threads = 1", "threads = = 1");
+  const Failure f = loadFailure("syntax.toml", text);
+  CHECK(f.location.line == lineOf(text, "threads = = 1"));
+  CHECK_THAT(f.message, Catch::Contains("syntax.toml:"));
+}
+
+TEST_CASE("errors raised later by the engine are located in the config", "[sim][config]") {
+  const std::string path = test::scratchDir("config-late") + "/late.toml";
+  const std::string text = test::tinyConfigToml();
+  test::writeFile(path, text);
+  const auto config = sim::loadSimulationConfig(path);
+  const InputError late(InputLocation{"", 0, 0, "fill[0].count"}, "too many");
+  const InputError located = sim::locateInConfig(late, config.root);
+  CHECK(located.location().file == path);
+  CHECK(located.location().line == lineOf(text, "count = 27"));
+  CHECK(located.detail() == "too many");
+}
