@@ -150,7 +150,9 @@ DischargeResult analyseDischarge(const TimeSeries& force, const DischargeSetting
   size_t settle_start = n - std::max<size_t>(std::min<size_t>(after, 10), after / 10);
   if (settings.settle_window > 0)
     settle_start = indexAtOrAfter(time, time.back() - settings.settle_window);
-  settle_start = std::clamp(settle_start, out.arrival.index, n - std::min<size_t>(n, 3));
+  // At least 3 samples, none before the arrival.
+  const size_t last_start = std::max(out.arrival.index, n >= 3 ? n - 3 : size_t{0});
+  settle_start = std::min(std::max(settle_start, out.arrival.index), last_start);
   const std::vector<double> tail(mass.begin() + settle_start, mass.end());
   out.discharged_mass = median(tail);
   out.discharged_mass_stderr = robustSigma(tail) / std::sqrt(static_cast<double>(tail.size()));
