@@ -224,6 +224,13 @@ ExperimentRecord buildRecord(const std::string& dir) {
 }
 
 ExperimentRecord ingestExperiment(const std::string& dir, const std::string& output) {
+  // Refuse an impossible output before reading what may be gigabytes of input.
+  const fs::path parent = fs::absolute(fs::path(output)).parent_path();
+  if (output.empty() || !fs::is_directory(parent))
+    GT_INPUT_ERROR((InputLocation{output, 0, 0, "-o"}),
+                   "the output folder " + parent.string() + " does not exist");
+  if (fs::is_directory(output))
+    GT_INPUT_ERROR((InputLocation{output, 0, 0, "-o"}), "the output is a folder; give a file name");
   ExperimentRecord r = buildRecord(dir);
   writeRecord(r, dir, output);
   return r;

@@ -4,8 +4,10 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/core.hpp>
@@ -411,5 +413,20 @@ TEST_CASE("ISO-8601 timestamps and a mass reading in g ingest end to end", "[rec
   REQUIRE(r.observable("arrival_time_s"));
   CHECK(std::abs(r.observable("arrival_time_s")->value - tf) < 2e-3);
   CHECK(r.observable("mass_flow_rate_kg_s")->value == Approx(flow).epsilon(0.01));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a frame that does not decode fails the ingest and leaves no output",
+          "[record][errors]") {
+  const fs::path dir = freshDir("badframe");
+  makeExperiment(dir);
+  writeText(dir / "frames" / "f_001.png", "not a png");
+  const std::string output = (dir / "record.h5").string();
+  CHECK_THROWS_WITH(ingestExperiment(dir.string(), output),
+                    Catch::Contains("f_001.png") && Catch::Contains("cannot decode the image"));
+  CHECK_FALSE(fs::exists(output));
+  CHECK(noTemporaryFiles(dir));
+  CHECK_THROWS_WITH(ingestExperiment(dir.string(), (dir / "no" / "such" / "r.h5").string()),
+                    Catch::Contains("does not exist"));
   fs::remove_all(dir);
 }
