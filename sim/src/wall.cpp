@@ -111,6 +111,9 @@ double advanceWall(WallState& w, double t, double dt, double reach) {
   w.def.point = w.pivot + rotateVector(w.def.point - w.pivot, rotation) + shift;
   w.def.normal = normalizedOrZero(rotateVector(w.def.normal, rotation));
   w.translation += shift;
+  // The pivot at the end of the step, where the contact law (evaluated at t + dt) needs it for
+  // the wall's velocity at a contact point.
+  w.pivot = seg->pivot + w.translation;
   return surface_speed * dt;
 }
 

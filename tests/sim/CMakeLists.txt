@@ -19,3 +19,22 @@ if(TARGET graintwin)
 else()
   set_source_files_properties(test_cli.cpp PROPERTIES HEADER_FILE_ONLY ON)
 endif()
+
+# Verification tests against analytic values (contact kernels, Hertz impact, restitution,
+# oblique impact, rolling, moving walls, energy, determinism) and unit tests of walls, size
+# distributions and time-step guidance.
+graintwin_add_test(test_sim
+  SOURCES test_contact_kernels.cpp test_hertz_impact.cpp test_restitution.cpp test_oblique_impact.cpp
+          test_rolling.cpp test_moving_walls.cpp test_energy.cpp test_determinism.cpp
+          test_size_distribution.cpp test_walls.cpp test_timestep.cpp
+  LIBS graintwin::sim)
+
+# Pouring and loose bulk density.
+graintwin_add_test(test_sim_pouring
+  SOURCES test_pouring.cpp
+  LIBS graintwin::sim)
+
+# Checkpoint and restart.
+graintwin_add_test(test_sim_checkpoint
+  SOURCES test_checkpoint.cpp
+  LIBS graintwin::sim)

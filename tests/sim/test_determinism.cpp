@@ -1,0 +1,72 @@
+// Determinism: the same state hash after N steps with 1 and with 2 threads, for a few hundred
+// polydisperse spheres settling in a box with friction and rolling resistance (EDEM, CDT, EPSD).
+#include <catch2/catch.hpp>
+
+#include "sim_test_util.h"
+
+using namespace gt_test;
+
+namespace {
+
+SimulationDef settlingBox(RollingModelKind model, int threads) {
+  const double L = 0.05;
+  SimulationDef d = baseDef(1e-5);
+  d.gravity = {0, 0, -9.81};
+  d.threads = threads;
+  d.rolling_model = model;
+  d.materials = {softMaterial(), material("steel", 2e8, 0.3, 7800)};
+  d.interactions = {interaction("soft", "soft", 0.6, 0.1, 0.55), interaction("soft", "steel", 0.4, 0.05, 0.6)};
+  LatticeFillDef fill;
+  fill.material = "soft";
+  fill.count = 400;
+  fill.size.kind = SizeDistributionDef::Kind::uniform;
+  fill.size.min_radius = 2e-3;
+  fill.size.max_radius = 3e-3;
+  fill.region_min = {0.003, 0.003, 0.003};
+  fill.region_max = {L - 0.003, L - 0.003, 0.1};
+  fill.velocity = {0, 0, -0.5};
+  fill.velocity_jitter = 0.3;
+  d.fills = {fill};
+  d.domain_min = {-0.01, -0.01, -0.01};
+  d.domain_max = {L + 0.01, L + 0.01, 0.15};
+  d.walls = {plane("floor", "steel", {0, 0, 0}, {0, 0, 1}), plane("x0", "steel", {0, 0, 0}, {1, 0, 0}),
+             plane("x1", "steel", {L, 0, 0}, {-1, 0, 0}), plane("y0", "steel", {0, 0, 0}, {0, 1, 0}),
+             plane("y1", "steel", {0, L, 0}, {0, -1, 0})};
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("the same state hash with 1 and 2 threads (EDEM, CDT, EPSD)", "[sim][verify][determinism][slow]") {
+  const int steps = 8000;
+  std::uint64_t edem_hash = 0;
+  for (auto model : {RollingModelKind::edem, RollingModelKind::cdt, RollingModelKind::epsd}) {
+    INFO("rolling model " << rollingModelName(model));
+    Simulation one(settlingBox(model, 1));
+    Simulation two(settlingBox(model, 2));
+    REQUIRE(one.threads() == 1);
+    REQUIRE(two.threads() == 2);
+    for (int k = 0; k < steps; ++k) {
+      one.step();
+      two.step();
+    }
+    GT_REPORT("determinism " << rollingModelName(model) << ": hash 1 thread " << one.stateHash().hex() << ", 2 threads "
+                             << two.stateHash().hex() << ", contacts " << one.contactCount() << ", builds "
+                             << one.neighbors().builds);
+    CHECK(one.stateHash().value() == two.stateHash().value());
+    // Not vacuous: the bed is in contact and has been rebuilt and reordered many times.
+    CHECK(one.contactCount() > 300);
+    CHECK(one.neighbors().builds > 10);
+    if (model == RollingModelKind::edem) edem_hash = one.stateHash().value();
+    else CHECK(one.stateHash().value() != edem_hash);  // the models differ, and the hash sees it
+    // Switching the thread count mid-run changes nothing either.
+    if (model == RollingModelKind::epsd) {
+      Simulation mixed(settlingBox(model, 1));
+      for (int k = 0; k < steps; ++k) {
+        if (k == steps / 2) mixed.setThreads(2);
+        mixed.step();
+      }
+      CHECK(mixed.stateHash().value() == one.stateHash().value());
+    }
+  }
+}
