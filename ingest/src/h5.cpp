@@ -61,7 +61,8 @@ void writeArray(hid_t parent, const std::string& name, std::span<const T> values
 
 Id openDataset(hid_t parent, const std::string& name, const std::string& where) {
   if (!exists(parent, name))
-    throw Error("record: missing dataset " + where + "/" + name, GT_CODE_LOCATION);
+    GT_INPUT_ERROR((InputLocation{"", 0, 0, where + "/" + name}),
+                   "the record lacks this dataset (damaged or not written by graintwin)");
   return Id(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "open " + where + "/" + name),
             H5Dclose);
 }
@@ -83,7 +84,8 @@ std::vector<T> readArray(hid_t parent, const std::string& name, hid_t type,
 
 Id openAttr(hid_t object, const std::string& name, const std::string& where) {
   if (H5Aexists(object, name.c_str()) <= 0)
-    throw Error("record: missing attribute '" + name + "' on " + where, GT_CODE_LOCATION);
+    GT_INPUT_ERROR((InputLocation{"", 0, 0, where}), "the record lacks the attribute '" + name +
+                                                         "' (damaged or not written by graintwin)");
   return Id(check(H5Aopen(object, name.c_str(), H5P_DEFAULT), "open attribute " + name), H5Aclose);
 }
 

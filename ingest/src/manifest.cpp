@@ -114,8 +114,12 @@ MaterialInfo readMaterial(const ConfigTable& root) {
   return m;
 }
 
+// A whole pixel count (or coordinate) of at most kMaxPixels in magnitude, as an int.
+constexpr double kMaxPixels = 1e7;
 int pixelCount(const ConfigTable& t, const char* key, const std::vector<double>& v, size_t i) {
   if (v[i] != std::floor(v[i])) t.fail(key, "expected whole pixels, found " + std::to_string(v[i]));
+  if (std::abs(v[i]) > kMaxPixels)
+    t.fail(key, "expected at most 10000000 px, found " + std::to_string(v[i]));
   return static_cast<int>(v[i]);
 }
 

@@ -260,14 +260,14 @@ ScalarObservable readScalarObservable(hid_t parent, const std::string& key,
 h5::Id openRecord(const std::string& path) {
   h5::Id file = h5::openFile(path);
   const InputLocation at{path, 0, 0, "/schema"};
-  if (!h5::hasAttr(file, "schema") || h5::readStringAttr(file, "schema", path) != kRecordSchema)
+  if (!h5::hasAttr(file, "schema") || h5::readStringAttr(file, "schema", "/") != kRecordSchema)
     GT_INPUT_ERROR(at,
                    std::string("not a graintwin experiment record (no root attribute schema = '") +
                        kRecordSchema + "')");
   if (!h5::hasAttr(file, "schema_version"))
     GT_INPUT_ERROR((InputLocation{path, 0, 0, "/schema_version"}),
                    "the record has no schema_version");
-  const long long version = h5::readIntAttr(file, "schema_version", path);
+  const long long version = h5::readIntAttr(file, "schema_version", "/");
   if (version != kRecordSchemaVersion)
     GT_INPUT_ERROR((InputLocation{path, 0, 0, "/schema_version"}),
                    "record schema version " + std::to_string(version) +
@@ -278,63 +278,53 @@ h5::Id openRecord(const std::string& path) {
 
 }  // namespace
 
-ExperimentRecord readRecord(const std::string& path) {
-  h5::Id file = openRecord(path);
-  ExperimentRecord r;
-  r.schema_version = static_cast<int>(h5::readIntAttr(file, "schema_version", path));
-  r.graintwin_version = h5::readStringAttr(file, "graintwin_version", path);
-  r.created_utc = h5::readStringAttr(file, "created_utc", path);
-  {
-    h5::Id set(H5Dopen2(file, "manifest", H5P_DEFAULT), H5Dclose);
-    const std::string source =
-        set.get() >= 0 ? h5::readStringAttr(set, "source", "/manifest") : path;
-    r.manifest = parseManifest(h5::readString(file, "manifest", ""), path + ":/manifest");
-    r.manifest.source = source;
+namespace {
+
+void readLoadCell(hid_t file, const std::string& path, ExperimentRecord& r) {
+  if (!h5::exists(file, "raw/load_cell")) return;
+  auto& lc = r.load_cell;
+  lc.present = true;
+  h5::Id raw = h5::openGroup(file, "raw/load_cell", path);
+  const std::string at = "/raw/load_cell";
+  lc.file = h5::readStringAttr(raw, "file", at);
+  lc.delimiter = h5::readStringAttr(raw, "delimiter", at);
+  lc.decimal = h5::readStringAttr(raw, "decimal", at);
+  lc.has_header = h5::readIntAttr(raw, "has_header", at) != 0;
+  lc.time_column = h5::readStringAttr(raw, "time_column", at);
+  lc.reading_column = h5::readStringAttr(raw, "reading_column", at);
+  lc.header = h5::readStrings(raw, "header", at);
+  h5::Id time(H5Dopen2(raw, "time", H5P_DEFAULT), H5Dclose);
+  lc.time_unit = h5::readStringAttr(time, "unit", at + "/time");
+  if (lc.time_unit == kTimestampUnit) {
+    lc.time_unit = "iso8601";
+    lc.timestamp_ns = h5::readInt64s(raw, "time", at);
+  } else {
+    lc.time_raw = h5::readDoubles(raw, "time", at);
   }
-  {
-    h5::Id experiment = h5::openGroup(file, "experiment", path);
-    r.source_directory = h5::readStringAttr(experiment, "source_directory", "/experiment");
-  }
-  if (h5::exists(file, "raw/load_cell")) {
-    auto& lc = r.load_cell;
-    lc.present = true;
-    h5::Id raw = h5::openGroup(file, "raw/load_cell", path);
-    const std::string at = "/raw/load_cell";
-    lc.file = h5::readStringAttr(raw, "file", at);
-    lc.delimiter = h5::readStringAttr(raw, "delimiter", at);
-    lc.decimal = h5::readStringAttr(raw, "decimal", at);
-    lc.has_header = h5::readIntAttr(raw, "has_header", at) != 0;
-    lc.time_column = h5::readStringAttr(raw, "time_column", at);
-    lc.reading_column = h5::readStringAttr(raw, "reading_column", at);
-    lc.header = h5::readStrings(raw, "header", at);
-    h5::Id time(H5Dopen2(raw, "time", H5P_DEFAULT), H5Dclose);
-    lc.time_unit = h5::readStringAttr(time, "unit", at + "/time");
-    if (lc.time_unit == kTimestampUnit) {
-      lc.time_unit = "iso8601";
-      lc.timestamp_ns = h5::readInt64s(raw, "time", at);
-    } else {
-      lc.time_raw = h5::readDoubles(raw, "time", at);
-    }
-    h5::Id reading(H5Dopen2(raw, "reading", H5P_DEFAULT), H5Dclose);
-    lc.reading_unit = h5::readStringAttr(reading, "unit", at + "/reading");
-    lc.reading_raw = h5::readDoubles(raw, "reading", at);
-    h5::Id signals = h5::openGroup(file, "signals", path);
-    lc.force = readSeries(signals, "platform_force", "/signals").series;
-    h5::Id force(H5Gopen2(signals, "platform_force", H5P_DEFAULT), H5Gclose);
-    lc.conversion = h5::readStringAttr(force, "conversion", "/signals/platform_force");
-  }
-  if (h5::exists(file, "frames")) {
-    auto& f = r.frames;
-    f.present = true;
-    h5::Id frames = h5::openGroup(file, "frames", path);
-    f.video = h5::readStringAttr(frames, "kind", "/frames") == "video";
-    f.pattern = h5::readStringAttr(frames, "pattern", "/frames");
-    f.files = h5::readStrings(frames, "files", "/frames");
-    f.sha256 = h5::readStrings(frames, "sha256", "/frames");
-    f.pixels_embedded = h5::exists(frames, "pixels");
-    if (f.pixels_embedded)
-      for (hsize_t d : h5::shape(frames, "pixels", "/frames")) f.pixel_shape.push_back(d);
-  }
+  h5::Id reading(H5Dopen2(raw, "reading", H5P_DEFAULT), H5Dclose);
+  lc.reading_unit = h5::readStringAttr(reading, "unit", at + "/reading");
+  lc.reading_raw = h5::readDoubles(raw, "reading", at);
+  h5::Id signals = h5::openGroup(file, "signals", path);
+  lc.force = readSeries(signals, "platform_force", "/signals").series;
+  h5::Id force(H5Gopen2(signals, "platform_force", H5P_DEFAULT), H5Gclose);
+  lc.conversion = h5::readStringAttr(force, "conversion", "/signals/platform_force");
+}
+
+void readFrames(hid_t file, const std::string& path, ExperimentRecord& r) {
+  if (!h5::exists(file, "frames")) return;
+  auto& f = r.frames;
+  f.present = true;
+  h5::Id frames = h5::openGroup(file, "frames", path);
+  f.video = h5::readStringAttr(frames, "kind", "/frames") == "video";
+  f.pattern = h5::readStringAttr(frames, "pattern", "/frames");
+  f.files = h5::readStrings(frames, "files", "/frames");
+  f.sha256 = h5::readStrings(frames, "sha256", "/frames");
+  f.pixels_embedded = h5::exists(frames, "pixels");
+  if (f.pixels_embedded)
+    for (hsize_t d : h5::shape(frames, "pixels", "/frames")) f.pixel_shape.push_back(d);
+}
+
+void readObservables(hid_t file, const std::string& path, ExperimentRecord& r) {
   h5::Id observables = h5::openGroup(file, "observables", path);
   for (const auto& key : h5::children(observables)) {
     if (h5::isGroup(observables, key))
@@ -345,6 +335,9 @@ ExperimentRecord readRecord(const std::string& path) {
   h5::Id derived = h5::openGroup(file, "derived", path);
   for (const auto& key : h5::children(derived))
     r.derived.push_back(readSeries(derived, key, "/derived"));
+}
+
+void readEvents(hid_t file, const std::string& path, ExperimentRecord& r) {
   h5::Id events = h5::openGroup(file, "events", path);
   const int count = H5Aget_num_attrs(events);
   for (int i = 0; i < count; ++i) {
@@ -359,6 +352,9 @@ ExperimentRecord readRecord(const std::string& path) {
     else
       r.events[name] = h5::readDoubleAttr(events, name, "/events");
   }
+}
+
+void readQualityAndInputs(hid_t file, const std::string& path, ExperimentRecord& r) {
   h5::Id quality = h5::openGroup(file, "quality", path);
   r.load_cell.repairs = h5::readStrings(quality, "repairs", "/quality");
   r.warnings = h5::readStrings(quality, "warnings", "/quality");
@@ -375,7 +371,48 @@ ExperimentRecord readRecord(const std::string& path) {
   for (size_t i = 0; i < role.size(); ++i)
     r.inputs.push_back(
         {role[i], in_path[i], sha[i], static_cast<std::uint64_t>(size[i]), embedded[i] != 0});
+}
+
+}  // namespace
+
+namespace {
+
+ExperimentRecord readRecordUnlocated(const std::string& path) {
+  h5::Id file = openRecord(path);
+  ExperimentRecord r;
+  r.schema_version = static_cast<int>(h5::readIntAttr(file, "schema_version", "/"));
+  r.graintwin_version = h5::readStringAttr(file, "graintwin_version", "/");
+  r.created_utc = h5::readStringAttr(file, "created_utc", "/");
+  {
+    h5::Id set(H5Dopen2(file, "manifest", H5P_DEFAULT), H5Dclose);
+    const std::string source =
+        set.get() >= 0 ? h5::readStringAttr(set, "source", "/manifest") : path;
+    r.manifest = parseManifest(h5::readString(file, "manifest", ""), path + ":/manifest");
+    r.manifest.source = source;
+  }
+  {
+    h5::Id experiment = h5::openGroup(file, "experiment", path);
+    r.source_directory = h5::readStringAttr(experiment, "source_directory", "/experiment");
+  }
+  readLoadCell(file, path, r);
+  readFrames(file, path, r);
+  readObservables(file, path, r);
+  readEvents(file, path, r);
+  readQualityAndInputs(file, path, r);
   return r;
+}
+
+}  // namespace
+
+ExperimentRecord readRecord(const std::string& path) {
+  try {
+    return readRecordUnlocated(path);
+  } catch (const InputError& e) {
+    if (!e.location().file.empty()) throw;
+    InputLocation at = e.location();
+    at.file = path;  // the HDF5 layer knows the object path, not the file
+    throw InputError(at, e.detail(), e.codeLocation());
+  }
 }
 
 std::string readEmbeddedLoadCellFile(const std::string& path) {

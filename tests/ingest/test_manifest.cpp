@@ -145,6 +145,10 @@ TEST_CASE("camera scale: direct or from two points, not both", "[manifest]") {
   CHECK_THAT(e.detail(), Catch::Contains("give the pixel scale exactly once"));
   e = manifestError(kHopper + camera + "mm_per_px = 0.25\nroi_px = [150, 0, 100, 10]\n");
   CHECK_THAT(e.detail(), Catch::Contains("extends outside"));
+  // Found by fuzz_ingest_manifest: a huge pixel count must be refused, not cast to int.
+  e = manifestError(kHopper + camera + "mm_per_px = 0.25\nroi_px = [4e70, 0, 100, 10]\n");
+  CHECK(e.location().key == "camera.roi_px");
+  CHECK_THAT(e.detail(), Catch::Contains("expected at most 10000000 px"));
 }
 
 TEST_CASE("the camera keys vision reads are accepted and checked", "[manifest]") {

@@ -277,6 +277,9 @@ TEST_CASE("records of another schema or version are refused", "[record][errors]"
   makeFile(kRecordSchema, 99);
   CHECK_THAT(message(), Catch::Contains("record schema version 99 is not supported; this graintwin "
                                         "reads version 1"));
+  makeFile(kRecordSchema, 1);  // the right header, nothing else
+  CHECK_THAT(message(), Catch::StartsWith(path + ": '/'") &&
+                            Catch::Contains("lacks the attribute 'graintwin_version'"));
   makeFile("someone.else", 1);
   CHECK_THAT(message(), Catch::Contains("not a graintwin experiment record"));
   writeText(path, "not hdf5 at all");
