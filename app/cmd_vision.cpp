@@ -29,43 +29,46 @@ using namespace graintwin::vision;
 
 // Options every vision sub-command shares: where the camera model comes from.
 struct CameraOptions {
-  std::string manifest;               // --manifest m.toml ([camera] table)
-  double px_per_mm = 0;               // --scale PX_PER_MM
-  std::vector<int> roi;               // --roi X Y W H (px)
-  std::optional<double> base_row;     // --base-row PX
-  double fps = 0;                     // --fps (video)
+  std::string manifest;            // --manifest m.toml ([camera] table)
+  double px_per_mm = 0;            // --scale PX_PER_MM
+  std::vector<int> roi;            // --roi X Y W H (px)
+  std::optional<double> base_row;  // --base-row PX
+  double fps = 0;                  // --fps (video)
 };
 
 struct SegmentOptions {
-  std::string background;             // --background IMG
-  std::string method;                 // --method background|otsu|adaptive ("" = auto)
-  bool no_shadow_suppression = false; // --no-shadow-suppression
-  bool material_brighter = false;     // --material-brighter (otsu/adaptive/drum)
+  std::string background;                  // --background IMG
+  std::string method;                      // --method background|otsu|adaptive ("" = auto)
+  bool no_shadow_suppression = false;      // --no-shadow-suppression
+  bool material_brighter = false;          // --material-brighter (otsu/adaptive/drum)
   std::vector<double> window{0.15, 0.85};  // --window LOW HIGH (fractions of the pile height)
-  double grid_mm = 1.0;               // --grid-mm
+  double grid_mm = 1.0;                    // --grid-mm
 };
 
 struct OutputOptions {
-  std::string table;                  // -o FILE.csv
-  std::string overlay;                // --overlay FILE.png
-  std::string json;                   // --json FILE.json (besides stdout)
+  std::string table;    // -o FILE.csv
+  std::string overlay;  // --overlay FILE.png
+  std::string json;     // --json FILE.json (besides stdout)
 };
 
 void addCameraOptions(CLI::App& cmd, CameraOptions& c) {
   auto* m = cmd.add_option("--manifest", c.manifest, "experiment manifest with a [camera] table")
                 ->check(CLI::ExistingFile);
-  auto* s = cmd.add_option("--scale", c.px_per_mm, "pixel scale in px per mm (instead of a manifest)")
-                ->check(CLI::PositiveNumber);
+  auto* s =
+      cmd.add_option("--scale", c.px_per_mm, "pixel scale in px per mm (instead of a manifest)")
+          ->check(CLI::PositiveNumber);
   m->excludes(s);
   cmd.add_option("--roi", c.roi, "region of interest X Y W H in px")->expected(4);
-  cmd.add_option("--base-row", c.base_row, "image row of the base in px (default: found at the toes)");
+  cmd.add_option("--base-row", c.base_row,
+                 "image row of the base in px (default: found at the toes)");
 }
 
 void addSegmentOptions(CLI::App& cmd, SegmentOptions& s) {
   cmd.add_option("--background", s.background, "background frame (empty rig) for subtraction")
       ->check(CLI::ExistingFile);
-  cmd.add_option("--method", s.method, "segmentation: background, otsu or adaptive "
-                                       "(default: background with --background, else otsu)")
+  cmd.add_option("--method", s.method,
+                 "segmentation: background, otsu or adaptive "
+                 "(default: background with --background, else otsu)")
       ->check(CLI::IsMember({"background", "otsu", "adaptive"}));
   cmd.add_flag("--no-shadow-suppression", s.no_shadow_suppression,
                "keep darker-same-colour pixels as material");
@@ -97,7 +100,8 @@ CameraModel cameraFrom(const CameraOptions& c) {
 
 PileImageOptions measurementFrom(const SegmentOptions& s, bool have_background) {
   PileImageOptions o;
-  const std::string method = s.method.empty() ? (have_background ? "background" : "otsu") : s.method;
+  const std::string method =
+      s.method.empty() ? (have_background ? "background" : "otsu") : s.method;
   o.segmentation.method = method == "background" ? SegmentationMethod::background
                           : method == "otsu"     ? SegmentationMethod::otsu
                                                  : SegmentationMethod::adaptive;
@@ -139,16 +143,21 @@ struct ProfileArgs {
 void runProfile(const ProfileArgs& a) {
   CameraModel cam = cameraFrom(a.camera);
   const cv::Mat image = prepareImage(a.image, cam);
-  const cv::Mat background = a.segment.background.empty() ? cv::Mat() : prepareImage(a.segment.background, cam);
+  const cv::Mat background =
+      a.segment.background.empty() ? cv::Mat() : prepareImage(a.segment.background, cam);
   if (!background.empty() && background.size() != image.size())
     GT_INPUT_ERROR((InputLocation{a.segment.background, 0, 0, "--background"}),
                    "background frame and image differ in size");
   resolveScale(cam, image);
-  const PileImageResult r = measurePileImage(image, background, cam, measurementFrom(a.segment, !background.empty()));
+  const PileImageResult r =
+      measurePileImage(image, background, cam, measurementFrom(a.segment, !background.empty()));
   if (!a.out.table.empty()) writeFileAtomically(a.out.table, profileCsv(r.profile));
-  if (!a.out.overlay.empty()) writeImageAtomically(a.out.overlay, drawPileOverlay(image, r, cam.mapping));
+  if (!a.out.overlay.empty())
+    writeImageAtomically(a.out.overlay, drawPileOverlay(image, r, cam.mapping));
   nlohmann::json j = pileObservablesJson(r.observables, r.profile);
-  j["source"] = {{"image", a.image}, {"px_per_mm", cam.mapping.pxPerMetreAt({image.cols / 2.0, image.rows / 2.0}) * units::mm}};
+  j["source"] = {
+      {"image", a.image},
+      {"px_per_mm", cam.mapping.pxPerMetreAt({image.cols / 2.0, image.rows / 2.0}) * units::mm}};
   emit(j, a.out);
 }
 
@@ -167,9 +176,12 @@ struct VideoArgs {
 void runVideo(const VideoArgs& a) {
   CameraModel cam = cameraFrom(a.camera);
   FrameSource src(a.source, a.first_index >= 0 ? std::optional<int>(a.first_index) : std::nullopt);
-  const cv::Mat background = a.segment.background.empty() ? cv::Mat() : loadImage(a.segment.background);
+  const cv::Mat background =
+      a.segment.background.empty() ? cv::Mat() : loadImage(a.segment.background);
   VideoOptions o;
-  o.mode = a.mode == "onset" ? VideoMode::onset : a.mode == "hopper" ? VideoMode::hopper : VideoMode::pile;
+  o.mode = a.mode == "onset"    ? VideoMode::onset
+           : a.mode == "hopper" ? VideoMode::hopper
+                                : VideoMode::pile;
   o.every = a.every;
   if (o.mode != VideoMode::onset) {
     o.measurement = measurementFrom(a.segment, !background.empty());
@@ -186,15 +198,20 @@ void runVideo(const VideoArgs& a) {
   std::vector<std::string> warnings;
   if (v.onset_frame < 0) warnings.push_back("no motion onset found: no release in the recording?");
   int unmeasured = 0;
-  for (const auto& f : v.frames) unmeasured += (o.mode != VideoMode::onset && !f.measured && f.status != "skipped");
-  if (unmeasured) warnings.push_back(std::to_string(unmeasured) + " frame(s) could not be measured (see status in the table)");
+  for (const auto& f : v.frames)
+    unmeasured += (o.mode != VideoMode::onset && !f.measured && f.status != "skipped");
+  if (unmeasured)
+    warnings.push_back(std::to_string(unmeasured) +
+                       " frame(s) could not be measured (see status in the table)");
   if (o.mode == VideoMode::hopper && v.last_hopper) {
     j["last_frame"] = hopperObservablesJson(*v.last_hopper);
     if (!a.out.overlay.empty()) {
-      FrameSource again(a.source, a.first_index >= 0 ? std::optional<int>(a.first_index) : std::nullopt);
+      FrameSource again(a.source,
+                        a.first_index >= 0 ? std::optional<int>(a.first_index) : std::nullopt);
       cv::Mat last;
       while (auto f = again.next()) last = *f;
-      writeImageAtomically(a.out.overlay, drawHopperOverlay(undistortIfNeeded(cam, last), *v.last_hopper, cam.mapping));
+      writeImageAtomically(a.out.overlay, drawHopperOverlay(undistortIfNeeded(cam, last),
+                                                            *v.last_hopper, cam.mapping));
     }
   }
   j["warnings"] = warnings;
@@ -204,12 +221,12 @@ void runVideo(const VideoArgs& a) {
 // --- drum ----------------------------------------------------------------------------------
 
 struct DrumArgs {
-  std::string source;                 // an image, or a video / pattern to average
+  std::string source;  // an image, or a video / pattern to average
   CameraOptions camera;
   OutputOptions out;
-  std::vector<double> centre;         // --centre U V (px)
-  double radius = 0;                  // --radius R (px)
-  std::vector<double> radius_range;   // --radius-range MIN MAX (px)
+  std::vector<double> centre;        // --centre U V (px)
+  double radius = 0;                 // --radius R (px)
+  std::vector<double> radius_range;  // --radius-range MIN MAX (px)
   bool material_brighter = false;
 };
 
@@ -222,9 +239,12 @@ cv::Mat drumImage(const std::string& source, const CameraModel& cam, int& frames
     if (cam.resolution) requireImageSize(*f, *cam.resolution, source);
     cv::Mat fl;
     undistortIfNeeded(cam, *f).convertTo(fl, CV_32FC3);
-    if (sum.empty()) sum = fl;
-    else if (fl.size() != sum.size()) GT_INPUT_ERROR((InputLocation{source, 0, 0, ""}), "frames differ in size");
-    else sum += fl;
+    if (sum.empty())
+      sum = fl;
+    else if (fl.size() != sum.size())
+      GT_INPUT_ERROR((InputLocation{source, 0, 0, ""}), "frames differ in size");
+    else
+      sum += fl;
     ++frames;
   }
   cv::Mat avg;
@@ -234,20 +254,23 @@ cv::Mat drumImage(const std::string& source, const CameraModel& cam, int& frames
 
 void runDrum(const DrumArgs& a) {
   CameraModel cam = cameraFrom(a.camera);
-  const bool recording = a.source.find('%') != std::string::npos ||
-                         !(a.source.ends_with(".png") || a.source.ends_with(".jpg") ||
-                           a.source.ends_with(".jpeg") || a.source.ends_with(".tif") ||
-                           a.source.ends_with(".tiff") || a.source.ends_with(".bmp"));
+  const bool recording =
+      a.source.find('%') != std::string::npos ||
+      !(a.source.ends_with(".png") || a.source.ends_with(".jpg") || a.source.ends_with(".jpeg") ||
+        a.source.ends_with(".tif") || a.source.ends_with(".tiff") || a.source.ends_with(".bmp"));
   int frames = 1;
   const cv::Mat image = recording ? drumImage(a.source, cam, frames) : prepareImage(a.source, cam);
   resolveScale(cam, image);
   DrumCircle circle;
   if (!a.centre.empty()) {
-    if (a.radius <= 0) GT_INPUT_ERROR((InputLocation{"", 0, 0, "--radius"}), "--centre needs --radius");
+    if (a.radius <= 0)
+      GT_INPUT_ERROR((InputLocation{"", 0, 0, "--radius"}), "--centre needs --radius");
     circle = {{a.centre[0], a.centre[1]}, a.radius};
   } else {
-    const double lo = a.radius_range.empty() ? 0.2 * std::min(image.cols, image.rows) : a.radius_range[0];
-    const double hi = a.radius_range.empty() ? 0.5 * std::min(image.cols, image.rows) : a.radius_range[1];
+    const double lo =
+        a.radius_range.empty() ? 0.2 * std::min(image.cols, image.rows) : a.radius_range[0];
+    const double hi =
+        a.radius_range.empty() ? 0.5 * std::min(image.cols, image.rows) : a.radius_range[1];
     circle = findDrumCircle(image, lo, hi);
   }
   DrumOptions o;
@@ -261,7 +284,8 @@ void runDrum(const DrumArgs& a) {
       s << r.surface_x[i] / units::mm << "," << r.surface_h[i] / units::mm << "\n";
     writeFileAtomically(a.out.table, s.str());
   }
-  if (!a.out.overlay.empty()) writeImageAtomically(a.out.overlay, drawDrumOverlay(image, r, px_per_m));
+  if (!a.out.overlay.empty())
+    writeImageAtomically(a.out.overlay, drawDrumOverlay(image, r, px_per_m));
   nlohmann::json j = drumObservablesJson(r);
   j["frames_averaged"] = frames;
   emit(j, a.out);
@@ -272,11 +296,14 @@ void runDrum(const DrumArgs& a) {
 void runHopper(const ProfileArgs& a) {
   CameraModel cam = cameraFrom(a.camera);
   const cv::Mat image = prepareImage(a.image, cam);
-  const cv::Mat background = a.segment.background.empty() ? cv::Mat() : prepareImage(a.segment.background, cam);
+  const cv::Mat background =
+      a.segment.background.empty() ? cv::Mat() : prepareImage(a.segment.background, cam);
   resolveScale(cam, image);
-  const HopperImageResult r = measureHopperImage(image, background, cam, measurementFrom(a.segment, !background.empty()));
+  const HopperImageResult r =
+      measureHopperImage(image, background, cam, measurementFrom(a.segment, !background.empty()));
   if (!a.out.table.empty()) writeFileAtomically(a.out.table, profileCsv(r.surface));
-  if (!a.out.overlay.empty()) writeImageAtomically(a.out.overlay, drawHopperOverlay(image, r, cam.mapping));
+  if (!a.out.overlay.empty())
+    writeImageAtomically(a.out.overlay, drawHopperOverlay(image, r, cam.mapping));
   emit(hopperObservablesJson(r), a.out);
 }
 
@@ -287,7 +314,8 @@ void addVisionCommands(CLI::App& app) {
   vision->require_subcommand(1);
 
   auto profile = std::make_shared<ProfileArgs>();
-  auto* p = vision->add_subcommand("profile", "pile profile, flank angles, height and base width of a side view");
+  auto* p = vision->add_subcommand(
+      "profile", "pile profile, flank angles, height and base width of a side view");
   p->add_option("IMAGE", profile->image, "side-view photo of the pile")->required();
   addCameraOptions(*p, profile->camera);
   addSegmentOptions(*p, profile->segment);
@@ -295,8 +323,11 @@ void addVisionCommands(CLI::App& app) {
   p->callback([profile] { runProfile(*profile); });
 
   auto video = std::make_shared<VideoArgs>();
-  auto* v = vision->add_subcommand("video", "per-frame observables and the release frame of a recording");
-  v->add_option("VIDEO_OR_PATTERN", video->source, "video file or numbered images (frames/f_%04d.png)")->required();
+  auto* v =
+      vision->add_subcommand("video", "per-frame observables and the release frame of a recording");
+  v->add_option("VIDEO_OR_PATTERN", video->source,
+                "video file or numbered images (frames/f_%04d.png)")
+      ->required();
   addCameraOptions(*v, video->camera);
   v->add_option("--fps", video->camera.fps, "frame rate (overrides the manifest and the container)")
       ->check(CLI::PositiveNumber);
@@ -304,24 +335,31 @@ void addVisionCommands(CLI::App& app) {
   addOutputOptions(*v, video->out, "time series, one row per frame (CSV)");
   v->add_option("--mode", video->mode, "pile (default), hopper or onset (event only)")
       ->check(CLI::IsMember({"pile", "hopper", "onset"}));
-  v->add_option("--every", video->every, "measure every N-th frame (the event uses all)")->check(CLI::PositiveNumber);
-  v->add_option("--first-index", video->first_index, "first index of an image sequence (default: found)");
+  v->add_option("--every", video->every, "measure every N-th frame (the event uses all)")
+      ->check(CLI::PositiveNumber);
+  v->add_option("--first-index", video->first_index,
+                "first index of an image sequence (default: found)");
   v->callback([video] { runVideo(*video); });
 
   auto drum = std::make_shared<DrumArgs>();
   auto* d = vision->add_subcommand("drum", "free surface and dynamic angle in a rotating drum");
-  d->add_option("IMAGE", drum->source, "an image, or a video / numbered images to time-average")->required();
+  d->add_option("IMAGE", drum->source, "an image, or a video / numbered images to time-average")
+      ->required();
   addCameraOptions(*d, drum->camera);
   addOutputOptions(*d, drum->out, "free surface x_mm,h_mm in the drum's frame (CSV)");
-  d->add_option("--centre", drum->centre, "drum centre U V in px (default: found by Hough)")->expected(2);
+  d->add_option("--centre", drum->centre, "drum centre U V in px (default: found by Hough)")
+      ->expected(2);
   d->add_option("--radius", drum->radius, "drum inner radius in px (with --centre)");
   d->add_option("--radius-range", drum->radius_range, "search radii MIN MAX in px")->expected(2);
-  d->add_flag("--material-brighter", drum->material_brighter, "the material is brighter than the empty drum");
+  d->add_flag("--material-brighter", drum->material_brighter,
+              "the material is brighter than the empty drum");
   d->callback([drum] { runDrum(*drum); });
 
   auto hopper = std::make_shared<ProfileArgs>();
-  auto* h = vision->add_subcommand("hopper", "drained angle and free surface inside a flat-bottomed hopper");
-  h->add_option("IMAGE", hopper->image, "photo of the hopper (region of interest: its interior)")->required();
+  auto* h = vision->add_subcommand("hopper",
+                                   "drained angle and free surface inside a flat-bottomed hopper");
+  h->add_option("IMAGE", hopper->image, "photo of the hopper (region of interest: its interior)")
+      ->required();
   addCameraOptions(*h, hopper->camera);
   addSegmentOptions(*h, hopper->segment);
   addOutputOptions(*h, hopper->out, "surface table x_mm,h_mm (CSV)");

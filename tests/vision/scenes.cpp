@@ -36,7 +36,8 @@ Spheres conePile(double left_angle, double right_angle, double height, double pa
         const int n = std::max(1, static_cast<int>(std::ceil(kPi * rho / ds)));
         const double phase = jitter(rng) * kPi;
         for (int k = 0; k < n; ++k) {
-          const double phi = (side == 0 ? 0.5 * kPi : -0.5 * kPi) + (k + 0.5 + 0.3 * phase / kPi) * kPi / n;
+          const double phi =
+              (side == 0 ? 0.5 * kPi : -0.5 * kPi) + (k + 0.5 + 0.3 * phase / kPi) * kPi / n;
           const double r = particle_radius * (1.0 + 0.2 * jitter(rng));
           const double inset = layer == 0 ? r : 2.2 * particle_radius + r;
           // Surface point and inward normal of the cone z = height - rho tan(angle).
@@ -91,7 +92,8 @@ Walls slumpWalls() {
 cv::Mat render(const Spheres& s, const Walls& walls, const RenderCamera& camera,
                const CameraEffects& effects, int supersample) {
   Lighting light;
-  return applyCameraEffects(renderSceneLinear(s.arrays(), walls, camera, light, supersample), effects);
+  return applyCameraEffects(renderSceneLinear(s.arrays(), walls, camera, light, supersample),
+                            effects);
 }
 
 double profileRmse(const PileProfile& measured, const PileProfile& truth) {
@@ -139,7 +141,8 @@ Spheres drumFill(double drum_radius, double angle, double offset, double particl
 Walls drumWalls(double drum_radius) {
   Walls w;
   w.disks.push_back({{0, 0.05, 0}, {0, 1, 0}, drum_radius * 1.01, 0, {0.85f, 0.85f, 0.82f}});
-  w.disks.push_back({{0, -0.0005, 0}, {0, 1, 0}, drum_radius * 1.2, drum_radius, {0.3f, 0.3f, 0.32f}});
+  w.disks.push_back(
+      {{0, -0.0005, 0}, {0, 1, 0}, drum_radius * 1.2, drum_radius, {0.3f, 0.3f, 0.32f}});
   return w;
 }
 

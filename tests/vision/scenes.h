@@ -18,9 +18,9 @@ using graintwin::Vec3;
 using graintwin::vision::Rgb;
 
 struct Spheres {
-  std::vector<Vec3> centres;    // m
-  std::vector<double> radii;    // m
-  std::vector<Rgb> colours;     // -
+  std::vector<Vec3> centres;  // m
+  std::vector<double> radii;  // m
+  std::vector<Rgb> colours;   // -
   graintwin::vision::SphereArrays arrays() const { return {centres, radii, colours}; }
   void add(Vec3 c, double r, Rgb colour) {
     centres.push_back(c);

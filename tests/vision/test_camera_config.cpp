@@ -63,7 +63,8 @@ TEST_CASE("camera table: px_per_mm and scale references", "[vision][config]") {
   CHECK(c.scale_target.kind == ScaleTarget::Kind::checkerboard);
   CHECK(c.scale_target.inner_corners == cv::Size(9, 6));
   CHECK(c.scale_target.square_size == Approx(0.0125));
-  const CameraModel a = parse("[camera]\n[camera.scale_reference]\nkind = \"aruco\"\nlength_mm = 40\n");
+  const CameraModel a =
+      parse("[camera]\n[camera.scale_reference]\nkind = \"aruco\"\nlength_mm = 40\n");
   CHECK(a.scale_target.kind == ScaleTarget::Kind::aruco);
   CHECK(a.scale_target.marker_size == Approx(0.040));
   const CameraModel r = parse(
@@ -93,8 +94,9 @@ TEST_CASE("camera table errors are located and explain themselves", "[vision][co
                       Catch::Contains("beyond"));
   REQUIRE_THROWS_WITH(parse("[camera]\n[camera.scale_reference]\nkind = \"ruler\"\n"),
                       Catch::Contains("checkerboard"));
-  REQUIRE_THROWS_WITH(parse("[camera]\nmm_per_px = 0.5\n[camera.scale_reference]\nkind = \"aruco\"\n"
-                            "length_mm = 40\n"),
-                      Catch::Contains("once"));
+  REQUIRE_THROWS_WITH(
+      parse("[camera]\nmm_per_px = 0.5\n[camera.scale_reference]\nkind = \"aruco\"\n"
+            "length_mm = 40\n"),
+      Catch::Contains("once"));
   REQUIRE_THROWS_AS(parse("[camera]\n[camera.intrinsics]\nfx = 1\n"), InputError);
 }

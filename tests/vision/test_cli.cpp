@@ -20,7 +20,8 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path tempDir() {
-  const fs::path d = fs::temp_directory_path() / ("graintwin_vision_cli_" + std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("graintwin_vision_cli_" + std::to_string(::getpid()));
   fs::create_directories(d);
   return d;
 }
@@ -71,27 +72,30 @@ TEST_CASE("vision profile: JSON observables, profile CSV and overlay", "[vision]
     m << "[camera]\nfps = 500\nresolution_px = [600, 300]\nmm_per_px = 0.25\n";
   }
   const nlohmann::json k = nlohmann::json::parse(
-      run({"profile", (d / "pile.png").string(), "--manifest", (d / "m.toml").string(), "--background",
-           (d / "bg.png").string()}));
+      run({"profile", (d / "pile.png").string(), "--manifest", (d / "m.toml").string(),
+           "--background", (d / "bg.png").string()}));
   CHECK(k["angle_of_repose_deg"].get<double>() == Approx(35.5).margin(0.5));
 }
 
 TEST_CASE("vision profile: bad input is an InputError with a clear message", "[vision][cli]") {
   const fs::path d = tempDir();
   writePile(d / "pile.png", d / "bg.png");
-  REQUIRE_THROWS_WITH(run({"profile", (d / "pile.png").string(), "--background", (d / "bg.png").string()}),
-                      Catch::Contains("no scale"));
+  REQUIRE_THROWS_WITH(
+      run({"profile", (d / "pile.png").string(), "--background", (d / "bg.png").string()}),
+      Catch::Contains("no scale"));
   {
     std::ofstream m(d / "wrong.toml");
     m << "[camera]\nfps = 500\nresolution_px = [1920, 1080]\nmm_per_px = 0.25\n";
   }
-  REQUIRE_THROWS_WITH(run({"profile", (d / "pile.png").string(), "--manifest", (d / "wrong.toml").string()}),
-                      Catch::Contains("600x300") && Catch::Contains("1920x1080"));
+  REQUIRE_THROWS_WITH(
+      run({"profile", (d / "pile.png").string(), "--manifest", (d / "wrong.toml").string()}),
+      Catch::Contains("600x300") && Catch::Contains("1920x1080"));
   REQUIRE_THROWS_AS(run({"profile", (d / "bg.png").string(), "--scale", "4", "--background",
                          (d / "bg.png").string()}),
                     InputError);
-  REQUIRE_THROWS_WITH(run({"profile", (d / "pile.png").string(), "--scale", "4", "--method", "background"}),
-                      Catch::Contains("--background"));
+  REQUIRE_THROWS_WITH(
+      run({"profile", (d / "pile.png").string(), "--scale", "4", "--method", "background"}),
+      Catch::Contains("--background"));
   REQUIRE_THROWS_WITH(run({"profile", (d / "nope.png").string(), "--scale", "4"}),
                       Catch::Contains("does not exist"));
 }
@@ -110,9 +114,11 @@ TEST_CASE("vision video: release frame and time series from an image sequence", 
     fx.noise_seed = i + 1;
     char name[32];
     std::snprintf(name, sizeof name, "f_%03d.png", i);
-    writeImageAtomically((d / name).string(), scenes::render(moved, scenes::slumpWalls(), cam, fx, 1));
+    writeImageAtomically((d / name).string(),
+                         scenes::render(moved, scenes::slumpWalls(), cam, fx, 1));
   }
-  writeImageAtomically((d / "bg.png").string(), scenes::render({}, scenes::slumpWalls(), cam, {}, 1));
+  writeImageAtomically((d / "bg.png").string(),
+                       scenes::render({}, scenes::slumpWalls(), cam, {}, 1));
   const nlohmann::json j = nlohmann::json::parse(
       run({"video", (d / "f_%03d.png").string(), "--scale", "1.5", "--fps", "1000", "--background",
            (d / "bg.png").string(), "-o", (d / "series.csv").string()}));
@@ -135,7 +141,8 @@ TEST_CASE("vision drum: dynamic angle from an image with the circle found", "[vi
   cam.position = {0, -1.0, 0};
   cam.focal_px = 2400;
   const auto fill = scenes::drumFill(0.075, 30 * units::deg, -0.005, 1.5e-3, 9);
-  writeImageAtomically((d / "drum.png").string(), scenes::render(fill, scenes::drumWalls(0.075), cam, {}, 2));
+  writeImageAtomically((d / "drum.png").string(),
+                       scenes::render(fill, scenes::drumWalls(0.075), cam, {}, 2));
   const nlohmann::json j = nlohmann::json::parse(
       run({"drum", (d / "drum.png").string(), "--scale", "2.4", "--radius-range", "150", "200",
            "-o", (d / "surface.csv").string(), "--overlay", (d / "drum_overlay.png").string()}));

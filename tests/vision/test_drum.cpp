@@ -44,12 +44,13 @@ TEST_CASE("drum circle found by Hough within 1.5 px", "[vision][drum]") {
   const RenderCamera cam = drumCamera();
   const double r_px = kDrumRadius * cam.focal_px / 1.0;
   const DrumCircle c = findDrumCircle(img, 0.8 * r_px, 1.1 * r_px);
-  std::printf("drum circle: centre (%.2f, %.2f) r %.2f px (true (209.5, 209.5) r %.2f)\n", c.centre.x,
-              c.centre.y, c.radius, r_px);
+  std::printf("drum circle: centre (%.2f, %.2f) r %.2f px (true (209.5, 209.5) r %.2f)\n",
+              c.centre.x, c.centre.y, c.radius, r_px);
   CHECK(c.centre.x == Approx(209.5).margin(1.5));
   CHECK(c.centre.y == Approx(209.5).margin(1.5));
   CHECK(c.radius == Approx(r_px).margin(1.5));
-  REQUIRE_THROWS_AS(findDrumCircle(cv::Mat(200, 200, CV_8UC3, cv::Scalar::all(128)), 50, 90), InputError);
+  REQUIRE_THROWS_AS(findDrumCircle(cv::Mat(200, 200, CV_8UC3, cv::Scalar::all(128)), 50, 90),
+                    InputError);
 }
 
 TEST_CASE("dynamic angle within 1 deg on single rendered frames", "[vision][drum]") {
@@ -57,7 +58,8 @@ TEST_CASE("dynamic angle within 1 deg on single rendered frames", "[vision][drum
   const double px_per_m = cam.pxPerMetreAtTarget();
   const DrumCircle circle{{209.5, 209.5}, kDrumRadius * px_per_m};
   for (double angle_deg : {-35.0, 28.0, 40.0}) {
-    const cv::Mat img = renderDrum(angle_deg * units::deg, -0.005, unsigned(angle_deg + 100), 6.0 / 255);
+    const cv::Mat img =
+        renderDrum(angle_deg * units::deg, -0.005, unsigned(angle_deg + 100), 6.0 / 255);
     const DrumResult r = measureDrum(img, circle, px_per_m);
     std::printf("drum single frame: %.3f deg (true %.1f), stderr %.3f, %d points\n",
                 (r.rises_to_right ? 1 : -1) * r.dynamic_angle / units::deg, angle_deg,
@@ -83,14 +85,19 @@ TEST_CASE("dynamic angle within 1 deg on a time-averaged drum (50 % level of the
     mean_angle += a / frames;
     cv::Mat f;
     renderDrum(a, -0.004 + 0.002 * u(rng), 200 + k, 6.0 / 255).convertTo(f, CV_32FC3);
-    if (sum.empty()) sum = f; else sum += f;
+    if (sum.empty())
+      sum = f;
+    else
+      sum += f;
   }
   cv::Mat average;
   sum.convertTo(average, CV_8UC3, 1.0 / frames);
-  const DrumCircle circle = findDrumCircle(average, 0.8 * kDrumRadius * px_per_m, 1.1 * kDrumRadius * px_per_m);
+  const DrumCircle circle =
+      findDrumCircle(average, 0.8 * kDrumRadius * px_per_m, 1.1 * kDrumRadius * px_per_m);
   const DrumResult r = measureDrum(average, circle, px_per_m);
-  std::printf("drum time average: %.3f deg (true mean %.3f), stderr %.3f\n", r.dynamic_angle / units::deg,
-              mean_angle / units::deg, r.dynamic_angle_stderr / units::deg);
+  std::printf("drum time average: %.3f deg (true mean %.3f), stderr %.3f\n",
+              r.dynamic_angle / units::deg, mean_angle / units::deg,
+              r.dynamic_angle_stderr / units::deg);
   CHECK(std::abs(r.dynamic_angle - mean_angle) <= 1.0 * units::deg);
   CHECK(r.rises_to_right);
 }
@@ -99,5 +106,6 @@ TEST_CASE("an empty drum has no free surface: refused", "[vision][drum]") {
   const RenderCamera cam = drumCamera();
   const double px_per_m = cam.pxPerMetreAtTarget();
   const cv::Mat img = scenes::render({}, scenes::drumWalls(kDrumRadius), cam, {}, 1);
-  REQUIRE_THROWS_AS(measureDrum(img, {{209.5, 209.5}, kDrumRadius * px_per_m}, px_per_m), InputError);
+  REQUIRE_THROWS_AS(measureDrum(img, {{209.5, 209.5}, kDrumRadius * px_per_m}, px_per_m),
+                    InputError);
 }

@@ -29,7 +29,8 @@ scenes::Spheres fill(Surface surface, double r, unsigned seed) {
   for (int layer = 0; layer < 2; ++layer) {
     int row = 0;
     for (double z = r; z < 0.1; z += 0.866 * d, ++row)
-      for (double x = -kHalfWidth + r + (row % 2) * r + layer * 0.66 * r; x < kHalfWidth - r; x += d) {
+      for (double x = -kHalfWidth + r + (row % 2) * r + layer * 0.66 * r; x < kHalfWidth - r;
+           x += d) {
         const double rr = r * (1 + 0.1 * j(rng));
         const double px = x + 0.1 * r * j(rng);
         if (std::abs(px) > kHalfWidth - rr) continue;
@@ -60,8 +61,13 @@ void addTangentRow(scenes::Spheres& s, double slope, double r, unsigned seed) {
 Walls hopperWalls() {
   Walls w = scenes::slumpWalls();
   for (int side : {-1, 1})
-    w.rects.push_back({{side * (kHalfWidth + 0.001), 0.0, 0.1}, {0, 0.05, 0}, {0, 0, 0.1},
-                       {0.7f, 0.8f, 0.85f}, {}, 0, 0.3});
+    w.rects.push_back({{side * (kHalfWidth + 0.001), 0.0, 0.1},
+                       {0, 0.05, 0},
+                       {0, 0, 0.1},
+                       {0.7f, 0.8f, 0.85f},
+                       {},
+                       0,
+                       0.3});
   return w;
 }
 

@@ -17,7 +17,8 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path tempDir() {
-  const fs::path d = fs::temp_directory_path() / ("graintwin_vision_io_" + std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("graintwin_vision_io_" + std::to_string(::getpid()));
   fs::create_directories(d);
   return d;
 }
@@ -30,7 +31,8 @@ cv::Mat testImage() {
 
 void writeBytes(const fs::path& p, const std::vector<unsigned char>& bytes) {
   std::ofstream out(p, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
 }
 
 }  // namespace
@@ -60,13 +62,15 @@ TEST_CASE("missing, empty, truncated and non-image files are InputErrors", "[vis
   cv::imencode(".jpg", testImage(), jpg);
   writeBytes(d / "cut.png", std::vector<unsigned char>(png.begin(), png.begin() + png.size() / 2));
   REQUIRE_THROWS_WITH(loadImage((d / "cut.png").string()), Catch::Contains("truncated PNG"));
-  writeBytes(d / "cut.jpg", std::vector<unsigned char>(jpg.begin(), jpg.begin() + jpg.size() * 2 / 3));
+  writeBytes(d / "cut.jpg",
+             std::vector<unsigned char>(jpg.begin(), jpg.begin() + jpg.size() * 2 / 3));
   REQUIRE_THROWS_WITH(loadImage((d / "cut.jpg").string()), Catch::Contains("truncated JPEG"));
   writeBytes(d / "full.jpg", jpg);
   CHECK(loadImage((d / "full.jpg").string()).size() == cv::Size(160, 120));
 
   writeBytes(d / "text.png", {'h', 'e', 'l', 'l', 'o', '\n'});
-  REQUIRE_THROWS_WITH(loadImage((d / "text.png").string()), Catch::Contains("not a readable image"));
+  REQUIRE_THROWS_WITH(loadImage((d / "text.png").string()),
+                      Catch::Contains("not a readable image"));
   REQUIRE_THROWS_WITH(loadImage(d.string()), Catch::Contains("directory"));
   // The error names the file.
   try {

@@ -42,19 +42,21 @@ Measured measure(const PileCase& c, const CameraEffects& effects, SegmentationMe
   camera.mapping = PlaneMapping::fromScale(cam.pxPerMetreAtTarget());
   PileImageOptions options;
   options.segmentation.method = method;
-  Measured m{measurePileImage(photo, method == SegmentationMethod::background ? background : cv::Mat(),
-                              camera, options),
-             {}};
+  Measured m{
+      measurePileImage(photo, method == SegmentationMethod::background ? background : cv::Mat(),
+                       camera, options),
+      {}};
   m.truth = centredOnAxis(scenes::envelope(pile, -0.09, 0.09, 0.25e-3));
   return m;
 }
 
 void report(const char* name, const PileCase& c, const Measured& m) {
   const auto& o = m.result.observables;
-  std::printf("%-34s L %.3f (true %.1f)  R %.3f (true %.1f)  stderr %.3f deg  H %.2f mm  RMSE %.3f mm\n",
-              name, o.left.angle / units::deg, c.left_deg, o.right.angle / units::deg, c.right_deg,
-              o.angle_fit_stderr / units::deg, o.pile_height / units::mm,
-              scenes::profileRmse(m.result.profile, m.truth) / units::mm);
+  std::printf(
+      "%-34s L %.3f (true %.1f)  R %.3f (true %.1f)  stderr %.3f deg  H %.2f mm  RMSE %.3f mm\n",
+      name, o.left.angle / units::deg, c.left_deg, o.right.angle / units::deg, c.right_deg,
+      o.angle_fit_stderr / units::deg, o.pile_height / units::mm,
+      scenes::profileRmse(m.result.profile, m.truth) / units::mm);
 }
 
 void requireAccuracy(const PileCase& c, const Measured& m, double angle_tol_deg) {
@@ -119,4 +121,3 @@ TEST_CASE("degraded rendered pile without a background frame: Otsu with illumina
   report("degraded, Otsu", c, m);
   requireAccuracy(c, m, 1.5);
 }
-

@@ -88,7 +88,8 @@ TEST_CASE("checkerboard homography corrects a perspective (turned) view within 0
   CHECK(along == Approx(0.080).epsilon(0.005));
   CHECK(up == Approx(0.060).epsilon(0.005));
   // A single scale (no perspective correction) would be off by far more than 0.5 % here.
-  const double near_scale = m.pxPerMetreAt(cam.project(p0)), far_scale = m.pxPerMetreAt(cam.project(p1));
+  const double near_scale = m.pxPerMetreAt(cam.project(p0)),
+               far_scale = m.pxPerMetreAt(cam.project(p1));
   CHECK(std::abs(near_scale / far_scale - 1) > 0.05);
 }
 
@@ -109,11 +110,13 @@ TEST_CASE("ArUco marker scale within 0.5 %", "[vision][scale]") {
   noisy += noise;
   noisy.convertTo(canvas, CV_8U);
   const double scale = scaleFromAruco(canvas, "DICT_4X4_50", 0.050);  // 200 px per 50 mm
-  std::printf("ArUco scale %.2f px/m (true 4000), error %.3f %%\n", scale, 100 * (scale / 4000 - 1));
+  std::printf("ArUco scale %.2f px/m (true 4000), error %.3f %%\n", scale,
+              100 * (scale / 4000 - 1));
   CHECK(std::abs(scale / 4000 - 1) < 0.005);
   REQUIRE_THROWS_WITH(scaleFromAruco(canvas, "DICT_9X9", 0.05), Catch::Contains("unknown ArUco"));
-  REQUIRE_THROWS_WITH(scaleFromAruco(cv::Mat(100, 100, CV_8U, cv::Scalar(255)), "DICT_4X4_50", 0.05),
-                      Catch::Contains("no ArUco marker"));
+  REQUIRE_THROWS_WITH(
+      scaleFromAruco(cv::Mat(100, 100, CV_8U, cv::Scalar(255)), "DICT_4X4_50", 0.05),
+      Catch::Contains("no ArUco marker"));
 }
 
 TEST_CASE("scale from the base pipe's outer diameter within 0.5 %", "[vision][scale]") {

@@ -23,7 +23,9 @@ namespace {
 
 constexpr double kPxPerM = 4000;
 
-RenderCamera camera() { return scenes::sideCamera(600, 300, kPxPerM, 1.0, 0.012, 250); }
+RenderCamera camera() {
+  return scenes::sideCamera(600, 300, kPxPerM, 1.0, 0.012, 250);
+}
 
 CameraModel model() {
   CameraModel m;
@@ -140,8 +142,9 @@ TEST_CASE("lens distortion is corrected from the intrinsics", "[vision][segmenta
   const PileImageResult fixed = measurePileImage(u.apply(photo), u.apply(background), m, {});
   const double raw_error = angleError(raw.observables, 35, 35);
   const double fixed_error = angleError(fixed.observables, 35, 35);
-  std::printf("distortion: error %.3f deg uncorrected, %.3f deg corrected\n", raw_error, fixed_error);
-  CHECK(raw_error > 0.3);    // the distortion matters at this accuracy ...
+  std::printf("distortion: error %.3f deg uncorrected, %.3f deg corrected\n", raw_error,
+              fixed_error);
+  CHECK(raw_error > 0.3);     // the distortion matters at this accuracy ...
   CHECK(fixed_error <= 0.1);  // ... and the correction removes it
 }
 
@@ -160,13 +163,15 @@ TEST_CASE("no pile, no contrast and flat layers are refused or flagged, never 0 
   REQUIRE_THROWS_WITH(measurePileImage(empty_photo, background, CameraModel{}, {}),
                       Catch::Contains("no scale"));
   // Background of another size.
-  REQUIRE_THROWS_WITH(measurePileImage(empty_photo, background(cv::Rect(0, 0, 300, 300)), model(), {}),
-                      Catch::Contains("background frame is 300x300"));
+  REQUIRE_THROWS_WITH(
+      measurePileImage(empty_photo, background(cv::Rect(0, 0, 300, 300)), model(), {}),
+      Catch::Contains("background frame is 300x300"));
   // A flat layer of material: no flank in the window; JSON angles are null with warnings.
   scenes::Spheres layer;
   for (double x = -0.05; x <= 0.05; x += 0.0015)
     for (double y = -0.01; y <= 0.01; y += 0.0015)
-      for (double z = 0.001; z < 0.006; z += 0.0017) layer.add({x, y, z}, 0.001, {0.15f, 0.15f, 0.15f});
+      for (double z = 0.001; z < 0.006; z += 0.0017)
+        layer.add({x, y, z}, 0.001, {0.15f, 0.15f, 0.15f});
   const cv::Mat flat = scenes::render(layer, walls, camera(), {});
   const PileImageResult r = measurePileImage(flat, background, model(), {});
   const nlohmann::json j = pileObservablesJson(r.observables, r.profile);
@@ -175,9 +180,11 @@ TEST_CASE("no pile, no contrast and flat layers are refused or flagged, never 0 
   CHECK(!j["warnings"].empty());
   // A layer too thin to be a pile is refused outright.
   scenes::Spheres thin;
-  for (double x = -0.05; x <= 0.05; x += 0.0008) thin.add({x, 0, 0.0005}, 0.0005, {0.15f, 0.15f, 0.15f});
-  REQUIRE_THROWS_WITH(measurePileImage(scenes::render(thin, walls, camera(), {}), background, model(), {}),
-                      Catch::Contains("no pile found"));
+  for (double x = -0.05; x <= 0.05; x += 0.0008)
+    thin.add({x, 0, 0.0005}, 0.0005, {0.15f, 0.15f, 0.15f});
+  REQUIRE_THROWS_WITH(
+      measurePileImage(scenes::render(thin, walls, camera(), {}), background, model(), {}),
+      Catch::Contains("no pile found"));
 }
 
 TEST_CASE("observables JSON uses the observables.md keys and mm/deg; overlay draws",

@@ -28,7 +28,9 @@ constexpr double kColumnRadius = 0.030, kColumnHeight = 0.090, kParticle = 2e-3;
 
 // Level with the column's top, so the top is seen edge-on: from below, perspective would show
 // the front rim 1.5 mm higher than the rim in the axis plane.
-RenderCamera camera() { return scenes::sideCamera(240, 200, kPxPerM, 1.0, 0.092, 185); }
+RenderCamera camera() {
+  return scenes::sideCamera(240, 200, kPxPerM, 1.0, 0.092, 185);
+}
 
 // The column of a slump test, a shell of spheres; `tau` s after release it falls and spreads.
 scenes::Spheres column(double tau) {
@@ -43,8 +45,8 @@ scenes::Spheres column(double tau) {
       const double phi = (k + 0.5 * j(rng)) * 2 * std::numbers::pi / n;
       const double r = kParticle * (1 + 0.15 * j(rng));
       const double rho = (kColumnRadius - r) * spread;
-      s.add({rho * std::cos(phi), rho * std::sin(phi), std::max(r, z - drop * z / kColumnHeight)}, r,
-            {0.15f, 0.15f, 0.15f});
+      s.add({rho * std::cos(phi), rho * std::sin(phi), std::max(r, z - drop * z / kColumnHeight)},
+            r, {0.15f, 0.15f, 0.15f});
     }
   }
   for (double x = -kColumnRadius; x < kColumnRadius; x += d)  // the top
@@ -82,7 +84,8 @@ cv::Mat frame(int i, double t_release) {
 }
 
 fs::path tempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("graintwin_vision_video_" + std::to_string(::getpid())) / name;
+  const fs::path d =
+      fs::temp_directory_path() / ("graintwin_vision_video_" + std::to_string(::getpid())) / name;
   fs::create_directories(d);
   return d;
 }

@@ -44,7 +44,8 @@ Scene pile() {
     const int n = std::max(1, int(2 * std::numbers::pi * rho / (1.5 * rad)));
     for (int k = 0; k < n; ++k) {
       const double phi = (k + 0.3 * j(rng)) * 2 * std::numbers::pi / n;
-      const double rc = rho - rad * std::sin(a), zc = std::max(rad, h - rho * std::tan(a) - rad * std::cos(a));
+      const double rc = rho - rad * std::sin(a),
+                   zc = std::max(rad, h - rho * std::tan(a) - rad * std::cos(a));
       if (rc < 0) continue;
       s.c.push_back({rc * std::cos(phi), rc * std::sin(phi), zc});
       s.r.push_back(rad * (1 + 0.2 * j(rng)));
@@ -67,7 +68,8 @@ Timing msPerCall(int iterations, const std::function<void()>& f) {
   for (int i = 0; i < iterations; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     f();
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   std::sort(ms.begin(), ms.end());
   return {ms[ms.size() / 2], ms.front()};
@@ -94,7 +96,8 @@ int main(int argc, char** argv) {
   CameraEffects fx;
   fx.noise_sigma = 4.0 / 255;
   const auto t0 = std::chrono::steady_clock::now();
-  const cv::Mat photo = applyCameraEffects(renderSceneLinear({s.c, s.r, s.col}, walls, cam, {}, 1), fx);
+  const cv::Mat photo =
+      applyCameraEffects(renderSceneLinear({s.c, s.r, s.col}, walls, cam, {}, 1), fx);
   const auto t1 = std::chrono::steady_clock::now();
   fx.noise_seed = 2;
   const cv::Mat background = applyCameraEffects(renderSceneLinear({}, walls, cam, {}, 1), fx);
@@ -105,34 +108,57 @@ int main(int argc, char** argv) {
   camera.mapping = PlaneMapping::fromScale(cam.pxPerMetreAtTarget());
   PileImageOptions bg_options;
   PileImageResult last;
-  const Timing t_bg = !wanted("background") ? Timing{} : msPerCall(iterations, [&] { last = measurePileImage(photo, background, camera, bg_options); });
-  std::printf("pile, background subtraction:  median %6.2f  min %6.2f ms/frame  (angle %.2f / %.2f deg, true 35)\n", t_bg.median, t_bg.min,
-              last.observables.left.angle / units::deg, last.observables.right.angle / units::deg);
+  const Timing t_bg = !wanted("background") ? Timing{} : msPerCall(iterations, [&] {
+    last = measurePileImage(photo, background, camera, bg_options);
+  });
+  std::printf(
+      "pile, background subtraction:  median %6.2f  min %6.2f ms/frame  (angle %.2f / %.2f deg, "
+      "true 35)\n",
+      t_bg.median, t_bg.min, last.observables.left.angle / units::deg,
+      last.observables.right.angle / units::deg);
   if (wanted("stages")) {
     Segmentation seg;
-    const Timing a = msPerCall(iterations, [&] { seg = segmentMaterial(photo, background, bg_options.segmentation); });
+    const Timing a = msPerCall(
+        iterations, [&] { seg = segmentMaterial(photo, background, bg_options.segmentation); });
     SegmentationOptions no_shadow = bg_options.segmentation;
     no_shadow.suppress_shadows = false;
-    const Timing a2 = msPerCall(iterations, [&] { seg = segmentMaterial(photo, background, no_shadow); });
+    const Timing a2 =
+        msPerCall(iterations, [&] { seg = segmentMaterial(photo, background, no_shadow); });
     Segmentation kept;
-    const Timing b = msPerCall(iterations, [&] { kept = seg; kept.mask = seg.mask.clone(); keepLargestComponent(kept); });
-    const Timing c = msPerCall(iterations, [&] { (void)topEdge(kept); (void)bottomEdge(kept); });
-    std::printf("  stages (min ms): segment %.2f (without shadow test %.2f), largest region %.2f, edges %.2f\n",
-                a.min, a2.min, b.min, c.min);
+    const Timing b = msPerCall(iterations, [&] {
+      kept = seg;
+      kept.mask = seg.mask.clone();
+      keepLargestComponent(kept);
+    });
+    const Timing c = msPerCall(iterations, [&] {
+      (void)topEdge(kept);
+      (void)bottomEdge(kept);
+    });
+    std::printf(
+        "  stages (min ms): segment %.2f (without shadow test %.2f), largest region %.2f, edges "
+        "%.2f\n",
+        a.min, a2.min, b.min, c.min);
   }
   PileImageOptions otsu;
   otsu.segmentation.method = SegmentationMethod::otsu;
-  const Timing t_otsu = !wanted("otsu") ? Timing{} : msPerCall(iterations, [&] { last = measurePileImage(photo, {}, camera, otsu); });
-  std::printf("pile, Otsu + illumination fit: median %6.2f  min %6.2f ms/frame  (angle %.2f / %.2f deg)\n", t_otsu.median, t_otsu.min,
-              last.observables.left.angle / units::deg, last.observables.right.angle / units::deg);
+  const Timing t_otsu = !wanted("otsu") ? Timing{} : msPerCall(iterations, [&] {
+    last = measurePileImage(photo, {}, camera, otsu);
+  });
+  std::printf(
+      "pile, Otsu + illumination fit: median %6.2f  min %6.2f ms/frame  (angle %.2f / %.2f deg)\n",
+      t_otsu.median, t_otsu.min, last.observables.left.angle / units::deg,
+      last.observables.right.angle / units::deg);
   MotionOnsetDetector onset;
   for (int i = 0; i < 4; ++i) onset.add(background);
-  const Timing t_onset = !wanted("onset") ? Timing{} : msPerCall(iterations, [&] { onset.add(photo); });
-  std::printf("motion-onset update:           median %6.2f  min %6.2f ms/frame\n", t_onset.median, t_onset.min);
-  std::printf("video frame (pile + onset):    median %6.2f  min %6.2f ms/frame -> 1000 frames in %.1f s "
-              "(min: %.1f s; target < 20 ms, < 30 s)\n",
-              t_bg.median + t_onset.median, t_bg.min + t_onset.min, t_bg.median + t_onset.median,
-              t_bg.min + t_onset.min);
+  const Timing t_onset =
+      !wanted("onset") ? Timing{} : msPerCall(iterations, [&] { onset.add(photo); });
+  std::printf("motion-onset update:           median %6.2f  min %6.2f ms/frame\n", t_onset.median,
+              t_onset.min);
+  std::printf(
+      "video frame (pile + onset):    median %6.2f  min %6.2f ms/frame -> 1000 frames in %.1f s "
+      "(min: %.1f s; target < 20 ms, < 30 s)\n",
+      t_bg.median + t_onset.median, t_bg.min + t_onset.min, t_bg.median + t_onset.median,
+      t_bg.min + t_onset.min);
   const DrumCircle circle{{960, 540}, 480};
   cv::Mat drum(1080, 1920, CV_8UC3, cv::Scalar(220, 220, 215));
   cv::circle(drum, {960, 540}, 540, cv::Scalar(70, 70, 75), 60);
@@ -143,8 +169,11 @@ int main(int argc, char** argv) {
   }
   cv::fillPoly(drum, std::vector<std::vector<cv::Point>>{poly}, cv::Scalar(40, 40, 40));
   DrumResult dr;
-  const Timing t_drum = !wanted("drum") ? Timing{} : msPerCall(iterations, [&] { dr = measureDrum(drum, circle, 4000); });
-  std::printf("drum free surface:             median %6.2f  min %6.2f ms/frame  (angle %.2f deg, true 0)\n",
-              t_drum.median, t_drum.min, dr.dynamic_angle / units::deg);
+  const Timing t_drum = !wanted("drum")
+                            ? Timing{}
+                            : msPerCall(iterations, [&] { dr = measureDrum(drum, circle, 4000); });
+  std::printf(
+      "drum free surface:             median %6.2f  min %6.2f ms/frame  (angle %.2f deg, true 0)\n",
+      t_drum.median, t_drum.min, dr.dynamic_angle / units::deg);
   return 0;
 }

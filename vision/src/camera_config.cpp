@@ -13,12 +13,12 @@ namespace {
 // fps, resolution_px, roi_px, mm_per_px, [camera.scale_reference] with kind "points" or
 // "aruco"); the rest are vision's additions (docs/vision.md).
 const std::vector<std::string> kCameraKeys = {
-    "fps", "resolution_px", "mm_per_px", "px_per_mm", "roi_px", "base_row_px", "origin_px",
-    "intrinsics", "scale_reference", "model", "serial", "lens", "exposure_us", "notes"};
+    "fps",        "resolution_px",   "mm_per_px", "px_per_mm", "roi_px", "base_row_px", "origin_px",
+    "intrinsics", "scale_reference", "model",     "serial",    "lens",   "exposure_us", "notes"};
 const std::vector<std::string> kIntrinsicsKeys = {"fx", "fy", "cx", "cy", "distortion"};
-const std::vector<std::string> kReferenceKeys = {"kind",          "length_mm",  "points_px",
-                                                 "dictionary",    "image",      "inner_corners",
-                                                 "square_mm",     "band_px"};
+const std::vector<std::string> kReferenceKeys = {"kind",       "length_mm", "points_px",
+                                                 "dictionary", "image",     "inner_corners",
+                                                 "square_mm",  "band_px"};
 
 void refuseUnknown(const ConfigTable& t, const std::vector<std::string>& valid) {
   for (const std::string& k : t.keys()) {
@@ -29,12 +29,11 @@ void refuseUnknown(const ConfigTable& t, const std::vector<std::string>& valid) 
   }
 }
 
-std::vector<int> integers(const ConfigTable& t, const std::string& key, size_t count,
-                          Range range) {
+std::vector<int> integers(const ConfigTable& t, const std::string& key, size_t count, Range range) {
   const std::vector<double> v = t.numbers(key, range);
   if (v.size() != count)
-    t.fail(key, "expected " + std::to_string(count) + " numbers, found " +
-                    std::to_string(v.size()));
+    t.fail(key,
+           "expected " + std::to_string(count) + " numbers, found " + std::to_string(v.size()));
   std::vector<int> out;
   for (double d : v) {
     if (d != std::round(d)) t.fail(key, "expected whole pixel numbers");
@@ -61,8 +60,8 @@ Intrinsics intrinsicsFrom(const ConfigTable& t) {
     in.distortion = t.numbers("distortion");
     const size_t n = in.distortion.size();
     if (n != 4 && n != 5 && n != 8 && n != 12 && n != 14)
-      t.fail("distortion", "expected 4, 5, 8, 12 or 14 coefficients (OpenCV order), found " +
-                               std::to_string(n));
+      t.fail("distortion",
+             "expected 4, 5, 8, 12 or 14 coefficients (OpenCV order), found " + std::to_string(n));
   }
   return in;
 }
@@ -76,7 +75,9 @@ ScaleTarget targetFrom(const ConfigTable& t, const std::string& base_dir, double
   if (kind == "points") {
     const double length = t.number("length_mm", Range::positive()) * units::mm;
     const std::vector<double> p = t.numbers("points_px", Range::nonNegative());
-    if (p.size() != 4) t.fail("points_px", "expected [x1, y1, x2, y2], found " + std::to_string(p.size()) + " numbers");
+    if (p.size() != 4)
+      t.fail("points_px",
+             "expected [x1, y1, x2, y2], found " + std::to_string(p.size()) + " numbers");
     const double distance = std::hypot(p[2] - p[0], p[3] - p[1]);
     if (distance < 1) t.fail("points_px", "the two points must be at least 1 px apart");
     px_per_m = distance / length;
@@ -117,8 +118,8 @@ CameraModel cameraFromConfig(const ConfigTable& t, const std::string& base_dir) 
   }
   if (t.contains("roi_px")) {
     cam.roi = rectKey(t, "roi_px");
-    if (cam.resolution && (cam.roi->br().x > cam.resolution->width ||
-                           cam.roi->br().y > cam.resolution->height))
+    if (cam.resolution &&
+        (cam.roi->br().x > cam.resolution->width || cam.roi->br().y > cam.resolution->height))
       t.fail("roi_px", "region of interest extends beyond camera.resolution_px");
   }
   if (t.contains("base_row_px")) cam.base_row = t.number("base_row_px", Range::nonNegative());
@@ -126,8 +127,9 @@ CameraModel cameraFromConfig(const ConfigTable& t, const std::string& base_dir) 
   const int given = int(t.contains("px_per_mm")) + int(t.contains("mm_per_px")) +
                     int(t.contains("scale_reference"));
   if (given > 1)
-    t.fail("mm_per_px", "give the scale once, not both: mm_per_px, px_per_mm or a "
-                        "[camera.scale_reference] table");
+    t.fail("mm_per_px",
+           "give the scale once, not both: mm_per_px, px_per_mm or a "
+           "[camera.scale_reference] table");
   cv::Point2d origin{0, 0};
   if (t.contains("origin_px")) {
     const std::vector<double> o = t.numbers("origin_px");
@@ -136,7 +138,8 @@ CameraModel cameraFromConfig(const ConfigTable& t, const std::string& base_dir) 
   }
   double px_per_m = 0;
   if (t.contains("px_per_mm")) px_per_m = t.number("px_per_mm", Range::positive()) / units::mm;
-  if (t.contains("mm_per_px")) px_per_m = 1.0 / (t.number("mm_per_px", Range::positive()) * units::mm);
+  if (t.contains("mm_per_px"))
+    px_per_m = 1.0 / (t.number("mm_per_px", Range::positive()) * units::mm);
   if (t.contains("scale_reference"))
     cam.scale_target = targetFrom(t.table("scale_reference"), base_dir, px_per_m);
   if (px_per_m > 0) cam.mapping = PlaneMapping::fromScale(px_per_m, origin);

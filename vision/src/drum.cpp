@@ -7,8 +7,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "graintwin/core/error.h"
-#include "input_location.h"
 #include "graintwin/core/units.h"
+#include "input_location.h"
 
 namespace graintwin::vision {
 namespace {
@@ -38,12 +38,14 @@ void phaseLevels(const cv::Mat& grey, cv::Point2d c, double radius, bool materia
   for (int y = 0; y < g8.rows; ++y)
     for (int x = 0; x < g8.cols; ++x)
       if (disk.at<uchar>(y, x)) inside.push_back(g8.at<uchar>(y, x));
-  if (inside.size() < 100) GT_INPUT_ERROR(InputLocation{}, "drum circle is too small or outside the image");
+  if (inside.size() < 100)
+    GT_INPUT_ERROR(InputLocation{}, "drum circle is too small or outside the image");
   cv::Mat samples(1, static_cast<int>(inside.size()), CV_8U, inside.data()), split;
   const double t = cv::threshold(samples, split, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
   std::vector<float> lo, hi;
   for (uchar v : inside) (v > t ? hi : lo).push_back(v);
-  if (lo.empty() || hi.empty()) GT_INPUT_ERROR(InputLocation{}, "no material/empty contrast in the drum");
+  if (lo.empty() || hi.empty())
+    GT_INPUT_ERROR(InputLocation{}, "no material/empty contrast in the drum");
   const double dark = median(lo), bright = median(hi);
   empty = material_darker ? bright : dark;
   material = material_darker ? dark : bright;
@@ -65,9 +67,9 @@ DrumCircle findDrumCircle(const cv::Mat& image, double min_radius, double max_ra
     cv::HoughCircles(blurred, circles, cv::HOUGH_GRADIENT, 1, min_dist, 100, 40,
                      static_cast<int>(min_radius), static_cast<int>(std::ceil(max_radius)));
   if (circles.empty())
-    GT_INPUT_ERROR(atKey("--drum-radius"),
-                   "no drum circle with a radius between " + std::to_string(int(min_radius)) +
-                       " and " + std::to_string(int(max_radius)) + " px found");
+    GT_INPUT_ERROR(atKey("--drum-radius"), "no drum circle with a radius between " +
+                                               std::to_string(int(min_radius)) + " and " +
+                                               std::to_string(int(max_radius)) + " px found");
   return {{circles[0][0], circles[0][1]}, circles[0][2]};
 }
 
@@ -85,8 +87,9 @@ DrumResult measureDrum(const cv::Mat& image, const DrumCircle& circle, double px
   const double radius = circle.radius * (1 - o.inner_margin);
   phaseLevels(grey, circle.centre, radius, o.material_darker, r.empty_level, r.material_level);
   if (std::abs(r.empty_level - r.material_level) < 12)
-    GT_INPUT_ERROR(InputLocation{}, "no material found in the drum: grey levels of the two phases "
-                                    "differ by less than 12");
+    GT_INPUT_ERROR(InputLocation{},
+                   "no material found in the drum: grey levels of the two phases "
+                   "differ by less than 12");
   const double level = 0.5 * (r.empty_level + r.material_level);
   const double sign = r.material_level < r.empty_level ? 1 : -1;  // material side: sign*(L-v) > 0
   auto material = [&](double v) { return sign * (level - v) > 0; };
@@ -123,7 +126,8 @@ DrumResult measureDrum(const cv::Mat& image, const DrumCircle& circle, double px
   const double hi = xb - 0.5 * (1 - o.chord_fraction) * (xb - xa);
   std::vector<double> fx, fh;
   for (size_t i = 0; i < r.surface_x.size(); ++i)
-    if (r.surface_x[i] >= lo && r.surface_x[i] <= hi) fx.push_back(r.surface_x[i]), fh.push_back(r.surface_h[i]);
+    if (r.surface_x[i] >= lo && r.surface_x[i] <= hi)
+      fx.push_back(r.surface_x[i]), fh.push_back(r.surface_h[i]);
   r.fit = fitLine(fx, fh);
   if (!r.fit.valid) GT_INPUT_ERROR(InputLocation{}, "free surface too short for a line fit");
   r.fit_x_min = lo;
@@ -132,11 +136,13 @@ DrumResult measureDrum(const cv::Mat& image, const DrumCircle& circle, double px
   r.dynamic_angle_stderr = r.fit.angle_stderr;
   r.rises_to_right = r.fit.slope > 0;
   if (r.fit.points < 20)
-    r.warnings.push_back("free surface: only " + std::to_string(r.fit.points) + " points in the fit");
+    r.warnings.push_back("free surface: only " + std::to_string(r.fit.points) +
+                         " points in the fit");
   if (r.dynamic_angle_stderr > 1.0 * units::deg)
     r.warnings.push_back("free surface: poor fit, standard error above 1 deg");
   if (xb - xa < 0.5 * radius / px_per_m)
-    r.warnings.push_back("free surface chord shorter than the drum radius: nearly empty or full drum");
+    r.warnings.push_back(
+        "free surface chord shorter than the drum radius: nearly empty or full drum");
   return r;
 }
 

@@ -5,8 +5,8 @@
 #include <regex>
 
 #include "graintwin/core/error.h"
-#include "input_location.h"
 #include "graintwin/vision/image_io.h"
+#include "input_location.h"
 
 namespace graintwin::vision {
 namespace {
@@ -30,10 +30,10 @@ FrameSource::FrameSource(std::string path_or_pattern, std::optional<int> first_i
     }
     for (first_ = 0; first_ < 10; ++first_)
       if (std::filesystem::exists(framePath(first_))) return;
-    GT_INPUT_ERROR(atFile(source_),
-                   "no frame of the image sequence found (tried indices 0 to 9)");
+    GT_INPUT_ERROR(atFile(source_), "no frame of the image sequence found (tried indices 0 to 9)");
   }
-  if (!std::filesystem::exists(source_)) GT_INPUT_ERROR(atFile(source_), "video file does not exist");
+  if (!std::filesystem::exists(source_))
+    GT_INPUT_ERROR(atFile(source_), "video file does not exist");
   capture_.open(source_, cv::CAP_FFMPEG);
   if (!capture_.isOpened()) capture_.open(source_, cv::CAP_ANY);
   if (!capture_.isOpened())

@@ -53,7 +53,8 @@ HopperImageResult measureHopperImage(const cv::Mat& image, const cv::Mat& backgr
     std::vector<double> left, right;
     for (const EdgePoint& p : bottom) (p.u < mid ? left : right).push_back(p.v);
     if (left.empty() || right.empty())
-      GT_INPUT_ERROR(InputLocation{}, "material on one side of the hopper only: give camera.base_row_px");
+      GT_INPUT_ERROR(InputLocation{},
+                     "material on one side of the hopper only: give camera.base_row_px");
     auto median = [](std::vector<double> v) {
       std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
       return v[v.size() / 2];

@@ -22,7 +22,8 @@ void monomials(double u, double v, int degree, std::vector<double>& out) {
 }  // namespace
 
 cv::Mat fitIllumination(const cv::Mat& grey, const cv::Mat& weight_mask, int degree) {
-  GT_ASSERT(grey.type() == CV_32F && weight_mask.type() == CV_8U && grey.size() == weight_mask.size());
+  GT_ASSERT(grey.type() == CV_32F && weight_mask.type() == CV_8U &&
+            grey.size() == weight_mask.size());
   const int step = std::max(1, std::min(grey.cols, grey.rows) / 120);
   const double su = 2.0 / std::max(1, grey.cols - 1), sv = 2.0 / std::max(1, grey.rows - 1);
   std::vector<double> basis;

@@ -47,8 +47,7 @@ void requireComplete(const std::vector<unsigned char>& b, const std::string& pat
 }  // namespace
 
 cv::Mat loadImage(const std::string& path) {
-  if (!std::filesystem::exists(path))
-    GT_INPUT_ERROR(atFile(path), "image file does not exist");
+  if (!std::filesystem::exists(path)) GT_INPUT_ERROR(atFile(path), "image file does not exist");
   if (std::filesystem::is_directory(path))
     GT_INPUT_ERROR(atFile(path), "expected an image file, found a directory");
   const std::vector<unsigned char> bytes = readBytes(path);
@@ -61,8 +60,7 @@ cv::Mat loadImage(const std::string& path) {
     GT_INPUT_ERROR(atFile(path), std::string("cannot decode the image: ") + e.what());
   }
   if (image.empty())
-    GT_INPUT_ERROR(atFile(path),
-                   "not a readable image (unknown format or corrupt data)");
+    GT_INPUT_ERROR(atFile(path), "not a readable image (unknown format or corrupt data)");
   if (image.depth() != CV_8U) image.convertTo(image, CV_8U, 1.0 / 256);
   return image;
 }

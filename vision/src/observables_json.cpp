@@ -39,8 +39,10 @@ nlohmann::json pileObservablesJson(const PileObservables& o, const PileProfile& 
   j["base_diameter_mm"] = o.base_diameter / units::mm;
   j["angle_left_deg"] = angleOrNull(o.left);
   j["angle_right_deg"] = angleOrNull(o.right);
-  j["angle_of_repose_deg"] = both ? nlohmann::json(o.angle_of_repose / units::deg) : nlohmann::json(nullptr);
-  j["angle_fit_stderr_deg"] = both ? nlohmann::json(o.angle_fit_stderr / units::deg) : nlohmann::json(nullptr);
+  j["angle_of_repose_deg"] =
+      both ? nlohmann::json(o.angle_of_repose / units::deg) : nlohmann::json(nullptr);
+  j["angle_fit_stderr_deg"] =
+      both ? nlohmann::json(o.angle_fit_stderr / units::deg) : nlohmann::json(nullptr);
   j["profile"] = profileJson(centred);
   j["flank_fits"] = {{"left", flankDetail(o.left)}, {"right", flankDetail(o.right)}};
   j["warnings"] = o.warnings;
@@ -57,23 +59,29 @@ nlohmann::json drumObservablesJson(const DrumResult& d) {
           {"dynamic_angle_stderr_deg", d.dynamic_angle_stderr / units::deg},
           {"surface_rises_to", d.rises_to_right ? "right" : "left"},
           {"free_surface", {{"x_mm", x}, {"h_mm", h}}},
-          {"fit", {{"x_min_mm", d.fit_x_min / units::mm}, {"x_max_mm", d.fit_x_max / units::mm},
-                   {"points", d.fit.points}, {"rms_residual_mm", d.fit.rms_residual / units::mm}}},
-          {"drum", {{"centre_px", {d.circle.centre.x, d.circle.centre.y}}, {"radius_px", d.circle.radius}}},
+          {"fit",
+           {{"x_min_mm", d.fit_x_min / units::mm},
+            {"x_max_mm", d.fit_x_max / units::mm},
+            {"points", d.fit.points},
+            {"rms_residual_mm", d.fit.rms_residual / units::mm}}},
+          {"drum",
+           {{"centre_px", {d.circle.centre.x, d.circle.centre.y}}, {"radius_px", d.circle.radius}}},
           {"warnings", d.warnings}};
 }
 
 nlohmann::json hopperObservablesJson(const HopperImageResult& r) {
   const DrainedAngle& d = r.drained;
   const bool both = d.left.valid && d.right.valid;
-  return {{"drained_angle_deg", both ? nlohmann::json(d.angle / units::deg) : nlohmann::json(nullptr)},
-          {"drained_angle_stderr_deg", both ? nlohmann::json(d.angle_stderr / units::deg) : nlohmann::json(nullptr)},
-          {"drained_angle_left_deg", angleOrNull(d.left)},
-          {"drained_angle_right_deg", angleOrNull(d.right)},
-          {"crater_depth_mm", d.crater_depth / units::mm},
-          {"mean_surface_height_mm", r.mean_height / units::mm},
-          {"free_surface", profileJson(r.surface)},
-          {"warnings", d.warnings}};
+  return {
+      {"drained_angle_deg", both ? nlohmann::json(d.angle / units::deg) : nlohmann::json(nullptr)},
+      {"drained_angle_stderr_deg",
+       both ? nlohmann::json(d.angle_stderr / units::deg) : nlohmann::json(nullptr)},
+      {"drained_angle_left_deg", angleOrNull(d.left)},
+      {"drained_angle_right_deg", angleOrNull(d.right)},
+      {"crater_depth_mm", d.crater_depth / units::mm},
+      {"mean_surface_height_mm", r.mean_height / units::mm},
+      {"free_surface", profileJson(r.surface)},
+      {"warnings", d.warnings}};
 }
 
 std::string profileCsv(const PileProfile& p) {

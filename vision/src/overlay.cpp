@@ -10,15 +10,17 @@
 namespace graintwin::vision {
 namespace {
 
-const cv::Scalar kMask{0, 200, 255};     // orange: mask outline
-const cv::Scalar kProfile{255, 80, 0};   // blue: measured profile
-const cv::Scalar kFit{0, 0, 255};        // red: fitted lines
-const cv::Scalar kBase{0, 160, 0};       // green: base line and axis
+const cv::Scalar kMask{0, 200, 255};    // orange: mask outline
+const cv::Scalar kProfile{255, 80, 0};  // blue: measured profile
+const cv::Scalar kFit{0, 0, 255};       // red: fitted lines
+const cv::Scalar kBase{0, 160, 0};      // green: base line and axis
 
 cv::Mat colourCopy(const cv::Mat& image) {
   cv::Mat out;
-  if (image.channels() == 1) cv::cvtColor(image, out, cv::COLOR_GRAY2BGR);
-  else out = image.clone();
+  if (image.channels() == 1)
+    cv::cvtColor(image, out, cv::COLOR_GRAY2BGR);
+  else
+    out = image.clone();
   return out;
 }
 
@@ -28,7 +30,9 @@ void outline(cv::Mat& out, const cv::Mat& mask) {
   cv::drawContours(out, contours, -1, kMask, 1, cv::LINE_AA);
 }
 
-cv::Point px(cv::Point2d p) { return {cvRound(p.x), cvRound(p.y)}; }
+cv::Point px(cv::Point2d p) {
+  return {cvRound(p.x), cvRound(p.y)};
+}
 
 void label(cv::Mat& out, const std::string& text, int line) {
   const double scale = std::max(0.4, out.cols / 1600.0);
@@ -87,15 +91,18 @@ cv::Mat drawPileOverlay(const cv::Mat& image, const PileImageResult& r, const Pl
   drawFlank(out, f, r.observables.left, axis);
   drawFlank(out, f, r.observables.right, axis);
   const auto& o = r.observables;
-  label(out, fmt("left %.2f deg", o.left.angle / units::deg) + (o.left.valid ? "" : " (no fit)") +
-                 fmt(", right %.2f deg", o.right.angle / units::deg) +
-                 (o.right.valid ? "" : " (no fit)"),
+  label(out,
+        fmt("left %.2f deg", o.left.angle / units::deg) + (o.left.valid ? "" : " (no fit)") +
+            fmt(", right %.2f deg", o.right.angle / units::deg) +
+            (o.right.valid ? "" : " (no fit)"),
         0);
-  label(out, fmt("height %.1f mm", o.pile_height / units::mm) +
-                 fmt(", base %.1f mm", o.base_diameter / units::mm) +
-                 fmt(", stderr %.2f deg", o.angle_fit_stderr / units::deg),
+  label(out,
+        fmt("height %.1f mm", o.pile_height / units::mm) +
+            fmt(", base %.1f mm", o.base_diameter / units::mm) +
+            fmt(", stderr %.2f deg", o.angle_fit_stderr / units::deg),
         1);
-  if (!o.warnings.empty()) label(out, std::to_string(o.warnings.size()) + " warning(s): " + o.warnings[0], 2);
+  if (!o.warnings.empty())
+    label(out, std::to_string(o.warnings.size()) + " warning(s): " + o.warnings[0], 2);
   return out;
 }
 
@@ -111,8 +118,9 @@ cv::Mat drawDrumOverlay(const cv::Mat& image, const DrumResult& r, double px_per
   const double h0 = r.fit.intercept + r.fit.slope * r.fit_x_min;
   const double h1 = r.fit.intercept + r.fit.slope * r.fit_x_max;
   cv::line(out, toPx(r.fit_x_min, h0), toPx(r.fit_x_max, h1), kFit, 2, cv::LINE_AA);
-  label(out, fmt("dynamic angle %.2f deg", r.dynamic_angle / units::deg) +
-                 fmt(" +- %.2f", r.dynamic_angle_stderr / units::deg),
+  label(out,
+        fmt("dynamic angle %.2f deg", r.dynamic_angle / units::deg) +
+            fmt(" +- %.2f", r.dynamic_angle_stderr / units::deg),
         0);
   return out;
 }
@@ -122,19 +130,22 @@ cv::Mat drawHopperOverlay(const cv::Mat& image, const HopperImageResult& r, cons
   outline(out, r.segmentation.mask);
   const BaseFrame f = frameOf(r.base_left_px, r.base_right_px, m);
   std::vector<cv::Point> poly;
-  for (size_t i = 0; i < r.surface.size(); ++i) poly.push_back(px(f.pixel(r.surface.x[i], r.surface.h[i])));
+  for (size_t i = 0; i < r.surface.size(); ++i)
+    poly.push_back(px(f.pixel(r.surface.x[i], r.surface.h[i])));
   cv::polylines(out, poly, false, kProfile, 1, cv::LINE_AA);
   // Crater flanks: fitted on h' = top - h, so h = top - (intercept + slope x).
-  const double top = r.drained.crater_depth +
-                     (r.surface.empty() ? 0 : *std::min_element(r.surface.h.begin(), r.surface.h.end()));
+  const double top =
+      r.drained.crater_depth +
+      (r.surface.empty() ? 0 : *std::min_element(r.surface.h.begin(), r.surface.h.end()));
   for (const FlankFit* fit : {&r.drained.left, &r.drained.right}) {
     if (!fit->valid) continue;
     const cv::Point2d p0 = f.pixel(fit->x_min, top - (fit->intercept + fit->slope * fit->x_min));
     const cv::Point2d p1 = f.pixel(fit->x_max, top - (fit->intercept + fit->slope * fit->x_max));
     cv::line(out, px(p0), px(p1), kFit, 2, cv::LINE_AA);
   }
-  label(out, fmt("drained angle %.2f deg", r.drained.angle / units::deg) +
-                 fmt(" +- %.2f", r.drained.angle_stderr / units::deg),
+  label(out,
+        fmt("drained angle %.2f deg", r.drained.angle / units::deg) +
+            fmt(" +- %.2f", r.drained.angle_stderr / units::deg),
         0);
   return out;
 }

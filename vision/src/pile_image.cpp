@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "graintwin/core/error.h"
-#include "input_location.h"
 #include "graintwin/core/units.h"
+#include "input_location.h"
 
 namespace graintwin::vision {
 namespace {
@@ -102,8 +102,10 @@ PileProfile surfaceProfile(const std::vector<EdgePoint>& top_edge, cv::Point2d b
     double h = 0;
     if (k >= 0 && k < bins && !bx.empty()) {
       const auto it = std::lower_bound(bx.begin(), bx.end(), x);
-      if (it == bx.begin()) h = bh.front();
-      else if (it == bx.end()) h = bh.back();
+      if (it == bx.begin())
+        h = bh.front();
+      else if (it == bx.end())
+        h = bh.back();
       else {
         const size_t j = it - bx.begin();
         const double t = (x - bx[j - 1]) / (bx[j] - bx[j - 1]);
@@ -140,15 +142,17 @@ PileImageResult measurePileImage(const cv::Mat& image, const cv::Mat& background
   r.base_left_px = base.a;
   r.base_right_px = base.b;
   if (base.at_roi_bottom && !camera.base_row)
-    r.warnings.push_back("material reaches the bottom of the region of interest: the base may be "
-                         "segmented with the pile; give camera.base_row_px");
+    r.warnings.push_back(
+        "material reaches the bottom of the region of interest: the base may be "
+        "segmented with the pile; give camera.base_row_px");
   const double tilt = std::atan2(base.b.y - base.a.y, base.b.x - base.a.x) / units::deg;
   if (std::abs(tilt) > 2.0)
     r.warnings.push_back("base line tilted by " + std::to_string(tilt) +
                          " deg in the image: camera roll or an uneven base");
   if (r.top_edge.front().u <= roi.x + 1 || r.top_edge.back().u >= roi.x + roi.width - 2)
-    r.warnings.push_back("pile touches the side of the image or region of interest: profile and "
-                         "base diameter incomplete");
+    r.warnings.push_back(
+        "pile touches the side of the image or region of interest: profile and "
+        "base diameter incomplete");
   double top_v = 1e9;
   for (const EdgePoint& p : r.top_edge) top_v = std::min(top_v, p.v);
   if (top_v <= roi.y + 1) r.warnings.push_back("pile cut off at the top of the image");
@@ -156,9 +160,9 @@ PileImageResult measurePileImage(const cv::Mat& image, const cv::Mat& background
   PileProfile plane = surfaceProfile(r.top_edge, base.a, base.b, camera.mapping, options.grid_step);
   r.observables = measurePile(plane, options.window);
   if (r.observables.pile_height < options.min_pile_height)
-    GT_INPUT_ERROR(InputLocation{}, "no pile found: the tallest material is " +
-                                        mm(r.observables.pile_height) + " above the base (minimum " +
-                                        mm(options.min_pile_height) + ")");
+    GT_INPUT_ERROR(InputLocation{},
+                   "no pile found: the tallest material is " + mm(r.observables.pile_height) +
+                       " above the base (minimum " + mm(options.min_pile_height) + ")");
   r.profile = plane;
   for (double& x : r.profile.x) x -= r.observables.axis_x;
   r.observables.warnings.insert(r.observables.warnings.begin(), r.warnings.begin(),

@@ -30,13 +30,19 @@ cv::Point2d apply(const cv::Matx33d& h, cv::Point2d p) {
 }
 }  // namespace
 
-cv::Point2d PlaneMapping::toPlane(cv::Point2d pixel) const { return apply(to_plane_, pixel); }
-cv::Point2d PlaneMapping::toPixel(cv::Point2d plane_m) const { return apply(to_pixel_, plane_m); }
+cv::Point2d PlaneMapping::toPlane(cv::Point2d pixel) const {
+  return apply(to_plane_, pixel);
+}
+cv::Point2d PlaneMapping::toPixel(cv::Point2d plane_m) const {
+  return apply(to_pixel_, plane_m);
+}
 
 double PlaneMapping::pxPerMetreAt(cv::Point2d pixel) const {
   // Jacobian of pixel -> plane by central differences over one pixel.
-  const cv::Point2d dx = toPlane(pixel + cv::Point2d(0.5, 0)) - toPlane(pixel - cv::Point2d(0.5, 0));
-  const cv::Point2d dy = toPlane(pixel + cv::Point2d(0, 0.5)) - toPlane(pixel - cv::Point2d(0, 0.5));
+  const cv::Point2d dx =
+      toPlane(pixel + cv::Point2d(0.5, 0)) - toPlane(pixel - cv::Point2d(0.5, 0));
+  const cv::Point2d dy =
+      toPlane(pixel + cv::Point2d(0, 0.5)) - toPlane(pixel - cv::Point2d(0, 0.5));
   const double area = std::abs(dx.x * dy.y - dx.y * dy.x);  // m^2 per px^2
   GT_ASSERT(area > 0);
   return 1.0 / std::sqrt(area);

@@ -17,7 +17,8 @@ cv::Mat lightingFactor(cv::Size size, const CameraEffects& e) {
   // Range of the projection of the four corners on the gradient direction.
   double lo = 1e300, hi = -1e300;
   for (double x : {0.0, size.width - 1.0})
-    for (double y : {0.0, size.height - 1.0}) lo = std::min(lo, x * c + y * s), hi = std::max(hi, x * c + y * s);
+    for (double y : {0.0, size.height - 1.0})
+      lo = std::min(lo, x * c + y * s), hi = std::max(hi, x * c + y * s);
   const double span = std::max(hi - lo, 1e-9);
   const double cx = 0.5 * (size.width - 1), cy = 0.5 * (size.height - 1);
   const double r2_corner = cx * cx + cy * cy;
@@ -26,7 +27,8 @@ cv::Mat lightingFactor(cv::Size size, const CameraEffects& e) {
     for (int x = 0; x < size.width; ++x) {
       const double t = (x * c + y * s - lo) / span;  // 0 dark side .. 1 bright side
       const double r2 = ((x - cx) * (x - cx) + (y - cy) * (y - cy)) / std::max(r2_corner, 1e-9);
-      row[x] = static_cast<float>((1.0 - e.illumination_gradient * (1.0 - t)) * (1.0 - e.vignetting * r2));
+      row[x] = static_cast<float>((1.0 - e.illumination_gradient * (1.0 - t)) *
+                                  (1.0 - e.vignetting * r2));
     }
   }
   return f;
@@ -43,7 +45,8 @@ cv::Mat motionKernel(double length, double angle) {
     const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
     const double fx = x - x0, fy = y - y0;
     auto add = [&](int xx, int yy, double w) {
-      if (xx >= 0 && yy >= 0 && xx < size && yy < size) k.at<float>(yy, xx) += static_cast<float>(w);
+      if (xx >= 0 && yy >= 0 && xx < size && yy < size)
+        k.at<float>(yy, xx) += static_cast<float>(w);
     };
     add(x0, y0, (1 - fx) * (1 - fy));
     add(x0 + 1, y0, fx * (1 - fy));
@@ -63,7 +66,8 @@ cv::Mat applyCameraEffects(const cv::Mat& linear, const CameraEffects& e) {
     cv::merge(std::vector<cv::Mat>{f, f, f}, f3);
     cv::multiply(img, f3, img);
   }
-  if (e.blur_sigma > 0) cv::GaussianBlur(img, img, cv::Size(0, 0), e.blur_sigma, e.blur_sigma, cv::BORDER_REPLICATE);
+  if (e.blur_sigma > 0)
+    cv::GaussianBlur(img, img, cv::Size(0, 0), e.blur_sigma, e.blur_sigma, cv::BORDER_REPLICATE);
   if (e.motion_blur_length > 1)
     cv::filter2D(img, img, -1, motionKernel(e.motion_blur_length, e.motion_blur_angle), {-1, -1}, 0,
                  cv::BORDER_REPLICATE);

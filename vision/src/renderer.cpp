@@ -42,7 +42,8 @@ Ray rayAt(const RenderCamera& c, const Basis& b, double x, double y) {
     const double s = 1.0 / c.ortho_px_per_m;
     return {c.position + b.right * ((x - b.cx) * s) - b.up * ((y - b.cy) * s), b.forward};
   }
-  return {c.position, normalizedOrZero(b.forward * c.focal_px + b.right * (x - b.cx) - b.up * (y - b.cy))};
+  return {c.position,
+          normalizedOrZero(b.forward * c.focal_px + b.right * (x - b.cx) - b.up * (y - b.cy))};
 }
 
 // A surface hit: distance along the ray, unit normal, colour.
@@ -187,9 +188,11 @@ cv::Mat renderSceneLinear(const SphereArrays& spheres, const Walls& walls,
     cv::Rect2d box;
     if (rad <= 0 || !sphereBox(camera, b, c, rad, box)) continue;
     const int i0 = std::max(0, static_cast<int>(std::floor((box.x + 0.5) * ss - 0.5)));
-    const int i1 = std::min(W - 1, static_cast<int>(std::ceil((box.x + box.width + 0.5) * ss - 0.5)));
+    const int i1 =
+        std::min(W - 1, static_cast<int>(std::ceil((box.x + box.width + 0.5) * ss - 0.5)));
     const int j0 = std::max(0, static_cast<int>(std::floor((box.y + 0.5) * ss - 0.5)));
-    const int j1 = std::min(H - 1, static_cast<int>(std::ceil((box.y + box.height + 0.5) * ss - 0.5)));
+    const int j1 =
+        std::min(H - 1, static_cast<int>(std::ceil((box.y + box.height + 0.5) * ss - 0.5)));
     for (int j = j0; j <= j1; ++j) {
       double* drow = depth.ptr<double>(j);
       int* orow = owner.ptr<int>(j);

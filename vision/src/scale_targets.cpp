@@ -9,8 +9,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "graintwin/core/error.h"
-#include "input_location.h"
 #include "graintwin/vision/image_io.h"
+#include "input_location.h"
 
 namespace graintwin::vision {
 namespace {
@@ -42,16 +42,23 @@ cv::Matx33d orientRightUp(const cv::Matx33d& h, cv::Point2d at) {
 
 const std::map<std::string, int>& arucoDictionaries() {
   using namespace cv::aruco;
-  static const std::map<std::string, int> d = {
-      {"DICT_4X4_50", DICT_4X4_50},     {"DICT_4X4_100", DICT_4X4_100},
-      {"DICT_4X4_250", DICT_4X4_250},   {"DICT_4X4_1000", DICT_4X4_1000},
-      {"DICT_5X5_50", DICT_5X5_50},     {"DICT_5X5_100", DICT_5X5_100},
-      {"DICT_5X5_250", DICT_5X5_250},   {"DICT_5X5_1000", DICT_5X5_1000},
-      {"DICT_6X6_50", DICT_6X6_50},     {"DICT_6X6_100", DICT_6X6_100},
-      {"DICT_6X6_250", DICT_6X6_250},   {"DICT_6X6_1000", DICT_6X6_1000},
-      {"DICT_7X7_50", DICT_7X7_50},     {"DICT_7X7_100", DICT_7X7_100},
-      {"DICT_7X7_250", DICT_7X7_250},   {"DICT_7X7_1000", DICT_7X7_1000},
-      {"DICT_ARUCO_ORIGINAL", DICT_ARUCO_ORIGINAL}};
+  static const std::map<std::string, int> d = {{"DICT_4X4_50", DICT_4X4_50},
+                                               {"DICT_4X4_100", DICT_4X4_100},
+                                               {"DICT_4X4_250", DICT_4X4_250},
+                                               {"DICT_4X4_1000", DICT_4X4_1000},
+                                               {"DICT_5X5_50", DICT_5X5_50},
+                                               {"DICT_5X5_100", DICT_5X5_100},
+                                               {"DICT_5X5_250", DICT_5X5_250},
+                                               {"DICT_5X5_1000", DICT_5X5_1000},
+                                               {"DICT_6X6_50", DICT_6X6_50},
+                                               {"DICT_6X6_100", DICT_6X6_100},
+                                               {"DICT_6X6_250", DICT_6X6_250},
+                                               {"DICT_6X6_1000", DICT_6X6_1000},
+                                               {"DICT_7X7_50", DICT_7X7_50},
+                                               {"DICT_7X7_100", DICT_7X7_100},
+                                               {"DICT_7X7_250", DICT_7X7_250},
+                                               {"DICT_7X7_1000", DICT_7X7_1000},
+                                               {"DICT_ARUCO_ORIGINAL", DICT_ARUCO_ORIGINAL}};
   return d;
 }
 

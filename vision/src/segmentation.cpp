@@ -7,8 +7,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "graintwin/core/error.h"
-#include "input_location.h"
 #include "graintwin/vision/illumination.h"
+#include "input_location.h"
 
 namespace graintwin::vision {
 namespace {
@@ -41,7 +41,8 @@ EvidenceStats evidenceStats(const cv::Mat& evidence) {
   for (int y = 0; y < evidence.rows; y += 2) {
     const uchar* p = evidence.ptr<uchar>(y);
     int x = 0;
-    for (; x + 4 <= evidence.cols; x += 4) ++sub[0][p[x]], ++sub[1][p[x + 1]], ++sub[2][p[x + 2]], ++sub[3][p[x + 3]];
+    for (; x + 4 <= evidence.cols; x += 4)
+      ++sub[0][p[x]], ++sub[1][p[x + 1]], ++sub[2][p[x + 2]], ++sub[3][p[x + 3]];
     for (; x < evidence.cols; ++x) ++sub[0][p[x]];
   }
   double total = 0, sum = 0;
@@ -77,7 +78,8 @@ EvidenceStats evidenceStats(const cv::Mat& evidence) {
   // Median absolute deviation of the background class, from the same histogram.
   std::vector<double> dev(256, 0);
   double n = 0;
-  for (int i = 0; i <= split; ++i) dev[static_cast<int>(std::abs(i - st.bg_median))] += h[i], n += h[i];
+  for (int i = 0; i <= split; ++i)
+    dev[static_cast<int>(std::abs(i - st.bg_median))] += h[i], n += h[i];
   double acc = 0;
   for (int d = 0; d < 256; ++d)
     if ((acc += dev[d]) >= 0.5 * n) {
@@ -99,7 +101,9 @@ void openClose(cv::Mat& mask, int radius) {
   GT_INPUT_ERROR(InputLocation{}, "no material found: " + why);
 }
 
-double noiseFloor(const EvidenceStats& st) { return st.bg_median + 5.0 * std::max(0.5, st.bg_sigma); }
+double noiseFloor(const EvidenceStats& st) {
+  return st.bg_median + 5.0 * std::max(0.5, st.bg_sigma);
+}
 
 void requireContrast(const EvidenceStats& st, const SegmentationOptions& o) {
   const double c = st.material_median - st.bg_median;
@@ -211,7 +215,8 @@ Segmentation byBackground(const cv::Mat& image, const cv::Mat& background,
   cv::compare(s.evidence, half, above_half, cv::CMP_GT);
   cv::threshold(s.evidence, above_noise, noiseFloor(st), 255, cv::THRESH_BINARY);
   cv::bitwise_and(above_half, above_noise, s.mask);
-  if (o.suppress_shadows) s.shadow_pixels = removeShadows(image, background, s.mask, material_colour, o);
+  if (o.suppress_shadows)
+    s.shadow_pixels = removeShadows(image, background, s.mask, material_colour, o);
   return s;
 }
 
@@ -222,8 +227,9 @@ Segmentation byOtsu(const cv::Mat& image, const SegmentationOptions& o) {
   cv::Mat grey8, backdrop;
   for (int pass = 0; pass < (o.illumination_degree > 0 ? 3 : 1); ++pass) {
     cv::normalize(flat, grey8, 0, 255, cv::NORM_MINMAX, CV_8U);
-    cv::threshold(grey8, backdrop, 0, 255,
-                  (o.material_darker ? cv::THRESH_BINARY : cv::THRESH_BINARY_INV) | cv::THRESH_OTSU);
+    cv::threshold(
+        grey8, backdrop, 0, 255,
+        (o.material_darker ? cv::THRESH_BINARY : cv::THRESH_BINARY_INV) | cv::THRESH_OTSU);
     if (o.illumination_degree <= 0) break;
     const cv::Mat field = fitIllumination(grey, backdrop, o.illumination_degree);
     const double level = cv::mean(field)[0];
@@ -280,9 +286,13 @@ double keepRegions(Segmentation& s, double fraction_of_largest) {
 
 }  // namespace
 
-double keepLargestComponent(Segmentation& s) { return keepRegions(s, 1.0); }
+double keepLargestComponent(Segmentation& s) {
+  return keepRegions(s, 1.0);
+}
 
-double removeSmallComponents(Segmentation& s, double fraction) { return keepRegions(s, fraction); }
+double removeSmallComponents(Segmentation& s, double fraction) {
+  return keepRegions(s, fraction);
+}
 
 Segmentation segmentMaterial(const cv::Mat& image, const cv::Mat& background,
                              const SegmentationOptions& options, cv::Rect roi) {
@@ -290,15 +300,14 @@ Segmentation segmentMaterial(const cv::Mat& image, const cv::Mat& background,
   const cv::Rect full(0, 0, image.cols, image.rows);
   if (roi.area() == 0) roi = full;
   if ((roi & full) != roi)
-    GT_INPUT_ERROR(atKey("camera.roi"),
-                   "region of interest lies outside the " + std::to_string(image.cols) + "x" +
-                       std::to_string(image.rows) + " image");
+    GT_INPUT_ERROR(atKey("camera.roi"), "region of interest lies outside the " +
+                                            std::to_string(image.cols) + "x" +
+                                            std::to_string(image.rows) + " image");
   Segmentation part;
   switch (options.method) {
     case SegmentationMethod::background:
       if (background.empty())
-        GT_INPUT_ERROR(atKey("--background"),
-                       "background subtraction needs a background frame");
+        GT_INPUT_ERROR(atKey("--background"), "background subtraction needs a background frame");
       if (background.size() != image.size() || background.type() != image.type())
         GT_INPUT_ERROR(atKey("--background"),
                        "background frame is " + std::to_string(background.cols) + "x" +

@@ -62,7 +62,11 @@ std::vector<EdgePoint> edge(const Segmentation& s, int order) {
 
 }  // namespace
 
-std::vector<EdgePoint> topEdge(const Segmentation& s) { return edge(s, +1); }
-std::vector<EdgePoint> bottomEdge(const Segmentation& s) { return edge(s, -1); }
+std::vector<EdgePoint> topEdge(const Segmentation& s) {
+  return edge(s, +1);
+}
+std::vector<EdgePoint> bottomEdge(const Segmentation& s) {
+  return edge(s, -1);
+}
 
 }  // namespace graintwin::vision

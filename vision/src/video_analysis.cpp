@@ -51,20 +51,25 @@ VideoAnalysis analyseVideo(FrameSource& source, const CameraModel& camera,
   VideoAnalysis out;
   out.fps = camera.fps > 0 ? camera.fps : source.containerFps();
   if (!(out.fps > 0))
-    GT_INPUT_ERROR(atKey("camera.fps"), "frame rate unknown: give camera.fps in the manifest or "
-                                        "--fps (an image sequence carries none)");
+    GT_INPUT_ERROR(atKey("camera.fps"),
+                   "frame rate unknown: give camera.fps in the manifest or "
+                   "--fps (an image sequence carries none)");
   const bool needs_scale = options.mode != VideoMode::onset;
   if (needs_scale && !camera.mapping.valid())
-    GT_INPUT_ERROR(atKey("camera.mm_per_px"), "no scale given or found: set camera.mm_per_px, a "
-                                              "camera.scale_reference or --scale PX_PER_MM");
+    GT_INPUT_ERROR(atKey("camera.mm_per_px"),
+                   "no scale given or found: set camera.mm_per_px, a "
+                   "camera.scale_reference or --scale PX_PER_MM");
   std::optional<Undistorter> undistort;
-  if (camera.intrinsics && !camera.intrinsics->distortion.empty()) undistort.emplace(*camera.intrinsics);
+  if (camera.intrinsics && !camera.intrinsics->distortion.empty())
+    undistort.emplace(*camera.intrinsics);
   const cv::Mat bg = background.empty() || !undistort ? background : undistort->apply(background);
   MotionOnsetDetector onset(options.onset, camera.roi.value_or(cv::Rect()));
   while (auto frame = source.next()) {
     const int index = source.framesRead() - 1;
     if (options.max_frames > 0 && index >= options.max_frames) break;
-    if (camera.resolution) requireImageSize(*frame, *camera.resolution, source.source() + " frame " + std::to_string(index));
+    if (camera.resolution)
+      requireImageSize(*frame, *camera.resolution,
+                       source.source() + " frame " + std::to_string(index));
     cv::Mat f = undistort ? undistort->apply(*frame) : *frame;
     onset.add(f);
     FrameObservation o;
@@ -90,20 +95,23 @@ std::string videoTimeSeriesCsv(const VideoAnalysis& a, VideoMode mode) {
   if (mode == VideoMode::pile)
     s << ",pile_height_mm,base_diameter_mm,angle_left_deg,angle_right_deg,angle_of_repose_deg,"
          "angle_fit_stderr_deg";
-  if (mode == VideoMode::hopper) s << ",mean_surface_height_mm,drained_angle_deg,drained_angle_stderr_deg";
+  if (mode == VideoMode::hopper)
+    s << ",mean_surface_height_mm,drained_angle_deg,drained_angle_stderr_deg";
   s << "\n";
   for (const FrameObservation& o : a.frames) {
     s << o.frame << "," << num(o.time, "%.6f") << ","
       << (a.onset_frame >= 0 ? num(o.time - a.onset_time, "%.6f") : "") << ","
       << num(o.changed_fraction, "%.6g") << "," << csvQuote(o.status);
-    auto angle = [](const FlankFit& f) { return f.valid ? num(f.angle / units::deg) : std::string(); };
+    auto angle = [](const FlankFit& f) {
+      return f.valid ? num(f.angle / units::deg) : std::string();
+    };
     if (mode == VideoMode::pile) {
       if (o.measured) {
         const bool both = o.pile.left.valid && o.pile.right.valid;
-        s << "," << num(o.pile.pile_height / units::mm) << "," << num(o.pile.base_diameter / units::mm)
-          << "," << angle(o.pile.left) << "," << angle(o.pile.right) << ","
-          << (both ? num(o.pile.angle_of_repose / units::deg) : "") << ","
-          << (both ? num(o.pile.angle_fit_stderr / units::deg) : "");
+        s << "," << num(o.pile.pile_height / units::mm) << ","
+          << num(o.pile.base_diameter / units::mm) << "," << angle(o.pile.left) << ","
+          << angle(o.pile.right) << "," << (both ? num(o.pile.angle_of_repose / units::deg) : "")
+          << "," << (both ? num(o.pile.angle_fit_stderr / units::deg) : "");
       } else {
         s << ",,,,,,";
       }

@@ -28,7 +28,9 @@ struct Spheres {
   std::vector<Vec3> c;
   std::vector<double> r;
   std::vector<Rgb> col;
-  void add(Vec3 p, double rad, Rgb colour) { c.push_back(p), r.push_back(rad), col.push_back(colour); }
+  void add(Vec3 p, double rad, Rgb colour) {
+    c.push_back(p), r.push_back(rad), col.push_back(colour);
+  }
 };
 
 Rgb coal(std::mt19937& rng) {
@@ -62,7 +64,8 @@ void addPile(Spheres& s, std::mt19937& rng) {
         const double rad = kParticleRadius * (1 + 0.2 * j(rng));
         const double inset = layer == 0 ? rad : 2.2 * kParticleRadius + rad;
         const double rc = rho - inset * std::sin(a);
-        const double zc = std::max(kBaseTop + rad, kBaseTop + kPileHeight - rho * std::tan(a) - inset * std::cos(a));
+        const double zc = std::max(
+            kBaseTop + rad, kBaseTop + kPileHeight - rho * std::tan(a) - inset * std::cos(a));
         if (rc < 0 || rc > kPipeRadius - rad) continue;
         s.add({rc * std::cos(phi), rc * std::sin(phi), zc}, rad, coal(rng));
       }
@@ -71,7 +74,8 @@ void addPile(Spheres& s, std::mt19937& rng) {
 
 Walls rig() {
   Walls w;
-  w.rects.push_back({{0, 0.30, 0.05}, {0.8, 0, 0}, {0, 0, 0.5}, {0.88f, 0.88f, 0.86f}});  // backdrop
+  w.rects.push_back(
+      {{0, 0.30, 0.05}, {0.8, 0, 0}, {0, 0, 0.5}, {0.88f, 0.88f, 0.86f}});  // backdrop
   WallCylinder pipe;  // the base pipe, 150 mm O.D., top face at z = 0
   pipe.base = {0, 0, -0.30};
   pipe.axis = {0, 0, 1};
@@ -119,7 +123,8 @@ int main(int argc, char** argv) {
       renderSceneLinear({base.c, base.r, base.col}, rig(), camera(), light, 3), fx);
   writeImageAtomically((out / "frame_0000.png").string(), photo);
   writeImageAtomically((out / "background.png").string(), background);
-  std::printf("wrote %s/frame_0000.png and background.png: %zu pile particles, %zu base particles\n",
-              out.string().c_str(), pile.c.size() - base.c.size(), base.c.size());
+  std::printf(
+      "wrote %s/frame_0000.png and background.png: %zu pile particles, %zu base particles\n",
+      out.string().c_str(), pile.c.size() - base.c.size(), base.c.size());
   return 0;
 }

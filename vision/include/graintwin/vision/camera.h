@@ -21,23 +21,23 @@ struct Intrinsics {
 struct ScaleTarget {
   enum class Kind { none, checkerboard, aruco, reference };
   Kind kind = Kind::none;
-  cv::Size inner_corners;       // checkerboard: inner corners per row and column
-  double square_size = 0;       // m, checkerboard square side
+  cv::Size inner_corners;                        // checkerboard: inner corners per row and column
+  double square_size = 0;                        // m, checkerboard square side
   std::string aruco_dictionary = "DICT_4X4_50";  // aruco: OpenCV predefined dictionary name
-  double marker_size = 0;       // m, aruco marker side
-  double reference_width = 0;   // m, reference: true width of the object (e.g. base pipe O.D.)
-  cv::Rect reference_band;      // px, reference: band of the image crossing the object
-  std::string image;            // path of a separate calibration image ("" = the frame itself)
+  double marker_size = 0;                        // m, aruco marker side
+  double reference_width = 0;  // m, reference: true width of the object (e.g. base pipe O.D.)
+  cv::Rect reference_band;     // px, reference: band of the image crossing the object
+  std::string image;           // path of a separate calibration image ("" = the frame itself)
 };
 
 struct CameraModel {
-  double fps = 0;                       // 1/s, frame rate (0 = unknown)
-  std::optional<cv::Size> resolution;   // px, expected frame size (width, height)
-  std::optional<Intrinsics> intrinsics; // lens model; frames are undistorted when present
-  std::optional<cv::Rect> roi;          // px, region of interest in the (undistorted) frame
-  std::optional<double> base_row;       // px, image row of the base (auto-detected when absent)
-  PlaneMapping mapping;                 // pixel -> plane metres; invalid until a scale is known
-  ScaleTarget scale_target;             // where to measure the scale from, if not given
+  double fps = 0;                        // 1/s, frame rate (0 = unknown)
+  std::optional<cv::Size> resolution;    // px, expected frame size (width, height)
+  std::optional<Intrinsics> intrinsics;  // lens model; frames are undistorted when present
+  std::optional<cv::Rect> roi;           // px, region of interest in the (undistorted) frame
+  std::optional<double> base_row;        // px, image row of the base (auto-detected when absent)
+  PlaneMapping mapping;                  // pixel -> plane metres; invalid until a scale is known
+  ScaleTarget scale_target;              // where to measure the scale from, if not given
 };
 
 }  // namespace graintwin::vision

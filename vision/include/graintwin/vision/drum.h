@@ -30,15 +30,15 @@ struct DrumOptions {
 };
 
 struct DrumResult {
-  DrumCircle circle;                    // px
-  std::vector<cv::Point2d> surface_px;  // px, free-surface points (one per column)
-  std::vector<double> surface_x;        // m, drum frame: from the centre, to the right
-  std::vector<double> surface_h;        // m, drum frame: from the centre, up
-  double dynamic_angle = 0;             // rad, magnitude of the surface's inclination
-  double dynamic_angle_stderr = 0;      // rad
-  bool rises_to_right = false;          // the surface rises towards +x
-  LineFit fit;                          // fit over the middle of the chord (x, h in m)
-  double fit_x_min = 0, fit_x_max = 0;  // m, extent of the fitted points
+  DrumCircle circle;                           // px
+  std::vector<cv::Point2d> surface_px;         // px, free-surface points (one per column)
+  std::vector<double> surface_x;               // m, drum frame: from the centre, to the right
+  std::vector<double> surface_h;               // m, drum frame: from the centre, up
+  double dynamic_angle = 0;                    // rad, magnitude of the surface's inclination
+  double dynamic_angle_stderr = 0;             // rad
+  bool rises_to_right = false;                 // the surface rises towards +x
+  LineFit fit;                                 // fit over the middle of the chord (x, h in m)
+  double fit_x_min = 0, fit_x_max = 0;         // m, extent of the fitted points
   double empty_level = 0, material_level = 0;  // grey levels (0-255) of the two phases
   std::vector<std::string> warnings;
 };

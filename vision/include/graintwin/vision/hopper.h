@@ -28,10 +28,10 @@ struct DrainedAngle {
 DrainedAngle measureDrainedAngle(const PileProfile& surface, const FlankWindow& window = {});
 
 struct HopperImageResult {
-  PileProfile surface;            // m, material height above the base against x (plane frame)
-  DrainedAngle drained;           // the crater fit of `surface`
-  double mean_height = 0;         // m, mean surface height over the region of interest
-  Segmentation segmentation;      // mask and material fraction
+  PileProfile surface;        // m, material height above the base against x (plane frame)
+  DrainedAngle drained;       // the crater fit of `surface`
+  double mean_height = 0;     // m, mean surface height over the region of interest
+  Segmentation segmentation;  // mask and material fraction
   std::vector<EdgePoint> top_edge;
   cv::Point2d base_left_px, base_right_px;  // px, the base line
 };

@@ -9,11 +9,11 @@
 namespace graintwin::vision {
 
 struct MotionOnsetOptions {
-  int still_frames = 3;          // -, frames at the start assumed still (noise reference), >= 2
-  double pixel_sigmas = 5.0;     // -, a pixel changed when |frame - reference| > this x noise
+  int still_frames = 3;       // -, frames at the start assumed still (noise reference), >= 2
+  double pixel_sigmas = 5.0;  // -, a pixel changed when |frame - reference| > this x noise
   double min_changed_fraction = 2e-4;  // -, of the region, on top of the still frames' level
-  int persistence = 2;           // -, frames the change must last to count as onset
-  double blur_sigma = 1.0;       // px, smoothing before differencing
+  int persistence = 2;                 // -, frames the change must last to count as onset
+  double blur_sigma = 1.0;             // px, smoothing before differencing
 };
 
 // Accumulates frames one by one (call add() for each) and finds the first frame whose change
@@ -31,8 +31,8 @@ class MotionOnsetDetector {
  private:
   MotionOnsetOptions options_;
   cv::Rect roi_;
-  cv::Mat reference_;          // CV_32F, first frame (smoothed)
-  std::vector<cv::Mat> still_; // frames kept until the noise is known
+  cv::Mat reference_;           // CV_32F, first frame (smoothed)
+  std::vector<cv::Mat> still_;  // frames kept until the noise is known
   double noise_sigma_ = -1;
   std::vector<double> changed_;
   double changedFractionOf(const cv::Mat& grey) const;

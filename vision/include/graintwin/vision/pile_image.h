@@ -17,19 +17,19 @@ namespace graintwin::vision {
 
 struct PileImageOptions {
   SegmentationOptions segmentation;
-  FlankWindow window;              // fit window, fractions of the pile height (observables.md)
-  double grid_step = 1e-3;         // m, spacing of the output profile (observables.md: 1 mm)
-  double min_pile_height = 3e-3;   // m, a smaller region is "no pile found"
-  double toe_fraction = 0.12;      // -, outer fraction of the pile width where the base is found
+  FlankWindow window;             // fit window, fractions of the pile height (observables.md)
+  double grid_step = 1e-3;        // m, spacing of the output profile (observables.md: 1 mm)
+  double min_pile_height = 3e-3;  // m, a smaller region is "no pile found"
+  double toe_fraction = 0.12;     // -, outer fraction of the pile width where the base is found
 };
 
 struct PileImageResult {
-  PileProfile profile;               // m, centred on the pile axis, uniform grid
-  PileObservables observables;       // SI; axis_x in the plane's frame before centring
-  Segmentation segmentation;         // mask and material fraction (full image size)
-  std::vector<EdgePoint> top_edge;   // px, sub-pixel top edge of the pile
+  PileProfile profile;                      // m, centred on the pile axis, uniform grid
+  PileObservables observables;              // SI; axis_x in the plane's frame before centring
+  Segmentation segmentation;                // mask and material fraction (full image size)
+  std::vector<EdgePoint> top_edge;          // px, sub-pixel top edge of the pile
   cv::Point2d base_left_px, base_right_px;  // px, two points of the base line
-  std::vector<std::string> warnings; // image-level warnings (also in observables.warnings)
+  std::vector<std::string> warnings;        // image-level warnings (also in observables.warnings)
 };
 
 // Measures the pile in `image` (undistorted already). `background` may be empty unless the

@@ -16,7 +16,7 @@ class PlaneMapping {
   // e.g. fitted to a checkerboard lying in the measurement plane.
   static PlaneMapping fromHomography(const cv::Matx33d& pixel_to_plane);
 
-  cv::Point2d toPlane(cv::Point2d pixel) const;   // pixel -> m
+  cv::Point2d toPlane(cv::Point2d pixel) const;    // pixel -> m
   cv::Point2d toPixel(cv::Point2d plane_m) const;  // m -> pixel
   // Local scale at `pixel` in pixels per metre (geometric mean of the two axes).
   double pxPerMetreAt(cv::Point2d pixel) const;

@@ -28,35 +28,35 @@ struct SphereArrays {
 // of `colour` and `colour2` squares (for calibration targets), the first square at the corner
 // centre - half_u - half_v.
 struct WallRect {
-  Vec3 centre;                // m
-  Vec3 half_u, half_v;        // m, half edge vectors (need not be unit)
+  Vec3 centre;          // m
+  Vec3 half_u, half_v;  // m, half edge vectors (need not be unit)
   Rgb colour{0.8f, 0.8f, 0.8f};
   Rgb colour2{0.05f, 0.05f, 0.05f};
-  double checker_size = 0;    // m, square side of a checkerboard texture (0 = plain)
-  double opacity = 1;         // -, 1 opaque; < 1 blends like perspex
+  double checker_size = 0;  // m, square side of a checkerboard texture (0 = plain)
+  double opacity = 1;       // -, 1 opaque; < 1 blends like perspex
 };
 
 // A disk or annulus (inner_radius > 0) in the plane through `centre` normal to `normal`.
 struct WallDisk {
-  Vec3 centre;                // m
-  Vec3 normal{0, 0, 1};       // -, need not be unit
-  double radius = 0;          // m
-  double inner_radius = 0;    // m
+  Vec3 centre;              // m
+  Vec3 normal{0, 0, 1};     // -, need not be unit
+  double radius = 0;        // m
+  double inner_radius = 0;  // m
   Rgb colour{0.8f, 0.8f, 0.8f};
-  double opacity = 1;         // -
+  double opacity = 1;  // -
 };
 
 // An open tube (both faces drawn) from `base` along `axis` over `length`; `arc_from`..`arc_to`
 // (rad, about the axis from the reference direction `ref`) keeps part of it, e.g. a tube half.
 struct WallCylinder {
-  Vec3 base;                  // m, centre of one end
-  Vec3 axis{0, 0, 1};         // -, need not be unit
-  Vec3 ref{1, 0, 0};          // -, direction of arc angle 0 (projected normal to the axis)
-  double radius = 0;          // m
-  double length = 0;          // m
+  Vec3 base;           // m, centre of one end
+  Vec3 axis{0, 0, 1};  // -, need not be unit
+  Vec3 ref{1, 0, 0};   // -, direction of arc angle 0 (projected normal to the axis)
+  double radius = 0;   // m
+  double length = 0;   // m
   double arc_from = -1e9, arc_to = 1e9;  // rad, kept arc (default: full circle)
   Rgb colour{0.8f, 0.8f, 0.8f};
-  double opacity = 1;         // -
+  double opacity = 1;  // -
 };
 
 struct Walls {
@@ -81,9 +81,9 @@ struct RenderCamera {
 };
 
 struct Lighting {
-  Vec3 direction{-0.3, -1.0, 0.6};  // -, towards the light (need not be unit)
-  double ambient = 0.35;            // -, fraction of light without direction
-  double diffuse = 0.75;            // -, Lambert term weight
+  Vec3 direction{-0.3, -1.0, 0.6};      // -, towards the light (need not be unit)
+  double ambient = 0.35;                // -, fraction of light without direction
+  double diffuse = 0.75;                // -, Lambert term weight
   Rgb background{0.92f, 0.92f, 0.90f};  // -, colour where rays hit nothing
 };
 

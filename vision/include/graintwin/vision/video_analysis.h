@@ -24,10 +24,10 @@ enum class VideoMode {
 
 struct VideoOptions {
   VideoMode mode = VideoMode::pile;
-  int every = 1;                   // -, measure every n-th frame (the onset uses all frames)
-  int max_frames = 0;              // -, stop after this many frames (0 = all)
-  PileImageOptions measurement;    // segmentation and fit settings
-  MotionOnsetOptions onset;        // event detection settings
+  int every = 1;                 // -, measure every n-th frame (the onset uses all frames)
+  int max_frames = 0;            // -, stop after this many frames (0 = all)
+  PileImageOptions measurement;  // segmentation and fit settings
+  MotionOnsetOptions onset;      // event detection settings
 };
 
 struct FrameObservation {
@@ -43,10 +43,10 @@ struct FrameObservation {
 
 struct VideoAnalysis {
   std::vector<FrameObservation> frames;
-  int onset_frame = -1;            // -, first frame with motion (-1: none found)
-  double onset_time = -1;          // s, onset_frame / fps (-1: none)
-  double fps = 0;                  // 1/s, frame rate used
-  double noise_sigma = 0;          // grey levels, noise of still frames
+  int onset_frame = -1;                          // -, first frame with motion (-1: none found)
+  double onset_time = -1;                        // s, onset_frame / fps (-1: none)
+  double fps = 0;                                // 1/s, frame rate used
+  double noise_sigma = 0;                        // grey levels, noise of still frames
   std::optional<HopperImageResult> last_hopper;  // hopper mode: the last measured frame
 };
 
