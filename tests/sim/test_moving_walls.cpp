@@ -124,3 +124,55 @@ TEST_CASE("a sphere in a translating cylinder moves with it", "[sim][verify][wal
   // The wall did move as defined.
   CHECK(norm(s.walls()[0].def.point - (Vec3{-0.1, 0, 0} + V * T)) < 1e-9);
 }
+
+TEST_CASE("a moving plane (piston) hits a sphere at rest: it leaves at (1 + e) V", "[sim][verify][walls]") {
+  // The wall's velocity enters the contact law: relative to the piston the sphere arrives at -V
+  // and leaves at +e V, so in the ground frame it leaves at (1 + e) V (the wall's mass is infinite).
+  const double R = 2.5e-3, V = 0.2;
+  for (double e : {0.3, 0.7, 1.0}) {
+    SimulationDef d = baseDef(2e-6);
+    d.rolling_model = RollingModelKind::none;
+    d.materials = {softMaterial()};
+    d.interactions = {interaction("soft", "soft", 0.5, 0.0, e)};
+    d.spheres = {sphere("soft", {0.01, 0.02, R + 1e-4}, R)};
+    WallDef piston = plane("piston", "soft", {0, 0, 0}, {0, 0, 1});
+    piston.motion.push_back({0.0, 1.0, {0, 0, V}, {}, {}});
+    d.walls = {piston};
+    d.expected_impact_speed = V;
+    Simulation s(d);
+    s.run(0.01);  // 0.5 ms to reach the sphere, a contact of about 0.9 ms
+    const double v = s.particles().velocity[0].z;
+    const double gap = s.particles().position[0].z - R - s.walls()[0].def.point.z;
+    GT_REPORT("piston e " << e << ": sphere leaves at " << v << " m/s vs (1+e)V = " << (1 + e) * V);
+    INFO("e " << e << ": sphere velocity " << v << " m/s, analytic " << (1 + e) * V << ", gap " << gap);
+    CHECK(gap > 0);  // the contact is over
+    CHECK(relErr(v, (1 + e) * V) < 0.01);
+  }
+}
+
+TEST_CASE("the force on a wall is what the particles exert: a resting sphere's weight", "[sim][verify][walls]") {
+  const double R = 2.5e-3, g = 9.81;
+  const MaterialDef m = softMaterial();
+  const double mass = sphereMass(m.density, R);
+  SimulationDef d = baseDef(1e-5);
+  d.gravity = {0, 0, -g};
+  d.materials = {m};
+  d.interactions = {interaction("soft", "soft", 0.5, 0.1, 0.3)};
+  const Vec3 x0{0.02, -0.01, R};
+  d.spheres = {sphere("soft", x0, R)};
+  d.walls = {plane("floor", "soft", {0, 0, 0}, {0, 0, 1}), plane("side", "soft", {-0.05, 0, 0}, {1, 0, 0})};
+  Simulation s(d);
+  s.run(0.1);
+  const WallForceHistory& floor = s.wallForces()[0];
+  REQUIRE(floor.time.size() >= 99);
+  CHECK(floor.time[1] - floor.time[0] == Approx(1e-3));  // 1 kHz load cell
+  const Vec3 f = floor.force.back(), t = floor.torque.back();
+  INFO("floor force (" << f.x << ", " << f.y << ", " << f.z << ") N, weight " << mass * g << " N");
+  CHECK(f.z == Approx(-mass * g).epsilon(1e-6));
+  CHECK(std::abs(f.x) + std::abs(f.y) < 1e-9 * mass * g);
+  // Torque about the wall's point (the origin): (x0, y0, 0) x (0, 0, -m g) = (-y0 m g, x0 m g, 0).
+  CHECK(t.x == Approx(-x0.y * mass * g).epsilon(1e-4));
+  CHECK(t.y == Approx(x0.x * mass * g).epsilon(1e-4));
+  // The side wall is not touched.
+  CHECK(norm(s.wallForces()[1].force.back()) == 0.0);
+}
