@@ -4,10 +4,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <random>
 
 #include "graintwin/core/units.h"
 #include "graintwin/vision/hopper.h"
+#include "graintwin/vision/image_io.h"
+#include "graintwin/vision/video_analysis.h"
 #include "scenes.h"
 
 using namespace graintwin;
@@ -125,4 +128,47 @@ TEST_CASE("free surface height in the hopper (one frame of a discharge)", "[visi
   // A flat surface has no crater: the drained fit says so instead of giving an angle.
   CHECK((!r.drained.left.valid || !r.drained.right.valid || !r.drained.warnings.empty() ||
          r.drained.angle < 5 * units::deg));
+}
+
+TEST_CASE("free surface over time from a hopper recording (video mode hopper)",
+          "[vision][hopper][video]") {
+  const RenderCamera cam = scenes::sideCamera(600, 300, kPxPerM, 1.0, 0.010, 270);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("graintwin_vision_hopper_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const double levels[] = {0.050, 0.050, 0.050, 0.050, 0.044, 0.036, 0.027};
+  std::vector<double> truth;
+  for (int i = 0; i < 7; ++i) {
+    const double level = levels[i];
+    // Still material before the gate opens (same packing), new packings as it drains.
+    const scenes::Spheres fillNow = fill([&](double) { return level; }, 1e-3, i < 4 ? 40 : 40 + i);
+    CameraEffects fx;
+    fx.noise_sigma = 3.0 / 255;
+    fx.noise_seed = 500 + i;
+    char name[32];
+    std::snprintf(name, sizeof name, "h_%02d.png", i);
+    writeImageAtomically((dir / name).string(), scenes::render(fillNow, hopperWalls(), cam, fx, 1));
+    const PileProfile env = scenes::envelope(fillNow, -0.055, 0.055, 0.25e-3);
+    double mean = 0;
+    for (double h : env.h) mean += h / env.size();
+    truth.push_back(mean);
+  }
+  const cv::Mat background = scenes::render({}, hopperWalls(), cam, {}, 1);
+  FrameSource src((dir / "h_%02d.png").string());
+  CameraModel camera = hopperCamera();
+  camera.fps = 200;
+  VideoOptions o;
+  o.mode = VideoMode::hopper;
+  const VideoAnalysis a = analyseVideo(src, camera, background, o);
+  REQUIRE(a.frames.size() == 7);
+  for (int i = 0; i < 7; ++i) {
+    REQUIRE(a.frames[i].measured);
+    std::printf("hopper frame %d: mean surface %.2f mm (envelope %.2f mm)\n", i,
+                a.frames[i].surface_mean_height / units::mm, truth[i] / units::mm);
+    CHECK(a.frames[i].surface_mean_height == Approx(truth[i]).margin(0.75e-3));
+  }
+  // The level starts to fall at frame 4: that is the gate opening seen by the camera.
+  CHECK(std::abs(a.onset_frame - 4) <= 1);
+  const std::string csv = videoTimeSeriesCsv(a, VideoMode::hopper);
+  CHECK(csv.find("mean_surface_height_mm,drained_angle_deg") != std::string::npos);
 }
