@@ -58,3 +58,26 @@ TEST_CASE("oblique impact in gross sliding matches the rigid-body result", "[sim
   checkOblique(glassMaterial(), 0.5, 4.0, 0.4, 0.9);
   checkOblique(softMaterial(), 0.1, 0.6, 0.3, 0.9);
 }
+
+TEST_CASE("oblique impact at low restitution: friction acts through the tensile end phase",
+          "[sim][verify][oblique]") {
+  // Documents the Coulomb-cap convention mu |F_n| (physics.md; LAMMPS and LIGGGHTS alike): at
+  // e = 0.5 the tangential impulse is mu int |F_n| dt = 1.0670 mu (1 + e) m v_n, the factor
+  // integrated from the continuum normal equation of motion m x'' = -k x^1.5 - c x^0.25 x'
+  // (independent of speed and material). If the cap convention changes, this test says so.
+  const double vn = 1.0, vt = 5.0, mu = 0.3, e = 0.5, factor = 1.0670;
+  ImpactSetup s;
+  s.sphere_material = s.other_material = glassMaterial();
+  s.normal_speed = vn;
+  s.tangential_speed = vt;
+  s.mu_s = mu;
+  s.restitution = e;
+  s.steps_per_contact = 400;
+  const ImpactResult r = runImpact(s);
+  const double w_rigid = 2.5 * mu * (1 + e) * vn / s.radius;
+  GT_REPORT("oblique e 0.5: omega' / rigid-body value " << r.omega.y / w_rigid << " (continuum with mu |F_n|: "
+                                                         << factor << "), (v_t - v_t') / (mu (1+e) v_n) "
+                                                         << (vt - r.velocity.x) / (mu * (1 + e) * vn));
+  CHECK(relErr(r.omega.y / w_rigid, factor) < 0.005);
+  CHECK(relErr((vt - r.velocity.x) / (mu * (1 + e) * vn), factor) < 0.005);
+}
