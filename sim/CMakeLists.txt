@@ -9,6 +9,9 @@ add_library(graintwin_sim
   src/scene_config.cpp
   src/clump.cpp
   src/clump_dynamics.cpp
+  src/pouring.cpp
+  src/bulk_density.cpp
+  src/checkpoint.cpp
 )
 add_library(graintwin::sim ALIAS graintwin_sim)
 target_include_directories(graintwin_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

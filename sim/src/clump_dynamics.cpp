@@ -57,7 +57,7 @@ void Simulation::addClump(std::int32_t shape, double factor, std::int32_t materi
   B.angular_momentum.push_back(L);
   B.angular_momentum_half.push_back(L);
   B.omega.push_back(omega);
-  B.force.push_back({});
+  B.force.push_back(mass * def_.gravity);  // until the next force pass
   B.torque.push_back({});
   B.spin_resistance.push_back(0);
   B.inertia.push_back(inertia);

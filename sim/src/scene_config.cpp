@@ -84,6 +84,30 @@ SizeDistributionDef readSizeDistribution(const ConfigTable& t) {
   return d;
 }
 
+PourDef readPour(const ConfigTable& t) {
+  PourDef p;
+  p.material = t.string("material");
+  p.shape = t.string("shape", "");
+  p.count = static_cast<size_t>(t.integer("count", Range::closed(1, 1e9)));
+  p.size = readSizeDistribution(t.table("size"));
+  p.region = t.choice("region", "box", {"box", "cylinder"}) == "box" ? PourRegion::box : PourRegion::cylinder;
+  if (p.region == PourRegion::box) {
+    p.region_min = t.vec3("region_min_m", kAnyVector);
+    p.region_max = t.vec3("region_max_m", kAnyVector);
+  } else {
+    p.center = t.vec3("center_m", kAnyVector);
+    p.radius = t.number("radius_m", Range::positive());
+    p.height = t.number("height_m", Range::nonNegative());
+  }
+  p.rate = t.number("rate_per_s", 0.0, Range::nonNegative());
+  p.start = t.number("start_s", 0.0, Range::nonNegative());
+  p.interval = t.number("interval_s", p.interval, Range::positive());
+  p.velocity = t.vec3("velocity_m_s", Vec3{}, kAnyVector);
+  p.velocity_jitter = t.number("velocity_jitter_m_s", 0.0, Range::nonNegative());
+  p.attempts = static_cast<int>(t.integer("attempts", p.attempts, Range::closed(1, 100000)));
+  return p;
+}
+
 ClumpShapeDef readClumpShape(const ConfigTable& t) {
   ClumpShapeDef shape;
   shape.name = t.string("name");
@@ -172,6 +196,7 @@ SimulationDef readSimulationDef(const ConfigTable& root) {
     f.velocity_jitter = t.number("velocity_jitter_m_s", 0.0, Range::nonNegative());
     d.fills.push_back(f);
   }
+  for (const auto& t : root.tables("pour")) d.pours.push_back(readPour(t));
   for (const auto& t : root.tables("wall")) d.walls.push_back(readWall(t));
 
   // Cross-field checks, reported at the file (the definition-level key names the field).

@@ -85,7 +85,6 @@ void Simulation::particlesChanged() {
   }
   max_displacement_ = 0;
   wall_displacement_ = 0;
-  computeForces();
 }
 
 void Simulation::setThreads(int threads) {
@@ -144,6 +143,11 @@ void Simulation::placeParticles() {
         addClump(shape, factor, m, x, randomOrientation(random), v, {}, next_id);
       }
     }
+  }
+  next_particle_id_ = next_id;
+  for (size_t k = 0; k < def_.pours.size(); ++k) {
+    pour_states_.push_back(PourState{0, def_.pours[k].start, 0, false});
+    pour_random_.emplace_back(def_.seed * 1000003ull + 7919ull * (k + 1));
   }
   rebuildMemberLists();
 }
@@ -484,6 +488,7 @@ void Simulation::rebuildIfNeeded() {
 }
 
 void Simulation::step() {
+  if (!def_.pours.empty()) pourIfDue();
   drift();
   double moved = 0;
   for (auto& w : walls_) moved = std::max(moved, advanceWall(w, time_, def_.dt, wall_reach_));

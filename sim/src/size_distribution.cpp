@@ -23,6 +23,18 @@ double Random::normal() {
   return r * std::cos(2 * std::numbers::pi * u2);
 }
 
+std::string Random::save() const {
+  std::ostringstream s;
+  s.precision(17);
+  s << engine_ << ' ' << has_spare_ << ' ' << spare_;
+  return s.str();
+}
+
+void Random::restore(const std::string& state) {
+  std::istringstream s(state);
+  s >> engine_ >> has_spare_ >> spare_;
+}
+
 using Kind = SizeDistributionDef::Kind;
 using Basis = SizeDistributionDef::Basis;
 

@@ -109,6 +109,30 @@ void validate(const SimulationDef& def) {
     const std::string problem = validate(f.size);
     if (!problem.empty()) refuse(key + ".size", problem);
   }
+  for (size_t k = 0; k < def.pours.size(); ++k) {
+    const auto& pour = def.pours[k];
+    const std::string key = "pour[" + std::to_string(k) + "]";
+    requireMaterial(def, key + ".material", pour.material);
+    if (!pour.shape.empty() && std::none_of(def.shapes.begin(), def.shapes.end(),
+                                            [&](const ClumpShapeDef& s) { return s.name == pour.shape; }))
+      refuse(key + ".shape", "unknown clump shape '" + pour.shape + "'");
+    requireRange(key + ".count", static_cast<double>(pour.count), Range::positive());
+    requireRange(key + ".rate_per_s", pour.rate, Range::nonNegative());
+    requireRange(key + ".interval_s", pour.interval, Range::positive());
+    requireRange(key + ".start_s", pour.start, Range::nonNegative());
+    requireRange(key + ".attempts", pour.attempts, Range::closed(1, 100000));
+    requireRange(key + ".velocity_jitter_m_s", pour.velocity_jitter, Range::nonNegative());
+    const std::string problem = validate(pour.size);
+    if (!problem.empty()) refuse(key + ".size", problem);
+    if (pour.region == PourRegion::box) {
+      if (!(pour.region_min.x < pour.region_max.x && pour.region_min.y < pour.region_max.y &&
+            pour.region_min.z <= pour.region_max.z))
+        refuse(key + ".region_max_m", "must exceed region_min_m in x and y, and not be below it in z");
+    } else {
+      requireRange(key + ".radius_m", pour.radius, Range::positive());
+      requireRange(key + ".height_m", pour.height, Range::nonNegative());
+    }
+  }
   names.clear();
   for (size_t k = 0; k < def.walls.size(); ++k) {
     const auto& w = def.walls[k];
@@ -159,6 +183,14 @@ TimeStepAdvice adviseTimeStep(const SimulationDef& def) {
                              ? *std::min_element(f.size.radii.begin(), f.size.radii.end())
                              : f.size.min_radius;
     consider(f.material, r_min, norm(f.velocity) + std::sqrt(3.0) * f.velocity_jitter);
+  }
+  for (const auto& p : def.pours) {
+    if (!validate(p.size).empty()) continue;
+    const double r_min = p.size.kind == SizeDistributionDef::Kind::constant ? p.size.radius
+                         : p.size.kind == SizeDistributionDef::Kind::discrete
+                             ? *std::min_element(p.size.radii.begin(), p.size.radii.end())
+                             : p.size.min_radius;
+    consider(p.material, r_min, norm(p.velocity) + std::sqrt(3.0) * p.velocity_jitter);
   }
   if (!std::isfinite(a.rayleigh_time)) {
     a.rayleigh_time = a.collision_time = 0;

@@ -29,3 +29,13 @@ graintwin_add_test(test_sim
           test_size_distribution.cpp test_walls.cpp test_timestep.cpp
   LIBS graintwin::sim)
 
+
+# Pouring and loose bulk density.
+graintwin_add_test(test_sim_pouring
+  SOURCES test_pouring.cpp
+  LIBS graintwin::sim)
+
+# Checkpoint and restart.
+graintwin_add_test(test_sim_checkpoint
+  SOURCES test_checkpoint.cpp
+  LIBS graintwin::sim)

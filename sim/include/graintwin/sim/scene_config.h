@@ -16,6 +16,9 @@
 // [[shape]]     name, scale, [[shape.sphere]] center_m, radius_m (a clumped-sphere particle)
 // [[fill]]      material, shape (optional: clumps of that shape), count, region_min_m, region_max_m, spacing_factor, velocity_m_s,
 //               velocity_jitter_m_s, [fill.size] (see size distribution keys in docs/config.md)
+// [[pour]]      material, shape, count, [pour.size], region (box|cylinder), region_min_m,
+//               region_max_m | center_m, radius_m, height_m, rate_per_s (0: all at once),
+//               start_s, interval_s, velocity_m_s, velocity_jitter_m_s, attempts
 // [[wall]]      name, type (plane|disk|annulus|cylinder), material, point_m, normal, radius_m,
 //               inner_radius_m, length_m, inside, [[wall.motion]] start_s, end_s,
 //               velocity_m_s, angular_velocity_rad_s, pivot_m
@@ -35,5 +38,6 @@ MaterialDef readMaterial(const ConfigTable& table);
 InteractionDef readInteraction(const ConfigTable& table);
 WallDef readWall(const ConfigTable& table);
 ClumpShapeDef readClumpShape(const ConfigTable& table);
+PourDef readPour(const ConfigTable& table);
 
 }  // namespace graintwin::sim

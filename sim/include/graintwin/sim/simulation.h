@@ -62,8 +62,8 @@ class Simulation {
   const ParticleArrays& particles() const { return particles_; }
   const ClumpBodies& bodies() const { return bodies_; }
   const std::vector<ClumpShapeProperties>& shapeProperties() const { return shape_properties_; }
-  // After particles or clumps were added: rebuilds the lists and the forces of the current
-  // state (contact history of existing pairs is kept).
+  // After particles or clumps were added: rebuilds the lists (contact history of existing pairs
+  // is kept). New particles keep the force they were given (their weight) until the next step.
   void particlesChanged();
   // Adds a clump of shape `shape` scaled by `factor` with its centre of mass at `x`; call
   // particlesChanged() once the additions are done.
@@ -74,6 +74,12 @@ class Simulation {
   const NeighborList& neighbors() const { return neighbors_; }
   const std::vector<WallState>& walls() const { return walls_; }
   const std::vector<WallForceHistory>& wallForces() const { return wall_history_; }
+  const std::vector<PourState>& pourStates() const { return pour_states_; }
+  // Checkpoints (checkpoint.cpp): the whole evolving state, written atomically. `fingerprint`
+  // identifies the configuration (e.g. its text); loading refuses a different one.
+  void saveCheckpoint(const std::string& path, const std::string& fingerprint);
+  void loadCheckpoint(const std::string& path, const std::string& fingerprint);
+
   int threads() const { return threads_; }
   void setThreads(int threads);
 
@@ -101,12 +107,19 @@ class Simulation {
   void gatherBodyForces();
   void rebuildMemberLists();
   static Quaternion randomOrientation(Random& random);
+  template <class IO> void transferState(IO& io);
+  // Pouring (pouring.cpp).
+  void pourIfDue();
+  size_t insertPour(size_t pour, size_t count);
 
   SimulationDef def_;
   TimeStepAdvice advice_;
   ParticleArrays particles_;
   ClumpBodies bodies_;
   std::vector<ClumpShapeProperties> shape_properties_;  // per shape, at the shape's scale
+  std::vector<PourState> pour_states_;  // per pour
+  std::vector<Random> pour_random_;     // per pour, seeded from the simulation's seed
+  std::int64_t next_particle_id_ = 0;
   std::vector<WallState> walls_;
   NeighborList neighbors_;
   std::vector<InteractionCoefficients> pair_coefficients_;  // [material_i * n + material_j]

@@ -9,6 +9,7 @@
 #include "graintwin/sim/clump.h"
 #include "graintwin/sim/contact/contact_registry.h"
 #include "graintwin/sim/material.h"
+#include "graintwin/sim/pour.h"
 #include "graintwin/sim/size_distribution.h"
 #include "graintwin/sim/wall.h"
 
@@ -63,6 +64,7 @@ struct SimulationDef {
   std::vector<InteractionDef> interactions;
   std::vector<SphereDef> spheres;
   std::vector<LatticeFillDef> fills;
+  std::vector<PourDef> pours;
   std::vector<WallDef> walls;
 };
 

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,9 @@ class Random {
   double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
   double uniform(double a, double b) { return a + (b - a) * uniform(); }
   double normal();  // standard normal, Box-Muller
+  // The full generator state as text, and back (checkpoints).
+  std::string save() const;
+  void restore(const std::string& state);
 
  private:
   std::mt19937_64 engine_;

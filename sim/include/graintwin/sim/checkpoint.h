@@ -1,0 +1,16 @@
+// Checkpoints: the complete evolving state of a Simulation in one binary file, written
+// atomically, so that a run resumed from one ends bit-identical to an uninterrupted run (with
+// the same thread count... and in fact with any: the engine is thread-count independent).
+//
+// Layout: magic "GTCHKPT\0", format version (uint32), fingerprint string, then sections of
+// length-prefixed arrays, then an FNV-1a 64 checksum of everything before it.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace graintwin::sim {
+
+inline constexpr std::uint32_t kCheckpointVersion = 1;
+
+}  // namespace graintwin::sim

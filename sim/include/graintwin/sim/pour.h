@@ -1,0 +1,41 @@
+// Pouring: particles or clumps rained into the domain from an insertion region, at a set rate
+// or all at once, placed without overlapping anything already there. Reproducible from the
+// simulation's seed.
+#pragma once
+
+#include <string>
+
+#include "graintwin/core/vec3.h"
+#include "graintwin/sim/size_distribution.h"
+
+namespace graintwin::sim {
+
+enum class PourRegion { box, cylinder };
+
+struct PourDef {
+  std::string material;       // name of a MaterialDef
+  std::string shape;          // name of a ClumpShapeDef; empty: spheres
+  size_t count = 0;           // particles (or clumps) to pour in total, > 0
+  SizeDistributionDef size;   // radius (clumps: volume-equivalent radius) distribution
+  PourRegion region = PourRegion::box;
+  Vec3 region_min, region_max;  // m, box: where the centres may be placed
+  Vec3 center;                // m, cylinder: centre of its bottom face (vertical axis)
+  double radius = 0;          // m, cylinder radius
+  double height = 0;          // m, cylinder height
+  double rate = 0;            // 1/s, particles per second; 0: all at once at start
+  double start = 0;           // s, first insertion
+  double interval = 0.005;    // s, between insertion events (rate > 0)
+  Vec3 velocity;              // m/s, initial velocity (downward for raining)
+  double velocity_jitter = 0; // m/s, uniform random extra per component
+  int attempts = 60;          // placement tries per particle and event
+};
+
+// Progress of one pour, part of the simulation state (saved in checkpoints).
+struct PourState {
+  size_t inserted = 0;     // particles (or clumps) placed so far
+  double next_time = 0;    // s, next insertion event
+  double carry = 0;        // -, fractional particles owed by the rate
+  bool done = false;
+};
+
+}  // namespace graintwin::sim

@@ -1,0 +1,180 @@
+#include "graintwin/sim/checkpoint.h"
+
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <type_traits>
+
+#include "graintwin/core/atomic_file.h"
+#include "graintwin/core/error.h"
+#include "graintwin/core/state_hash.h"
+#include "graintwin/sim/simulation.h"
+
+namespace graintwin::sim {
+
+namespace {
+
+constexpr char kMagic[8] = {'G', 'T', 'C', 'H', 'K', 'P', 'T', '\0'};
+
+class Writer {
+ public:
+  template <class T>
+  void pod(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    buf_.append(reinterpret_cast<const char*>(&v), sizeof(T));
+  }
+  template <class T>
+  void vec(const std::vector<T>& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    pod<std::uint64_t>(v.size());
+    buf_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  }
+  void str(const std::string& s) {
+    pod<std::uint64_t>(s.size());
+    buf_.append(s);
+  }
+  std::string& buffer() { return buf_; }
+
+ private:
+  std::string buf_;
+};
+
+class Reader {
+ public:
+  Reader(std::string data, std::string path) : data_(std::move(data)), path_(std::move(path)) {}
+  template <class T>
+  void pod(T& v) {
+    need(sizeof(T));
+    std::memcpy(&v, data_.data() + at_, sizeof(T));
+    at_ += sizeof(T);
+  }
+  template <class T>
+  void vec(std::vector<T>& v) {
+    std::uint64_t n = 0;
+    pod(n);
+    if (n > (data_.size() - at_) / std::max<size_t>(sizeof(T), 1)) fail("array length " + std::to_string(n) + " runs past the end");
+    v.resize(n);
+    std::memcpy(v.data(), data_.data() + at_, n * sizeof(T));
+    at_ += n * sizeof(T);
+  }
+  void str(std::string& s) {
+    std::uint64_t n = 0;
+    pod(n);
+    need(n);
+    s.assign(data_, at_, n);
+    at_ += n;
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    GT_INPUT_ERROR((InputLocation{path_, 0, 0, "byte " + std::to_string(at_)}),
+                   "corrupt checkpoint: " + what);
+  }
+  size_t position() const { return at_; }
+
+ private:
+  void need(size_t n) const {
+    if (at_ + n > data_.size()) fail("truncated (needs " + std::to_string(n) + " more bytes)");
+  }
+  std::string data_;
+  std::string path_;
+  size_t at_ = 0;
+};
+
+// One function lists the state for both directions, so saving and loading cannot drift apart.
+template <class IO>
+void transferParticles(IO& io, ParticleArrays& p) {
+  io.vec(p.position); io.vec(p.velocity); io.vec(p.omega); io.vec(p.velocity_half);
+  io.vec(p.omega_half); io.vec(p.force); io.vec(p.torque); io.vec(p.spin_resistance);
+  io.vec(p.radius); io.vec(p.inv_mass); io.vec(p.inv_inertia); io.vec(p.material); io.vec(p.body);
+  io.vec(p.body_offset); io.vec(p.mass); io.vec(p.inv_rolling_inertia); io.vec(p.id);
+  io.vec(p.reference_position);
+}
+
+template <class IO>
+void transferBodies(IO& io, ClumpBodies& b) {
+  io.vec(b.position); io.vec(b.velocity); io.vec(b.velocity_half); io.vec(b.orientation);
+  io.vec(b.angular_momentum); io.vec(b.angular_momentum_half); io.vec(b.omega); io.vec(b.force);
+  io.vec(b.torque); io.vec(b.spin_resistance); io.vec(b.inertia); io.vec(b.mass); io.vec(b.shape);
+  io.vec(b.id); io.vec(b.member_offsets); io.vec(b.members);
+}
+
+template <class IO>
+void transferNeighbors(IO& io, NeighborList& n) {
+  io.vec(n.offsets); io.vec(n.neighbor); io.vec(n.shear); io.vec(n.rolling);
+  io.vec(n.reaction_force); io.vec(n.reaction_torque); io.vec(n.reaction_spin_resistance);
+  io.vec(n.bridge); io.vec(n.reverse_offsets); io.vec(n.reverse_slots); io.vec(n.wall_offsets);
+  io.vec(n.wall_index); io.vec(n.wall_shear); io.vec(n.wall_rolling); io.vec(n.wall_force);
+  io.vec(n.wall_torque); io.vec(n.wall_bridge); io.pod(n.builds);
+}
+
+}  // namespace
+
+template <class IO>
+void Simulation::transferState(IO& io) {
+  io.pod(time_); io.pod(step_); io.pod(next_wall_record_); io.pod(wall_accum_steps_);
+  io.pod(skin_); io.pod(max_displacement_); io.pod(wall_displacement_);
+  io.pod(last_kinetic_energy_); io.pod(interaction_range_); io.pod(next_particle_id_);
+  transferParticles(io, particles_);
+  transferBodies(io, bodies_);
+  transferNeighbors(io, neighbors_);
+  for (auto& w : walls_) {
+    io.pod(w.def.point); io.pod(w.def.normal); io.pod(w.translation); io.pod(w.velocity);
+    io.pod(w.angular_velocity); io.pod(w.pivot);
+  }
+  for (auto& h : wall_history_) {
+    io.vec(h.time); io.vec(h.force); io.vec(h.torque);
+  }
+  io.vec(wall_force_accum_); io.vec(wall_torque_accum_);
+  io.vec(pour_states_);
+  for (auto& r : pour_random_) {
+    std::string state = r.save();
+    io.str(state);
+    r.restore(state);
+  }
+}
+
+void Simulation::saveCheckpoint(const std::string& path, const std::string& fingerprint) {
+  Writer w;
+  w.buffer().append(kMagic, sizeof kMagic);
+  w.pod(kCheckpointVersion);
+  w.str(fingerprint);
+  w.pod<std::uint64_t>(walls_.size());
+  w.pod<std::uint64_t>(def_.pours.size());
+  transferState(w);
+  StateHash h;
+  h.addBytes(w.buffer().data(), w.buffer().size());
+  w.pod(h.value());
+  writeFileAtomically(path, w.buffer());
+}
+
+void Simulation::loadCheckpoint(const std::string& path, const std::string& fingerprint) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}), "cannot read the checkpoint");
+  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (data.size() < sizeof kMagic + 12 || std::memcmp(data.data(), kMagic, sizeof kMagic) != 0)
+    GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}), "not a graintwin checkpoint");
+  std::uint64_t stored = 0;
+  std::memcpy(&stored, data.data() + data.size() - sizeof stored, sizeof stored);
+  StateHash h;
+  h.addBytes(data.data(), data.size() - sizeof stored);
+  if (h.value() != stored)
+    GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}), "corrupt checkpoint: checksum mismatch (truncated or damaged)");
+  Reader r(data.substr(sizeof kMagic, data.size() - sizeof kMagic - sizeof stored), path);
+  std::uint32_t version = 0;
+  r.pod(version);
+  if (version != kCheckpointVersion)
+    GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}),
+                   "checkpoint format version " + std::to_string(version) + ", this graintwin reads " +
+                       std::to_string(kCheckpointVersion));
+  std::string stored_fingerprint;
+  r.str(stored_fingerprint);
+  if (stored_fingerprint != fingerprint)
+    GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}),
+                   "the checkpoint was written for another configuration; start afresh or restore the original config");
+  std::uint64_t walls = 0, pours = 0;
+  r.pod(walls);
+  r.pod(pours);
+  if (walls != walls_.size() || pours != def_.pours.size()) r.fail("wall or pour count differs from the configuration");
+  transferState(r);
+}
+
+}  // namespace graintwin::sim

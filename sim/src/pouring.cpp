@@ -1,0 +1,156 @@
+// Pouring: insertion events that place particles or clumps in a region without overlaps.
+#include <cmath>
+#include <numbers>
+#include <unordered_map>
+
+#include "graintwin/core/error.h"
+#include "graintwin/sim/simulation.h"
+
+namespace graintwin::sim {
+
+namespace {
+
+// Spheres (existing particles and those just placed) near the insertion region, hashed on a
+// uniform grid for overlap tests.
+class ObstacleGrid {
+ public:
+  explicit ObstacleGrid(double cell) : cell_(cell) {}
+  void add(const Vec3& x, double r) {
+    const auto k = static_cast<std::int32_t>(centres_.size());
+    centres_.push_back(x);
+    radii_.push_back(r);
+    cells_[key(x)].push_back(k);
+    max_radius_ = std::max(max_radius_, r);
+  }
+  bool overlaps(const Vec3& x, double r) const {
+    const int reach = static_cast<int>(std::ceil((r + max_radius_) / cell_));
+    const long cx = coord(x.x), cy = coord(x.y), cz = coord(x.z);
+    for (long dz = -reach; dz <= reach; ++dz)
+      for (long dy = -reach; dy <= reach; ++dy)
+        for (long dx = -reach; dx <= reach; ++dx) {
+          const auto it = cells_.find(pack(cx + dx, cy + dy, cz + dz));
+          if (it == cells_.end()) continue;
+          for (std::int32_t k : it->second) {
+            const double gap = r + radii_[k];
+            if (norm2(x - centres_[k]) < gap * gap) return true;
+          }
+        }
+    return false;
+  }
+
+ private:
+  long coord(double v) const { return static_cast<long>(std::floor(v / cell_)); }
+  static std::int64_t pack(long x, long y, long z) {
+    return ((x & 0x1fffff) << 42) | ((y & 0x1fffff) << 21) | (z & 0x1fffff);
+  }
+  std::int64_t key(const Vec3& x) const { return pack(coord(x.x), coord(x.y), coord(x.z)); }
+
+  double cell_;
+  double max_radius_ = 0;
+  std::vector<Vec3> centres_;
+  std::vector<double> radii_;
+  std::unordered_map<std::int64_t, std::vector<std::int32_t>> cells_;
+};
+
+Vec3 randomPoint(const PourDef& pour, Random& random) {
+  if (pour.region == PourRegion::box)
+    return {random.uniform(pour.region_min.x, pour.region_max.x),
+            random.uniform(pour.region_min.y, pour.region_max.y),
+            random.uniform(pour.region_min.z, pour.region_max.z)};
+  // Uniform in the disk: radius from the square root of a uniform draw.
+  const double r = pour.radius * std::sqrt(random.uniform());
+  const double a = 2 * std::numbers::pi * random.uniform();
+  return pour.center + Vec3{r * std::cos(a), r * std::sin(a), random.uniform(0, pour.height)};
+}
+
+bool nearRegion(const PourDef& pour, const Vec3& x, double margin) {
+  if (pour.region == PourRegion::box)
+    return x.x > pour.region_min.x - margin && x.x < pour.region_max.x + margin &&
+           x.y > pour.region_min.y - margin && x.y < pour.region_max.y + margin &&
+           x.z > pour.region_min.z - margin && x.z < pour.region_max.z + margin;
+  const Vec3 d = x - pour.center;
+  return d.z > -margin && d.z < pour.height + margin &&
+         std::hypot(d.x, d.y) < pour.radius + margin;
+}
+
+}  // namespace
+
+void Simulation::pourIfDue() {
+  bool added = false;
+  for (size_t k = 0; k < def_.pours.size(); ++k) {
+    PourState& state = pour_states_[k];
+    const PourDef& pour = def_.pours[k];
+    if (state.done || time_ + 0.5 * def_.dt < state.next_time) continue;
+    size_t want = pour.count - state.inserted;
+    if (pour.rate > 0) {
+      state.carry += pour.rate * pour.interval;
+      want = std::min(want, static_cast<size_t>(std::floor(state.carry)));
+    }
+    const size_t placed = insertPour(k, want);
+    if (pour.rate > 0) state.carry -= static_cast<double>(placed);
+    if (pour.rate <= 0 && placed < want)
+      GT_INPUT_ERROR((InputLocation{"", 0, 0, "pour[" + std::to_string(k) + "].count"}),
+                     "could place only " + std::to_string(placed) + " of " + std::to_string(want) +
+                         " particles at once without overlaps; enlarge the region or pour at a rate");
+    state.inserted += placed;
+    state.next_time += pour.interval;
+    state.done = state.inserted >= pour.count;
+    added = added || placed > 0;
+  }
+  if (added) particlesChanged();
+}
+
+size_t Simulation::insertPour(size_t k, size_t count) {
+  if (count == 0) return 0;
+  const PourDef& pour = def_.pours[k];
+  Random& random = pour_random_[k];
+  std::int32_t material = 0, shape = -1;
+  for (size_t m = 0; m < def_.materials.size(); ++m)
+    if (def_.materials[m].name == pour.material) material = static_cast<std::int32_t>(m);
+  for (size_t s = 0; s < def_.shapes.size(); ++s)
+    if (def_.shapes[s].name == pour.shape) shape = static_cast<std::int32_t>(s);
+  const std::vector<double> radii = sampleRadii(pour.size, count, random);
+  const double to_bounding =
+      shape < 0 ? 1.0 : shape_properties_[shape].bounding_radius / shape_properties_[shape].equivalent_radius;
+  const double largest = maxRadius(pour.size) * to_bounding;
+
+  double existing_max = 0;
+  for (double r : particles_.radius) existing_max = std::max(existing_max, r);
+  ObstacleGrid grid(2 * std::max(largest, existing_max));
+  for (size_t i = 0; i < particles_.size(); ++i)
+    if (nearRegion(pour, particles_.position[i], largest + existing_max))
+      grid.add(particles_.position[i], particles_.radius[i]);
+
+  std::int64_t next_id = next_particle_id_;
+  size_t placed = 0;
+  for (size_t n = 0; n < count; ++n) {
+    const double rb = radii[n] * to_bounding;
+    for (int attempt = 0; attempt < pour.attempts; ++attempt) {
+      const Vec3 x = randomPoint(pour, random);
+      if (grid.overlaps(x, rb)) continue;
+      bool touches_wall = false;
+      for (const auto& w : walls_) {
+        Vec3 normal;
+        double distance;
+        if (wallDistance(w.def, x, rb, normal, distance) && distance < rb) touches_wall = true;
+      }
+      if (touches_wall) continue;
+      const double j = pour.velocity_jitter;
+      const Vec3 v = pour.velocity + Vec3{random.uniform(-j, j), random.uniform(-j, j), random.uniform(-j, j)};
+      if (shape < 0) {
+        particles_.add(next_id++, x, v, {}, radii[n], def_.materials[material].density, material, false);
+        particles_.force.back() = particles_.mass.back() * def_.gravity;
+      } else {
+        const double factor = radii[n] / shape_properties_[shape].equivalent_radius;
+        addClump(shape, factor, material, x, randomOrientation(random), v, {}, next_id);
+      }
+      grid.add(x, rb);
+      ++placed;
+      break;
+    }
+  }
+  next_particle_id_ = next_id;
+  return placed;
+}
+
+}  // namespace graintwin::sim

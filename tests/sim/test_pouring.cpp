@@ -1,0 +1,112 @@
+// Pouring: rain particles into a container, settle, and measure the loose bulk density.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "graintwin/sim/bulk_density.h"
+#include "graintwin/sim/simulation.h"
+
+using namespace graintwin;
+using namespace graintwin::sim;
+
+namespace {
+
+constexpr double kRadius = 2e-3, kDensity = 1430, kTube = 0.02;
+
+SimulationDef pourIntoTube(size_t count, double rate, std::uint64_t seed) {
+  SimulationDef d;
+  d.dt = 1e-5;
+  d.end_time = 0.6;
+  d.seed = seed;
+  d.domain_min = {-0.05, -0.05, -0.01};
+  d.domain_max = {0.05, 0.05, 0.2};
+  d.materials = {{"grain", 1e7, 0.35, kDensity}, {"perspex", 3e9, 0.35, 1190}};
+  d.interactions = {{"grain", "grain", 0.5, 0.05, 0.5}, {"grain", "perspex", 0.4, 0.05, 0.5}};
+  PourDef pour;
+  pour.material = "grain";
+  pour.count = count;
+  pour.size.radius = kRadius;
+  pour.region = PourRegion::cylinder;
+  pour.center = {0, 0, 0.09};
+  pour.radius = kTube - 1.5 * kRadius;
+  pour.height = 0.05;
+  pour.rate = rate;
+  pour.interval = 0.01;
+  pour.velocity = {0, 0, -0.5};
+  d.pours = {pour};
+  WallDef floor;
+  floor.name = "floor";
+  floor.material = "perspex";
+  floor.normal = {0, 0, 1};
+  WallDef tube;
+  tube.name = "tube";
+  tube.material = "perspex";
+  tube.type = WallType::cylinder;
+  tube.point = {0, 0, 0};
+  tube.normal = {0, 0, 1};
+  tube.radius = kTube;
+  tube.length = 0.15;
+  tube.inside = true;
+  d.walls = {floor, tube};
+  return d;
+}
+
+double largestOverlap(const Simulation& s) {
+  const ParticleArrays& p = s.particles();
+  double worst = 0;
+  for (size_t i = 0; i < p.size(); ++i)
+    for (size_t j = i + 1; j < p.size(); ++j)
+      worst = std::max(worst, p.radius[i] + p.radius[j] - norm(p.position[i] - p.position[j]));
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("pouring places particles at the set rate without overlaps, reproducibly", "[sim][pour]") {
+  SimulationDef def = pourIntoTube(600, 20000, 7);
+  Simulation s(def);
+  s.step();  // first insertion event: rate x interval = 200 particles
+  CHECK(s.particles().size() == 200);
+  CHECK(largestOverlap(s) <= 0);
+  s.run(0.0105);
+  CHECK(s.particles().size() == 400);
+  s.run(0.05);
+  CHECK(s.particles().size() == 600);
+  CHECK(s.pourStates()[0].done);
+  // Same seed, same state; another seed, another state.
+  Simulation again(def);
+  again.run(0.05);
+  CHECK(again.stateHash().value() == s.stateHash().value());
+  Simulation other(pourIntoTube(600, 20000, 8));
+  other.run(0.05);
+  CHECK(other.stateHash().value() != s.stateHash().value());
+}
+
+TEST_CASE("a poured and settled fill has a loose random packing's bulk density", "[sim][pour][slow]") {
+  SimulationDef def = pourIntoTube(900, 30000, 3);
+  def.rest_kinetic_energy = 900 * 0.5 * (kDensity * 4.0 / 3.0 * M_PI * std::pow(kRadius, 3)) * 1e-4;
+  def.rest_min_time = 0.15;
+  Simulation s(def);
+  s.run(def.end_time);
+  REQUIRE(s.particles().size() == 900);
+  CHECK(s.atRest());
+  ContainerRegion tube;
+  tube.cylinder = true;
+  tube.base_center = {0, 0, 0};
+  tube.radius = kTube;
+  const BulkDensity bulk = measureBulkDensity(s, tube);
+  CHECK(bulk.mass == Approx(900 * kDensity * 4.0 / 3.0 * M_PI * std::pow(kRadius, 3)));
+  // Frictional spheres pour to a solid fraction between random loose (~0.55) and random close
+  // (0.64) packing; the tube wall lowers it (a wall layer is looser): accept 0.50 - 0.64.
+  const double fraction = bulk.density / kDensity;
+  INFO("solid fraction " << fraction << ", fill height " << bulk.fill_height);
+  CHECK(fraction > 0.50);
+  CHECK(fraction < 0.64);
+  WARN("poured solid fraction " << fraction << " (bulk density " << bulk.density << " kg/m^3, fill height " << bulk.fill_height * 1e3 << " mm, " << bulk.columns << " columns)");
+}
+
+TEST_CASE("pouring all at once into too small a region is refused", "[sim][pour]") {
+  SimulationDef def = pourIntoTube(5000, 0, 1);
+  def.pours[0].height = 0.01;
+  Simulation s(def);
+  CHECK_THROWS_WITH(s.step(), Catch::Contains("pour[0].count") && Catch::Contains("could place only"));
+}
