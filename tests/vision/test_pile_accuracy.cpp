@@ -104,9 +104,9 @@ TEST_CASE("degraded rendered piles: within 1.5 deg with noise, 3 px blur, 30 % g
   }
 }
 
-// Without a background frame the base must not look like material: the camera is level with the
-// base board here (a board seen from above is a third grey level that Otsu cannot place; give
-// camera.base_row_px and a region of interest above it in that case).
+// Without a background frame: Otsu after dividing out the illumination. With the camera level
+// with the base the image has two grey levels; from above, the base board is a third level
+// (between coal and backdrop) that the three-class split must keep out of the pile.
 TEST_CASE("degraded rendered pile without a background frame: Otsu with illumination fit",
           "[vision][pile][accuracy]") {
   CameraEffects fx;
@@ -117,7 +117,11 @@ TEST_CASE("degraded rendered pile without a background frame: Otsu with illumina
   fx.vignetting = 0.15;
   fx.noise_seed = 9;
   const PileCase c{33, 36, 0.038};
-  const Measured m = measure(c, fx, SegmentationMethod::otsu, 31, 0.0);
-  report("degraded, Otsu", c, m);
-  requireAccuracy(c, m, 1.5);
+  for (double camera_height : {0.0, 0.3}) {
+    const Measured m = measure(c, fx, SegmentationMethod::otsu, 31, camera_height);
+    report(
+        camera_height == 0 ? "degraded, Otsu, camera level" : "degraded, Otsu, base board in view",
+        c, m);
+    requireAccuracy(c, m, 1.5);
+  }
 }

@@ -220,27 +220,118 @@ Segmentation byBackground(const cv::Mat& image, const cv::Mat& background,
   return s;
 }
 
+// Otsu's split of an 8-bit image into two or, where the image clearly has three grey levels
+// (material, a base seen from above, the backdrop), three classes. Classes: [0, low],
+// (low, high], (high, 255]; two classes when low == high.
+struct LevelSplit {
+  int low = 0, high = 0;
+  bool three = false;
+};
+
+LevelSplit otsuLevels(const cv::Mat& grey8) {
+  std::vector<double> h(256, 0);
+  for (int y = 0; y < grey8.rows; y += 2) {
+    const uchar* p = grey8.ptr<uchar>(y);
+    for (int x = 0; x < grey8.cols; ++x) h[p[x]] += 1;
+  }
+  std::vector<double> w(257, 0), m(257, 0);  // prefix sums of counts and of i * counts
+  for (int i = 0; i < 256; ++i) w[i + 1] = w[i] + h[i], m[i + 1] = m[i] + i * h[i];
+  const double n = w[256], mean = m[256] / n;
+  double var = 0;
+  for (int i = 0; i < 256; ++i) var += h[i] * (i - mean) * (i - mean);
+  auto classTerm = [&](int a, int b) {  // omega (mu - mean)^2 over bins [a, b]
+    const double wc = w[b + 1] - w[a];
+    if (wc <= 0) return -1e300;
+    const double mu = (m[b + 1] - m[a]) / wc;
+    return wc * (mu - mean) * (mu - mean);
+  };
+  auto classMean = [&](int a, int b) { return (m[b + 1] - m[a]) / std::max(1.0, w[b + 1] - w[a]); };
+  LevelSplit two, three;
+  double best2 = -1, best3 = -1;
+  for (int t = 0; t < 255; ++t) {
+    const double b = classTerm(0, t) + classTerm(t + 1, 255);
+    if (b > best2) best2 = b, two.low = two.high = t;
+  }
+  for (int t1 = 0; t1 < 254; ++t1)
+    for (int t2 = t1 + 1; t2 < 255; ++t2) {
+      const double b = classTerm(0, t1) + classTerm(t1 + 1, t2) + classTerm(t2 + 1, 255);
+      if (b > best3) best3 = b, three.low = t1, three.high = t2;
+    }
+  three.three = true;
+  if (var <= 0) return two;
+  const double m0 = classMean(0, three.low), m1 = classMean(three.low + 1, three.high),
+               m2 = classMean(three.high + 1, 255);
+  const double w1 = (w[three.high + 1] - w[three.low + 1]) / n;
+  const double span = std::max(1.0, m2 - m0);
+  // A third level counts when it explains much more variance, holds a real share of the image
+  // and lies well apart from both others (not a shading split of the material or backdrop).
+  const bool distinct = (best3 - best2) / var > 0.03 && w1 > 0.01 && (m1 - m0) > 0.25 * span &&
+                        (m2 - m1) > 0.15 * span;
+  return distinct ? three : two;
+}
+
+double median8u(const cv::Mat& img, const cv::Mat& mask) {
+  std::vector<double> h(256, 0);
+  double n = 0;
+  for (int y = 0; y < img.rows; y += 2) {
+    const uchar* p = img.ptr<uchar>(y);
+    const uchar* q = mask.ptr<uchar>(y);
+    for (int x = 0; x < img.cols; ++x)
+      if (q[x]) h[p[x]] += 1, n += 1;
+  }
+  double acc = 0;
+  for (int i = 0; i < 256; ++i)
+    if ((acc += h[i]) >= 0.5 * n) return i;
+  return 0;
+}
+
+// Without a background frame: Otsu after dividing out the illumination (fitted to the backdrop
+// class), then a background image is synthesised around the material (the nearest non-material
+// grey level within 4 px, by dilation) so that edges against the backdrop and against a base seen
+// from above are both placed at their own 50 % level, as with background subtraction.
 Segmentation byOtsu(const cv::Mat& image, const SegmentationOptions& o) {
   cv::Mat grey;
   greyOf(smoothed(image, o.pre_blur_sigma)).convertTo(grey, CV_32F);
-  cv::Mat flat = grey;
-  cv::Mat grey8, backdrop;
+  cv::Mat flat = grey, flat8, backdrop;
+  LevelSplit split;
+  auto to8 = [&] {
+    cv::normalize(flat, flat8, 0, 255, cv::NORM_MINMAX, CV_8U);
+    if (!o.material_darker) flat8 = 255 - flat8;  // material is the dark class from here on
+  };
+  to8();
   for (int pass = 0; pass < (o.illumination_degree > 0 ? 3 : 1); ++pass) {
-    cv::normalize(flat, grey8, 0, 255, cv::NORM_MINMAX, CV_8U);
-    cv::threshold(
-        grey8, backdrop, 0, 255,
-        (o.material_darker ? cv::THRESH_BINARY : cv::THRESH_BINARY_INV) | cv::THRESH_OTSU);
+    split = otsuLevels(flat8);
     if (o.illumination_degree <= 0) break;
+    cv::threshold(flat8, backdrop, split.high, 255, cv::THRESH_BINARY);
     const cv::Mat field = fitIllumination(grey, backdrop, o.illumination_degree);
-    const double level = cv::mean(field)[0];
-    cv::divide(grey, cv::max(field, 1.0), flat, level);
+    cv::divide(grey, cv::max(field, 1.0), flat, cv::mean(field)[0]);
+    to8();
   }
-  // Evidence of material: how far below (or above) the backdrop level a pixel is.
-  cv::Mat evidence;
-  const double backdrop_level = cv::mean(flat, backdrop)[0];
-  cv::Mat signed_diff = o.material_darker ? backdrop_level - flat : flat - backdrop_level;
-  signed_diff.convertTo(evidence, CV_8U);  // saturates negatives at 0
-  return fromEvidence(evidence, o);
+  split = otsuLevels(flat8);
+  Segmentation s;
+  cv::Mat material;
+  cv::threshold(flat8, material, split.low, 255, cv::THRESH_BINARY_INV);
+  cv::threshold(flat8, backdrop, split.high, 255, cv::THRESH_BINARY);
+  // Contrast in the image's own grey levels (before normalisation).
+  cv::Mat flat_dir = o.material_darker ? flat : -flat;
+  const double contrast_grey =
+      std::abs(cv::mean(flat_dir, backdrop)[0] - cv::mean(flat_dir, material)[0]);
+  if (cv::countNonZero(material) == 0 || contrast_grey < o.min_contrast)
+    noMaterial("the largest step between material and background is " +
+               std::to_string(static_cast<int>(contrast_grey)) + " grey levels, below the " +
+               std::to_string(static_cast<int>(o.min_contrast)) + " required");
+  const double material_level = median8u(flat8, material);
+  cv::Mat levels = flat8.clone(), local_background;
+  levels.setTo(0, material);
+  cv::dilate(levels, local_background, cv::getStructuringElement(cv::MORPH_RECT, {9, 9}));
+  cv::subtract(local_background, flat8, s.evidence);  // saturates at 0
+  cv::subtract(local_background, cv::Scalar(material_level), s.expected);
+  s.offset = median8u(s.evidence, ~material);
+  s.min_scale = o.min_contrast;
+  s.contrast = median8u(flat8, backdrop) - material_level;
+  s.threshold = 0.5;
+  s.mask = material;
+  return s;
 }
 
 Segmentation byAdaptive(const cv::Mat& image, const SegmentationOptions& o) {
