@@ -40,6 +40,7 @@ endforeach()
 if(TARGET graintwin_sim)
   add_subdirectory(bench)
   add_subdirectory(app)
+  add_subdirectory(tools)  # data-set generators (make_drum_mesh)
 endif()
 
 if(GRAINTWIN_BUILD_TESTS)

@@ -7,6 +7,14 @@ add_library(graintwin_sim
   src/simulation.cpp
   src/validation.cpp
   src/scene_config.cpp
+  src/mesh/triangle_mesh.cpp
+  src/mesh/weld.cpp
+  src/mesh/stl_read.cpp
+  src/mesh/stl_ascii.cpp
+  src/mesh/stl_write.cpp
+  src/mesh/mesh_generators.cpp
+  src/mesh/mesh_grid.cpp
+  src/mesh/sphere_mesh_contact.cpp
   src/clump.cpp
   src/clump_dynamics.cpp
   src/pouring.cpp

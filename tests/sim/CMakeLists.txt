@@ -39,3 +39,8 @@ graintwin_add_test(test_sim_pouring
 graintwin_add_test(test_sim_checkpoint
   SOURCES test_checkpoint.cpp
   LIBS graintwin::sim)
+
+# Triangle meshes: STL, welding, candidate grid, sphere-mesh contact features.
+graintwin_add_test(test_sim_mesh
+  SOURCES test_mesh.cpp
+  LIBS graintwin::sim)

@@ -1,12 +1,13 @@
 // bench_vision: milliseconds per 1920x1080 frame on one core for the per-frame work of a
 // recording (segmentation by background subtraction, profile, flank fit; Otsu without a
 // background; motion-onset update; drum surface). Figures, not pass/fail; target < 20 ms.
-//   bench_vision [ITERATIONS] [background|otsu|onset|drum]   (default: all)
+//   bench_vision [ITERATIONS] [background|otsu|onset|drum|stages]   (default: all but stages)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <functional>
 #include <numbers>
 #include <random>
@@ -56,23 +57,33 @@ Scene pile() {
   return s;
 }
 
-// Median and minimum ms per call over `iterations` calls. The machine may be shared: the minimum
-// is the cost without contention, the median what a loaded machine gives.
+// Median and minimum wall-clock ms per call over `iterations` calls, and the median CPU time of
+// this thread (what the call costs one core even when the machine is shared and the thread is
+// descheduled; wall time then exceeds it).
 struct Timing {
-  double median = 0, min = 0;
+  double median = 0, min = 0, cpu = 0;
 };
+
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
 
 Timing msPerCall(int iterations, const std::function<void()>& f) {
   f();  // warm-up
-  std::vector<double> ms;
+  std::vector<double> wall, cpu;
   for (int i = 0; i < iterations; ++i) {
+    const double c0 = threadCpuMs();
     const auto t0 = std::chrono::steady_clock::now();
     f();
-    ms.push_back(
+    wall.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    cpu.push_back(threadCpuMs() - c0);
   }
-  std::sort(ms.begin(), ms.end());
-  return {ms[ms.size() / 2], ms.front()};
+  std::sort(wall.begin(), wall.end());
+  std::sort(cpu.begin(), cpu.end());
+  return {wall[wall.size() / 2], wall.front(), cpu[cpu.size() / 2]};
 }
 
 }  // namespace
@@ -112,11 +123,12 @@ int main(int argc, char** argv) {
     last = measurePileImage(photo, background, camera, bg_options);
   });
   std::printf(
-      "pile, background subtraction:  median %6.2f  min %6.2f ms/frame  (angle %.2f / %.2f deg, "
+      "pile, background subtraction:  cpu %6.2f  wall median %6.2f  min %6.2f ms/frame  (angle "
+      "%.2f / %.2f deg, "
       "true 35)\n",
-      t_bg.median, t_bg.min, last.observables.left.angle / units::deg,
+      t_bg.cpu, t_bg.median, t_bg.min, last.observables.left.angle / units::deg,
       last.observables.right.angle / units::deg);
-  if (wanted("stages")) {
+  if (only == "stages") {
     Segmentation seg;
     const Timing a = msPerCall(
         iterations, [&] { seg = segmentMaterial(photo, background, bg_options.segmentation); });
@@ -145,20 +157,21 @@ int main(int argc, char** argv) {
     last = measurePileImage(photo, {}, camera, otsu);
   });
   std::printf(
-      "pile, Otsu + illumination fit: median %6.2f  min %6.2f ms/frame  (angle %.2f / %.2f deg)\n",
-      t_otsu.median, t_otsu.min, last.observables.left.angle / units::deg,
+      "pile, Otsu + illumination fit: cpu %6.2f  wall median %6.2f  min %6.2f ms/frame  (angle "
+      "%.2f / %.2f deg)\n",
+      t_otsu.cpu, t_otsu.median, t_otsu.min, last.observables.left.angle / units::deg,
       last.observables.right.angle / units::deg);
   MotionOnsetDetector onset;
   for (int i = 0; i < 4; ++i) onset.add(background);
   const Timing t_onset =
       !wanted("onset") ? Timing{} : msPerCall(iterations, [&] { onset.add(photo); });
-  std::printf("motion-onset update:           median %6.2f  min %6.2f ms/frame\n", t_onset.median,
-              t_onset.min);
+  std::printf("motion-onset update:           cpu %6.2f  wall median %6.2f  min %6.2f ms/frame\n",
+              t_onset.cpu, t_onset.median, t_onset.min);
   std::printf(
-      "video frame (pile + onset):    median %6.2f  min %6.2f ms/frame -> 1000 frames in %.1f s "
-      "(min: %.1f s; target < 20 ms, < 30 s)\n",
-      t_bg.median + t_onset.median, t_bg.min + t_onset.min, t_bg.median + t_onset.median,
-      t_bg.min + t_onset.min);
+      "video frame (pile + onset):    cpu %6.2f  wall median %6.2f  min %6.2f ms/frame -> 1000 "
+      "frames in %.1f s of CPU (target < 20 ms, < 30 s)\n",
+      t_bg.cpu + t_onset.cpu, t_bg.median + t_onset.median, t_bg.min + t_onset.min,
+      t_bg.cpu + t_onset.cpu);
   const DrumCircle circle{{960, 540}, 480};
   cv::Mat drum(1080, 1920, CV_8UC3, cv::Scalar(220, 220, 215));
   cv::circle(drum, {960, 540}, 540, cv::Scalar(70, 70, 75), 60);
@@ -173,7 +186,8 @@ int main(int argc, char** argv) {
                             ? Timing{}
                             : msPerCall(iterations, [&] { dr = measureDrum(drum, circle, 4000); });
   std::printf(
-      "drum free surface:             median %6.2f  min %6.2f ms/frame  (angle %.2f deg, true 0)\n",
-      t_drum.median, t_drum.min, dr.dynamic_angle / units::deg);
+      "drum free surface:             cpu %6.2f  wall median %6.2f  min %6.2f ms/frame  (angle "
+      "%.2f deg, true 0)\n",
+      t_drum.cpu, t_drum.median, t_drum.min, dr.dynamic_angle / units::deg);
   return 0;
 }
