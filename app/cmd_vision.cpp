@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "graintwin/core/atomic_file.h"
+#include "graintwin/core/config.h"
 #include "graintwin/core/error.h"
 #include "graintwin/core/units.h"
 #include "graintwin/vision/camera_config.h"
@@ -85,6 +86,19 @@ void addOutputOptions(CLI::App& cmd, OutputOptions& o, const std::string& table_
   cmd.add_option("--json", o.json, "also write the JSON printed on stdout to this file");
 }
 
+// Fill height of the column before release (m): --fill-height-mm, else the manifest's
+// rig.fill_height_mm; 0 when unknown.
+double fillHeight(double option_mm, const std::string& manifest) {
+  if (option_mm > 0) return option_mm * units::mm;
+  if (manifest.empty()) return 0;
+  const ConfigTable root = ConfigTable::fromFile(manifest);
+  if (!root.contains("rig")) return 0;
+  const ConfigTable rig = root.table("rig");
+  return rig.contains("fill_height_mm")
+             ? rig.number("fill_height_mm", Range::positive()) * units::mm
+             : 0;
+}
+
 CameraModel cameraFrom(const CameraOptions& c) {
   CameraModel cam = c.manifest.empty() ? CameraModel{} : cameraFromManifest(c.manifest);
   if (c.px_per_mm > 0) cam.mapping = PlaneMapping::fromScale(c.px_per_mm / units::mm);
@@ -135,6 +149,7 @@ void emit(const nlohmann::json& j, const OutputOptions& o) {
 
 struct ProfileArgs {
   std::string image;
+  double fill_height_mm = 0;  // --fill-height-mm (column_failed)
   CameraOptions camera;
   SegmentOptions segment;
   OutputOptions out;
@@ -155,6 +170,10 @@ void runProfile(const ProfileArgs& a) {
   if (!a.out.overlay.empty())
     writeImageAtomically(a.out.overlay, drawPileOverlay(image, r, cam.mapping));
   nlohmann::json j = pileObservablesJson(r.observables, r.profile);
+  // observables.md: the column failed when the pile is lower than 90 % of the fill height.
+  const double fill = fillHeight(a.fill_height_mm, a.camera.manifest);
+  j["column_failed"] =
+      fill > 0 ? nlohmann::json(r.observables.pile_height < 0.9 * fill) : nlohmann::json(nullptr);
   j["source"] = {
       {"image", a.image},
       {"px_per_mm", cam.mapping.pxPerMetreAt({image.cols / 2.0, image.rows / 2.0}) * units::mm}};
@@ -320,6 +339,10 @@ void addVisionCommands(CLI::App& app) {
   addCameraOptions(*p, profile->camera);
   addSegmentOptions(*p, profile->segment);
   addOutputOptions(*p, profile->out, "profile table x_mm,h_mm (CSV)");
+  p->add_option(
+       "--fill-height-mm", profile->fill_height_mm,
+       "fill height of the column (default: the manifest's rig.fill_height_mm), for column_failed")
+      ->check(CLI::PositiveNumber);
   p->callback([profile] { runProfile(*profile); });
 
   auto video = std::make_shared<VideoArgs>();

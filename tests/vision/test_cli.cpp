@@ -75,6 +75,14 @@ TEST_CASE("vision profile: JSON observables, profile CSV and overlay", "[vision]
       run({"profile", (d / "pile.png").string(), "--manifest", (d / "m.toml").string(),
            "--background", (d / "bg.png").string()}));
   CHECK(k["angle_of_repose_deg"].get<double>() == Approx(35.5).margin(0.5));
+  CHECK(k["column_failed"].is_null());  // no fill height known
+  // A 40 mm pile from a column filled to 150 mm has failed; from one filled to 42 mm it has not.
+  CHECK(nlohmann::json::parse(
+            run({"profile", (d / "pile.png").string(), "--scale", "4", "--background",
+                 (d / "bg.png").string(), "--fill-height-mm", "150"}))["column_failed"] == true);
+  CHECK(nlohmann::json::parse(
+            run({"profile", (d / "pile.png").string(), "--scale", "4", "--background",
+                 (d / "bg.png").string(), "--fill-height-mm", "42"}))["column_failed"] == false);
 }
 
 TEST_CASE("vision profile: bad input is an InputError with a clear message", "[vision][cli]") {
