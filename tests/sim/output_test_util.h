@@ -161,9 +161,16 @@ inline std::string readStringAttr(hid_t file, const std::string& path, const std
   if (H5Aexists(object, name.c_str()) > 0) {
     const hid_t attr = H5Aopen(object, name.c_str(), H5P_DEFAULT);
     const hid_t type = H5Aget_type(attr);
-    value.resize(H5Tget_size(type));
-    H5Aread(attr, type, value.data());
-    while (!value.empty() && value.back() == '\0') value.pop_back();
+    if (H5Tis_variable_str(type) > 0) {
+      char* text = nullptr;
+      H5Aread(attr, type, &text);
+      value = text ? text : "";
+      H5free_memory(text);
+    } else {
+      value.resize(H5Tget_size(type));
+      H5Aread(attr, type, value.data());
+      while (!value.empty() && value.back() == '\0') value.pop_back();
+    }
     H5Tclose(type);
     H5Aclose(attr);
   }

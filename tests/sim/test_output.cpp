@@ -125,7 +125,9 @@ TEST_CASE("result.h5 snapshots read back bit for bit with the HDF5 C API", "[sim
     ResultWriter w(path, test::tinyDef(), {"run.toml", "# config\n" + big_config});
     w.writeSnapshot(a, 0);
     w.writeSnapshot(b, 1234);
-    w.writeObservable("pile_height_mm", 42.5, "mm");
+    w.writeObservable("pile_height_mm", 42.5, "mm", {{"uncertainty", 0.5}});
+    TimeSeries force{"force_time", "N", {0.0, 0.001}, {0.0, 1.5}};
+    w.writeObservable(force);
     CHECK_FALSE(std::filesystem::exists(path));  // still under its temporary name
     w.close();
   }
@@ -175,6 +177,11 @@ TEST_CASE("result.h5 snapshots read back bit for bit with the HDF5 C API", "[sim
   const auto height = readDataset<double>(f.id, "/observables/pile_height_mm", H5T_NATIVE_DOUBLE);
   CHECK(height == std::vector<double>{42.5});
   CHECK(test::readStringAttr(f.id, "/observables/pile_height_mm", "unit") == "mm");
+  CHECK(test::readDoubleAttr(f.id, "/observables/pile_height_mm", "uncertainty") == 0.5);
+  CHECK(test::readStringAttr(f.id, "/observables/force_time", "kind") == "time_series");
+  CHECK(readDataset<double>(f.id, "/observables/force_time/value", H5T_NATIVE_DOUBLE) ==
+        std::vector<double>{0.0, 1.5});
+  CHECK(test::readStringAttr(f.id, "/observables/force_time/value", "unit") == "N");
 }
 
 TEST_CASE("an interrupted write leaves no file at the target name", "[sim][output]") {
@@ -360,10 +367,14 @@ TEST_CASE("the definition JSON has every field with its unit in the key", "[sim]
         "wall_force_sampling", "max_speed_m_s", "expected_impact_speed_m_s", "allow_unsafe_dt",
         "rest_kinetic_energy_j", "rest_min_time_s"})
     CHECK(j["simulation"].contains(key));
-  CHECK(j["simulation"].size() == 17);
+  CHECK(j["simulation"].size() == 18);  // the keys above and cohesion_model
   CHECK(j["sphere"][0]["position_m"] == nlohmann::json::array({0.0, 0.0, 0.0026}));
   CHECK(j["sphere"][1]["angular_velocity_rad_s"][1] == 3.0);
   CHECK(j["interaction"][1]["materials"] == nlohmann::json::array({"coal", "steel"}));
+  CHECK(j["interaction"][1]["contact_angle_deg"] == 0.0);
+  CHECK(j["interaction"][1].contains("moisture_content_wb"));
+  CHECK(j["simulation"]["cohesion_model"] == "none");
+  CHECK(j["shape"].is_array());
   CHECK(j["wall"][0]["normal"] == nlohmann::json::array({0.0, 0.0, 1.0}));
   CHECK(j["wall"][1]["type"] == "cylinder");
   CHECK(j["wall"][1]["length_m"] == 0.05);

@@ -1,5 +1,7 @@
 #include "graintwin/sim/output/def_json.h"
 
+#include <numbers>
+
 namespace graintwin::sim {
 
 namespace {
@@ -55,8 +57,16 @@ json toJson(const SphereDef& s) {
           {"frozen", s.frozen}};
 }
 
+json toJson(const ClumpShapeDef& c) {
+  json members = json::array();
+  for (const auto& m : c.members)
+    members.push_back({{"center_m", toJson(m.center)}, {"radius_m", m.radius}});
+  return {{"name", c.name}, {"scale", c.scale}, {"sphere", members}};
+}
+
 json toJson(const LatticeFillDef& f) {
   return {{"material", f.material},
+          {"shape", f.shape},
           {"count", f.count},
           {"size", toJson(f.size)},
           {"region_min_m", toJson(f.region_min)},
@@ -77,6 +87,7 @@ json simulationSection(const SimulationDef& d) {
       {"threads", d.threads},
       {"seed", d.seed},
       {"rolling_model", std::string(rollingModelName(d.rolling_model))},
+      {"cohesion_model", std::string(cohesionModelName(d.cohesion_model))},
       {"snapshot_interval_s", d.snapshot_interval},
       {"wall_record_interval_s", d.wall_record_interval},
       {"wall_force_sampling", d.wall_force_sampling == WallForceSampling::mean ? "mean" : "sample"},
@@ -112,7 +123,14 @@ json toJson(const InteractionDef& i) {
           {"static_friction", i.static_friction},
           {"rolling_friction", i.rolling_friction},
           {"restitution", i.restitution},
-          {"rolling_damping", i.rolling_damping}};
+          {"rolling_damping", i.rolling_damping},
+          {"cohesion_energy_density_j_m3", i.cohesion_energy_density},
+          {"surface_tension_n_m", i.surface_tension},
+          {"contact_angle_deg", i.contact_angle * 180.0 / std::numbers::pi},
+          {"bridge_volume_m3", i.bridge_volume},
+          {"moisture_content_wb", i.moisture_content},
+          {"liquid_density_kg_m3", i.liquid_density},
+          {"bridges_per_particle", i.bridges_per_particle}};
 }
 
 json toJson(const SizeDistributionDef& s) {
@@ -146,6 +164,7 @@ json toJson(const WallDef& w) {
 json toJson(const SimulationDef& d) {
   return {{"simulation", simulationSection(d)},
           {"material", array(d.materials)},
+          {"shape", array(d.shapes)},
           {"interaction", array(d.interactions)},
           {"sphere", array(d.spheres)},
           {"fill", array(d.fills)},

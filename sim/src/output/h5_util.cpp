@@ -19,7 +19,7 @@ void checkStatus(herr_t status, const std::string& what) {
 
 Handle stringType(size_t size) {
   Handle type(check(H5Tcopy(H5T_C_S1), "copy the string type"), H5Tclose);
-  checkStatus(H5Tset_size(type, std::max<size_t>(size, 1)), "size a string type");
+  checkStatus(H5Tset_size(type, size), "size a string type");
   checkStatus(H5Tset_cset(type, H5T_CSET_UTF8), "set UTF-8");
   return type;
 }
@@ -100,9 +100,10 @@ Handle createGroup(hid_t parent, const std::string& name, const std::string& whe
 }
 
 void writeAttr(hid_t object, const std::string& name, const std::string& value) {
-  Handle type = stringType(value.size());
+  Handle type = stringType(H5T_VARIABLE);  // variable length: h5py reads it as str
   Handle attr = scalarAttribute(object, name, type);
-  checkStatus(H5Awrite(attr, type, value.data()), "write attribute " + name);
+  const char* text = value.c_str();
+  checkStatus(H5Awrite(attr, type, &text), "write attribute " + name);
 }
 
 void writeAttr(hid_t object, const std::string& name, double value) {

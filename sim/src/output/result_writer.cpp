@@ -105,14 +105,19 @@ void ResultWriter::writeWalls(const std::vector<WallForceHistory>& histories,
   }
 }
 
-void ResultWriter::writeObservable(const std::string& key, double value, const std::string& unit) {
+void ResultWriter::writeObservable(const std::string& key, double value, const std::string& unit,
+                                   const std::map<std::string, double>& attributes) {
   GT_ASSERT(impl_);
   h5::writeScalar(impl_->observables, key, value, unit);
+  if (attributes.empty()) return;
+  h5::Handle set(H5Dopen2(impl_->observables, key.c_str(), H5P_DEFAULT), H5Dclose);
+  for (const auto& [name, v] : attributes) h5::writeAttr(set, name, v);
 }
 
 void ResultWriter::writeObservable(const TimeSeries& series) {
   GT_ASSERT(impl_);
   h5::Handle g = h5::createGroup(impl_->observables, series.name, "/observables/" + series.name);
+  h5::writeAttr(g, "kind", std::string("time_series"));
   h5::writeDoubles(g, "time", series.time, "s");
   h5::writeDoubles(g, "value", series.value, series.unit);
 }

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,9 +40,12 @@ class ResultWriter {
   void writeSnapshot(const Snapshot& snapshot, std::int64_t step);
   // /walls/<name>/{time, force, torque}, one group per wall, `defs` in the same order.
   void writeWalls(const std::vector<WallForceHistory>& histories, const std::vector<WallDef>& defs);
-  // /observables/<key>: a scalar in the unit its key names (observables.md).
-  void writeObservable(const std::string& key, double value, const std::string& unit);
-  // /observables/<series.name>: a group with datasets time (s) and value (series.unit).
+  // /observables/<key>: a scalar in the unit its key names (observables.md), with optional
+  // numeric attributes in the same unit or named with theirs ("uncertainty", "fit_window_start_s").
+  void writeObservable(const std::string& key, double value, const std::string& unit,
+                       const std::map<std::string, double>& attributes = {});
+  // /observables/<series.name>: a group (kind = "time_series") with datasets time (s) and
+  // value (series.unit), as docs/record-schema.md lays out for experiments.
   void writeObservable(const TimeSeries& series);
   // /run: the run's facts as attributes (as in summary.json).
   void writeRun(const RunSummary& summary);
