@@ -20,6 +20,7 @@ add_library(graintwin_sim
   src/pouring.cpp
   src/bulk_density.cpp
   src/checkpoint.cpp
+  src/mesh_wall.cpp
 )
 add_library(graintwin::sim ALIAS graintwin_sim)
 target_include_directories(graintwin_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

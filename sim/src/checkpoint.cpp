@@ -104,6 +104,9 @@ void transferNeighbors(IO& io, NeighborList& n) {
   io.vec(n.bridge); io.vec(n.reverse_offsets); io.vec(n.reverse_slots); io.vec(n.wall_offsets);
   io.vec(n.wall_index); io.vec(n.wall_shear); io.vec(n.wall_rolling); io.vec(n.wall_force);
   io.vec(n.wall_torque); io.vec(n.wall_bridge); io.pod(n.builds);
+  io.vec(n.mesh_row_offsets); io.vec(n.mesh_row_mesh); io.vec(n.mesh_cand_offsets);
+  io.vec(n.mesh_candidates); io.vec(n.mesh_shear); io.vec(n.mesh_rolling); io.vec(n.mesh_normal);
+  io.vec(n.mesh_active); io.vec(n.mesh_force); io.vec(n.mesh_torque);
 }
 
 }  // namespace
@@ -119,6 +122,10 @@ void Simulation::transferState(IO& io) {
   for (auto& w : walls_) {
     io.pod(w.def.point); io.pod(w.def.normal); io.pod(w.translation); io.pod(w.velocity);
     io.pod(w.angular_velocity); io.pod(w.pivot);
+  }
+  for (auto& m : meshes_) {
+    io.pod(m.translation); io.pod(m.orientation); io.pod(m.velocity); io.pod(m.angular_velocity);
+    io.pod(m.pivot); io.pod(m.moved);
   }
   for (auto& h : wall_history_) {
     io.vec(h.time); io.vec(h.force); io.vec(h.torque);
@@ -139,6 +146,7 @@ void Simulation::saveCheckpoint(const std::string& path, const std::string& fing
   w.str(fingerprint);
   w.pod<std::uint64_t>(walls_.size());
   w.pod<std::uint64_t>(def_.pours.size());
+  w.pod<std::uint64_t>(meshes_.size());
   transferState(w);
   StateHash h;
   h.addBytes(w.buffer().data(), w.buffer().size());
@@ -170,10 +178,12 @@ void Simulation::loadCheckpoint(const std::string& path, const std::string& fing
   if (stored_fingerprint != fingerprint)
     GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}),
                    "the checkpoint was written for another configuration; start afresh or restore the original config");
-  std::uint64_t walls = 0, pours = 0;
+  std::uint64_t walls = 0, pours = 0, meshes = 0;
   r.pod(walls);
   r.pod(pours);
-  if (walls != walls_.size() || pours != def_.pours.size()) r.fail("wall or pour count differs from the configuration");
+  r.pod(meshes);
+  if (walls != walls_.size() || pours != def_.pours.size() || meshes != meshes_.size())
+    r.fail("wall, mesh or pour count differs from the configuration");
   transferState(r);
 }
 

@@ -226,14 +226,68 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
   }
 
   for (std::int32_t i = 0; i < n; ++i) p.reference_position[i] = p.position[i];
+  last_old_of_ = std::move(old_of);
   ++builds;
+}
+
+void NeighborList::buildMeshRows(const ParticleArrays& p, const std::vector<MeshWallState>& meshes,
+                                 double reach, const HistoryLayout& layout) {
+  constexpr int K = kMeshContactSlots;
+  const auto n = static_cast<std::int32_t>(p.size());
+  std::vector<std::int32_t> old_offsets = std::move(mesh_row_offsets), old_mesh = std::move(mesh_row_mesh);
+  std::vector<Vec3> old_shear = std::move(mesh_shear), old_rolling = std::move(mesh_rolling),
+                    old_normal = std::move(mesh_normal);
+  std::vector<std::uint8_t> old_active = std::move(mesh_active);
+  const auto n_old = static_cast<std::int32_t>(old_offsets.empty() ? 0 : old_offsets.size() - 1);
+
+  mesh_row_offsets.assign(n + 1, 0);
+  mesh_row_mesh.clear();
+  mesh_cand_offsets.assign(1, 0);
+  mesh_candidates.clear();
+  std::vector<std::int32_t> found;
+  for (std::int32_t i = 0; i < n; ++i) {
+    if (p.inv_mass[i] > 0) {
+      for (size_t m = 0; m < meshes.size(); ++m) {
+        meshes[m].grid->candidates(meshes[m].toMesh(p.position[i]), p.radius[i] + reach, found);
+        if (found.empty()) continue;
+        mesh_row_mesh.push_back(static_cast<std::int32_t>(m));
+        mesh_candidates.insert(mesh_candidates.end(), found.begin(), found.end());
+        mesh_cand_offsets.push_back(static_cast<std::int32_t>(mesh_candidates.size()));
+      }
+    }
+    mesh_row_offsets[i + 1] = static_cast<std::int32_t>(mesh_row_mesh.size());
+  }
+  const size_t rows = mesh_row_mesh.size();
+  mesh_shear.assign(rows * K, Vec3{});
+  mesh_rolling.assign(layout.rolling ? rows * K : 0, Vec3{});
+  mesh_normal.assign(rows * K, Vec3{});
+  mesh_active.assign(rows * K, 0);
+  mesh_force.assign(rows, Vec3{});
+  mesh_torque.assign(rows, Vec3{});
+  if (n_old == 0) return;
+  for (std::int32_t i = 0; i < n; ++i) {
+    const std::int32_t oi = i < static_cast<std::int32_t>(last_old_of_.size()) ? last_old_of_[i] : i;
+    if (oi >= n_old) continue;
+    for (std::int32_t r = mesh_row_offsets[i]; r < mesh_row_offsets[i + 1]; ++r)
+      for (std::int32_t q = old_offsets[oi]; q < old_offsets[oi + 1]; ++q) {
+        if (old_mesh[q] != mesh_row_mesh[r]) continue;
+        for (int k = 0; k < K; ++k) {
+          mesh_shear[r * K + k] = old_shear[q * K + k];
+          mesh_normal[r * K + k] = old_normal[q * K + k];
+          mesh_active[r * K + k] = old_active[q * K + k];
+          if (layout.rolling && !old_rolling.empty()) mesh_rolling[r * K + k] = old_rolling[q * K + k];
+        }
+      }
+  }
 }
 
 size_t NeighborList::bytes() const {
   auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   return b(offsets) + b(neighbor) + b(shear) + b(rolling) + b(reaction_force) + b(reaction_torque) + b(reaction_spin_resistance) +
          b(reverse_offsets) + b(reverse_slots) + b(wall_offsets) + b(wall_index) + b(wall_shear) +
-         b(wall_rolling) + b(bridge) + b(wall_bridge) + b(wall_force) + b(wall_torque) + b(cell_of_) + b(cell_start_) + b(order_);
+         b(wall_rolling) + b(bridge) + b(wall_bridge) + b(wall_force) + b(wall_torque) + b(mesh_row_offsets) + b(mesh_row_mesh) + b(mesh_cand_offsets) +
+         b(mesh_candidates) + b(mesh_shear) + b(mesh_rolling) + b(mesh_normal) + b(mesh_active) +
+         b(mesh_force) + b(mesh_torque) + b(cell_of_) + b(cell_start_) + b(order_);
 }
 
 }  // namespace graintwin::sim

@@ -1,5 +1,8 @@
 #include "graintwin/sim/scene_config.h"
 
+#include <filesystem>
+
+#include "graintwin/sim/mesh/stl.h"
 #include "graintwin/sim/simulation.h"
 
 namespace graintwin::sim {
@@ -82,6 +85,27 @@ SizeDistributionDef readSizeDistribution(const ConfigTable& t) {
   const std::string problem = validate(d);
   if (!problem.empty()) t.fail("distribution", problem);
   return d;
+}
+
+MeshWallDef readMeshWall(const ConfigTable& t) {
+  MeshWallDef m;
+  m.name = t.string("name");
+  m.material = t.string("material");
+  const std::string file = t.string("file");
+  const std::string units = t.choice("units", {"mm", "m"});
+  // A relative path is relative to the config file's folder.
+  std::filesystem::path path(file);
+  if (path.is_relative()) path = std::filesystem::path(t.file()).parent_path() / path;
+  if (!std::filesystem::exists(path)) t.fail("file", "no such mesh file: " + path.string());
+  m.source = path.string();
+  m.mesh = std::make_shared<const TriangleMesh>(readStl(path.string(), units == "mm" ? 1e-3 : 1.0));
+  m.translation = t.vec3("translation_m", Vec3{}, kAnyVector);
+  const Vec3 axis = t.vec3("rotation_axis", Vec3{0, 0, 1}, kAnyVector);
+  if (norm(axis) == 0) t.fail("rotation_axis", "must not be zero");
+  const double angle = t.number("rotation_deg", 0.0, Range::any()) * M_PI / 180.0;
+  m.orientation = Quaternion::fromAxisAngle(normalizedOrZero(axis), angle);
+  for (const auto& seg : t.tables("motion")) m.motion.push_back(readMotion(seg));
+  return m;
 }
 
 PourDef readPour(const ConfigTable& t) {
@@ -198,6 +222,7 @@ SimulationDef readSimulationDef(const ConfigTable& root) {
   }
   for (const auto& t : root.tables("pour")) d.pours.push_back(readPour(t));
   for (const auto& t : root.tables("wall")) d.walls.push_back(readWall(t));
+  for (const auto& t : root.tables("mesh")) d.meshes.push_back(readMeshWall(t));
 
   // Cross-field checks, reported at the file (the definition-level key names the field).
   try {

@@ -60,14 +60,18 @@ Simulation::Simulation(SimulationDef def) : def_(std::move(def)) {
     walls_.push_back(state);
     wall_history_.push_back(WallForceHistory{w.name, {}, {}, {}});
   }
-  wall_force_accum_.assign(walls_.size(), Vec3{});
-  wall_torque_accum_.assign(walls_.size(), Vec3{});
+  for (const auto& m : def_.meshes) {
+    meshes_.push_back(makeMeshWallState(m));
+    wall_history_.push_back(WallForceHistory{m.name, {}, {}, {}});
+  }
+  wall_force_accum_.assign(wall_history_.size(), Vec3{});
+  wall_torque_accum_.assign(wall_history_.size(), Vec3{});
   double max_radius = 0;
   for (double r : particles_.radius) max_radius = std::max(max_radius, r);
   skin_ = def_.skin > 0 ? def_.skin : 0.2 * max_radius;
   wall_reach_ = norm(def_.domain_max - def_.domain_min);
   if (particles_.size() > 0) {
-    neighbors_.build(particles_, walls_, skin_ + interaction_range_, layout_, true, threads_);
+    rebuildLists();
     rebuildMemberLists();
   }
   computeForces();
@@ -80,11 +84,16 @@ void Simulation::particlesChanged() {
   for (double r : particles_.radius) max_radius = std::max(max_radius, r);
   if (def_.skin <= 0) skin_ = std::max(skin_, 0.2 * max_radius);
   if (particles_.size() > 0) {
-    neighbors_.build(particles_, walls_, skin_ + interaction_range_, layout_, true, threads_);
+    rebuildLists();
     rebuildMemberLists();
   }
   max_displacement_ = 0;
   wall_displacement_ = 0;
+}
+
+void Simulation::rebuildLists() {
+  neighbors_.build(particles_, walls_, skin_ + interaction_range_, layout_, true, threads_);
+  if (!meshes_.empty()) neighbors_.buildMeshRows(particles_, meshes_, skin_ + interaction_range_, layout_);
 }
 
 void Simulation::setThreads(int threads) {
@@ -206,6 +215,20 @@ void Simulation::resolveCoefficients() {
       wall_coefficients_[w * nm + a] = coefficients(def_.materials[a], *wm, *i);
     }
   }
+  mesh_coefficients_.assign(def_.meshes.size() * nm, InteractionCoefficients{});
+  for (size_t w = 0; w < def_.meshes.size(); ++w) {
+    const auto wm = std::find_if(def_.materials.begin(), def_.materials.end(),
+                                 [&](const MaterialDef& m) { return m.name == def_.meshes[w].material; });
+    for (size_t a = 0; a < nm; ++a) {
+      const InteractionDef* i = find(def_.materials[a].name, wm->name);
+      if (!i && !used[a]) continue;
+      if (!i)
+        GT_INPUT_ERROR((InputLocation{"", 0, 0, "interaction"}),
+                       "no [[interaction]] between '" + def_.materials[a].name + "' and '" + wm->name +
+                           "' (mesh '" + def_.meshes[w].name + "')");
+      mesh_coefficients_[w * nm + a] = coefficients(def_.materials[a], *wm, *i);
+    }
+  }
   if (def_.cohesion_model == CohesionModelKind::capillary) {
     // The longest bridge: the largest volume any pair can have.
     double r_max = 0;
@@ -233,6 +256,76 @@ void Simulation::computeForces() {
   withContactModel(def_.rolling_model, def_.cohesion_model,
                    [this]<class Evaluator>() { computeForcesWith<Evaluator>(); });
   if (bodies_.size() > 0) gatherBodyForces();
+}
+
+// Contacts of particle i with the mesh of row r: each found contact takes the history slot
+// whose last normal is closest to its own (or a free one); slots left over are cleared.
+template <class Evaluator>
+void Simulation::meshRowContacts(std::int32_t r, std::int32_t i, Vec3& f, Vec3& t, double& spin) {
+  constexpr int K = kMeshContactSlots;
+  constexpr bool epsd = Evaluator::rolling_history;
+  ParticleArrays& p = particles_;
+  NeighborList& nl = neighbors_;
+  const std::int32_t m = nl.mesh_row_mesh[r];
+  const MeshWallState& mesh = meshes_[m];
+  const Vec3 xi = p.position[i];
+  const double ri = p.radius[i];
+  MeshContact found[K];
+  const std::int32_t c0 = nl.mesh_cand_offsets[r];
+  const int count = sphereMeshContacts(*mesh.def.mesh, nl.mesh_candidates.data() + c0,
+                                       nl.mesh_cand_offsets[r + 1] - c0, mesh.toMesh(xi), ri, found, K);
+  bool taken[K] = {};
+  Vec3 on_mesh, torque_on_mesh;
+  const InteractionCoefficients& coef = mesh_coefficients_[m * def_.materials.size() + p.material[i]];
+  Vec3 unused_rolling;
+  for (int c = 0; c < count; ++c) {
+    const Vec3 normal = mesh.orientation.rotate(found[c].normal);
+    int slot = -1;
+    double best = 0.5;  // within 60 degrees: the same contact moving over the surface
+    for (int k = 0; k < K; ++k) {
+      const std::int32_t h = r * K + k;
+      if (taken[k] || !nl.mesh_active[h]) continue;
+      const double alignment = dot(nl.mesh_normal[h], normal);
+      if (alignment > best) {
+        best = alignment;
+        slot = k;
+      }
+    }
+    for (int k = 0; k < K && slot < 0; ++k)
+      if (!taken[k] && !nl.mesh_active[r * K + k]) slot = k;
+    if (slot < 0) continue;  // more contacts than slots: cannot happen with count <= K
+    taken[slot] = true;
+    const std::int32_t h = r * K + slot;
+    if (!nl.mesh_active[h]) {
+      nl.mesh_shear[h] = {};
+      if constexpr (epsd) nl.mesh_rolling[h] = {};
+    }
+    nl.mesh_active[h] = 1;
+    nl.mesh_normal[h] = normal;
+    ContactInput in;
+    in.n = normal;
+    in.delta = ri - found[c].distance;
+    in.radius_i = ri;
+    in.R_star = ri;
+    in.m_star = p.mass[i];
+    if constexpr (epsd) in.I_r = 1.0 / p.inv_rolling_inertia[i];
+    const Vec3 contact = xi - (ri - 0.5 * in.delta) * normal;
+    in.v_rel = p.velocity[i] - mesh.velocityAt(contact);
+    in.omega_i = p.omega[i];
+    in.omega_j = mesh.angular_velocity;
+    if constexpr (Evaluator::capillary) in.bridge_volume = coef.bridge_volume;
+    const ContactHistory history{&nl.mesh_shear[h], epsd ? &nl.mesh_rolling[h] : &unused_rolling};
+    const ContactOutput out = Evaluator::evaluate(coef, in, def_.dt, history);
+    f += out.force_i;
+    t += out.torque_i;
+    if constexpr (Evaluator::resists_spin) spin += out.rolling_i;
+    on_mesh -= out.force_i;
+    torque_on_mesh += cross(contact - mesh.translation, -out.force_i);
+  }
+  for (int k = 0; k < K; ++k)
+    if (!taken[k]) nl.mesh_active[r * K + k] = 0;
+  nl.mesh_force[r] = on_mesh;
+  nl.mesh_torque[r] = torque_on_mesh;
 }
 
 template <class Evaluator>
@@ -378,6 +471,10 @@ void Simulation::computeForcesWith() {
       nl.wall_torque[s] = cross(contact - wall.def.point, -out.force_i);
       if constexpr (resist) spin += out.rolling_i;
     }
+    for (std::int32_t r = nl.mesh_row_offsets.empty() ? 0 : nl.mesh_row_offsets[i],
+                      end = nl.mesh_row_offsets.empty() ? 0 : nl.mesh_row_offsets[i + 1];
+         r < end; ++r)
+      meshRowContacts<Evaluator>(r, i, f, t, spin);
     p.force[i] = f;
     p.torque[i] = t;
     if constexpr (resist) p.spin_resistance[i] = spin;
@@ -481,7 +578,7 @@ void Simulation::finalKick() {
 
 void Simulation::rebuildIfNeeded() {
   if (2 * max_displacement_ < skin_ && max_displacement_ + wall_displacement_ < skin_) return;
-  neighbors_.build(particles_, walls_, skin_ + interaction_range_, layout_, true, threads_);
+  rebuildLists();
   rebuildMemberLists();
   max_displacement_ = 0;
   wall_displacement_ = 0;
@@ -492,6 +589,7 @@ void Simulation::step() {
   drift();
   double moved = 0;
   for (auto& w : walls_) moved = std::max(moved, advanceWall(w, time_, def_.dt, wall_reach_));
+  for (auto& m : meshes_) moved = std::max(moved, advanceMeshWall(m, time_, def_.dt));
   wall_displacement_ += moved;
   ++step_;
   time_ = static_cast<double>(step_) * def_.dt;
@@ -530,18 +628,22 @@ void Simulation::checkEnergy() {
 }
 
 void Simulation::recordWalls() {
-  if (walls_.empty()) return;
+  if (wall_history_.empty()) return;
   std::vector<Vec3>& force = wall_force_step_;
   std::vector<Vec3>& torque = wall_torque_step_;
-  force.assign(walls_.size(), Vec3{});
-  torque.assign(walls_.size(), Vec3{});
+  force.assign(wall_history_.size(), Vec3{});
+  torque.assign(wall_history_.size(), Vec3{});
   const NeighborList& nl = neighbors_;
   for (size_t s = 0; s < nl.wall_index.size(); ++s) {
     force[nl.wall_index[s]] += nl.wall_force[s];
     torque[nl.wall_index[s]] += nl.wall_torque[s];
   }
+  for (size_t r = 0; r < nl.mesh_row_mesh.size(); ++r) {
+    force[walls_.size() + nl.mesh_row_mesh[r]] += nl.mesh_force[r];
+    torque[walls_.size() + nl.mesh_row_mesh[r]] += nl.mesh_torque[r];
+  }
   const bool mean = def_.wall_force_sampling == WallForceSampling::mean;
-  for (size_t w = 0; w < walls_.size(); ++w) {
+  for (size_t w = 0; w < wall_history_.size(); ++w) {
     if (mean) {
       wall_force_accum_[w] += force[w];
       wall_torque_accum_[w] += torque[w];
@@ -553,7 +655,7 @@ void Simulation::recordWalls() {
   ++wall_accum_steps_;
   if (time_ + 0.5 * def_.dt < next_wall_record_) return;
   const double scale = mean ? 1.0 / wall_accum_steps_ : 1.0;
-  for (size_t w = 0; w < walls_.size(); ++w) {
+  for (size_t w = 0; w < wall_history_.size(); ++w) {
     wall_history_[w].time.push_back(time_);
     wall_history_[w].force.push_back(wall_force_accum_[w] * scale);
     wall_history_[w].torque.push_back(wall_torque_accum_[w] * scale);

@@ -37,6 +37,8 @@ void requireMaterial(const SimulationDef& def, const std::string& key, const std
   refuse(key, "unknown material '" + name + "'; defined: " + (list.empty() ? "none" : list));
 }
 
+void validateMeshes(const SimulationDef& def, std::set<std::string>& names);
+
 }  // namespace
 
 void validate(const SimulationDef& def) {
@@ -149,7 +151,24 @@ void validate(const SimulationDef& def) {
       if (!(w.motion[s].end > w.motion[s].start))
         refuse(key + ".motion[" + std::to_string(s) + "].end_s", "end must be after start");
   }
+  validateMeshes(def, names);
 }
+
+namespace {
+void validateMeshes(const SimulationDef& def, std::set<std::string>& names) {
+  for (size_t k = 0; k < def.meshes.size(); ++k) {
+    const auto& m = def.meshes[k];
+    const std::string key = "mesh[" + std::to_string(k) + "]";
+    if (m.name.empty()) refuse(key + ".name", "a mesh needs a name");
+    if (!names.insert(m.name).second) refuse(key + ".name", "duplicate wall or mesh '" + m.name + "'");
+    requireMaterial(def, key + ".material", m.material);
+    if (!m.mesh || m.mesh->triangleCount() == 0) refuse(key + ".file", "the mesh has no triangles");
+    for (size_t s = 0; s < m.motion.size(); ++s)
+      if (!(m.motion[s].end > m.motion[s].start))
+        refuse(key + ".motion[" + std::to_string(s) + "].end_s", "end must be after start");
+  }
+}
+}  // namespace
 
 TimeStepAdvice adviseTimeStep(const SimulationDef& def) {
   TimeStepAdvice a;

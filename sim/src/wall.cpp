@@ -69,8 +69,8 @@ bool wallDistance(const WallDef& w, const Vec3& x, double reach, Vec3& n, double
   return false;
 }
 
-const MotionSegmentDef* activeSegment(const WallDef& def, double t) {
-  for (const auto& s : def.motion)
+const MotionSegmentDef* activeSegment(const std::vector<MotionSegmentDef>& motion, double t) {
+  for (const auto& s : motion)
     if (t >= s.start && t < s.end) return &s;
   return nullptr;
 }

@@ -29,7 +29,6 @@ graintwin_add_test(test_sim
           test_size_distribution.cpp test_walls.cpp test_timestep.cpp
   LIBS graintwin::sim)
 
-
 # Pouring and loose bulk density.
 graintwin_add_test(test_sim_pouring
   SOURCES test_pouring.cpp
@@ -43,4 +42,9 @@ graintwin_add_test(test_sim_checkpoint
 # Triangle meshes: STL, welding, candidate grid, sphere-mesh contact features.
 graintwin_add_test(test_sim_mesh
   SOURCES test_mesh.cpp
+  LIBS graintwin::sim)
+
+# Mesh walls in the engine.
+graintwin_add_test(test_sim_mesh_walls
+  SOURCES test_mesh_walls.cpp
   LIBS graintwin::sim)

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "graintwin/sim/mesh_wall.h"
 #include "graintwin/sim/particles.h"
 #include "graintwin/sim/wall.h"
 
@@ -46,6 +47,19 @@ class NeighborList {
   std::vector<Vec3> wall_torque;   // N m, torque on the wall about its reference point
   std::vector<std::uint8_t> wall_bridge;  // 1 while a capillary bridge joins particle and wall
 
+  // Mesh rows: (particle, mesh) pairs within reach, rows by particle. Each row lists its
+  // candidate triangles and keeps kMeshContactSlots history slots.
+  std::vector<std::int32_t> mesh_row_offsets;   // per particle
+  std::vector<std::int32_t> mesh_row_mesh;      // per row: mesh index
+  std::vector<std::int32_t> mesh_cand_offsets;  // per row, into mesh_candidates
+  std::vector<std::int32_t> mesh_candidates;    // triangle indices
+  std::vector<Vec3> mesh_shear;     // m, rows x slots
+  std::vector<Vec3> mesh_rolling;   // N m, rows x slots (rolling history only)
+  std::vector<Vec3> mesh_normal;    // -, rows x slots: the slot's last contact normal (world)
+  std::vector<std::uint8_t> mesh_active;  // rows x slots
+  std::vector<Vec3> mesh_force;     // N, per row: force on the mesh
+  std::vector<Vec3> mesh_torque;    // N m, per row: torque on the mesh about its origin
+
   int builds = 0;  // number of builds so far
 
   // Rebuilds the lists for `particles` (reordered by cell when `reorder`), carrying the
@@ -53,6 +67,10 @@ class NeighborList {
   // closer than `reach` [m]: the Verlet skin plus any range of action across a gap.
   void build(ParticleArrays& particles, const std::vector<WallState>& walls, double reach,
              const HistoryLayout& layout, bool reorder, int threads);
+
+  // Rebuilds the mesh rows after build() (same particle order), carrying their history.
+  void buildMeshRows(const ParticleArrays& particles, const std::vector<MeshWallState>& meshes,
+                     double reach, const HistoryLayout& layout);
 
   size_t pairSlots() const { return neighbor.size(); }
   size_t wallSlots() const { return wall_index.size(); }
@@ -63,6 +81,7 @@ class NeighborList {
   std::vector<std::int32_t> cell_of_;    // per particle, scratch
   std::vector<std::int32_t> cell_start_;  // per cell + 1, scratch
   std::vector<std::int32_t> order_;      // particles sorted by cell, scratch
+  std::vector<std::int32_t> last_old_of_;  // new index -> index before the last build
 };
 
 }  // namespace graintwin::sim

@@ -22,6 +22,8 @@
 // [[wall]]      name, type (plane|disk|annulus|cylinder), material, point_m, normal, radius_m,
 //               inner_radius_m, length_m, inside, [[wall.motion]] start_s, end_s,
 //               velocity_m_s, angular_velocity_rad_s, pivot_m
+// [[mesh]]      name, material, file (STL, relative to the config), units (mm|m), translation_m,
+//               rotation_axis, rotation_deg, [[mesh.motion]] as for walls
 #pragma once
 
 #include <string>
@@ -39,5 +41,6 @@ InteractionDef readInteraction(const ConfigTable& table);
 WallDef readWall(const ConfigTable& table);
 ClumpShapeDef readClumpShape(const ConfigTable& table);
 PourDef readPour(const ConfigTable& table);
+MeshWallDef readMeshWall(const ConfigTable& table);
 
 }  // namespace graintwin::sim

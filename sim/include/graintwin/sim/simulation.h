@@ -15,6 +15,8 @@
 #include "graintwin/core/state_hash.h"
 #include "graintwin/sim/clump_bodies.h"
 #include "graintwin/sim/contact/contact_evaluator.h"
+#include "graintwin/sim/mesh/sphere_mesh_contact.h"
+#include "graintwin/sim/mesh_wall.h"
 #include "graintwin/sim/neighbor_list.h"
 #include "graintwin/sim/particles.h"
 #include "graintwin/sim/simulation_def.h"
@@ -22,7 +24,8 @@
 
 namespace graintwin::sim {
 
-// Force and torque that the particles exert on one wall, against time.
+// Force and torque that the particles exert on one wall or mesh, against time. wallForces()
+// lists the walls in definition order, then the meshes.
 struct WallForceHistory {
   std::string name;           // the wall's name
   std::vector<double> time;   // s
@@ -73,6 +76,7 @@ class Simulation {
   ParticleArrays& mutableParticles() { return particles_; }
   const NeighborList& neighbors() const { return neighbors_; }
   const std::vector<WallState>& walls() const { return walls_; }
+  const std::vector<MeshWallState>& meshes() const { return meshes_; }
   const std::vector<WallForceHistory>& wallForces() const { return wall_history_; }
   const std::vector<PourState>& pourStates() const { return pour_states_; }
   // Checkpoints (checkpoint.cpp): the whole evolving state, written atomically. `fingerprint`
@@ -95,6 +99,9 @@ class Simulation {
   void resolveCoefficients();
   void computeForces();
   template <class Evaluator> void computeForcesWith();
+  template <class Evaluator>
+  void meshRowContacts(std::int32_t row, std::int32_t i, Vec3& force, Vec3& torque, double& spin);
+  void rebuildLists();
   void drift();
   void finalKick();
   void rebuildIfNeeded();
@@ -121,9 +128,11 @@ class Simulation {
   std::vector<Random> pour_random_;     // per pour, seeded from the simulation's seed
   std::int64_t next_particle_id_ = 0;
   std::vector<WallState> walls_;
+  std::vector<MeshWallState> meshes_;
   NeighborList neighbors_;
   std::vector<InteractionCoefficients> pair_coefficients_;  // [material_i * n + material_j]
   std::vector<InteractionCoefficients> wall_coefficients_;  // [wall * n + material]
+  std::vector<InteractionCoefficients> mesh_coefficients_;  // [mesh * n + material]
   std::vector<WallForceHistory> wall_history_;
   std::vector<Vec3> wall_force_accum_, wall_torque_accum_;  // over the recording interval
   std::vector<Vec3> wall_force_step_, wall_torque_step_;    // scratch: this step's totals

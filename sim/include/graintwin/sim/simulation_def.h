@@ -9,6 +9,7 @@
 #include "graintwin/sim/clump.h"
 #include "graintwin/sim/contact/contact_registry.h"
 #include "graintwin/sim/material.h"
+#include "graintwin/sim/mesh_wall.h"
 #include "graintwin/sim/pour.h"
 #include "graintwin/sim/size_distribution.h"
 #include "graintwin/sim/wall.h"
@@ -66,6 +67,7 @@ struct SimulationDef {
   std::vector<LatticeFillDef> fills;
   std::vector<PourDef> pours;
   std::vector<WallDef> walls;
+  std::vector<MeshWallDef> meshes;
 };
 
 }  // namespace graintwin::sim

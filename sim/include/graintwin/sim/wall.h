@@ -54,7 +54,10 @@ inline Vec3 wallVelocityAt(const WallState& w, const Vec3& p) {
 }
 
 // The motion segment active at time t, or nullptr.
-const MotionSegmentDef* activeSegment(const WallDef& def, double t);
+const MotionSegmentDef* activeSegment(const std::vector<MotionSegmentDef>& motion, double t);
+inline const MotionSegmentDef* activeSegment(const WallDef& def, double t) {
+  return activeSegment(def.motion, t);
+}
 
 // Moves the wall over [t, t + dt] with the segment active at the step's midpoint, and sets its
 // velocity for the step. Returns how far its surface moved, as a bound for the neighbour list
