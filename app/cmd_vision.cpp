@@ -192,6 +192,12 @@ struct VideoArgs {
   int first_index = -1;
 };
 
+// The first frame of the recording (for a scale target measured in the frames).
+cv::Mat firstFrame(const VideoArgs& a) {
+  FrameSource src(a.source, a.first_index >= 0 ? std::optional<int>(a.first_index) : std::nullopt);
+  return *src.next();
+}
+
 void runVideo(const VideoArgs& a) {
   CameraModel cam = cameraFrom(a.camera);
   FrameSource src(a.source, a.first_index >= 0 ? std::optional<int>(a.first_index) : std::nullopt);
@@ -204,7 +210,7 @@ void runVideo(const VideoArgs& a) {
   o.every = a.every;
   if (o.mode != VideoMode::onset) {
     o.measurement = measurementFrom(a.segment, !background.empty());
-    if (!cam.mapping.valid()) resolveScale(cam, background.empty() ? cv::Mat() : background);
+    if (!cam.mapping.valid()) resolveScale(cam, firstFrame(a));  // a scale target in the frames
   }
   const VideoAnalysis v = analyseVideo(src, cam, background, o);
   if (!a.out.table.empty()) writeFileAtomically(a.out.table, videoTimeSeriesCsv(v, o.mode));
@@ -222,16 +228,20 @@ void runVideo(const VideoArgs& a) {
   if (unmeasured)
     warnings.push_back(std::to_string(unmeasured) +
                        " frame(s) could not be measured (see status in the table)");
-  if (o.mode == VideoMode::hopper && v.last_hopper) {
+  if (o.mode == VideoMode::hopper && v.last_hopper)
     j["last_frame"] = hopperObservablesJson(*v.last_hopper);
-    if (!a.out.overlay.empty()) {
-      FrameSource again(a.source,
-                        a.first_index >= 0 ? std::optional<int>(a.first_index) : std::nullopt);
-      cv::Mat last;
-      while (auto f = again.next()) last = *f;
-      writeImageAtomically(a.out.overlay, drawHopperOverlay(undistortIfNeeded(cam, last),
-                                                            *v.last_hopper, cam.mapping));
-    }
+  if (o.mode == VideoMode::pile && v.last_pile)
+    j["last_frame"] = pileObservablesJson(v.last_pile->observables, v.last_pile->profile);
+  if (!a.out.overlay.empty() && v.last_measured_frame >= 0) {
+    // The overlay shows the last measured frame.
+    FrameSource again(a.source,
+                      a.first_index >= 0 ? std::optional<int>(a.first_index) : std::nullopt);
+    cv::Mat last;
+    for (int k = 0; k <= v.last_measured_frame; ++k) last = *again.next();
+    last = undistortIfNeeded(cam, last);
+    writeImageAtomically(a.out.overlay, o.mode == VideoMode::pile
+                                            ? drawPileOverlay(last, *v.last_pile, cam.mapping)
+                                            : drawHopperOverlay(last, *v.last_hopper, cam.mapping));
   }
   j["warnings"] = warnings;
   emit(j, a.out);

@@ -129,8 +129,11 @@ TEST_CASE("vision video: release frame and time series from an image sequence", 
                        scenes::render({}, scenes::slumpWalls(), cam, {}, 1));
   const nlohmann::json j = nlohmann::json::parse(
       run({"video", (d / "f_%03d.png").string(), "--scale", "1.5", "--fps", "1000", "--background",
-           (d / "bg.png").string(), "-o", (d / "series.csv").string()}));
+           (d / "bg.png").string(), "-o", (d / "series.csv").string(), "--overlay",
+           (d / "last.png").string()}));
   CHECK(j["frames"] == 10);
+  CHECK(j["last_frame"]["pile_height_mm"].get<double>() == Approx(30).margin(2));
+  CHECK(loadImage((d / "last.png").string()).size() == cv::Size(200, 150));
   CHECK(std::abs(j["release_frame"].get<int>() - 6) <= 1);
   CHECK(j["release_time_s"].get<double>() == Approx(j["release_frame"].get<int>() / 1000.0));
   std::ifstream csv(d / "series.csv");

@@ -181,6 +181,10 @@ void resolveScale(CameraModel& camera, const cv::Mat& image) {
     GT_INPUT_ERROR(atKey("camera.mm_per_px"),
                    "no scale given or found: set camera.mm_per_px (or px_per_mm) or a "
                    "camera.scale_reference in the manifest, or pass --scale PX_PER_MM");
+  if (t.image.empty() && image.empty())
+    GT_INPUT_ERROR(atKey("camera.scale_reference.image"),
+                   "the scale reference must be measured in an image: give "
+                   "camera.scale_reference.image or a frame");
   const cv::Mat target_image = t.image.empty() ? image : loadImage(t.image);
   switch (t.kind) {
     case ScaleTarget::Kind::checkerboard:

@@ -16,7 +16,9 @@ void measureFrame(FrameObservation& o, const cv::Mat& frame, const cv::Mat& back
                   const CameraModel& camera, const VideoOptions& options, VideoAnalysis& out) {
   try {
     if (options.mode == VideoMode::pile) {
-      o.pile = measurePileImage(frame, background, camera, options.measurement).observables;
+      PileImageResult r = measurePileImage(frame, background, camera, options.measurement);
+      o.pile = r.observables;
+      out.last_pile = std::move(r);
     } else {
       HopperImageResult h = measureHopperImage(frame, background, camera, options.measurement);
       o.surface_mean_height = h.mean_height;
@@ -24,6 +26,7 @@ void measureFrame(FrameObservation& o, const cv::Mat& frame, const cv::Mat& back
       out.last_hopper = std::move(h);
     }
     o.measured = true;
+    out.last_measured_frame = o.frame;
     o.status = "ok";
   } catch (const InputError& e) {
     // A frame without a pile (empty rig, material out of view) is part of a recording.

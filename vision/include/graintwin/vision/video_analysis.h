@@ -48,6 +48,8 @@ struct VideoAnalysis {
   double fps = 0;                                // 1/s, frame rate used
   double noise_sigma = 0;                        // grey levels, noise of still frames
   std::optional<HopperImageResult> last_hopper;  // hopper mode: the last measured frame
+  std::optional<PileImageResult> last_pile;      // pile mode: the last measured frame
+  int last_measured_frame = -1;                  // -, index of that frame
 };
 
 // Reads `source` to the end. `fps` comes from the camera (manifest) or else from the container;
