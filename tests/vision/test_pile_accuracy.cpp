@@ -125,3 +125,17 @@ TEST_CASE("degraded rendered pile without a background frame: Otsu with illumina
     requireAccuracy(c, m, 1.5);
   }
 }
+
+// Adaptive thresholding: a local mean threshold for lighting too uneven for one global level
+// (here a 60 % gradient). The region comes from the outer contour, so holes where the local mean
+// sinks into the material do not matter; edges keep their 50 % level.
+TEST_CASE("adaptive threshold under a 60 % illumination gradient", "[vision][pile][accuracy]") {
+  CameraEffects fx;
+  fx.noise_sigma = 5.0 / 255;
+  fx.illumination_gradient = 0.60;
+  fx.gradient_angle = 0.2;
+  const PileCase c{34, 34, 0.036};
+  const Measured m = measure(c, fx, SegmentationMethod::adaptive, 41, 0.0);
+  report("adaptive, 60 % gradient", c, m);
+  requireAccuracy(c, m, 1.5);
+}
