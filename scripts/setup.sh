@@ -14,6 +14,7 @@ packages=(
   nlohmann-json3-dev                    # summary.json, metrics.json
   libcli11-dev                          # command line
   python3-h5py python3-numpy            # documented Python reading of records (tests)
+  clang-14 libclang-rt-14-dev           # libFuzzer targets (scripts/fuzz-ingest.sh)
 )
 
 missing=()
