@@ -381,6 +381,41 @@ TEST_CASE("ASCII STL reads facets, names and warnings", "[sim][mesh][stl]") {
   CHECK(contains(report.warnings[0], "first: line 2"));
 }
 
+TEST_CASE("ASCII STL with several solids or a byte-order mark", "[sim][mesh][stl]") {
+  // Two solids one after the other: one mesh, welded across them.
+  const std::string two = "solid a\n" + std::string(kFacet1) + "endsolid a\nsolid b\n" +
+                          std::string(kFacet2) + "endsolid b";  // no final newline
+  StlReport report;
+  const TriangleMesh mesh = parseStl(two, "two.stl", 1.0, &report);
+  CHECK(report.name == "a");
+  CHECK(mesh.triangleCount() == 2);
+  CHECK(mesh.vertices().size() == 4);
+  CHECK(parseStl("\xEF\xBB\xBF" + asciiStl(), "bom.stl", 1.0).triangleCount() == 2);
+  // Something after the last endsolid.
+  CHECK(std::string(stlError(asciiStl() + "junk\n").what()) ==
+        "bad.stl:17:1: expected 'solid' or the end of the file, found 'junk'");
+}
+
+TEST_CASE("STL writers are atomic and never write a 'solid' binary header", "[sim][mesh][stl]") {
+  const TriangleMesh cube = TriangleMesh::fromSoup(cubeSoup());
+  std::filesystem::remove_all("mesh-out");
+  std::filesystem::create_directory("mesh-out");
+  writeStlBinary("mesh-out/cube.stl", cube, 1.0, "solid cube");
+  writeStlAscii("mesh-out/cube-ascii.stl", cube);
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator("mesh-out")) {
+    ++files;
+    CHECK(entry.path().extension() == ".stl");  // no temporary left behind
+  }
+  CHECK(files == 2);
+  const std::string bytes = slurp("mesh-out/cube.stl");
+  CHECK(bytes.compare(0, 10, "Solid cube") == 0);
+  // Into a folder that does not exist: an error, and nothing written.
+  CHECK_THROWS_AS(writeStlBinary("mesh-out/missing/cube.stl", cube), Error);
+  CHECK_FALSE(std::filesystem::exists("mesh-out/missing"));
+  std::filesystem::remove_all("mesh-out");
+}
+
 TEST_CASE("malformed ASCII STL gives errors with line and column", "[sim][mesh][stl]") {
   SECTION("misspelt keyword") {
     const InputError e = stlError(

@@ -111,6 +111,17 @@ bool byFeature(const MeshContact& a, const MeshContact& b) {
   return a.triangle < b.triangle;
 }
 
+// Stable insertion sort: the lists are a handful of contacts, and it allocates nothing.
+template <class T, class Less>
+void smallSort(std::vector<T>& v, Less less) {
+  for (std::size_t i = 1; i < v.size(); ++i) {
+    T item = v[i];
+    std::size_t j = i;
+    for (; j > 0 && less(item, v[j - 1]); --j) v[j] = v[j - 1];
+    v[j] = item;
+  }
+}
+
 // A contact with how well its point is a local minimum of the distance (-1 for faces).
 struct Candidate {
   MeshContact contact;
@@ -141,7 +152,7 @@ int sphereMeshContacts(const TriangleMesh& mesh, const std::int32_t* candidates,
     return 1;
   }
   // One contact per feature (the one found from the lowest triangle), faces first.
-  std::sort(s.found.begin(), s.found.end(), byFeature);
+  smallSort(s.found, byFeature);
   s.found.erase(std::unique(s.found.begin(), s.found.end(),
                             [](const MeshContact& a, const MeshContact& b) {
                               return a.kind == b.kind && a.feature == b.feature;
@@ -157,7 +168,7 @@ int sphereMeshContacts(const TriangleMesh& mesh, const std::int32_t* candidates,
     if (violation <= kLocalMinCos) s.kept.push_back({f, violation});
   }
   // Of contacts at the same point with the same normal, the truest local minimum stays.
-  std::stable_sort(s.kept.begin(), s.kept.end(), [](const Candidate& a, const Candidate& b) {
+  smallSort(s.kept, [](const Candidate& a, const Candidate& b) {
     return a.violation < b.violation;
   });
   s.found.clear();
@@ -168,7 +179,7 @@ int sphereMeshContacts(const TriangleMesh& mesh, const std::int32_t* candidates,
     if (!duplicate) s.found.push_back(k.contact);
   }
   const std::size_t kept = s.found.size();
-  std::sort(s.found.begin(), s.found.end(), byFeature);
+  smallSort(s.found, byFeature);
   if (kept > std::size_t(max_out)) {
     std::nth_element(s.found.begin(), s.found.begin() + max_out, s.found.end(),
                      [](const MeshContact& a, const MeshContact& b) {

@@ -126,6 +126,11 @@ StlFacets parseBinary(const std::string& bytes, const std::string& source) {
 StlFacets parseFacets(const std::string& bytes, const std::string& source) {
   const bool solid = startsWithSolid(bytes);
   if (solid && isText(bytes)) return detail::parseAsciiStl(bytes, source);
+  // ASCII saved with a UTF-8 byte-order mark.
+  if (bytes.compare(0, 3, "\xEF\xBB\xBF") == 0) {
+    const std::string text = bytes.substr(3);
+    if (startsWithSolid(text) && isText(text)) return detail::parseAsciiStl(text, source);
+  }
   try {
     return parseBinary(bytes, source);
   } catch (const InputError& e) {
