@@ -131,10 +131,12 @@ class CsvStream {
       }
     }
     row_is_comment_ = false;
-    if (terminator == '\n') {
+    // A line ends at LF, at CR, or at CR LF (counted once).
+    if (terminator == '\r' || (terminator == '\n' && !after_cr_)) {
       ++table_.lines;
       at_line_start_ = true;
     }
+    after_cr_ = terminator == '\r';
   }
 
   [[noreturn]] void libcsvFailed() {
@@ -153,6 +155,7 @@ class CsvStream {
   void field(const char* data, size_t size) {
     ++field_count_;
     at_line_start_ = false;
+    after_cr_ = false;
     const std::string_view cell(data, size);
     if (size > 0 && std::memchr(data, '\n', size))
       table_.lines += std::count(cell.begin(), cell.end(), '\n');  // a quoted newline
@@ -538,6 +541,7 @@ class CsvStream {
 
   bool at_line_start_ = true;    // nothing of the current line seen yet
   bool row_is_comment_ = false;  // the current row's first field starts with the comment char
+  bool after_cr_ = false;        // the last thing seen was an unquoted CR (CR LF is one break)
   long long current_line_ = 1;
   long long header_line_ = 1;
   long long last_line_ = 0;

@@ -184,6 +184,14 @@ TEST_CASE("line numbers count quoted newlines and comments", "[csv][errors]") {
   CHECK(e.location().line == 7);
 }
 
+TEST_CASE("line numbers are right for CRLF and for CR-only line ends", "[csv][errors]") {
+  CHECK(inputErrorOf([] { read("time (s),force (N)\r\n0,1\r\n\r\n1,x\r\n"); }).location().line ==
+        4);
+  CHECK(inputErrorOf([] { read("time (s),force (N)\r0,1\r1,2\r2,x\r"); }).location().line == 4);
+  CHECK(read("time (s),force (N)\r0,1\r1,2\r").lines == 3);
+  CHECK(read("time (s),force (N)\r\n0,1\r\n1,2").lines == 3);
+}
+
 TEST_CASE("duplicated time is an error naming both lines", "[csv][errors]") {
   const auto e = inputErrorOf([] { read("time (s),force (N)\n0,1\n0.5,2\n0.5,3\n"); });
   CHECK(e.location().line == 4);
