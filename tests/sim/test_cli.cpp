@@ -61,6 +61,25 @@ TEST_CASE("graintwin sim exits 2 on a bad config, naming file and line", "[sim][
   CHECK(runGraintwin("sim", dir + "/log4.txt") == 2);  // no config, no -o
 }
 
+TEST_CASE("a blow-up exits 1 with the message and leaves no result.h5", "[sim][cli]") {
+  const std::string dir = test::scratchDir("cli-blowup");
+  test::writeFile(dir + "/tiny.toml", test::tinyConfigToml());
+  // Free fall exceeds 5 mm/s after about 50 steps: a "too fast" blow-up.
+  const int rc = runGraintwin(
+      "sim '" + dir + "/tiny.toml' -o '" + dir + "/out' " + "--set simulation.max_speed_m_s=0.005",
+      dir + "/log.txt");
+  const std::string log = test::readFile(dir + "/log.txt");
+  INFO(log);
+  CHECK(rc == 1);
+  CHECK_THAT(log, Catch::Contains("error: ") && Catch::Contains("step"));
+  CHECK_FALSE(std::filesystem::exists(dir + "/out/result.h5"));
+  CHECK(test::filesContaining(dir + "/out", ".tmp.").empty());
+  const auto summary = nlohmann::json::parse(test::readFile(dir + "/out/summary.json"));
+  CHECK(summary["stop_reason"] == "error");
+  CHECK(summary["completed"] == false);
+  CHECK_THAT(summary["message"].get<std::string>(), Catch::Contains("step"));
+}
+
 TEST_CASE("SIGINT stops graintwin sim cleanly with complete outputs", "[sim][cli]") {
   const std::string dir = test::scratchDir("cli-interrupt");
   test::writeFile(dir + "/long.toml", test::tinyConfigToml(1000.0));

@@ -27,7 +27,7 @@ struct Failure {
 };
 
 Failure loadFailure(const std::string& name, const std::string& text) {
-  const std::string path = test::scratchDir("config-errors") + "/" + name;
+  const std::string path = test::scratchDir("config-" + name) + "/" + name;
   test::writeFile(path, text);
   try {
     sim::loadSimulationConfig(path);
