@@ -202,15 +202,23 @@ TEST_CASE("the synthetic hopper example gives the physics it was made with", "[r
   fs::remove_all(dir);
 }
 
-TEST_CASE("the slump example manifest ingests without frames", "[record][examples]") {
+TEST_CASE("the slump example ingests its rendered frame", "[record][examples]") {
   const fs::path dir = freshDir("slump");
-  const auto r = ingestExperiment(GRAINTWIN_SOURCE_DIR "/datasets/examples/slump-synthetic",
-                                  (dir / "slump.h5").string());
-  CHECK_FALSE(r.frames.present);
-  REQUIRE(r.warnings.size() == 1);
-  CHECK_THAT(r.warnings[0], Catch::Contains("no frames"));
-  const auto back = readRecord((dir / "slump.h5").string());
+  const std::string example = GRAINTWIN_SOURCE_DIR "/datasets/examples/slump-synthetic";
+  const std::string output = (dir / "slump.h5").string();
+  const auto r = ingestExperiment(example, output);
+  REQUIRE(r.frames.present);
+  REQUIRE(r.frames.files == std::vector<std::string>{"frames/frame_0000.png"});
+  CHECK(r.frames.sha256[0] == sha256Hex(readText(fs::path(example) / "frames/frame_0000.png")));
+  CHECK(r.warnings.empty());
+  const auto back = readRecord(output);
   CHECK(back.manifest.rig.type == RigType::slump_swing_arm);
+  CHECK(back.frames.pixel_shape == std::vector<std::uint64_t>{1, 480, 640, 3});
+  const cv::Mat image = cv::imread(example + "/frames/frame_0000.png", cv::IMREAD_UNCHANGED);
+  REQUIRE(image.isContinuous());
+  const auto pixels = readEmbeddedFrame(output, 0);
+  REQUIRE(pixels.size() == image.total() * image.elemSize());
+  CHECK(std::equal(pixels.begin(), pixels.end(), image.data));
   fs::remove_all(dir);
 }
 
