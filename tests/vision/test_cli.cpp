@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "commands.h"
 #include "graintwin/core/error.h"
@@ -160,4 +161,36 @@ TEST_CASE("vision drum: dynamic angle from an image with the circle found", "[vi
   CHECK(j["dynamic_angle_deg"].get<double>() == Approx(30).margin(1.0));
   CHECK(j["surface_rises_to"] == "right");
   CHECK(fs::exists(d / "drum_overlay.png"));
+}
+
+TEST_CASE("vision hopper: drained angle of drawn heaps (OpenCV shapes)", "[vision][cli]") {
+  // Two heaps at the walls of a 120 mm hopper, sloping down at 38 deg to a 40 mm opening, drawn
+  // 4x supersampled and averaged down (anti-aliased edges), 4 px/mm.
+  const fs::path d = tempDir();
+  const int ss = 4, w = 600, h = 300;
+  const double px_per_mm = 4, base_row = 260, t = std::tan(38 * units::deg);
+  cv::Mat big(h * ss, w * ss, CV_8UC3, cv::Scalar(215, 218, 220)), empty = big.clone();
+  auto at = [&](double x_mm,
+                double z_mm) {  // x from the hopper axis (column 300), z above the base
+    return cv::Point(
+        static_cast<int>(std::lround(((300 + x_mm * px_per_mm) + 0.5) * ss - 0.5)),
+        static_cast<int>(std::lround(((base_row - z_mm * px_per_mm) + 0.5) * ss - 0.5)));
+  };
+  for (int side : {-1, 1}) {
+    const std::vector<cv::Point> heap = {at(side * 20, 0), at(side * 60, 0), at(side * 60, 40 * t)};
+    cv::fillConvexPoly(big, heap, cv::Scalar(35, 35, 38));
+  }
+  cv::Mat img, bg;
+  cv::resize(big, img, {w, h}, 0, 0, cv::INTER_AREA);
+  cv::resize(empty, bg, {w, h}, 0, 0, cv::INTER_AREA);
+  writeImageAtomically((d / "hopper.png").string(), img);
+  writeImageAtomically((d / "hopper_bg.png").string(), bg);
+  const nlohmann::json j = nlohmann::json::parse(run(
+      {"hopper", (d / "hopper.png").string(), "--scale", "4", "--background",
+       (d / "hopper_bg.png").string(), "--roi", "64", "20", "472", "250", "--base-row", "260"}));
+  CHECK(j["drained_angle_left_deg"].get<double>() == Approx(38).margin(0.3));
+  CHECK(j["drained_angle_right_deg"].get<double>() == Approx(38).margin(0.3));
+  // The region of interest ends 1 mm inside the walls (x = -59 mm): the highest material in it
+  // is (59 - 20) mm x tan 38 deg above the base.
+  CHECK(j["crater_depth_mm"].get<double>() == Approx(39 * t).margin(0.3));
 }
