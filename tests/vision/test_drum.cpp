@@ -102,6 +102,22 @@ TEST_CASE("dynamic angle within 1 deg on a time-averaged drum (50 % level of the
   CHECK(r.rises_to_right);
 }
 
+TEST_CASE("bright material in a dark drum (inverted image)", "[vision][drum]") {
+  const RenderCamera cam = drumCamera();
+  const double px_per_m = cam.pxPerMetreAtTarget();
+  const cv::Mat img = renderDrum(-31 * units::deg, -0.004, 77, 5.0 / 255);
+  const cv::Mat inverted = cv::Scalar::all(255) - img;
+  DrumOptions o;
+  o.material_darker = false;
+  const DrumResult r = measureDrum(inverted, {{209.5, 209.5}, kDrumRadius * px_per_m}, px_per_m, o);
+  std::printf("drum, bright material: %.3f deg (true 31)\n", r.dynamic_angle / units::deg);
+  CHECK(std::abs(r.dynamic_angle / units::deg - 31) <= 1.0);
+  CHECK_FALSE(r.rises_to_right);
+  // Read with the wrong polarity the "surface" is the edge of the empty part: a different line.
+  CHECK_THROWS_AS(measureDrum(inverted, {{209.5, 209.5}, kDrumRadius * px_per_m}, px_per_m, {}),
+                  InputError);
+}
+
 TEST_CASE("an empty drum has no free surface: refused", "[vision][drum]") {
   const RenderCamera cam = drumCamera();
   const double px_per_m = cam.pxPerMetreAtTarget();
