@@ -214,3 +214,24 @@ TEST_CASE("observables JSON uses the observables.md keys and mm/deg; overlay dra
   cv::inRange(overlay, cv::Scalar(0, 0, 200), cv::Scalar(60, 60, 255), red);
   CHECK(cv::countNonZero(red) > 200);
 }
+
+TEST_CASE("a camera rolled by 3 deg: heights are measured from the base line found in the image",
+          "[vision][segmentation]") {
+  const scenes::Spheres pile = scenes::conePile(33 * units::deg, 33 * units::deg, 0.036, 1e-3, 14);
+  RenderCamera cam = scenes::sideCamera(600, 300, kPxPerM, 1.0, 0.012, 250);
+  const double roll = 3 * units::deg;
+  cam.up = {std::sin(roll), 0, std::cos(roll)};
+  cam.cy = 150;
+  cam.look_at = {0, 0, 0.02};
+  cam.position = {0, -1.0, 0.02};
+  const Walls walls = scenes::slumpWalls();
+  const cv::Mat photo = scenes::render(pile, walls, cam, {});
+  const cv::Mat background = scenes::render({}, walls, cam, {});
+  const PileImageResult r = measurePileImage(photo, background, model(), {});
+  std::printf("rolled camera: left %.3f right %.3f deg (true 33)\n",
+              r.observables.left.angle / units::deg, r.observables.right.angle / units::deg);
+  CHECK(angleError(r.observables, 33, 33) <= 0.5);
+  bool warned = false;
+  for (const auto& w : r.observables.warnings) warned |= w.find("tilted") != std::string::npos;
+  CHECK(warned);
+}
