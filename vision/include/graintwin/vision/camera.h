@@ -20,9 +20,9 @@ struct Intrinsics {
 // How to obtain the scale when the manifest does not give it as a number.
 struct ScaleTarget {
   enum class Kind { none, checkerboard, aruco, reference };
-  Kind kind = Kind::none;
-  cv::Size inner_corners;                        // checkerboard: inner corners per row and column
-  double square_size = 0;                        // m, checkerboard square side
+  Kind kind = Kind::none;  // which target (none: the scale is given as a number)
+  cv::Size inner_corners;  // checkerboard: inner corners per row and column
+  double square_size = 0;  // m, checkerboard square side
   std::string aruco_dictionary = "DICT_4X4_50";  // aruco: OpenCV predefined dictionary name
   double marker_size = 0;                        // m, aruco marker side
   double reference_width = 0;  // m, reference: true width of the object (e.g. base pipe O.D.)

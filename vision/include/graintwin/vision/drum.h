@@ -40,7 +40,7 @@ struct DrumResult {
   LineFit fit;                                 // fit over the middle of the chord (x, h in m)
   double fit_x_min = 0, fit_x_max = 0;         // m, extent of the fitted points
   double empty_level = 0, material_level = 0;  // grey levels (0-255) of the two phases
-  std::vector<std::string> warnings;
+  std::vector<std::string> warnings;           // poor fit, short chord, few points
 };
 
 // Works on single frames and on time averages of many frames (the surface is then a grey band

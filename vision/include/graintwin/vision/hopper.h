@@ -14,12 +14,12 @@
 namespace graintwin::vision {
 
 struct DrainedAngle {
-  double angle = 0;         // rad, mean of the two flank angles of the crater
-  double angle_stderr = 0;  // rad, combined standard error
-  FlankFit left, right;     // fits on the inverted profile (crater flanks), angles in rad
-  double crater_depth = 0;  // m, highest material minus lowest point of the surface
-  double axis_x = 0;        // m, crater axis in the profile's frame
-  std::vector<std::string> warnings;
+  double angle = 0;                   // rad, mean of the two flank angles of the crater
+  double angle_stderr = 0;            // rad, combined standard error
+  FlankFit left, right;               // fits on the inverted profile (crater flanks), angles in rad
+  double crater_depth = 0;            // m, highest material minus lowest point of the surface
+  double axis_x = 0;                  // m, crater axis in the profile's frame
+  std::vector<std::string> warnings;  // from the crater fit (core measurePile)
 };
 
 // The material left on the flat base slopes down from the walls to the opening: the profile is
@@ -28,11 +28,11 @@ struct DrainedAngle {
 DrainedAngle measureDrainedAngle(const PileProfile& surface, const FlankWindow& window = {});
 
 struct HopperImageResult {
-  PileProfile surface;        // m, material height above the base against x (plane frame)
-  DrainedAngle drained;       // the crater fit of `surface`
-  double mean_height = 0;     // m, mean surface height over the region of interest
-  Segmentation segmentation;  // mask and material fraction
-  std::vector<EdgePoint> top_edge;
+  PileProfile surface;              // m, material height above the base against x (plane frame)
+  DrainedAngle drained;             // the crater fit of `surface`
+  double mean_height = 0;           // m, mean surface height over the region of interest
+  Segmentation segmentation;        // mask and material fraction
+  std::vector<EdgePoint> top_edge;  // px, sub-pixel top of the material
   cv::Point2d base_left_px, base_right_px;  // px, the base line
 };
 

@@ -11,8 +11,8 @@ struct LineFit {
   double angle = 0;         // rad, atan(slope), signed
   double angle_stderr = 0;  // rad, from the residuals: stderr(slope) / (1 + slope^2)
   double rms_residual = 0;  // same unit as y
-  int points = 0;
-  bool valid = false;  // at least 3 points with spread in x
+  int points = 0;           // -, points in the fit
+  bool valid = false;       // at least 3 points with spread in x
 };
 
 LineFit fitLine(std::span<const double> x, std::span<const double> y);

@@ -16,11 +16,11 @@
 namespace graintwin::vision {
 
 struct PileImageOptions {
-  SegmentationOptions segmentation;
-  FlankWindow window;             // fit window, fractions of the pile height (observables.md)
-  double grid_step = 1e-3;        // m, spacing of the output profile (observables.md: 1 mm)
-  double min_pile_height = 3e-3;  // m, a smaller region is "no pile found"
-  double toe_fraction = 0.12;     // -, outer fraction of the pile width where the base is found
+  SegmentationOptions segmentation;  // how material is told from background
+  FlankWindow window;                // fit window, fractions of the pile height (observables.md)
+  double grid_step = 1e-3;           // m, spacing of the output profile (observables.md: 1 mm)
+  double min_pile_height = 3e-3;     // m, a smaller region is "no pile found"
+  double toe_fraction = 0.12;        // -, outer fraction of the pile width where the base is found
 };
 
 struct PileImageResult {

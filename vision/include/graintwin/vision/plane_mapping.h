@@ -26,7 +26,7 @@ class PlaneMapping {
  private:
   cv::Matx33d to_plane_ = cv::Matx33d::eye();  // homography, pixel -> m
   cv::Matx33d to_pixel_ = cv::Matx33d::eye();  // its inverse
-  bool valid_ = false;
+  bool valid_ = false;                         // a scale has been set
 };
 
 }  // namespace graintwin::vision

@@ -60,9 +60,9 @@ struct WallCylinder {
 };
 
 struct Walls {
-  std::vector<WallRect> rects;
-  std::vector<WallDisk> disks;
-  std::vector<WallCylinder> cylinders;
+  std::vector<WallRect> rects;          // m, flat walls, boards, checkerboards
+  std::vector<WallDisk> disks;          // m, base plates, drum end walls, rings
+  std::vector<WallCylinder> cylinders;  // m, tubes, tube halves, base pipes
 };
 
 struct RenderCamera {

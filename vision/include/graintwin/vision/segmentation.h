@@ -17,7 +17,7 @@ enum class SegmentationMethod {
 };
 
 struct SegmentationOptions {
-  SegmentationMethod method = SegmentationMethod::background;
+  SegmentationMethod method = SegmentationMethod::background;  // see SegmentationMethod
   double pre_blur_sigma = 1.0;      // px, Gaussian smoothing before thresholding (noise)
   int morph_radius = 2;             // px, radius of the open/close structuring element
   bool suppress_shadows = true;     // background method: darker-but-same-colour pixels are shadow

@@ -23,11 +23,11 @@ enum class VideoMode {
 };
 
 struct VideoOptions {
-  VideoMode mode = VideoMode::pile;
-  int every = 1;                 // -, measure every n-th frame (the onset uses all frames)
-  int max_frames = 0;            // -, stop after this many frames (0 = all)
-  PileImageOptions measurement;  // segmentation and fit settings
-  MotionOnsetOptions onset;      // event detection settings
+  VideoMode mode = VideoMode::pile;  // what is measured per frame
+  int every = 1;                     // -, measure every n-th frame (the onset uses all frames)
+  int max_frames = 0;                // -, stop after this many frames (0 = all)
+  PileImageOptions measurement;      // segmentation and fit settings
+  MotionOnsetOptions onset;          // event detection settings
 };
 
 struct FrameObservation {
@@ -42,7 +42,7 @@ struct FrameObservation {
 };
 
 struct VideoAnalysis {
-  std::vector<FrameObservation> frames;
+  std::vector<FrameObservation> frames;          // one per frame read, in order
   int onset_frame = -1;                          // -, first frame with motion (-1: none found)
   double onset_time = -1;                        // s, onset_frame / fps (-1: none)
   double fps = 0;                                // 1/s, frame rate used
