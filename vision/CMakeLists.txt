@@ -19,6 +19,7 @@ add_library(graintwin_vision
   src/frame_source.cpp
   src/motion_onset.cpp
   src/video_analysis.cpp
+  src/recording_writer.cpp
   src/renderer.cpp
   src/render_effects.cpp
   src/overlay.cpp

@@ -13,6 +13,7 @@
 #include "graintwin/core/units.h"
 #include "graintwin/vision/frame_source.h"
 #include "graintwin/vision/image_io.h"
+#include "graintwin/vision/recording_writer.h"
 #include "graintwin/vision/video_analysis.h"
 #include "scenes.h"
 
@@ -180,4 +181,29 @@ TEST_CASE("bad recordings: no frames, wrong size, no frame rate", "[vision][vide
     o.mode = VideoMode::onset;
     REQUIRE_THROWS_WITH(analyseVideo(src, cam, {}, o), Catch::Contains("60x50"));
   }
+}
+
+TEST_CASE("synthetic recordings: rendered frames written and read back", "[vision][video]") {
+  for (const char* name : {"rec_%03d.png", "rec.avi"}) {
+    const fs::path dir = tempDir("writer");
+    const std::string target = (dir / name).string();
+    {
+      RecordingWriter w(target, kFps, cv::Size(240, 200), 1);
+      for (int i = 0; i < 6; ++i) w.write(frame(i, (3 - 0.4) / kFps));
+      CHECK(w.framesWritten() == 6);
+      REQUIRE_THROWS_AS(w.write(cv::Mat(10, 10, CV_8UC3)), Error);
+    }
+    FrameSource src(target);
+    CameraModel cam;
+    cam.fps = kFps;
+    VideoOptions o;
+    o.mode = VideoMode::onset;
+    const VideoAnalysis a = analyseVideo(src, cam, {}, o);
+    std::printf("recording %s: %zu frames, onset %d (true 3)\n", name, a.frames.size(),
+                a.onset_frame);
+    CHECK(a.frames.size() == 6);
+    CHECK(std::abs(a.onset_frame - 3) <= 1);
+  }
+  REQUIRE_THROWS_WITH(RecordingWriter((tempDir("writer") / "x.gif").string(), 10, {8, 8}),
+                      Catch::Contains("pattern"));
 }
