@@ -42,10 +42,11 @@ void addIngestCommands(CLI::App& app) {
   auto file = std::make_shared<std::string>();
   auto* inspect = app.add_subcommand(
       "inspect",
-      "Summarise an experiment record: rig, material, signals, events, observables, "
-      "provenance");
-  inspect->add_option("FILE", *file, "record written by graintwin ingest")->required();
-  inspect->callback([file] { std::cout << ingest::describeRecord(ingest::readRecord(*file)); });
+      "Summarise an experiment record (rig, material, signals, events, observables, "
+      "provenance), or the observables of another graintwin HDF5 file such as result.h5");
+  inspect->add_option("FILE", *file, "record written by graintwin ingest, or a result.h5")
+      ->required();
+  inspect->callback([file] { std::cout << ingest::inspectFile(*file); });
 }
 
 }  // namespace graintwin::app

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "frame_pixels.h"
@@ -514,6 +515,97 @@ std::string describeRecord(const ExperimentRecord& r) {
     s << "  " << i.role << "  " << i.path << "  " << i.size << " bytes  sha256 " << i.sha256
       << (i.embedded ? "  (embedded)" : "") << "\n";
   return s.str();
+}
+
+}  // namespace graintwin::ingest
+
+namespace graintwin::ingest {
+
+namespace {
+
+// The schema attributes of a graintwin file: on the root, or on /metadata (simulation results).
+struct FileSchema {
+  std::string schema;     // e.g. "graintwin.simulation-result"
+  long long version = 0;  // schema_version
+  std::string created;    // created_utc, if present
+  std::string writer;     // graintwin_version, if present
+};
+
+std::optional<FileSchema> schemaOf(hid_t object, const std::string& where) {
+  if (!h5::hasAttr(object, "schema") || !h5::hasAttr(object, "schema_version")) return std::nullopt;
+  FileSchema s;
+  s.schema = h5::readStringAttr(object, "schema", where);
+  s.version = h5::readIntAttr(object, "schema_version", where);
+  if (h5::hasAttr(object, "created_utc"))
+    s.created = h5::readStringAttr(object, "created_utc", where);
+  if (h5::hasAttr(object, "graintwin_version"))
+    s.writer = h5::readStringAttr(object, "graintwin_version", where);
+  return s;
+}
+
+// One line per /observables entry: scalars with unit and attributes, series with their extent.
+void describeObservablesGroup(hid_t file, std::ostringstream& out) {
+  if (!h5::exists(file, "observables")) {
+    out << "observables  none\n";
+    return;
+  }
+  h5::Id group(H5Gopen2(file, "observables", H5P_DEFAULT), H5Gclose);
+  if (h5::children(group).empty()) {
+    out << "observables  none\n";
+    return;
+  }
+  out << "observables\n";
+  for (const auto& key : h5::children(group)) {
+    if (!h5::isGroup(group, key)) {
+      const ScalarObservable o = readScalarObservable(group, key, "/observables");
+      out << "  " << key << " = " << number(o.value, 7) << " " << o.unit;
+      for (const auto& [k, v] : o.attributes) out << "  " << k << "=" << number(v);
+      out << "\n";
+      continue;
+    }
+    h5::Id series(H5Gopen2(group, key.c_str(), H5P_DEFAULT), H5Gclose);
+    out << "  " << key << " (group:";
+    for (const auto& name : h5::children(series)) {
+      out << " " << name;
+      if (!h5::isGroup(series, name)) {
+        const auto dims = h5::shape(series, name, "/observables/" + key);
+        out << "[";
+        for (size_t i = 0; i < dims.size(); ++i) out << (i ? "x" : "") << dims[i];
+        out << "]";
+      }
+    }
+    out << ")\n";
+  }
+}
+
+}  // namespace
+
+std::string inspectFile(const std::string& path) {
+  std::optional<FileSchema> schema;
+  {
+    h5::Id file = h5::openFile(path);
+    schema = schemaOf(file, "/");
+    if (!schema && h5::exists(file, "metadata")) {
+      h5::Id metadata(H5Gopen2(file, "metadata", H5P_DEFAULT), H5Gclose);
+      schema = schemaOf(metadata, "/metadata");
+    }
+    if (!schema)
+      GT_INPUT_ERROR((InputLocation{path, 0, 0, "/schema"}),
+                     "not a graintwin file: no schema and schema_version attributes on / or "
+                     "/metadata");
+    if (schema->schema != kRecordSchema) {
+      std::ostringstream out;
+      out << "graintwin file, schema " << schema->schema << " version " << schema->version << "\n";
+      if (!schema->writer.empty() || !schema->created.empty())
+        out << "written by graintwin " << schema->writer << ", " << schema->created << "\n";
+      out << "groups     ";
+      for (const auto& name : h5::children(file)) out << " " << name;
+      out << "\n";
+      describeObservablesGroup(file, out);
+      return out.str();
+    }
+  }
+  return describeRecord(readRecord(path));
 }
 
 }  // namespace graintwin::ingest

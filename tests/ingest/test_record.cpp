@@ -441,3 +441,52 @@ TEST_CASE("a frame that does not decode fails the ingest and leaves no output",
                     Catch::Contains("does not exist"));
   fs::remove_all(dir);
 }
+
+TEST_CASE("inspect describes records and the observables of other graintwin files", "[record]") {
+  const fs::path dir = freshDir("inspect");
+  makeExperiment(dir);
+  const std::string record = (dir / "record.h5").string();
+  ingestExperiment(dir.string(), record);
+  CHECK_THAT(inspectFile(record),
+             Catch::StartsWith("graintwin experiment record") && Catch::Contains("arrival_time_s"));
+
+  // A simulation result in the shared layout: schema on /metadata, one scalar observable.
+  const std::string result = (dir / "result.h5").string();
+  {
+    const hid_t file = H5Fcreate(result.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    const hid_t metadata = H5Gcreate2(file, "metadata", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const hid_t scalar = H5Screate(H5S_SCALAR);
+    const hid_t text = H5Tcopy(H5T_C_S1);
+    H5Tset_size(text, H5T_VARIABLE);
+    const char* schema = "graintwin.simulation-result";
+    const long long version = 1;
+    hid_t a = H5Acreate2(metadata, "schema", text, scalar, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, text, &schema);
+    H5Aclose(a);
+    a = H5Acreate2(metadata, "schema_version", H5T_STD_I64LE, scalar, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, H5T_NATIVE_LLONG, &version);
+    H5Aclose(a);
+    const hid_t observables =
+        H5Gcreate2(file, "observables", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const double angle = 33.25;
+    const hid_t set = H5Dcreate2(observables, "angle_of_repose_deg", H5T_IEEE_F64LE, scalar,
+                                 H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &angle);
+    const char* unit = "deg";
+    a = H5Acreate2(set, "unit", text, scalar, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, text, &unit);
+    H5Aclose(a);
+    H5Dclose(set);
+    H5Gclose(observables);
+    H5Tclose(text);
+    H5Sclose(scalar);
+    H5Gclose(metadata);
+    H5Fclose(file);
+  }
+  const std::string summary = inspectFile(result);
+  CHECK_THAT(summary, Catch::Contains("schema graintwin.simulation-result version 1") &&
+                          Catch::Contains("angle_of_repose_deg = 33.25 deg"));
+  writeText(dir / "plain.h5", "");
+  CHECK_THROWS_WITH(inspectFile((dir / "plain.h5").string()), Catch::Contains("not an HDF5 file"));
+  fs::remove_all(dir);
+}

@@ -107,4 +107,10 @@ std::vector<std::uint8_t> readEmbeddedFrame(const std::string& path, size_t inde
 // A human-readable summary for `graintwin inspect`.
 std::string describeRecord(const ExperimentRecord& record);
 
+// `graintwin inspect FILE`: describeRecord() for experiment records; for other graintwin HDF5
+// files (a simulation's result.h5: schema in the root's or /metadata's attributes) the schema,
+// version, creation and the /observables in the shared layout. InputError for files that are
+// not HDF5 or carry no graintwin schema, and for unknown experiment-record versions.
+std::string inspectFile(const std::string& path);
+
 }  // namespace graintwin::ingest
