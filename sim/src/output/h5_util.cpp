@@ -149,9 +149,7 @@ void writeScalar(hid_t parent, const std::string& name, double value, const std:
 }
 
 void writeStrings(hid_t parent, const std::string& name, const std::vector<std::string>& values) {
-  Handle type(check(H5Tcopy(H5T_C_S1), "copy the string type"), H5Tclose);
-  checkStatus(H5Tset_size(type, H5T_VARIABLE), "make a variable-length string type");
-  checkStatus(H5Tset_cset(type, H5T_CSET_UTF8), "set UTF-8");
+  Handle type = stringType(H5T_VARIABLE);
   std::vector<const char*> pointers;
   for (const auto& v : values) pointers.push_back(v.c_str());
   const hsize_t n = values.size();
