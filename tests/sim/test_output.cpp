@@ -379,3 +379,38 @@ TEST_CASE("the definition JSON has every field with its unit in the key", "[sim]
   CHECK(j["wall"][1]["type"] == "cylinder");
   CHECK(j["wall"][1]["length_m"] == 0.05);
 }
+
+TEST_CASE("the h5py example of docs/outputs.md reads a fresh result.h5", "[sim][output][python]") {
+  std::string python;
+  for (const char* candidate : {"python3", "/usr/bin/python3"})
+    if (std::system((std::string(candidate) + " -c 'import h5py' > /dev/null 2>&1").c_str()) == 0) {
+      python = candidate;
+      break;
+    }
+  if (python.empty()) {
+    WARN("skipped: no python3 with h5py (python3-h5py)");
+    return;
+  }
+  const std::string dir = test::scratchDir("h5py-example");
+  Simulation s(test::tinyDef());
+  RunOutputs outputs(dir, s, {"tiny.toml", "# tiny\n"}, {false});
+  outputs.snapshot(s);
+  for (int k = 0; k < 100; ++k) s.step();
+  outputs.snapshot(s);
+  outputs.finish(s, summarize(s, 0.1, RunStop::end_time, 0));
+
+  const std::string doc = test::readFile(std::string(GRAINTWIN_SOURCE_DIR) + "/docs/outputs.md");
+  const size_t start = doc.find("```python\n");
+  REQUIRE(start != std::string::npos);
+  std::string script = doc.substr(start + 10, doc.find("```", start + 10) - start - 10);
+  const std::string doc_path = "out/example-settle/result.h5";
+  REQUIRE(script.find(doc_path) != std::string::npos);
+  script.replace(script.find(doc_path), doc_path.size(), dir + "/result.h5");
+  test::writeFile(dir + "/example.py", script);
+  const std::string log = dir + "/python.txt";
+  const int rc = std::system((python + " '" + dir + "/example.py' > '" + log + "' 2>&1").c_str());
+  const std::string printed = test::readFile(log);
+  INFO(printed);
+  CHECK(rc == 0);
+  CHECK_THAT(printed, Catch::Contains("2 spheres") && Catch::Contains("end_time 100"));
+}
