@@ -60,11 +60,7 @@ ForceConversion forceConversion(const LoadCellTable& table, const LoadCellInfo& 
 }
 
 TimeSeries convertToForce(const LoadCellTable& table, const ForceConversion& c) {
-  TimeSeries force;
-  force.name = "platform_force";
-  force.unit = "N";
-  force.time = table.time;
-  force.value.resize(table.reading.size());
+  TimeSeries force{"platform_force", "N", table.time, std::vector<double>(table.reading.size())};
   for (size_t i = 0; i < table.reading.size(); ++i)
     force.value[i] = c.scale * (table.reading[i] - c.offset);
   return force;
