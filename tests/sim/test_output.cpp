@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "graintwin/core/error.h"
+#include "graintwin/sim/mesh/mesh_generators.h"
 #include "graintwin/sim/output/csv_writer.h"
 #include "graintwin/sim/output/def_json.h"
 #include "graintwin/sim/output/number_format.h"
@@ -413,4 +414,41 @@ TEST_CASE("the h5py example of docs/outputs.md reads a fresh result.h5", "[sim][
   INFO(printed);
   CHECK(rc == 0);
   CHECK_THAT(printed, Catch::Contains("2 spheres") && Catch::Contains("end_time 100"));
+}
+
+TEST_CASE("mesh walls appear in result.h5, walls.csv, the wall VTK and the definition",
+          "[sim][output]") {
+  const std::string dir = test::scratchDir("mesh-walls");
+  SimulationDef def = test::tinyDef();
+  MeshWallDef plate;
+  plate.name = "plate";
+  plate.material = "steel";
+  plate.source = "generated";
+  plate.mesh = std::make_shared<const TriangleMesh>(
+      makeRectangleMesh({0.04, 0, 0.02}, {0, 0.01, 0}, {0, 0, 0.01}, {-1, 0, 0}, 1, 1));
+  def.meshes.push_back(plate);
+  Simulation s(def);
+  RunOutputs outputs(dir, s, {});
+  outputs.snapshot(s);
+  for (int k = 0; k < 100; ++k) s.step();
+  outputs.snapshot(s);
+  outputs.finish(s, summarize(s, 0.1, RunStop::end_time, 0));
+
+  H5File f(dir + "/result.h5");
+  REQUIRE(f.id >= 0);
+  CHECK(test::readStringAttr(f.id, "/walls/plate", "type") == "mesh");
+  CHECK(test::readStringAttr(f.id, "/walls/floor", "type") == "plane");
+  std::vector<hsize_t> dims;
+  readDataset<double>(f.id, "/walls/plate/force", H5T_NATIVE_DOUBLE, &dims);
+  CHECK(dims == std::vector<hsize_t>{s.wallForces()[2].force.size(), 3});
+  const auto def_json =
+      nlohmann::json::parse(test::readStringAttr(f.id, "/metadata", "definition_json"));
+  CHECK(def_json["mesh"][0]["triangles"] == 2);
+  CHECK(def_json["mesh"][0]["file"] == "generated");
+  CHECK(test::readFile(dir + "/walls.csv").find(",plate_tz_Nm\n") != std::string::npos);
+  const std::string vtp = test::readFile(dir + "/vtk/walls_000000100.vtp");
+  CHECK(xmlProblem(vtp) == "");
+  CHECK(attributeOf(vtp, "NumberOfPolys") == std::to_string(1 + kCircleSegments + 2));
+  const auto summary = nlohmann::json::parse(test::readFile(dir + "/summary.json"));
+  CHECK(summary["walls"].contains("plate"));
 }

@@ -64,6 +64,25 @@ json toJson(const ClumpShapeDef& c) {
   return {{"name", c.name}, {"scale", c.scale}, {"sphere", members}};
 }
 
+json toJson(const PourDef& p) {
+  return {{"material", p.material},
+          {"shape", p.shape},
+          {"count", p.count},
+          {"size", toJson(p.size)},
+          {"region", p.region == PourRegion::box ? "box" : "cylinder"},
+          {"region_min_m", toJson(p.region_min)},
+          {"region_max_m", toJson(p.region_max)},
+          {"center_m", toJson(p.center)},
+          {"radius_m", p.radius},
+          {"height_m", p.height},
+          {"rate_per_s", p.rate},
+          {"start_s", p.start},
+          {"interval_s", p.interval},
+          {"velocity_m_s", toJson(p.velocity)},
+          {"velocity_jitter_m_s", p.velocity_jitter},
+          {"attempts", p.attempts}};
+}
+
 json toJson(const LatticeFillDef& f) {
   return {{"material", f.material},
           {"shape", f.shape},
@@ -161,6 +180,20 @@ json toJson(const WallDef& w) {
   return j;
 }
 
+json toJson(const MeshWallDef& m) {
+  const size_t vertices = m.mesh ? m.mesh->vertices().size() : 0;
+  const size_t triangles = m.mesh ? m.mesh->triangles().size() : 0;
+  const Quaternion& q = m.orientation;
+  return {{"name", m.name},
+          {"material", m.material},
+          {"file", m.source},
+          {"vertices", vertices},
+          {"triangles", triangles},
+          {"translation_m", toJson(m.translation)},
+          {"orientation_wxyz", json::array({q.w, q.x, q.y, q.z})},
+          {"motion", array(m.motion)}};
+}
+
 json toJson(const SimulationDef& d) {
   return {{"simulation", simulationSection(d)},
           {"material", array(d.materials)},
@@ -168,7 +201,9 @@ json toJson(const SimulationDef& d) {
           {"interaction", array(d.interactions)},
           {"sphere", array(d.spheres)},
           {"fill", array(d.fills)},
-          {"wall", array(d.walls)}};
+          {"pour", array(d.pours)},
+          {"wall", array(d.walls)},
+          {"mesh", array(d.meshes)}};
 }
 
 }  // namespace graintwin::sim

@@ -90,15 +90,21 @@ void ResultWriter::writeSnapshot(const Snapshot& s, std::int64_t step) {
 }
 
 void ResultWriter::writeWalls(const std::vector<WallForceHistory>& histories,
-                              const std::vector<WallDef>& defs) {
+                              const SimulationDef& def) {
   GT_ASSERT(impl_);
-  GT_ASSERT(histories.size() == defs.size());
+  GT_ASSERT(histories.size() == def.walls.size() + def.meshes.size());
   for (size_t w = 0; w < histories.size(); ++w) {
     const WallForceHistory& h = histories[w];
+    const bool mesh = w >= def.walls.size();
     h5::Handle g = h5::createGroup(impl_->walls, h.name, "/walls/" + h.name);
     h5::writeAttr(g, "index", static_cast<std::int64_t>(w));
-    h5::writeAttr(g, "material", defs[w].material);
-    h5::writeAttr(g, "definition_json", toJson(defs[w]).dump());
+    h5::writeAttr(g, "type",
+                  mesh ? std::string("mesh") : toJson(def.walls[w])["type"].get<std::string>());
+    h5::writeAttr(g, "material",
+                  mesh ? def.meshes[w - def.walls.size()].material : def.walls[w].material);
+    h5::writeAttr(
+        g, "definition_json",
+        mesh ? toJson(def.meshes[w - def.walls.size()]).dump() : toJson(def.walls[w]).dump());
     h5::writeDoubles(g, "time", h.time, "s");
     h5::writeVectors(g, "force", h.force, "N");
     h5::writeVectors(g, "torque", h.torque, "N m");

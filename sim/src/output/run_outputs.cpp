@@ -30,7 +30,8 @@ void RunOutputs::snapshot(const Simulation& sim) {
   const Snapshot s = sim.snapshot();
   result_->writeSnapshot(s, sim.stepCount());
   if (vtk_)
-    vtk_->write(s, sim.stepCount(), sim.walls(), sim.def().domain_min, sim.def().domain_max);
+    vtk_->write(s, sim.stepCount(), sim.walls(), sim.meshes(), sim.def().domain_min,
+                sim.def().domain_max);
   ++snapshots_;
   last_step_ = sim.stepCount();
   const double interval = sim.def().snapshot_interval;
@@ -42,7 +43,7 @@ void RunOutputs::finish(const Simulation& sim, RunSummary summary) {
   GT_ASSERT(result_);
   summary.snapshots = snapshots_;
   writeWallsCsv(path("walls.csv"), sim.wallForces());
-  result_->writeWalls(sim.wallForces(), sim.def().walls);
+  result_->writeWalls(sim.wallForces(), sim.def());
   result_->writeRun(summary);
   result_->close();
   result_.reset();

@@ -181,7 +181,9 @@ VtkSeriesWriter::VtkSeriesWriter(std::string directory) : directory_(std::move(d
 }
 
 void VtkSeriesWriter::write(const Snapshot& snapshot, std::int64_t step,
-                            const std::vector<WallState>& walls, const Vec3& lo, const Vec3& hi) {
+                            const std::vector<WallState>& walls,
+                            const std::vector<MeshWallState>& meshes, const Vec3& lo,
+                            const Vec3& hi) {
   const std::string particles = stepName("particles", step);
   writeFileAtomically(directory_ + "/" + particles, particlesVtp(snapshot));
   PolyMesh mesh;
@@ -189,6 +191,10 @@ void VtkSeriesWriter::write(const Snapshot& snapshot, std::int64_t step,
   for (size_t w = 0; w < walls.size(); ++w) {
     appendWallMesh(walls[w].def, static_cast<std::int32_t>(w), lo, hi, mesh);
     names.push_back(walls[w].def.name);
+  }
+  for (size_t m = 0; m < meshes.size(); ++m) {
+    appendMeshWall(meshes[m], static_cast<std::int32_t>(walls.size() + m), mesh);
+    names.push_back(meshes[m].def.name);
   }
   const std::string wall_file = stepName("walls", step);
   writeFileAtomically(directory_ + "/" + wall_file, wallsVtp(mesh, names));

@@ -113,4 +113,14 @@ void appendWallMesh(const WallDef& wall, std::int32_t index, const Vec3& lo, con
   }
 }
 
+void appendMeshWall(const MeshWallState& mesh, std::int32_t index, PolyMesh& out) {
+  if (!mesh.def.mesh) return;
+  const auto first = static_cast<std::int64_t>(out.points.size());
+  for (const Vec3& v : mesh.def.mesh->vertices()) out.points.push_back(mesh.toWorld(v));
+  for (const auto& t : mesh.def.mesh->triangles()) {
+    out.polys.push_back({first + t[0], first + t[1], first + t[2]});
+    out.wall.push_back(index);
+  }
+}
+
 }  // namespace graintwin::sim

@@ -14,6 +14,7 @@ nlohmann::json toJson(const MaterialDef& material);
 nlohmann::json toJson(const InteractionDef& interaction);
 nlohmann::json toJson(const SizeDistributionDef& size);
 nlohmann::json toJson(const WallDef& wall);
+nlohmann::json toJson(const MeshWallDef& mesh);  // the mesh by file, size and pose
 
 // [x, y, z] as a JSON array.
 nlohmann::json toJson(const Vec3& v);

@@ -38,8 +38,9 @@ class ResultWriter {
 
   // Appends /particles/snapshots/<index, 6 digits> with the state and its time and step.
   void writeSnapshot(const Snapshot& snapshot, std::int64_t step);
-  // /walls/<name>/{time, force, torque}, one group per wall, `defs` in the same order.
-  void writeWalls(const std::vector<WallForceHistory>& histories, const std::vector<WallDef>& defs);
+  // /walls/<name>/{time, force, torque}, one group per wall then per mesh wall of `def`, in
+  // the order of Simulation::wallForces().
+  void writeWalls(const std::vector<WallForceHistory>& histories, const SimulationDef& def);
   // /observables/<key>: a scalar in the unit its key names (observables.md), with optional
   // numeric attributes in the same unit or named with theirs ("uncertainty", "fit_window_start_s").
   void writeObservable(const std::string& key, double value, const std::string& unit,

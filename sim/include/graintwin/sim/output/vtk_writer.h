@@ -37,10 +37,11 @@ class VtkSeriesWriter {
  public:
   // Creates `directory` if needed.
   explicit VtkSeriesWriter(std::string directory);
-  // Writes particles_<step>.vtp and walls_<step>.vtp and rewrites both collections. Walls are
-  // drawn in their current pose; planes are clipped to the box [lo, hi] [m].
+  // Writes particles_<step>.vtp and walls_<step>.vtp and rewrites both collections. Walls and
+  // mesh walls are drawn in their current pose (cell data "wall": walls first, then meshes, the
+  // order of Simulation::wallForces()); planes are clipped to the box [lo, hi] [m].
   void write(const Snapshot& snapshot, std::int64_t step, const std::vector<WallState>& walls,
-             const Vec3& lo, const Vec3& hi);
+             const std::vector<MeshWallState>& meshes, const Vec3& lo, const Vec3& hi);
   const std::string& directory() const { return directory_; }
 
  private:

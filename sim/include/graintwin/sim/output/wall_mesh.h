@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "graintwin/sim/mesh_wall.h"
 #include "graintwin/sim/wall.h"
 
 namespace graintwin::sim {
@@ -22,6 +23,9 @@ inline constexpr int kCircleSegments = 64;
 // [lo, hi] [m]; a plane that misses the box adds nothing.
 void appendWallMesh(const WallDef& wall, std::int32_t index, const Vec3& lo, const Vec3& hi,
                     PolyMesh& mesh);
+
+// Appends a triangle-mesh wall's triangles in its current pose (world frame), tagged `index`.
+void appendMeshWall(const MeshWallState& mesh, std::int32_t index, PolyMesh& out);
 
 // The polygon where the plane through `point` with unit `normal` cuts the box [lo, hi]
 // (empty when it misses), ordered around the normal.
