@@ -31,9 +31,8 @@ add_compile_definitions(GRAINTWIN_VERSION="${PROJECT_VERSION}")
 
 add_subdirectory(core)
 # Modules in dependency order: core <- sim, vision, ingest <- compare <- calibrate <- app.
-set(GRAINTWIN_SKIP_MODULES "" CACHE STRING "Modules not to build (a ;-list), for partial builds")
 foreach(module sim vision ingest compare calibrate)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt AND NOT module IN_LIST GRAINTWIN_SKIP_MODULES)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
 endforeach()

@@ -8,6 +8,7 @@ namespace graintwin::app {
 
 void addSimCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);
+void addCohesionCommand(CLI::App& app);
 // graintwin ingest EXPERIMENT_DIR -o record.h5, graintwin inspect FILE.h5
 void addIngestCommands(CLI::App& app);
 // graintwin vision profile|video|drum|hopper (docs/vision.md)

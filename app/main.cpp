@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("graintwin ") + GRAINTWIN_VERSION);
   graintwin::app::addSimCommand(app);
   graintwin::app::addBenchCommand(app);
+  graintwin::app::addCohesionCommand(app);
   graintwin::app::addIngestCommands(app);
   graintwin::app::addVisionCommands(app);
   try {

@@ -30,7 +30,9 @@ double peakRssMb() {
   return u.ru_maxrss / 1024.0;  // Linux reports KiB
 }
 
-std::vector<std::string> benchCaseNames() { return {"settle10k", "settle100k"}; }
+std::vector<std::string> benchCaseNames() {
+  return {"settle10k", "settle100k", "clumps10k", "mesh5k", "memory"};
+}
 
 namespace {
 
@@ -51,8 +53,9 @@ BenchResult timeSteps(const std::string& name, const Simulation& settled, int th
   return r;
 }
 
-void runSettle(const std::string& name, size_t particles, double side, const BenchOptions& o, std::ostream& out) {
-  SimulationDef def = settleBedDef(particles, side);
+void runSettle(const std::string& name, size_t particles, double side, const BenchOptions& o,
+               std::ostream& out, bool clumps = false) {
+  SimulationDef def = clumps ? clumpBedDef(particles, side) : settleBedDef(particles, side);
   def.threads = 0;
   Simulation s(def);
   if (o.verbose) std::cerr << name << ": settling " << particles << " spheres\n";
@@ -66,12 +69,51 @@ void runSettle(const std::string& name, size_t particles, double side, const Ben
   }
 }
 
+// 5,000 spheres tumbling in an 84 mm x 40 mm drum turning at 30 rpm: the drum as the STL-sized
+// mesh of datasets/meshes/drum-84mm.stl (2,048 triangles) or as analytic walls, same scene.
+void runDrum(const std::string& name, bool mesh, const BenchOptions& o, std::ostream& out) {
+  Simulation s(drumDef(5000, mesh));
+  if (o.verbose) std::cerr << name << ": " << s.particles().size() << " spheres, spinning up\n";
+  s.run(0.3);  // falls into a tumbling bed
+  if (o.verbose)
+    std::cerr << name << ": t = " << s.time() << " s, " << s.contactCount() << " contacts, "
+              << s.neighbors().builds << " list builds\n";
+  for (int t : o.threads) out << formatBenchLine(timeSteps(name, s, t, o.steps / 2)) << std::endl;
+}
+
+// Peak memory of dense beds of 10,000 and 100,000 spheres (built, not settled: a dense lattice
+// at 1.02 d has as many list entries per sphere as a settled bed); the difference per sphere is
+// the engine's memory per particle.
+void runMemory(const BenchOptions& o, std::ostream& out) {
+  double previous = peakRssMb();
+  for (size_t n : {size_t{10000}, size_t{100000}}) {
+    SimulationDef def = settleBedDef(n, 0.1 * std::sqrt(n / 10000.0));
+    def.fills[0].velocity_jitter = 0;
+    Simulation s(def);
+    const BenchResult r = timeSteps("memory" + std::to_string(n / 1000) + "k", s, 1, 200);
+    out << formatBenchLine(r) << std::endl;
+    if (o.verbose)
+      std::cerr << "memory: " << n << " spheres, " << s.neighbors().pairSlots() << " pair slots, list bytes "
+                << s.neighbors().bytes() << ", peak rss grew " << r.peak_rss_mb - previous << " MiB\n";
+    previous = r.peak_rss_mb;
+  }
+}
+
 }  // namespace
 
 void runBench(const BenchOptions& o, std::ostream& out) {
   for (const auto& c : o.cases) {
     if (c == "settle10k") {
       runSettle(c, 10000, 0.1, o, out);
+    } else if (c == "clumps10k") {
+      // 10,000 two-sphere clumps: the line counts member spheres, so its rate compares with
+      // settle10k per member-step.
+      runSettle(c, 10000, 0.1, o, out, true);
+    } else if (c == "mesh5k") {
+      runDrum("mesh5k", true, o, out);
+      runDrum("drum5k_analytic", false, o, out);
+    } else if (c == "memory") {
+      runMemory(o, out);
     } else if (c == "settle100k") {
       // Same bed, ten times the particles in a box of sqrt(10) the side: the same depth.
       runSettle(c, 100000, 0.1 * std::sqrt(10.0), o, out);

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <iostream>
+#include <memory>
+
+#include "graintwin/sim/mesh/mesh_generators.h"
 
 namespace graintwin::bench {
 
@@ -48,6 +51,69 @@ SimulationDef settleBedDef(size_t particles, double side) {
   plane("x_max", {side, 0, 0}, {-1, 0, 0});
   plane("y_min", {0, 0, 0}, {0, 1, 0});
   plane("y_max", {0, side, 0}, {0, -1, 0});
+  return d;
+}
+
+SimulationDef clumpBedDef(size_t clumps, double side) {
+  SimulationDef d = settleBedDef(2 * clumps, side);  // room for the members' volume
+  d.shapes = {{"dimer", {{{-1.25e-3, 0, 0}, 2.5e-3}, {{1.25e-3, 0, 0}, 2.5e-3}}, 1.0}};
+  LatticeFillDef& fill = d.fills[0];
+  fill.shape = "dimer";
+  fill.count = clumps;
+  // The size distribution is of the volume-equivalent radius: this dimer at scale 1.
+  fill.size.radius = computeShapeProperties(d.shapes[0]).equivalent_radius;
+  fill.region_max.z *= 1.6;
+  d.domain_max.z = fill.region_max.z + 0.05;
+  return d;
+}
+
+SimulationDef drumDef(size_t particles, bool mesh) {
+  SimulationDef d;
+  d.dt = 1e-5;
+  d.end_time = 10;
+  d.domain_min = {-0.06, -0.01, -0.06};
+  d.domain_max = {0.06, 0.05, 0.06};
+  d.materials = {{"grain", 1e7, 0.35, 1430}, {"steel", 2e11, 0.3, 7800}};
+  d.interactions = {{"grain", "grain", 0.6, 0.1, 0.55}, {"grain", "steel", 0.6, 0.1, 0.55}};
+  const double omega = 30 * 2 * M_PI / 60;  // 30 rpm about +y
+  const MotionSegmentDef spin{0, 1e9, {}, {0, omega, 0}, {0, 0, 0}};
+  if (mesh) {
+    MeshWallDef drum;
+    drum.name = "drum";
+    drum.material = "steel";
+    drum.mesh = std::make_shared<const TriangleMesh>(makeDrumMesh(0.042, 0.040, 64, 13, 2, true));
+    drum.orientation = Quaternion::fromAxisAngle({1, 0, 0}, -M_PI / 2);  // mesh z -> world y
+    drum.motion = {spin};
+    d.meshes = {drum};
+  } else {
+    WallDef mantle;
+    mantle.name = "mantle";
+    mantle.material = "steel";
+    mantle.type = WallType::cylinder;
+    mantle.point = {0, 0, 0};
+    mantle.normal = {0, 1, 0};
+    mantle.radius = 0.042;
+    mantle.length = 0.040;
+    mantle.inside = true;
+    mantle.motion = {spin};
+    WallDef front = mantle, back = mantle;
+    front.name = "front";
+    front.type = back.type = WallType::disk;
+    front.normal = {0, 1, 0};
+    back.name = "back";
+    back.point = {0, 0.040, 0};
+    back.normal = {0, -1, 0};
+    d.walls = {mantle, front, back};
+  }
+  LatticeFillDef fill;
+  fill.material = "grain";
+  fill.count = particles;
+  fill.size.radius = 1.4e-3;
+  fill.spacing_factor = 1.02;
+  const double half = 0.042 / std::sqrt(2.0) - 1e-4;  // the square inscribed in the circle
+  fill.region_min = {-half, 0.0002, -half};
+  fill.region_max = {half, 0.0398, half};
+  d.fills = {fill};
   return d;
 }
 

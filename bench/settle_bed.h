@@ -7,6 +7,11 @@ namespace graintwin::bench {
 
 // r = 2.5 mm, rho 1430 kg/m^3, E 1e7 Pa, nu 0.35, CoR 0.55, mu_s 0.6, mu_r 0.1 (EDEM), dt 1e-5 s.
 sim::SimulationDef settleBedDef(size_t particles, double box_side = 0.1);
+// The same bed of two-sphere clumps (members of radius 2.5 mm, centres 2.5 mm apart).
+sim::SimulationDef clumpBedDef(size_t clumps, double box_side = 0.1);
+// `particles` spheres of radius 1.4 mm in an 84 mm x 40 mm drum turning at 30 rpm about the
+// horizontal y axis, the drum a 2,048-triangle mesh or analytic walls (cylinder and two disks).
+sim::SimulationDef drumDef(size_t particles, bool mesh);
 // Runs the scene until the bed is at rest (mean speed below 1 mm/s) or 1.5 s.
 void settle(sim::Simulation& simulation, bool verbose);
 

@@ -12,7 +12,7 @@ function(graintwin_add_test name)
 endfunction()
 
 foreach(module core sim vision ingest compare calibrate app)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt AND NOT module IN_LIST GRAINTWIN_SKIP_MODULES)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
 endforeach()

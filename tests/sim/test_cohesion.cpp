@@ -144,3 +144,80 @@ TEST_CASE("a capillary bridge holds a sphere against a plate and ruptures at S_c
   CHECK(gap_at_release == Approx(rupture).margin(2 * travel_per_step));
   CHECK(last_gap > rupture);
 }
+
+namespace {
+
+// A simple-cubic stack of 3 x 3 columns of 3 spheres between two plates, all of one material
+// with linear cohesion, pulled apart slowly by the top plate. Returns the peak tensile stress
+// [Pa] on the plate: peak pull / (columns x d^2).
+double pulledStackStrength(double Ce) {
+  SimulationDef d;
+  d.dt = 1e-6;
+  d.end_time = 1;
+  d.gravity = {0, 0, 0};
+  d.domain_min = {-0.05, -0.05, -0.05};
+  d.domain_max = {0.05, 0.05, 0.05};
+  d.rolling_model = RollingModelKind::none;
+  d.cohesion_model = CohesionModelKind::linear;
+  d.materials = {{"coal", kE, kNu, kDensity}};
+  InteractionDef i{"coal", "coal", 0.5, 0, 0.3};
+  i.cohesion_energy_density = Ce;
+  d.interactions = {i};
+  const double D = 2 * kRadius;
+  // Start every bond at its equilibrium overlap, a h = b h^1.5 -> h = (a/b)^2: with the plates
+  // (Hertz R* = R) h0, between spheres (R* = R/2, b smaller by sqrt 2) 2 h0.
+  const double E_star = effectiveYoungsModulus(kE, kNu, kE, kNu);
+  const double a = Ce * 2 * std::numbers::pi * kRadius, b = 4.0 / 3.0 * E_star * std::sqrt(kRadius);
+  const double h0 = (a / b) * (a / b);
+  for (int ix = 0; ix < 3; ++ix)
+    for (int iy = 0; iy < 3; ++iy)
+      for (int iz = 0; iz < 3; ++iz)
+        d.spheres.push_back({"coal", {ix * D, iy * D, kRadius - h0 + iz * (D - 2 * h0)}, kRadius, {}, {}, false});
+  WallDef bottom;
+  bottom.name = "bottom";
+  bottom.material = "coal";
+  bottom.normal = {0, 0, 1};
+  WallDef top = bottom;
+  top.name = "top";
+  top.point = {0, 0, 3 * D - 6 * h0};
+  top.normal = {0, 0, -1};
+  // Pulled up slowly (a quasi-static test): the bonds open over ~h0 in ~20 ms, so damping
+  // forces stay a few per cent of the bond strength.
+  top.motion = {{0.005, 1, {0, 0, h0 / 0.02}, {}, {}}};
+  d.walls = {bottom, top};
+  d.wall_force_sampling = WallForceSampling::sample;
+  d.wall_record_interval = d.dt;
+  Simulation s(d);
+  s.run(0.085);
+  double peak = 0;
+  // The bonds pull the top plate down (towards the stack): the force on it is -z.
+  const auto& top_force = s.wallForces()[1];
+  for (size_t k = 0; k < top_force.time.size(); ++k)
+    if (top_force.time[k] > 0.005) peak = std::max(peak, -top_force.force[k].z);
+  return peak / (9 * D * D);
+}
+
+}  // namespace
+
+TEST_CASE("tensile strength of a cohesive packing rises with C_e as Rumpf predicts", "[sim][cohesion]") {
+  // Rumpf (seed Eq. 3): sigma = (1 - eps)/eps * F / d^2 with F the pull-off force of one bond.
+  // For linear cohesion against Hertz, the net attraction a h - b h^1.5 (a = C_e 2 pi R,
+  // b = 4/3 E* sqrt(R*)) peaks at F = 4 a^3 / (27 b^2). The plate bonds (R* = R) are the
+  // weakest links of each column (between spheres R* = R/2 gives twice the strength). A simple-cubic stack has eps = 1 - pi/6
+  // and exactly one bond per column of cross-section d^2, so its strength is F/d^2, Rumpf's
+  // estimate times eps/(1 - eps) = 0.91.
+  const double E_star = effectiveYoungsModulus(kE, kNu, kE, kNu);
+  const double b = 4.0 / 3.0 * E_star * std::sqrt(kRadius);
+  const double eps = 1 - std::numbers::pi / 6, D = 2 * kRadius;
+  double previous = 0;
+  for (double Ce : {1e6, 1.5e6, 2e6}) {
+    const double a = Ce * 2 * std::numbers::pi * kRadius;
+    const double bond = 4 * a * a * a / (27 * b * b);
+    const double rumpf = rumpfTensileStrength(bond, eps, D);
+    const double measured = pulledStackStrength(Ce);
+    INFO("C_e " << Ce << ": measured " << measured << " Pa, Rumpf " << rumpf << " Pa");
+    CHECK(measured > previous);  // rises with C_e
+    CHECK(measured / rumpf == Approx(eps / (1 - eps)).epsilon(0.08));
+    previous = measured;
+  }
+}

@@ -1,0 +1,14 @@
+# Command-line checks of the graintwin program against hand-computed values.
+
+# Rumpf inversion (seed Eq. 3, Fig. 4 inputs): sigma = 1 kPa, voidage 0.45, d = 5 mm, h = 0.1 um
+# gives F = sigma eps/(1-eps) d^2 = 0.0204545 N and C_e = F/(pi d h) = 1.30218e7 J/m^3.
+add_test(NAME cli_cohesion_estimate
+  COMMAND graintwin cohesion-estimate --tensile-kpa 1 --voidage 0.45 --diameter-mm 5 --overlap-um 0.1)
+set_tests_properties(cli_cohesion_estimate PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"cohesion_energy_density_j_m3\": 1\\.30218e\\+07")
+
+# A voidage outside (0, 1) is bad input: exit code 2 and the option named.
+add_test(NAME cli_cohesion_estimate_bad_voidage
+  COMMAND graintwin cohesion-estimate --tensile-kpa 1 --voidage 1.5 --diameter-mm 5 --overlap-um 0.1)
+set_tests_properties(cli_cohesion_estimate_bad_voidage PROPERTIES
+  PASS_REGULAR_EXPRESSION "'--voidage': must lie in \\(0, 1\\)")
