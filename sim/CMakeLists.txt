@@ -21,6 +21,15 @@ add_library(graintwin_sim
   src/bulk_density.cpp
   src/checkpoint.cpp
   src/mesh_wall.cpp
+  # Rigs (datasets/rigs) and their measurements: docs/rigs.md.
+  src/rigs/material_set.cpp
+  src/rigs/slump_rig.cpp
+  src/rigs/half_tube_mesh.cpp
+  src/rigs/slump_scene.cpp
+  src/rigs/pile_measure.cpp
+  src/rigs/slump_run.cpp
+  src/rigs/rig_file.cpp
+  src/rigs/slump_report.cpp
 )
 add_library(graintwin::sim ALIAS graintwin_sim)
 target_include_directories(graintwin_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

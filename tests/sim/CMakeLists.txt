@@ -48,3 +48,9 @@ graintwin_add_test(test_sim_mesh
 graintwin_add_test(test_sim_mesh_walls
   SOURCES test_mesh_walls.cpp
   LIBS graintwin::sim)
+
+# Rigs and their measurements (docs/rigs.md): pile profiles of known geometry, rig and
+# material descriptions with located errors, a small slump.
+graintwin_add_test(test_sim_rigs
+  SOURCES test_rigs_profile.cpp test_rigs_config.cpp test_rigs_slump.cpp
+  LIBS graintwin::sim)

@@ -1,0 +1,37 @@
+// A rig run's inputs: a rig description (datasets/rigs/*.toml, `[rig]`) and a material file
+// (datasets/materials/*.toml), each read in full with unknown keys refused and errors located
+// (file, line, key), and `--set key=value` overrides routed to the file that holds the key.
+//
+// Routing: a dotted key goes to the material file when its first table is one of the material
+// file's (material, contact_models, boundary, particle_particle, particle_boundary, particles),
+// else to the rig file; a bare key goes to the one file that has it (an error when both or
+// neither do). Short names for sweeps: mu_s, mu_r, cor, cohesion_j_m3 (particle_particle's
+// static_friction, rolling_friction, restitution, cohesion_energy_density_j_m3),
+// fill_height_mm (fill.height_mm), e_pa (material.simulation_youngs_modulus_pa).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "graintwin/core/config.h"
+#include "graintwin/sim/rigs/material_set.h"
+#include "graintwin/sim/rigs/slump_rig.h"
+
+namespace graintwin::sim::rigs {
+
+// True when the TOML file at `path` has a [rig] table (a rig description, not a scene).
+bool isRigFile(const std::string& path);
+
+struct SlumpInputs {
+  SlumpRigDef rig;
+  MaterialSet material;
+  std::string rig_path, material_path;  // as given
+  std::string rig_text, material_text;  // verbatim, before overrides
+  std::vector<std::string> overrides;   // as routed: "rig:key=value" or "material:key=value"
+};
+
+// Reads both files with the overrides applied. Throws InputError naming file, line and key.
+SlumpInputs loadSlumpInputs(const std::string& rig_path, const std::string& material_path,
+                            const std::vector<std::string>& overrides = {});
+
+}  // namespace graintwin::sim::rigs
