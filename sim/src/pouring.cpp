@@ -52,7 +52,36 @@ class ObstacleGrid {
   std::unordered_map<std::int64_t, std::vector<std::int32_t>> cells_;
 };
 
-Vec3 randomPoint(const PourDef& pour, Random& random) {
+// Whether `x` (mesh frame) lies inside the closed mesh: the parity of the crossings of a ray in
+// a direction no mesh axis or facet of a generated shape lines up with (Moller-Trumbore).
+bool insideMesh(const TriangleMesh& mesh, const Vec3& x) {
+  const Vec3 dir = normalizedOrZero(Vec3{0.5773, 0.5774, 0.5775} + Vec3{1e-3, -2e-3, 0});
+  int crossings = 0;
+  for (size_t t = 0; t < mesh.triangleCount(); ++t) {
+    const auto& tri = mesh.triangle(static_cast<std::int32_t>(t));
+    const Vec3 a = mesh.vertex(tri[0]), e1 = mesh.vertex(tri[1]) - a, e2 = mesh.vertex(tri[2]) - a;
+    const Vec3 p = cross(dir, e2);
+    const double det = dot(e1, p);
+    if (std::abs(det) < 1e-30) continue;
+    const double inv = 1.0 / det;
+    const Vec3 s = x - a;
+    const double u = dot(s, p) * inv;
+    if (u < 0 || u > 1) continue;
+    const Vec3 q = cross(s, e1);
+    const double v = dot(dir, q) * inv;
+    if (v < 0 || u + v > 1) continue;
+    if (dot(e2, q) * inv > 0) ++crossings;
+  }
+  return crossings % 2 == 1;
+}
+
+Vec3 randomPoint(const PourDef& pour, Random& random, const MeshWallState* mesh) {
+  if (mesh) {
+    // Uniform in the mesh's world bounding box (corners of its mesh-frame box, transformed).
+    const Aabb& b = mesh->def.mesh->bounds();
+    const Vec3 local{random.uniform(b.lo.x, b.hi.x), random.uniform(b.lo.y, b.hi.y), random.uniform(b.lo.z, b.hi.z)};
+    return mesh->toWorld(local);
+  }
   if (pour.region == PourRegion::box)
     return {random.uniform(pour.region_min.x, pour.region_max.x),
             random.uniform(pour.region_min.y, pour.region_max.y),
@@ -63,7 +92,13 @@ Vec3 randomPoint(const PourDef& pour, Random& random) {
   return pour.center + Vec3{r * std::cos(a), r * std::sin(a), random.uniform(0, pour.height)};
 }
 
-bool nearRegion(const PourDef& pour, const Vec3& x, double margin) {
+bool nearRegion(const PourDef& pour, const Vec3& x, double margin, const MeshWallState* mesh) {
+  if (mesh) {
+    const Vec3 l = mesh->toMesh(x);
+    const Aabb& b = mesh->def.mesh->bounds();
+    return l.x > b.lo.x - margin && l.x < b.hi.x + margin && l.y > b.lo.y - margin &&
+           l.y < b.hi.y + margin && l.z > b.lo.z - margin && l.z < b.hi.z + margin;
+  }
   if (pour.region == PourRegion::box)
     return x.x > pour.region_min.x - margin && x.x < pour.region_max.x + margin &&
            x.y > pour.region_min.y - margin && x.y < pour.region_max.y + margin &&
@@ -71,6 +106,17 @@ bool nearRegion(const PourDef& pour, const Vec3& x, double margin) {
   const Vec3 d = x - pour.center;
   return d.z > -margin && d.z < pour.height + margin &&
          std::hypot(d.x, d.y) < pour.radius + margin;
+}
+
+// Inside the mesh and clear of its surface by `clearance` [m].
+bool insideOfMesh(const MeshWallState& mesh, const Vec3& world, double clearance) {
+  const Vec3 x = mesh.toMesh(world);
+  if (!insideMesh(*mesh.def.mesh, x)) return false;
+  std::vector<std::int32_t> candidates;
+  mesh.grid->candidates(x, clearance, candidates);
+  MeshContact contact[kMeshContactSlots];
+  return sphereMeshContacts(*mesh.def.mesh, candidates.data(), static_cast<int>(candidates.size()), x,
+                            clearance, contact, kMeshContactSlots) == 0;
 }
 
 }  // namespace
@@ -113,12 +159,16 @@ size_t Simulation::insertPour(size_t k, size_t count) {
   const double to_bounding =
       shape < 0 ? 1.0 : shape_properties_[shape].bounding_radius / shape_properties_[shape].equivalent_radius;
   const double largest = maxRadius(pour.size) * to_bounding;
+  const MeshWallState* mesh = nullptr;
+  if (pour.region == PourRegion::mesh)
+    for (const auto& m : meshes_)
+      if (m.def.name == pour.mesh) mesh = &m;
 
   double existing_max = 0;
   for (double r : particles_.radius) existing_max = std::max(existing_max, r);
   ObstacleGrid grid(2 * std::max(largest, existing_max));
   for (size_t i = 0; i < particles_.size(); ++i)
-    if (nearRegion(pour, particles_.position[i], largest + existing_max))
+    if (nearRegion(pour, particles_.position[i], largest + existing_max, mesh))
       grid.add(particles_.position[i], particles_.radius[i]);
 
   std::int64_t next_id = next_particle_id_;
@@ -126,8 +176,9 @@ size_t Simulation::insertPour(size_t k, size_t count) {
   for (size_t n = 0; n < count; ++n) {
     const double rb = radii[n] * to_bounding;
     for (int attempt = 0; attempt < pour.attempts; ++attempt) {
-      const Vec3 x = randomPoint(pour, random);
+      const Vec3 x = randomPoint(pour, random, mesh);
       if (grid.overlaps(x, rb)) continue;
+      if (mesh && !insideOfMesh(*mesh, x, rb)) continue;
       bool touches_wall = false;
       for (const auto& w : walls_) {
         Vec3 normal;

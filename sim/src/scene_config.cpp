@@ -114,8 +114,11 @@ PourDef readPour(const ConfigTable& t) {
   p.shape = t.string("shape", "");
   p.count = static_cast<size_t>(t.integer("count", Range::closed(1, 1e9)));
   p.size = readSizeDistribution(t.table("size"));
-  p.region = t.choice("region", "box", {"box", "cylinder"}) == "box" ? PourRegion::box : PourRegion::cylinder;
-  if (p.region == PourRegion::box) {
+  const std::string region = t.choice("region", "box", {"box", "cylinder", "mesh"});
+  p.region = region == "box" ? PourRegion::box : region == "cylinder" ? PourRegion::cylinder : PourRegion::mesh;
+  if (p.region == PourRegion::mesh) {
+    p.mesh = t.string("mesh");
+  } else if (p.region == PourRegion::box) {
     p.region_min = t.vec3("region_min_m", kAnyVector);
     p.region_max = t.vec3("region_max_m", kAnyVector);
   } else {

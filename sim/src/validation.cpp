@@ -126,7 +126,15 @@ void validate(const SimulationDef& def) {
     requireRange(key + ".velocity_jitter_m_s", pour.velocity_jitter, Range::nonNegative());
     const std::string problem = validate(pour.size);
     if (!problem.empty()) refuse(key + ".size", problem);
-    if (pour.region == PourRegion::box) {
+    if (pour.region == PourRegion::mesh) {
+      const auto m = std::find_if(def.meshes.begin(), def.meshes.end(),
+                                  [&](const MeshWallDef& w) { return w.name == pour.mesh; });
+      if (m == def.meshes.end()) refuse(key + ".mesh", "unknown mesh '" + pour.mesh + "'");
+      if (m->mesh && m->mesh->boundaryEdgeCount() > 0)
+        refuse(key + ".mesh", "mesh '" + pour.mesh + "' is not closed (" +
+                                  std::to_string(m->mesh->boundaryEdgeCount()) +
+                                  " boundary edges): it has no inside to fill");
+    } else if (pour.region == PourRegion::box) {
       if (!(pour.region_min.x < pour.region_max.x && pour.region_min.y < pour.region_max.y &&
             pour.region_min.z <= pour.region_max.z))
         refuse(key + ".region_max_m", "must exceed region_min_m in x and y, and not be below it in z");

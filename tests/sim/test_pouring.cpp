@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "graintwin/sim/bulk_density.h"
+#include "graintwin/sim/mesh/mesh_generators.h"
 #include "graintwin/sim/simulation.h"
 
 using namespace graintwin;
@@ -109,4 +110,33 @@ TEST_CASE("pouring all at once into too small a region is refused", "[sim][pour]
   def.pours[0].height = 0.01;
   Simulation s(def);
   CHECK_THROWS_WITH(s.step(), Catch::Contains("pour[0].count") && Catch::Contains("could place only"));
+}
+
+TEST_CASE("pouring fills the inside of a closed mesh, never its outside", "[sim][pour][mesh]") {
+  SimulationDef d = pourIntoTube(400, 0, 5);
+  d.walls.clear();
+  MeshWallDef drum;
+  drum.name = "drum";
+  drum.material = "perspex";
+  drum.mesh = std::make_shared<const TriangleMesh>(makeDrumMesh(0.03, 0.03, 48, 4, 3, true));
+  d.meshes = {drum};
+  d.pours[0].region = PourRegion::mesh;
+  d.pours[0].mesh = "drum";
+  d.pours[0].velocity = {};
+  Simulation s(d);
+  s.step();
+  REQUIRE(s.particles().size() == 400);
+  for (size_t i = 0; i < s.particles().size(); ++i) {
+    const Vec3 x = s.particles().position[i];
+    const double r = s.particles().radius[i];
+    CHECK(std::hypot(x.x, x.y) + r < 0.03 + 1e-6);  // the facets' corners lie on the circle
+    CHECK(x.z - r > -1e-6);
+    CHECK(x.z + r < 0.03 + 1e-6);
+  }
+  CHECK(largestOverlap(s) <= 0);
+  // Placed clear of the facets: the drum felt no contact in the first step.
+  CHECK(norm(s.wallForces()[0].force.back()) == 0);
+  // An open mesh has no inside.
+  d.meshes[0].mesh = std::make_shared<const TriangleMesh>(makeCylinderMesh(0.03, 0.03, 48, 4, true));
+  CHECK_THROWS_WITH(Simulation(d), Catch::Contains("is not closed"));
 }

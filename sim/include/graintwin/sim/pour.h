@@ -10,7 +10,7 @@
 
 namespace graintwin::sim {
 
-enum class PourRegion { box, cylinder };
+enum class PourRegion { box, cylinder, mesh };  // mesh: inside a closed [[mesh]]
 
 struct PourDef {
   std::string material;       // name of a MaterialDef
@@ -22,6 +22,7 @@ struct PourDef {
   Vec3 center;                // m, cylinder: centre of its bottom face (vertical axis)
   double radius = 0;          // m, cylinder radius
   double height = 0;          // m, cylinder height
+  std::string mesh;           // name of a closed MeshWallDef, region "mesh": its inside
   double rate = 0;            // 1/s, particles per second; 0: all at once at start
   double start = 0;           // s, first insertion
   double interval = 0.005;    // s, between insertion events (rate > 0)
