@@ -1,6 +1,7 @@
 add_executable(graintwin
   main.cpp
   cmd_sim.cpp
+  cmd_rig.cpp
   progress_line.cpp
   stop_signal.cpp
   cmd_bench.cpp

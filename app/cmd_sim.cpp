@@ -13,6 +13,7 @@
 #include "graintwin/sim/output/run_outputs.h"
 #include "graintwin/sim/simulation.h"
 #include "progress_line.h"
+#include "rig_command.h"
 #include "stop_signal.h"
 
 namespace graintwin::app {
@@ -25,6 +26,7 @@ struct SimOptions {
   std::vector<std::string> overrides;  // --set key=value
   int threads = -1;                    // --threads; -1: as configured
   bool vtk = true;                     // --no-vtk clears it
+  std::string material;                // --material: CONFIG is a rig (rig_command.h)
 };
 
 // A run stopped by SIGINT/SIGTERM: exit code 1 with where it stopped (outputs are complete).
@@ -133,7 +135,14 @@ void addSimCommand(CLI::App& app) {
   cmd->add_option("--threads", options->threads, "OpenMP threads (0: all; default: the config's)")
       ->check(CLI::Range(0, 1024));
   cmd->add_flag("!--no-vtk", options->vtk, "do not write OUTDIR/vtk/");
-  cmd->callback([options] { runSim(*options); });
+  cmd->add_option(
+      "--material", options->material,
+      "material file (datasets/materials): CONFIG is then a rig (datasets/rigs, docs/rigs.md)");
+  cmd->callback([options] {
+    if (options->material.empty()) return runSim(*options);
+    runRig({options->config, options->material, options->output, options->overrides,
+            options->threads, options->vtk});
+  });
 }
 
 }  // namespace graintwin::app

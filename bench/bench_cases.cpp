@@ -9,6 +9,7 @@
 
 #include "graintwin/core/error.h"
 #include "settle_bed.h"
+#include "slump_bench.h"
 
 namespace graintwin::bench {
 
@@ -31,7 +32,7 @@ double peakRssMb() {
 }
 
 std::vector<std::string> benchCaseNames() {
-  return {"settle10k", "settle100k", "clumps10k", "mesh5k", "memory"};
+  return {"settle10k", "settle100k", "clumps10k", "mesh5k", "memory", "slump60"};
 }
 
 namespace {
@@ -114,6 +115,8 @@ void runBench(const BenchOptions& o, std::ostream& out) {
       runDrum("drum5k_analytic", false, o, out);
     } else if (c == "memory") {
       runMemory(o, out);
+    } else if (c == "slump60") {
+      runSlumpBench(o, out);
     } else if (c == "settle100k") {
       // Same bed, ten times the particles in a box of sqrt(10) the side: the same depth.
       runSettle(c, 100000, 0.1 * std::sqrt(10.0), o, out);

@@ -69,7 +69,9 @@ nlohmann::json slumpObservablesJson(const SlumpOutcome& o, const SlumpScene& sce
   j["fill_at_rest"] = o.fill_at_rest;
   j["slump_at_rest"] = o.slump_at_rest;
   j["flank_points"] = {o.pile.side.left.points, o.pile.side.right.points};
-  j["warnings"] = o.pile.side.warnings;
+  std::vector<std::string> warnings = o.warnings;
+  warnings.insert(warnings.end(), o.pile.side.warnings.begin(), o.pile.side.warnings.end());
+  j["warnings"] = warnings;
   return j;
 }
 
@@ -99,6 +101,7 @@ std::string slumpReportText(const SlumpOutcome& o) {
       s << v.value;
     s << "\n";
   }
+  for (const auto& w : o.warnings) s << "  warning: " << w << "\n";
   for (const auto& w : o.pile.side.warnings) s << "  warning: " << w << "\n";
   return s.str();
 }

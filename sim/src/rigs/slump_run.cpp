@@ -1,6 +1,7 @@
 #include "graintwin/sim/rigs/slump_run.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -33,6 +34,17 @@ ContainerRegion tubeRegion(const SlumpRigDef& rig) {
   return c;
 }
 
+void checkFill(const SlumpRigDef& rig, SlumpOutcome& out) {
+  const double off = out.fill.fill_height / rig.fill_height - 1;
+  if (std::abs(off) > 0.05)
+    out.warnings.push_back("fill height " + std::to_string(out.fill.fill_height * 1e3) + " mm is " +
+                           std::to_string(static_cast<int>(std::lround(off * 100))) +
+                           " % off the target; adjust fill.packing_fraction or the material's "
+                           "fill_bulk_density_kg_m3");
+  if (!out.fill_at_rest)
+    out.warnings.push_back("the fill was not at rest at fill.time_limit_s; released anyway");
+}
+
 }  // namespace
 
 void measureSlump(const Simulation& sim, const SlumpRigDef& rig, double fill_height,
@@ -52,6 +64,7 @@ SlumpOutcome runSlump(const SlumpScene& scene, const SlumpRigDef& rig,
   out.fill = measureBulkDensity(*fill, tubeRegion(rig));
   out.release_time = fill->time();
   out.fill_wall_time = secondsSince(t0);
+  checkFill(rig, out);
   const auto t1 = std::chrono::steady_clock::now();
   const std::string fingerprint = "slump rig " + rig.name;
   fill->saveCheckpoint(checkpoint, fingerprint);
@@ -66,6 +79,7 @@ SlumpOutcome runSlump(const SlumpScene& scene, const SlumpRigDef& rig,
   out.particles = slump->particles().size();
   out.kinetic_energy = slump->kineticEnergy();
   measureSlump(*slump, rig, out.fill.fill_height, out);
+  if (!out.slump_at_rest) out.warnings.push_back("the pile was not at rest at run.time_limit_s");
   if (final_state) *final_state = std::move(slump);
   return out;
 }

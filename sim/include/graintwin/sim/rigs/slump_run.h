@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "graintwin/sim/bulk_density.h"
 #include "graintwin/sim/rigs/pile_measure.h"
@@ -39,6 +40,7 @@ struct SlumpOutcome {
   bool column_failed = false;  // pile height < failed_fraction x fill height
   double fill_wall_time = 0;   // s, wall clock of the fill phase
   double slump_wall_time = 0;  // s, wall clock of the release and slump
+  std::vector<std::string> warnings;  // fill off its target height, phases not at rest
 };
 
 // Runs the protocol; `checkpoint_path` is the scratch file for the phase hand-over (removed).
