@@ -149,7 +149,7 @@ void ingestLoadCell(ExperimentRecord& r, const std::string& dir) {
   for (auto& w : d.warnings) r.warnings.push_back(std::move(w));
   if (m.rig.fill_mass > 0 && d.mass_valid && d.discharged_mass > m.rig.fill_mass * 1.02)
     r.warnings.push_back(
-        "the discharged mass exceeds the filled mass (rig.fill_mass_kg) by more than 2 %");
+        "the discharged mass exceeds the filled mass (rig.fill.mass_kg) by more than 2 %");
 }
 
 void ingestFrames(ExperimentRecord& r, const std::string& dir) {

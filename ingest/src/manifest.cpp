@@ -18,63 +18,83 @@ namespace {
 
 constexpr size_t kMaxManifestBytes = 1 << 20;
 
-// A length given in mm under `key`; stored in m and listed as a rig parameter.
-double lengthMm(const ConfigTable& t, RigDescription& rig, const char* key, Range range,
-                std::optional<double> fallback = std::nullopt) {
-  if (fallback && !t.contains(key)) return *fallback * units::mm;
-  const double mm = t.number(key, range);
-  rig.parameters.push_back({key, mm, "mm"});
-  return mm * units::mm;
+// A number given under `key` of the rig sub-table `t` (named `table` in the record), in the
+// unit its key names; listed as a rig parameter and returned in SI (`to_si` per unit).
+double rigNumber(const ConfigTable& t, RigDescription& rig, const std::string& table,
+                 const char* key, const char* unit, double to_si, Range range) {
+  const double value = t.number(key, range);
+  rig.parameters.push_back({table + "." + key, value, unit});
+  return value * to_si;
 }
 
+double lengthMm(const ConfigTable& t, RigDescription& rig, const std::string& table,
+                const char* key, Range range = Range::positive()) {
+  return rigNumber(t, rig, table, key, "mm", units::mm, range);
+}
+
+// Optional geometric keys of the simulator's rig descriptions, recorded when the lab states them.
+void optionalNumbers(const ConfigTable& t, RigDescription& rig, const std::string& table,
+                     const std::vector<std::pair<const char*, const char*>>& keys_and_units) {
+  for (const auto& [key, unit] : keys_and_units)
+    if (t.contains(key)) rigNumber(t, rig, table, key, unit, 1.0, Range::nonNegative());
+}
+
+// Slump tester, in the tables of datasets/rigs/slump-*.toml: [rig.tube], [rig.fill],
+// [rig.release], [rig.base].
 void readSlump(const ConfigTable& t, RigDescription& rig) {
-  rig.tube_inner_diameter = lengthMm(t, rig, "tube_inner_diameter_mm", Range::positive());
-  rig.fill_height = lengthMm(t, rig, "fill_height_mm", Range::positive());
-  rig.base_diameter = lengthMm(t, rig, "base_diameter_mm", Range::positive());
-  rig.base = t.choice("base", "granular", {"granular", "plate"});
+  const ConfigTable tube = t.table("tube");
+  rig.tube_inner_diameter = lengthMm(tube, rig, "tube", "inner_diameter_mm");
+  optionalNumbers(tube, rig, "tube", {{"length_mm", "mm"}, {"gap_mm", "mm"}});
+  const ConfigTable fill = t.table("fill");
+  rig.fill_height = lengthMm(fill, rig, "fill", "height_mm");
+  const ConfigTable release = t.table("release");
+  rig.release = release.choice("type", "swing_arm", {"swing_arm", "lift"});
+  if (rig.release == "lift")
+    rig.lift_speed =
+        rigNumber(release, rig, "release", "lift_speed_mm_s", "mm/s", units::mm, Range::positive());
+  optionalNumbers(release, rig, "release",
+                  {{"pivot_height_mm", "mm"},
+                   {"pivot_offset_mm", "mm"},
+                   {"swing_speed_deg_s", "deg/s"},
+                   {"swing_angle_deg", "deg"},
+                   {"lift_distance_mm", "mm"}});
+  const ConfigTable base = t.table("base");
+  rig.base = base.choice("type", "granular", {"granular", "plate"});
+  rig.base_diameter = lengthMm(base, rig, "base", "diameter_mm");
   if (rig.base_diameter < rig.tube_inner_diameter)
-    t.fail("base_diameter_mm", "the base must be at least as wide as the tube (" +
-                                   std::to_string(rig.tube_inner_diameter / units::mm) + " mm)");
-  if (rig.type == RigType::slump_lift) {
-    const double speed = t.number("lift_speed_mm_s", Range::positive());
-    rig.parameters.push_back({"lift_speed_mm_s", speed, "mm/s"});
-    rig.lift_speed = speed * units::mm;
-  }
+    base.fail("diameter_mm", "the base must be at least as wide as the tube (" +
+                                 std::to_string(rig.tube_inner_diameter / units::mm) + " mm)");
 }
 
+// Flat-bottomed hopper: [rig.hopper], [rig.platform], optional [rig.fill].
 void readHopper(const ConfigTable& t, RigDescription& rig) {
-  const bool round = t.contains("hopper_inner_diameter_mm");
-  const bool square = t.contains("hopper_inner_width_mm");
-  if (round == square)
-    t.fail(
-        round ? "hopper_inner_width_mm" : "hopper_inner_diameter_mm",
-        "give exactly one of hopper_inner_diameter_mm (round) or hopper_inner_width_mm (square)");
-  if (round)
-    rig.hopper_inner_diameter = lengthMm(t, rig, "hopper_inner_diameter_mm", Range::positive());
-  else
-    rig.hopper_inner_width = lengthMm(t, rig, "hopper_inner_width_mm", Range::positive());
-  rig.opening_diameter = lengthMm(t, rig, "opening_diameter_mm", Range::positive());
-  const double size = round ? rig.hopper_inner_diameter : rig.hopper_inner_width;
+  const ConfigTable hopper = t.table("hopper");
+  const bool round = hopper.contains("inner_diameter_mm");
+  if (round == hopper.contains("inner_width_mm"))
+    hopper.fail(round ? "inner_width_mm" : "inner_diameter_mm",
+                "give exactly one of inner_diameter_mm (round) or inner_width_mm (square)");
+  const double size = round ? lengthMm(hopper, rig, "hopper", "inner_diameter_mm")
+                            : lengthMm(hopper, rig, "hopper", "inner_width_mm");
+  (round ? rig.hopper_inner_diameter : rig.hopper_inner_width) = size;
+  rig.opening_diameter = lengthMm(hopper, rig, "hopper", "opening_diameter_mm");
   if (rig.opening_diameter >= size)
-    t.fail("opening_diameter_mm", "the opening must be smaller than the hopper (" +
-                                      std::to_string(size / units::mm) + " mm)");
-  rig.drop_height = lengthMm(t, rig, "drop_height_mm", Range::positive());
-  if (t.contains("fill_height_mm"))
-    rig.fill_height = lengthMm(t, rig, "fill_height_mm", Range::positive());
-  if (t.contains("fill_mass_kg")) {
-    rig.fill_mass = t.number("fill_mass_kg", Range::positive());
-    rig.parameters.push_back({"fill_mass_kg", rig.fill_mass, "kg"});
+    hopper.fail("opening_diameter_mm", "the opening must be smaller than the hopper (" +
+                                           std::to_string(size / units::mm) + " mm)");
+  rig.drop_height = lengthMm(t.table("platform"), rig, "platform", "drop_height_mm");
+  if (const auto fill = t.optionalTable("fill")) {
+    if (fill->contains("height_mm")) rig.fill_height = lengthMm(*fill, rig, "fill", "height_mm");
+    if (fill->contains("mass_kg"))
+      rig.fill_mass = rigNumber(*fill, rig, "fill", "mass_kg", "kg", 1.0, Range::positive());
   }
 }
 
 void readDrum(const ConfigTable& t, RigDescription& rig) {
-  rig.drum_diameter = lengthMm(t, rig, "drum_diameter_mm", Range::positive());
-  rig.drum_depth = lengthMm(t, rig, "drum_depth_mm", Range::positive());
-  const double rpm = t.number("rotation_rpm", Range::positive());
-  rig.parameters.push_back({"rotation_rpm", rpm, "rpm"});
-  rig.rotation_speed = rpm * units::rpm;
-  rig.fill_fraction = t.number("fill_fraction", Range::open(0, 1));
-  rig.parameters.push_back({"fill_fraction", rig.fill_fraction, "-"});
+  const ConfigTable drum = t.table("drum");
+  rig.drum_diameter = lengthMm(drum, rig, "drum", "diameter_mm");
+  rig.drum_depth = lengthMm(drum, rig, "drum", "depth_mm");
+  rig.rotation_speed =
+      rigNumber(drum, rig, "drum", "rotation_rpm", "rpm", units::rpm, Range::positive());
+  rig.fill_fraction = rigNumber(drum, rig, "drum", "fill_fraction", "-", 1.0, Range::open(0, 1));
 }
 
 RigDescription readRig(const ConfigTable& root) {
@@ -83,19 +103,19 @@ RigDescription readRig(const ConfigTable& root) {
   const std::string type = t.choice("type", rigTypeNames());
   for (size_t i = 0; i < rigTypeNames().size(); ++i)
     if (rigTypeNames()[i] == type) rig.type = static_cast<RigType>(i);
+  rig.name = t.string("name", "");
   switch (rig.type) {
-    case RigType::slump_swing_arm:
-    case RigType::slump_lift:
+    case RigType::slump:
       readSlump(t, rig);
       break;
     case RigType::hopper:
       readHopper(t, rig);
       break;
     case RigType::drop_test:
-      rig.drop_height = lengthMm(t, rig, "drop_height_mm", Range::positive());
+      rig.drop_height = lengthMm(t.table("drop"), rig, "drop", "height_mm");
       break;
     case RigType::inclined_plane:
-      rig.surface = t.string("surface", "");
+      if (const auto plane = t.optionalTable("plane")) rig.surface = plane->string("surface", "");
       break;
     case RigType::rotating_drum:
       readDrum(t, rig);
@@ -429,8 +449,7 @@ void checkConsistency(const ConfigTable& root, const ExperimentManifest& m) {
 }  // namespace
 
 std::vector<std::string> rigTypeNames() {
-  return {"hopper",    "slump_swing_arm", "slump_lift",
-          "drop_test", "inclined_plane",  "rotating_drum"};
+  return {"hopper", "slump", "drop_test", "inclined_plane", "rotating_drum"};
 }
 
 std::string rigTypeName(RigType type) {

@@ -70,9 +70,19 @@ void writeHeader(hid_t file, const ExperimentRecord& r) {
 
   h5::Id rig = h5::createGroup(file, "rig");
   h5::writeAttr(rig, "type", rigTypeName(m.rig.type));
+  if (!m.rig.name.empty()) h5::writeAttr(rig, "name", m.rig.name);
+  if (!m.rig.release.empty()) h5::writeAttr(rig, "release", m.rig.release);
   if (!m.rig.base.empty()) h5::writeAttr(rig, "base", m.rig.base);
   if (!m.rig.surface.empty()) h5::writeAttr(rig, "surface", m.rig.surface);
-  for (const auto& p : m.rig.parameters) h5::writeScalar(rig, p.key, p.value, p.unit);
+  // "tube.inner_diameter_mm" -> /rig/tube/inner_diameter_mm, as the manifest's sub-tables.
+  std::map<std::string, h5::Id> tables;
+  for (const auto& p : m.rig.parameters) {
+    const size_t dot = p.key.find('.');
+    const std::string table = p.key.substr(0, dot), key = p.key.substr(dot + 1);
+    auto it = tables.find(table);
+    if (it == tables.end()) it = tables.emplace(table, h5::createGroup(rig, table)).first;
+    h5::writeScalar(it->second, key, p.value, p.unit);
+  }
 
   h5::Id material = h5::createGroup(file, "material");
   h5::writeAttr(material, "name", m.material.name);
@@ -443,6 +453,9 @@ std::string describeRecord(const ExperimentRecord& r) {
   s << "\n";
   if (!m.notes.empty()) s << "notes       " << m.notes << "\n";
   s << "rig         " << rigTypeName(m.rig.type);
+  if (!m.rig.name.empty()) s << " '" << m.rig.name << "'";
+  if (!m.rig.release.empty()) s << "  release=" << m.rig.release;
+  if (!m.rig.base.empty()) s << "  base=" << m.rig.base;
   for (const auto& p : m.rig.parameters) s << "  " << p.key << "=" << number(p.value);
   s << "\n";
   s << "material    " << m.material.name << ", moisture " << number(m.material.moisture_wb * 100)

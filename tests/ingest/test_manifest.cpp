@@ -17,8 +17,10 @@ id = "h1"
 date = "2026-03-01"
 [rig]
 type = "hopper"
-hopper_inner_diameter_mm = 150
+[rig.hopper]
+inner_diameter_mm = 150
 opening_diameter_mm = 40
+[rig.platform]
 drop_height_mm = 200
 [material]
 name = "washed coal"
@@ -62,7 +64,7 @@ TEST_CASE("a hopper manifest converts to SI", "[manifest]") {
   CHECK(m.load_cell.csv.repair.duplicate_time == DuplicateTimeRepair::average);
   CHECK(m.load_cell.csv.repair.backward_time == BackwardTimeRepair::error);
   REQUIRE(m.rig.parameters.size() == 3);
-  CHECK(m.rig.parameters[2].key == "drop_height_mm");
+  CHECK(m.rig.parameters[2].key == "platform.drop_height_mm");
   CHECK(m.rig.parameters[2].value == 200);
   CHECK(m.text == kHopper);
 }
@@ -74,7 +76,9 @@ TEST_CASE("the example manifests validate", "[manifest][examples]") {
   CHECK(hopper.events.gate_open_time == 1.0);
   CHECK(hopper.load_cell.csv.dialect.decimal == ',');
   const auto slump = readManifest(root + "slump-synthetic/manifest.toml");
-  CHECK(slump.rig.type == RigType::slump_swing_arm);
+  CHECK(slump.rig.type == RigType::slump);
+  CHECK(slump.rig.release == "swing_arm");
+  CHECK(slump.rig.base_diameter == Approx(0.15));
   CHECK(slump.rig.tube_inner_diameter == Approx(0.06));
   // 150 mm over 300 px
   CHECK(slump.camera.scale.m_per_px == Approx(0.0005));
@@ -84,18 +88,18 @@ TEST_CASE("the example manifests validate", "[manifest][examples]") {
 TEST_CASE("bad manifests name file, line and key", "[manifest][errors]") {
   auto e = manifestError(replaced(kHopper, "drop_height_mm = 200", "drop_height_mm = -5"));
   CHECK(e.location().file == "m.toml");
-  CHECK(e.location().line == 9);
-  CHECK(e.location().key == "rig.drop_height_mm");
+  CHECK(e.location().line == 11);
+  CHECK(e.location().key == "rig.platform.drop_height_mm");
   CHECK_THAT(e.detail(), Catch::Contains("out of range"));
 
   e = manifestError(replaced(kHopper, "drop_height_mm = 200\n", ""));
-  CHECK(e.location().key == "rig.drop_height_mm");
+  CHECK(e.location().key == "rig.platform.drop_height_mm");
   CHECK_THAT(e.detail(), Catch::Contains("required key is missing"));
 
   e = manifestError(
       replaced(kHopper, "drop_height_mm = 200", "drop_height_mm = 200\ndrop_hieght_mm = 3"));
-  CHECK(e.location().key == "rig.drop_hieght_mm");
-  CHECK(e.location().line == 10);
+  CHECK(e.location().key == "rig.platform.drop_hieght_mm");
+  CHECK(e.location().line == 12);
   CHECK_THAT(e.detail(), Catch::Contains("unknown key"));
 
   e = manifestError(replaced(kHopper, "type = \"hopper\"", "type = \"silo\""));

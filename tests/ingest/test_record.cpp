@@ -55,8 +55,10 @@ date = "2026-03-01T09:30:00Z"
 operator = "test"
 [rig]
 type = "hopper"
-hopper_inner_width_mm = 120
+[rig.hopper]
+inner_width_mm = 120
 opening_diameter_mm = 40
+[rig.platform]
 drop_height_mm = 200
 [material]
 name = "washed coal"
@@ -212,7 +214,7 @@ TEST_CASE("the slump example ingests its rendered frame", "[record][examples]") 
   CHECK(r.frames.sha256[0] == sha256Hex(readText(fs::path(example) / "frames/frame_0000.png")));
   CHECK(r.warnings.empty());
   const auto back = readRecord(output);
-  CHECK(back.manifest.rig.type == RigType::slump_swing_arm);
+  CHECK(back.manifest.rig.type == RigType::slump);
   CHECK(back.frames.pixel_shape == std::vector<std::uint64_t>{1, 480, 640, 3});
   const cv::Mat image = cv::imread(example + "/frames/frame_0000.png", cv::IMREAD_UNCHANGED);
   REQUIRE(image.isContinuous());
@@ -340,7 +342,7 @@ with h5py.File(sys.argv[1], "r") as f:
     print("force_time", ft["time"].shape[0], ft["value"].attrs["unit"], repr(float(ft["value"][1000])))
     raw = f["raw/load_cell"]
     print("raw", raw["reading"].attrs["unit"], repr(float(raw["reading"][123])))
-    print("rig", f["rig"].attrs["type"], repr(float(f["rig/drop_height_mm"][()])))
+    print("rig", f["rig"].attrs["type"], repr(float(f["rig/platform/drop_height_mm"][()])))
     print("frames", f["frames/pixels"].shape)
     manifest = f["manifest"][()].decode()
     print("manifest_lines", len(manifest.splitlines()))

@@ -17,37 +17,36 @@ namespace graintwin::ingest {
 
 inline constexpr int kManifestSchemaVersion = 1;
 
-enum class RigType {
-  hopper,
-  slump_swing_arm,
-  slump_lift,
-  drop_test,
-  inclined_plane,
-  rotating_drum
-};
+// The rig types; "slump" covers the swing-arm tester and the lifted cylinder ([rig.release]).
+enum class RigType { hopper, slump, drop_test, inclined_plane, rotating_drum };
 std::vector<std::string> rigTypeNames();
 std::string rigTypeName(RigType type);
 
 // One rig dimension as the manifest gave it, for the record.
 struct RigParameter {
-  std::string key;   // manifest key, e.g. "drop_height_mm"
-  double value = 0;  // in the unit the key names (mm, mm_s, rpm, -)
+  std::string key;  // "<sub-table>.<key>" as in the rig descriptions, e.g. "tube.inner_diameter_mm"
+  double value = 0;  // in the unit the key names (mm, mm/s, deg, rpm, kg, -)
   std::string unit;  // that unit, e.g. "mm"
 };
 
+// The rig in the sub-tables of the simulator's rig descriptions (datasets/rigs/*.toml):
+// [rig.tube], [rig.fill], [rig.release], [rig.base] for slump testers; [rig.hopper],
+// [rig.platform], [rig.fill] for the hopper; [rig.drop], [rig.plane], [rig.drum].
 struct RigDescription {
   RigType type = RigType::hopper;
+  std::string name;  // optional rig name, e.g. "slump-60mm"
   // Slump testers
   double tube_inner_diameter = 0;  // m
   double fill_height = 0;          // m, fill height in the tube (or the hopper)
   double base_diameter = 0;        // m, diameter of the base the pile forms on
   std::string base;                // "granular" (pipe of frozen material) or "plate"
-  double lift_speed = 0;           // m/s, slump_lift only
+  std::string release;             // "swing_arm" or "lift"
+  double lift_speed = 0;           // m/s, lift release only
   // Flat-bottomed hopper
   double hopper_inner_diameter = 0;  // m, of the vertical-walled hopper (0 if square)
   double hopper_inner_width = 0;     // m, side of a square hopper (0 if round)
   double opening_diameter = 0;       // m, centred opening in the flat base
-  double drop_height = 0;  // m, outlet to load platform (hopper) or drop height (drop test)
+  double drop_height = 0;  // m, outlet to load platform (hopper) or release height (drop test)
   double fill_mass = 0;    // kg, mass filled into the hopper; 0 = not weighed
   // Rotating drum
   double drum_diameter = 0;   // m
