@@ -122,16 +122,19 @@ void Simulation::transferState(IO& io) {
   for (auto& w : walls_) {
     io.pod(w.def.point); io.pod(w.def.normal); io.pod(w.translation); io.pod(w.velocity);
     io.pod(w.angular_velocity); io.pod(w.pivot);
+    io.vec(w.def.motion);  // may have been replaced by setWallMotion
   }
   for (auto& m : meshes_) {
     io.pod(m.translation); io.pod(m.orientation); io.pod(m.velocity); io.pod(m.angular_velocity);
     io.pod(m.pivot); io.pod(m.moved);
+    io.vec(m.def.motion);
   }
   for (auto& h : wall_history_) {
     io.vec(h.time); io.vec(h.force); io.vec(h.torque);
   }
   io.vec(wall_force_accum_); io.vec(wall_torque_accum_);
   io.vec(pour_states_);
+  for (auto& pending : pour_pending_) io.vec(pending);
   for (auto& r : pour_random_) {
     std::string state = r.save();
     io.str(state);

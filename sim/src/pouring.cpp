@@ -155,7 +155,12 @@ size_t Simulation::insertPour(size_t k, size_t count) {
     if (def_.materials[m].name == pour.material) material = static_cast<std::int32_t>(m);
   for (size_t s = 0; s < def_.shapes.size(); ++s)
     if (def_.shapes[s].name == pour.shape) shape = static_cast<std::int32_t>(s);
-  const std::vector<double> radii = sampleRadii(pour.size, count, random);
+  // Sizes that found no room before go first, so crowding never biases the poured sizes small.
+  std::vector<double>& pending = pour_pending_[k];
+  std::vector<double> radii(pending.begin(), pending.begin() + std::min(pending.size(), count));
+  pending.erase(pending.begin(), pending.begin() + static_cast<std::ptrdiff_t>(radii.size()));
+  const std::vector<double> fresh = sampleRadii(pour.size, count - radii.size(), random);
+  radii.insert(radii.end(), fresh.begin(), fresh.end());
   const double to_bounding =
       shape < 0 ? 1.0 : shape_properties_[shape].bounding_radius / shape_properties_[shape].equivalent_radius;
   const double largest = maxRadius(pour.size) * to_bounding;
@@ -173,9 +178,11 @@ size_t Simulation::insertPour(size_t k, size_t count) {
 
   std::int64_t next_id = next_particle_id_;
   size_t placed = 0;
+  std::vector<double> unplaced;
   for (size_t n = 0; n < count; ++n) {
     const double rb = radii[n] * to_bounding;
-    for (int attempt = 0; attempt < pour.attempts; ++attempt) {
+    bool done = false;
+    for (int attempt = 0; attempt < pour.attempts && !done; ++attempt) {
       const Vec3 x = randomPoint(pour, random, mesh);
       if (grid.overlaps(x, rb)) continue;
       if (mesh && !insideOfMesh(*mesh, x, rb)) continue;
@@ -197,9 +204,11 @@ size_t Simulation::insertPour(size_t k, size_t count) {
       }
       grid.add(x, rb);
       ++placed;
-      break;
+      done = true;
     }
+    if (!done) unplaced.push_back(radii[n]);
   }
+  pending.insert(pending.begin(), unplaced.begin(), unplaced.end());
   next_particle_id_ = next_id;
   return placed;
 }

@@ -34,6 +34,10 @@ constexpr std::int64_t kEnergyCheckEvery = 100;
 constexpr double kEnergyJumpFactor = 100;
 // Below this many particles the loops run on one thread: forking costs more than it saves.
 constexpr std::int32_t kMinParallel = 512;
+// Particles are ordered by cell, bottom layers first: handing the threads interleaved chunks
+// balances beds whose lower layers carry more contacts than their surface. The assignment is
+// fixed, and every particle's sums are computed alone, so results do not depend on it.
+constexpr std::int32_t kBalanceChunk = 256;
 
 }  // namespace
 
@@ -94,6 +98,30 @@ void Simulation::particlesChanged() {
 void Simulation::rebuildLists() {
   neighbors_.build(particles_, walls_, skin_ + interaction_range_, layout_, true, threads_);
   if (!meshes_.empty()) neighbors_.buildMeshRows(particles_, meshes_, skin_ + interaction_range_, layout_);
+}
+
+namespace {
+void checkSegments(const std::vector<MotionSegmentDef>& motion, double now, const std::string& what) {
+  for (size_t s = 0; s < motion.size(); ++s) {
+    if (!(motion[s].end > motion[s].start))
+      GT_INPUT_ERROR((InputLocation{"", 0, 0, what + ".motion[" + std::to_string(s) + "]"}), "end must be after start");
+    if (motion[s].start < now - 1e-12)
+      GT_INPUT_ERROR((InputLocation{"", 0, 0, what + ".motion[" + std::to_string(s) + "]"}),
+                     "a new motion segment cannot start in the past (t = " + std::to_string(now) + " s)");
+  }
+}
+}  // namespace
+
+void Simulation::setWallMotion(size_t wall, std::vector<MotionSegmentDef> motion) {
+  GT_ASSERT(wall < walls_.size());
+  checkSegments(motion, time_, "wall[" + std::to_string(wall) + "]");
+  walls_[wall].def.motion = std::move(motion);
+}
+
+void Simulation::setMeshMotion(size_t mesh, std::vector<MotionSegmentDef> motion) {
+  GT_ASSERT(mesh < meshes_.size());
+  checkSegments(motion, time_, "mesh[" + std::to_string(mesh) + "]");
+  meshes_[mesh].def.motion = std::move(motion);
 }
 
 void Simulation::setThreads(int threads) {
@@ -157,6 +185,7 @@ void Simulation::placeParticles() {
   for (size_t k = 0; k < def_.pours.size(); ++k) {
     pour_states_.push_back(PourState{0, def_.pours[k].start, 0, false});
     pour_random_.emplace_back(def_.seed * 1000003ull + 7919ull * (k + 1));
+    pour_pending_.emplace_back();
   }
   rebuildMemberLists();
 }
@@ -343,7 +372,7 @@ void Simulation::computeForcesWith() {
   constexpr bool capillary = Evaluator::capillary;
   Vec3 unused_rolling;
 
-#pragma omp parallel for num_threads(threads_) schedule(static) if (n >= kMinParallel)
+#pragma omp parallel for num_threads(threads_) schedule(static, kBalanceChunk) if (n >= kMinParallel)
   for (std::int32_t i = 0; i < n; ++i) {
     const Vec3 xi = p.position[i], vi = p.velocity[i], wi = p.omega[i];
     const double ri = p.radius[i], inv_mi = p.inv_mass[i];
@@ -481,7 +510,7 @@ void Simulation::computeForcesWith() {
   }
 
   // Reactions on the second particle of each pair, always in slot order.
-#pragma omp parallel for num_threads(threads_) schedule(static) if (n >= kMinParallel)
+#pragma omp parallel for num_threads(threads_) schedule(static, kBalanceChunk) if (n >= kMinParallel)
   for (std::int32_t j = 0; j < n; ++j) {
     Vec3 f = p.force[j], t = p.torque[j];
     double spin = resist ? p.spin_resistance[j] : 0.0;

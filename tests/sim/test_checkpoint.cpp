@@ -109,3 +109,31 @@ TEST_CASE("a damaged or foreign checkpoint is refused with a clear error", "[sim
   std::filesystem::remove(path);
   CHECK_THROWS_WITH(t.loadCheckpoint(path, "config v1"), Catch::Contains("cannot read"));
 }
+
+TEST_CASE("a wall motion set during the run is part of the resumed state", "[sim][checkpoint]") {
+  const SimulationDef def = busyScene(RollingModelKind::edem);
+  Simulation straight(def), first(def);
+  for (int k = 0; k < 400; ++k) {
+    straight.step();
+    first.step();
+  }
+  // The floor starts rising at t = 5 ms, decided during the run.
+  const std::vector<MotionSegmentDef> lift{{0.005, 1, {0, 0, 0.05}, {}, {}}};
+  straight.setWallMotion(0, lift);
+  first.setWallMotion(0, lift);
+  CHECK_THROWS_WITH(first.setWallMotion(0, {{0.001, 1, {}, {}, {}}}), Catch::Contains("in the past"));
+  for (int k = 0; k < 800; ++k) {
+    straight.step();
+    first.step();
+  }
+  first.saveCheckpoint("checkpoint-motion.bin", "v");
+  Simulation resumed(def);
+  resumed.loadCheckpoint("checkpoint-motion.bin", "v");
+  for (int k = 0; k < 400; ++k) {
+    straight.step();
+    resumed.step();
+  }
+  CHECK(straight.walls()[0].def.point.z > 0.0002);  // the floor did rise
+  CHECK(resumed.stateHash().value() == straight.stateHash().value());
+  std::filesystem::remove("checkpoint-motion.bin");
+}

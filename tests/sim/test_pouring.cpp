@@ -140,3 +140,20 @@ TEST_CASE("pouring fills the inside of a closed mesh, never its outside", "[sim]
   d.meshes[0].mesh = std::make_shared<const TriangleMesh>(makeCylinderMesh(0.03, 0.03, 48, 4, true));
   CHECK_THROWS_WITH(Simulation(d), Catch::Contains("is not closed"));
 }
+
+TEST_CASE("a crowded pour keeps the size distribution: unplaced sizes wait for the next event",
+          "[sim][pour]") {
+  SimulationDef def = pourIntoTube(300, 60000, 9);
+  auto& size = def.pours[0].size;
+  size.kind = SizeDistributionDef::Kind::discrete;
+  size.radii = {1.5e-3, 3e-3};
+  size.fractions = {0.5, 0.5};
+  def.pours[0].height = 0.006;  // a thin region: most of an event's 600 sizes find no room
+  def.pours[0].attempts = 5;
+  Simulation s(def);
+  s.run(0.25);
+  REQUIRE(s.particles().size() == 300);
+  size_t large = 0;
+  for (double r : s.particles().radius) large += r > 2e-3;
+  CHECK(large == 150);  // exactly the fractions asked for, although the large ones fail more
+}

@@ -11,6 +11,6 @@
 
 namespace graintwin::sim {
 
-inline constexpr std::uint32_t kCheckpointVersion = 1;
+inline constexpr std::uint32_t kCheckpointVersion = 2;  // 2: wall motions, pending pour sizes
 
 }  // namespace graintwin::sim

@@ -84,6 +84,12 @@ class Simulation {
   void saveCheckpoint(const std::string& path, const std::string& fingerprint);
   void loadCheckpoint(const std::string& path, const std::string& fingerprint);
 
+  // Replaces the motion of wall `wall` (or mesh `mesh`) from now on: for protocols whose next
+  // phase starts when a state is reached (a slump released once its fill is at rest).
+  // Segments must start at or after time().
+  void setWallMotion(size_t wall, std::vector<MotionSegmentDef> motion);
+  void setMeshMotion(size_t mesh, std::vector<MotionSegmentDef> motion);
+
   int threads() const { return threads_; }
   void setThreads(int threads);
 
@@ -126,6 +132,7 @@ class Simulation {
   std::vector<ClumpShapeProperties> shape_properties_;  // per shape, at the shape's scale
   std::vector<PourState> pour_states_;  // per pour
   std::vector<Random> pour_random_;     // per pour, seeded from the simulation's seed
+  std::vector<std::vector<double>> pour_pending_;  // m, per pour: radii that found no room yet
   std::int64_t next_particle_id_ = 0;
   std::vector<WallState> walls_;
   std::vector<MeshWallState> meshes_;
