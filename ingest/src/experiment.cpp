@@ -91,8 +91,13 @@ void ingestLoadCell(ExperimentRecord& r, const std::string& dir) {
     if (table.time_unit.quantity != Quantity::timestamp)
       GT_INPUT_ERROR((InputLocation{m.source, 0, 0, "events.gate_open_timestamp"}),
                      "the load-cell time column is not a timestamp; give events.gate_open_time_s");
-    settings.gate_open_time =
-        double(*parseIso8601Ns(*m.events.gate_open_timestamp) - table.timestamp_origin_ns) * 1e-9;
+    std::int64_t since_origin = 0;
+    if (__builtin_sub_overflow(*parseIso8601Ns(*m.events.gate_open_timestamp),
+                               table.timestamp_origin_ns, &since_origin))
+      GT_INPUT_ERROR(
+          (InputLocation{m.source, 0, 0, "events.gate_open_timestamp"}),
+          "the gate opening lies more than 292 years from the first load-cell timestamp");
+    settings.gate_open_time = double(since_origin) * 1e-9;
   }
   DischargeResult d;
   try {

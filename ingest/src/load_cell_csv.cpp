@@ -396,6 +396,12 @@ class CsvStream {
                                                   "'), found " + quoteCell(reading_cell_));
     reading_ok = r == CellNumber::ok;
     if (!reading_ok) reading_value = std::nan("");
+    std::int64_t since_origin = 0;
+    if (timestamps_ && time_ok && !table_.time.empty() &&
+        __builtin_sub_overflow(stamp, table_.timestamp_origin_ns, &since_origin))
+      return malformed(table_.time_column,
+                       "timestamp " + quoteCell(time_cell_) +
+                           " lies more than 292 years from the first one (int64 nanoseconds)");
     pushRaw(time_value, stamp, reading_value);
 
     if (!time_ok && !missing(table_.time_column, "time", false)) return;

@@ -137,6 +137,16 @@ TEST_CASE("ISO-8601 time columns become seconds after the first sample", "[csv]"
   CHECK(t.timestamp_ns[2] - t.timestamp_ns[0] == 1500000);
 }
 
+TEST_CASE("timestamps too far apart for int64 nanoseconds are malformed, not overflowed",
+          "[csv][errors]") {
+  // Found by fuzz_ingest_csv: 1726 and 2026 are more than 292 years apart.
+  const auto e = inputErrorOf(
+      [] { read("Timestamp,Force (N)\n1726-01-01T00:00:00Z,1\n2026-01-01T00:00:00Z,2\n"); });
+  CHECK(e.location().line == 3);
+  CHECK(e.location().column == 1);
+  CHECK_THAT(e.detail(), Catch::Contains("more than 292 years"));
+}
+
 TEST_CASE("a file read from disk in blocks equals the same text read at once", "[csv]") {
   const std::string path = "csv_blocks_test.csv";
   std::string text = "time (s),force (N)\n";
