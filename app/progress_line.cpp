@@ -28,11 +28,19 @@ double ProgressLine::elapsedSeconds() const {
   return std::chrono::duration<double>(Clock::now() - start_).count();
 }
 
+void ProgressLine::resumedAt(double time_s, std::int64_t steps) {
+  start_time_ = time_s;
+  start_steps_ = steps;
+}
+
 std::string ProgressLine::text(double time_s, std::int64_t steps) const {
   const double elapsed = elapsedSeconds();
-  const double rate = elapsed > 0 ? steps / elapsed : 0;
+  const double rate = elapsed > 0 ? (steps - start_steps_) / elapsed : 0;
   const double fraction = end_time_ > 0 ? std::min(1.0, time_s / end_time_) : 1.0;
-  const double eta = fraction > 0 ? elapsed * (1 - fraction) / fraction : NAN;
+  // The share of what was left at the start that is done now.
+  const double remaining = end_time_ - start_time_;
+  const double done = remaining > 0 ? std::min(1.0, (time_s - start_time_) / remaining) : 1.0;
+  const double eta = done > 0 ? elapsed * (1 - done) / done : NAN;
   char line[160];
   std::snprintf(line, sizeof line,
                 "sim: t = %.4g s of %.4g s (%5.1f %%), %lld steps, %.0f steps/s, ETA %s", time_s,
@@ -54,6 +62,14 @@ void ProgressLine::update(double time_s, std::int64_t steps) {
   } else {
     out_ << line << "\n" << std::flush;
   }
+}
+
+void ProgressLine::note(const std::string& message) {
+  if (terminal_ && last_width_ > 0) {
+    out_ << "\r" << std::string(last_width_, ' ') << "\r";
+    last_width_ = 0;
+  }
+  out_ << message << "\n" << std::flush;
 }
 
 void ProgressLine::finish(double time_s, std::int64_t steps) {

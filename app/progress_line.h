@@ -13,8 +13,13 @@ class ProgressLine {
  public:
   // `terminal`: update in place; `end_time_s`: the simulated time the run aims for.
   ProgressLine(std::ostream& out, bool terminal, double end_time_s);
+  // A resumed run: steps/s and the ETA count from this time [s] and step on.
+  void resumedAt(double time_s, std::int64_t steps);
   // Cheap to call every step: prints only when the last print is old enough.
   void update(double time_s, std::int64_t steps);
+  // A message of its own line (on a terminal, the in-place line is cleared first and redrawn at
+  // the next update).
+  void note(const std::string& message);
   // Ends the in-place line (if any).
   void finish(double time_s, std::int64_t steps);
   double elapsedSeconds() const;
@@ -25,6 +30,8 @@ class ProgressLine {
   std::ostream& out_;
   bool terminal_;
   double end_time_;
+  double start_time_ = 0;        // s
+  std::int64_t start_steps_ = 0;
   Clock::time_point start_, last_print_;
   double interval_;  // s of wall time between prints
   size_t last_width_ = 0;

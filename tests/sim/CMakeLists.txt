@@ -10,14 +10,14 @@ graintwin_add_test(test_sim_clumps
 
 # Outputs (result.h5, VTK, CSV, summary.json), config errors and the sim command line.
 graintwin_add_test(test_sim_output
-  SOURCES test_output.cpp test_config_errors.cpp test_cli.cpp
+  SOURCES test_output.cpp test_config_errors.cpp test_cli.cpp test_cli_resume.cpp
   LIBS graintwin::sim ${HDF5_C_LIBRARIES})
 target_include_directories(test_sim_output PRIVATE ${HDF5_C_INCLUDE_DIRS})
 if(TARGET graintwin)
   add_dependencies(test_sim_output graintwin)
   target_compile_definitions(test_sim_output PRIVATE GRAINTWIN_BINARY="$<TARGET_FILE:graintwin>")
 else()
-  set_source_files_properties(test_cli.cpp PROPERTIES HEADER_FILE_ONLY ON)
+  set_source_files_properties(test_cli.cpp test_cli_resume.cpp PROPERTIES HEADER_FILE_ONLY ON)
 endif()
 
 # Verification tests against analytic values (contact kernels, Hertz impact, restitution,
@@ -52,5 +52,11 @@ graintwin_add_test(test_sim_mesh_walls
 # Rigs and their measurements (docs/rigs.md): pile profiles of known geometry, rig and
 # material descriptions with located errors, a small slump.
 graintwin_add_test(test_sim_rigs
-  SOURCES test_rigs_profile.cpp test_rigs_config.cpp test_rigs_slump.cpp
+  SOURCES test_rigs_profile.cpp test_rigs_config.cpp test_rigs_slump.cpp test_rigs_cli.cpp
   LIBS graintwin::sim)
+if(TARGET graintwin)
+  add_dependencies(test_sim_rigs graintwin)
+  target_compile_definitions(test_sim_rigs PRIVATE GRAINTWIN_BINARY="$<TARGET_FILE:graintwin>")
+else()
+  set_source_files_properties(test_rigs_cli.cpp PROPERTIES HEADER_FILE_ONLY ON)
+endif()

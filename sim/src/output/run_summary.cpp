@@ -1,5 +1,7 @@
 #include "graintwin/sim/output/run_summary.h"
 
+#include <algorithm>
+
 #include "graintwin/core/atomic_file.h"
 #include "graintwin/sim/output/def_json.h"
 #include "graintwin/sim/simulation.h"
@@ -56,6 +58,7 @@ RunSummary summarize(const Simulation& sim, double wall_time_s, RunStop stop, si
   s.snapshots = snapshots;
   s.advice = sim.timeStepAdvice();
   s.stop = stop;
+  s.state_hash = sim.stateHash().hex();
   for (const auto& h : sim.wallForces()) {
     WallFinal w{h.name, {}, {}};
     if (!h.force.empty()) w.force = h.force.back();
@@ -66,7 +69,10 @@ RunSummary summarize(const Simulation& sim, double wall_time_s, RunStop stop, si
 }
 
 json toJson(const RunSummary& s) {
-  const double steps_per_s = s.wall_time > 0 ? s.steps / s.wall_time : 0.0;
+  // A resumed run timed only the steps after its checkpoint.
+  const std::int64_t timed_steps = s.steps - std::max<std::int64_t>(s.resumed_from_step, 0);
+  const double steps_per_s = s.wall_time > 0 ? timed_steps / s.wall_time : 0.0;
+  const json resumed = s.resumed_from_step >= 0 ? json(s.resumed_from_step) : json(nullptr);
   return {{"schema", kSummarySchema},
           {"schema_version", kSummarySchemaVersion},
           {"graintwin_version", GRAINTWIN_VERSION},
@@ -89,7 +95,9 @@ json toJson(const RunSummary& s) {
           {"neighbor_list_builds", s.neighbor_list_builds},
           {"snapshots", s.snapshots},
           {"time_step", adviceJson(s.advice)},
-          {"walls", wallsJson(s.walls)}};
+          {"walls", wallsJson(s.walls)},
+          {"state_hash", s.state_hash},
+          {"resumed_from_step", resumed}};
 }
 
 void writeSummary(const std::string& path, const RunSummary& summary) {

@@ -204,4 +204,17 @@ void VtkSeriesWriter::write(const Snapshot& snapshot, std::int64_t step,
   writeFileAtomically(directory_ + "/walls.pvd", pvdCollection(walls_));
 }
 
+bool VtkSeriesWriter::adopt(double time, std::int64_t step) {
+  const std::string particles = stepName("particles", step);
+  if (!std::filesystem::exists(directory_ + "/" + particles)) return false;
+  particles_.push_back({time, particles});
+  walls_.push_back({time, stepName("walls", step)});
+  return true;
+}
+
+void VtkSeriesWriter::writeCollections() const {
+  writeFileAtomically(directory_ + "/particles.pvd", pvdCollection(particles_));
+  writeFileAtomically(directory_ + "/walls.pvd", pvdCollection(walls_));
+}
+
 }  // namespace graintwin::sim

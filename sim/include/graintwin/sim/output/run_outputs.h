@@ -3,6 +3,8 @@
 //   vtk/           particles_<step>.vtp, walls_<step>.vtp, particles.pvd, walls.pvd
 //   walls.csv      wall force and torque against time
 //   summary.json   run facts; written last, so its presence means the rest is complete
+//   checkpoint.bin, snapshots.journal   while a checkpointed run is unfinished
+//                  (docs/checkpoints.md)
 // Each file appears complete or not at all (temporary name, then rename).
 #pragma once
 
@@ -21,6 +23,9 @@ struct OutputOptions {
   bool vtk = true;  // write OUTDIR/vtk/
 };
 
+inline constexpr const char* kCheckpointFile = "checkpoint.bin";
+inline constexpr const char* kJournalFile = "snapshots.journal";
+
 class RunOutputs {
  public:
   // Creates the directory (and vtk/) and opens result.h5's temporary file.
@@ -37,14 +42,40 @@ class RunOutputs {
   // After a failure: drops result.h5's temporary file and writes summary.json saying why.
   void abandon(RunSummary summary);
 
+  // Makes the run checkpointable and resumable (docs/checkpoints.md); call before the first
+  // snapshot. Every snapshot then also goes into OUTDIR/snapshots.journal, so that a run
+  // resumed from a checkpoint puts the snapshots written before it into its result.h5.
+  // `fingerprint` (non-empty) identifies the configuration: a checkpoint or journal written
+  // with another one is refused.
+  void enableCheckpoints(std::string fingerprint);
+  // Checkpoints (need enableCheckpoints): marks the snapshots written so far in the
+  // journal, then writes OUTDIR/checkpoint.bin (Simulation::saveCheckpoint, atomic).
+  void checkpoint(Simulation& sim);
+  // Resuming (needs enableCheckpoints; call before any snapshot): loads
+  // OUTDIR/checkpoint.bin into `sim` and takes the snapshots up to its step from the journal
+  // into result.h5 and the VTK collections; VTK files that the interrupted run wrote after
+  // the checkpoint are removed, as are result.h5 temporary files that a killed run left.
+  // Throws InputError when the checkpoint or journal belongs to another configuration, is
+  // missing or damaged. Returns the step.
+  std::int64_t resume(Simulation& sim);
+  // After a completed run: removes checkpoint.bin and the journal (nothing left to resume).
+  void removeCheckpoint();
+  // The checkpoint's step when resumed, else -1.
+  std::int64_t resumedFromStep() const { return resumed_from_step_; }
+
   size_t snapshots() const { return snapshots_; }
   const std::string& directory() const { return directory_; }
   std::string path(const std::string& name) const { return directory_ + "/" + name; }
 
  private:
+  void counted(const Simulation& sim, std::int64_t step, double time);  // a snapshot was written
   std::string directory_;
   std::unique_ptr<ResultWriter> result_;
   std::unique_ptr<VtkSeriesWriter> vtk_;
+  class Journal;
+  std::unique_ptr<Journal> journal_;
+  std::string fingerprint_;  // "" without checkpoints
+  std::int64_t resumed_from_step_ = -1;
   size_t snapshots_ = 0;
   std::int64_t last_step_ = -1;
   double next_snapshot_ = 0;  // s

@@ -50,6 +50,8 @@ struct RunSummary {
   RunStop stop = RunStop::end_time;
   std::string message;           // where the run stopped and why (interruption, error)
   std::vector<WallFinal> walls;  // final force on every wall
+  std::string state_hash;        // Simulation::stateHash().hex() at the end
+  std::int64_t resumed_from_step = -1;  // the checkpoint's step of a resumed run; -1: not resumed
 };
 
 // The facts of `sim` as it stands now.

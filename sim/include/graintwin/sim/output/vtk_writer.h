@@ -42,6 +42,11 @@ class VtkSeriesWriter {
   // order of Simulation::wallForces()); planes are clipped to the box [lo, hi] [m].
   void write(const Snapshot& snapshot, std::int64_t step, const std::vector<WallState>& walls,
              const std::vector<MeshWallState>& meshes, const Vec3& lo, const Vec3& hi);
+  // Resuming: lists the files an earlier run wrote for the snapshot at `step` (time [s]) in both
+  // collections (without writing the files; writeCollections() then rewrites the collections);
+  // false (nothing listed) when its particle file is missing.
+  bool adopt(double time, std::int64_t step);
+  void writeCollections() const;
   const std::string& directory() const { return directory_; }
 
  private:
