@@ -285,18 +285,19 @@ std::int64_t RunOutputs::resume(Simulation& sim) {
   // resumed run writes them again), that of its last state at the checkpoint's step unless it
   // was a snapshot due there, and result.h5 temporary files of a killed run.
   std::error_code ec;
+  std::vector<std::filesystem::path> stale;
   const std::string own = "result.h5.tmp." + std::to_string(::getpid()) + ".";
   for (const auto& e : std::filesystem::directory_iterator(directory_, ec)) {
     const std::string name = e.path().filename().string();
-    if (name.rfind("result.h5.tmp.", 0) == 0 && name.rfind(own, 0) != 0)
-      std::filesystem::remove(e.path(), ec);
+    if (name.rfind("result.h5.tmp.", 0) == 0 && name.rfind(own, 0) != 0) stale.push_back(e.path());
   }
   if (vtk_)
     for (const auto& e : std::filesystem::directory_iterator(vtk_->directory(), ec)) {
       std::int64_t at = 0;
       if (vtkStep(e.path().filename().string(), at) && at >= step && at != last_kept)
-        std::filesystem::remove(e.path(), ec);
+        stale.push_back(e.path());
     }
+  for (const auto& p : stale) std::filesystem::remove(p, ec);
   resumed_from_step_ = step;
   return step;
 }
