@@ -251,7 +251,7 @@ TEST_CASE("unknown and missing units are refused", "[csv][errors]") {
   e = inputErrorOf([] { read("time,force\n0,1\n"); });
   CHECK_THAT(e.detail(), Catch::Contains("unknown unit: the time column states no unit"));
   LoadCellCsvOptions options;
-  options.reading_unit = "N";
+  options.reading_unit = std::string("N");  // not = "N": GCC 12 -Wrestrict false positive
   e = inputErrorOf([&] { read("time (s),force (kN)\n0,1\n", options); });
   CHECK_THAT(e.detail(), Catch::Contains("header says the unit is 'kN'"));
   e = inputErrorOf([] { read("time (N),force (N)\n0,1\n"); });
