@@ -38,14 +38,14 @@ void writeVtk(Writer& vtk, const Snapshot& snap, const Simulation& s) {
 }
 
 template <class Writer>
-void writeWallGroups(Writer& w, const Simulation& s) {
-  if constexpr (requires { w.writeWalls(s.wallForces(), s.def()); }) {
-    w.writeWalls(s.wallForces(), s.def());
+void writeWallGroups(Writer& w, const std::vector<WallForceHistory>& forces,
+                     const SimulationDef& def) {
+  if constexpr (requires { w.writeWalls(forces, def); }) {
+    w.writeWalls(forces, def);
   } else {
     // Analytic walls only (the tube meshes' forces are in walls.csv).
-    const std::vector<WallForceHistory> walls(s.wallForces().begin(),
-                                              s.wallForces().begin() + s.def().walls.size());
-    w.writeWalls(walls, s.def().walls);
+    const std::vector<WallForceHistory> walls(forces.begin(), forces.begin() + def.walls.size());
+    w.writeWalls(walls, def.walls);
   }
 }
 
@@ -84,11 +84,11 @@ void writeResult(const std::string& out, const rigs::SlumpInputs& in, const Simu
   // Written under a scratch name, completed with the observables, then renamed in.
   const std::string scratch = out + "/.result-rig.h5";
   {
-    ResultWriter w(scratch, s.def(),
+    ResultWriter w(scratch, o.definition,
                    {in.rig_path,
                     in.rig_text + "\n# --material " + in.material_path + "\n" + in.material_text});
     for (const auto& snap : rec.stored()) w.writeSnapshot(snap.state, snap.step);
-    writeWallGroups(w, s);
+    writeWallGroups(w, s.wallForces(), o.definition);
     w.writeRun(summary);
     w.close();
   }
@@ -139,8 +139,7 @@ void runRig(const RigRunOptions& options) {
     slump_line->update(s.time(), s.stepCount() - slump_first_step);
   };
   std::unique_ptr<Simulation> final_state;
-  const rigs::SlumpOutcome o =
-      rigs::runSlump(scene, in.rig, options.output + "/.fill.checkpoint", observer, &final_state);
+  const rigs::SlumpOutcome o = rigs::runSlump(scene, in.rig, observer, &final_state);
   if (slump_line)
     slump_line->finish(final_state->time(), final_state->stepCount() - slump_first_step);
   rec.offer(*final_state, true);

@@ -1,7 +1,5 @@
 #include "slump_bench.h"
 
-#include <unistd.h>
-
 #include <chrono>
 #include <iostream>
 
@@ -23,9 +21,7 @@ void runSlumpBench(const BenchOptions& o, std::ostream& out) {
       std::cerr << "slump60: pouring " << scene.fill_count << " spheres, dt " << scene.def.dt
                 << " s\n";
     const auto t0 = std::chrono::steady_clock::now();
-    const std::string scratch =
-        "/tmp/graintwin-bench-slump-" + std::to_string(::getpid()) + ".ckpt";
-    const sim::rigs::SlumpOutcome r = sim::rigs::runSlump(scene, in.rig, scratch);
+    const sim::rigs::SlumpOutcome r = sim::rigs::runSlump(scene, in.rig);
     BenchResult b;
     b.name = "slump60";
     b.particles = r.particles;

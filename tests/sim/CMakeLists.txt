@@ -52,5 +52,11 @@ graintwin_add_test(test_sim_mesh_walls
 # Rigs and their measurements (docs/rigs.md): pile profiles of known geometry, rig and
 # material descriptions with located errors, a small slump.
 graintwin_add_test(test_sim_rigs
-  SOURCES test_rigs_profile.cpp test_rigs_config.cpp test_rigs_slump.cpp
+  SOURCES test_rigs_profile.cpp test_rigs_config.cpp test_rigs_slump.cpp test_rigs_cli.cpp
   LIBS graintwin::sim)
+if(TARGET graintwin)
+  add_dependencies(test_sim_rigs graintwin)
+  target_compile_definitions(test_sim_rigs PRIVATE GRAINTWIN_BINARY="$<TARGET_FILE:graintwin>")
+else()
+  set_source_files_properties(test_rigs_cli.cpp PROPERTIES HEADER_FILE_ONLY ON)
+endif()

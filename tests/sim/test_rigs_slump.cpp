@@ -1,7 +1,5 @@
 // A small, coarse swing-arm slump (a few hundred spheres): the fill pours and rests, the tube
 // halves swing clear, the pile forms with a plausible positive angle that grows with mu_r.
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
@@ -48,7 +46,7 @@ SlumpRigDef smallRig() {
   r.catch_diameter = 0.2;
   r.catch_depth = 0.03;
   r.slump_min_time = 0.2;
-  r.slump_time_limit = 1.0;
+  r.slump_time_limit = 1.6;
   r.threads = 1;
   r.snapshot_interval = 0;
   return r;
@@ -64,8 +62,7 @@ SmallSlump runSmall(double mu_r) {
   SmallSlump s;
   const SlumpRigDef rig = smallRig();
   s.scene = buildSlumpScene(rig, coarseCoal(mu_r));
-  const std::string scratch = "/tmp/graintwin-test-slump-" + std::to_string(::getpid()) + ".ckpt";
-  s.outcome = runSlump(s.scene, rig, scratch, {}, &s.final_state);
+  s.outcome = runSlump(s.scene, rig, {}, &s.final_state);
   return s;
 }
 
@@ -103,4 +100,24 @@ TEST_CASE("a small slump forms a pile whose angle grows with mu_r", "[rigs][slum
   // Rolling resistance steepens and heightens the pile (seed trend 1).
   CHECK(high.outcome.pile.side.angle_of_repose > low.outcome.pile.side.angle_of_repose + 3 / kDeg);
   CHECK(high.outcome.pile.side.pile_height > low.outcome.pile.side.pile_height);
+}
+
+TEST_CASE("the lifted-cylinder variant raises the whole tube and leaves a pile", "[rigs][slump]") {
+  SlumpRigDef rig = smallRig();
+  rig.release = ReleaseKind::lift;
+  rig.lift_speed = 0.2;
+  rig.lift_distance = 0.1;
+  const SlumpScene scene = buildSlumpScene(rig, coarseCoal(0.1));
+  std::unique_ptr<Simulation> final_state;
+  const SlumpOutcome o = runSlump(scene, rig, {}, &final_state);
+  for (const auto& mesh : final_state->meshes())
+    if (mesh.def.name.rfind("tube_", 0) == 0) {
+      CHECK(mesh.toWorld({0, 0, 0}).z == Approx(0.1).margin(1e-6));
+      CHECK(std::abs(mesh.toWorld({0, 0, 0}).x) < 1e-9);
+    }
+  CHECK(o.column_failed);
+  CHECK(o.pile.side.left.valid);
+  CHECK(o.pile.side.right.valid);
+  CHECK(o.pile.side.angle_of_repose * kDeg > 5);
+  CHECK(o.pile.side.angle_of_repose * kDeg < 60);
 }

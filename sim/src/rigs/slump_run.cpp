@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <memory>
 
 #include "graintwin/sim/simulation.h"
@@ -15,15 +14,34 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Runs until the definition's end time or rest; true at rest.
-bool runPhase(Simulation& s, SlumpPhase phase, const SlumpObserver& o) {
+void report(const Simulation& s, SlumpPhase phase, const SlumpObserver& o) {
+  if (o.progress) o.progress(s, phase);
+}
+
+// The fill phase: to the fill time limit, or rest as the fill definition sets it; true at rest.
+bool runFill(Simulation& s, const SlumpObserver& o) {
   const double end = s.def().end_time;
-  auto report = [&](const Simulation& sim) {
-    if (o.progress) o.progress(sim, phase);
-  };
-  s.run(end, report, o.every);
-  report(s);
+  s.run(
+      end, [&](const Simulation& sim) { report(sim, SlumpPhase::fill, o); }, o.every);
+  report(s, SlumpPhase::fill, o);
   return s.time() + 0.5 * s.dt() < end;
+}
+
+// After release: to `released.end_time`, or rest (kinetic energy below
+// released.rest_kinetic_energy, checked every 100 steps after released.rest_min_time).
+bool runSlumpPhase(Simulation& s, const SimulationDef& released, const SlumpObserver& o) {
+  const std::int64_t every = std::max<std::int64_t>(1, o.every);
+  while (s.time() + 0.5 * s.dt() < released.end_time) {
+    s.step();
+    if (s.stepCount() % every == 0) report(s, SlumpPhase::slump, o);
+    if (s.stepCount() % 100 == 0 && s.time() >= released.rest_min_time &&
+        s.kineticEnergy() < released.rest_kinetic_energy) {
+      report(s, SlumpPhase::slump, o);
+      return true;
+    }
+  }
+  report(s, SlumpPhase::slump, o);
+  return false;
 }
 
 ContainerRegion tubeRegion(const SlumpRigDef& rig) {
@@ -55,32 +73,30 @@ void measureSlump(const Simulation& sim, const SlumpRigDef& rig, double fill_hei
 }
 
 SlumpOutcome runSlump(const SlumpScene& scene, const SlumpRigDef& rig,
-                      const std::string& checkpoint, const SlumpObserver& observer,
-                      std::unique_ptr<Simulation>* final_state) {
+                      const SlumpObserver& observer, std::unique_ptr<Simulation>* final_state) {
   SlumpOutcome out;
   const auto t0 = std::chrono::steady_clock::now();
-  auto fill = std::make_unique<Simulation>(scene.def);
-  out.fill_at_rest = runPhase(*fill, SlumpPhase::fill, observer);
-  out.fill = measureBulkDensity(*fill, tubeRegion(rig));
-  out.release_time = fill->time();
+  auto s = std::make_unique<Simulation>(scene.def);
+  out.fill_at_rest = runFill(*s, observer);
+  out.fill = measureBulkDensity(*s, tubeRegion(rig));
+  out.release_time = s->time();
   out.fill_wall_time = secondsSince(t0);
   checkFill(rig, out);
   const auto t1 = std::chrono::steady_clock::now();
-  const std::string fingerprint = "slump rig " + rig.name;
-  fill->saveCheckpoint(checkpoint, fingerprint);
-  fill.reset();
-  auto slump = std::make_unique<Simulation>(releasedDef(scene, rig, out.release_time));
-  slump->loadCheckpoint(checkpoint, fingerprint);
-  std::remove(checkpoint.c_str());
-  out.slump_at_rest = runPhase(*slump, SlumpPhase::slump, observer);
+  out.definition = releasedDef(scene, rig, out.release_time);
+  for (int k = 0; k < 2; ++k) {
+    const size_t mesh = static_cast<size_t>(scene.tube_mesh_first + k);
+    s->setMeshMotion(mesh, out.definition.meshes[mesh].motion);
+  }
+  out.slump_at_rest = runSlumpPhase(*s, out.definition, observer);
   out.slump_wall_time = secondsSince(t1);
-  out.end_time = slump->time();
-  out.steps = slump->stepCount();
-  out.particles = slump->particles().size();
-  out.kinetic_energy = slump->kineticEnergy();
-  measureSlump(*slump, rig, out.fill.fill_height, out);
+  out.end_time = s->time();
+  out.steps = s->stepCount();
+  out.particles = s->particles().size();
+  out.kinetic_energy = s->kineticEnergy();
+  measureSlump(*s, rig, out.fill.fill_height, out);
   if (!out.slump_at_rest) out.warnings.push_back("the pile was not at rest at run.time_limit_s");
-  if (final_state) *final_state = std::move(slump);
+  if (final_state) *final_state = std::move(s);
   return out;
 }
 

@@ -3,13 +3,13 @@
 // (swing-arm halves or lift) from that moment, run until the pile is at rest (kinetic energy
 // below 1/2 M v_rest^2 after the minimum time) or the time limit, and measure the pile.
 //
-// The release time is only known once the fill has settled, while wall motion is fixed at
-// construction: the fill phase is checkpointed and the state loaded into a simulation whose tube
-// motion starts at that time (the state, contact history included, carries over exactly).
+// The release time is only known once the fill has settled: the tube's motion is set then
+// (Simulation::setMeshMotion), in the same simulation.
 #pragma once
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -28,26 +28,26 @@ struct SlumpObserver {
 };
 
 struct SlumpOutcome {
-  BulkDensity fill;            // the poured fill in the tube before release
-  double release_time = 0;     // s
-  bool fill_at_rest = false;   // false: released at the fill time limit
-  bool slump_at_rest = false;  // false: stopped at the slump time limit
-  double end_time = 0;         // s
-  std::int64_t steps = 0;      // time steps, both phases
-  size_t particles = 0;        // spheres at the end (frozen base included)
-  double kinetic_energy = 0;   // J, at the end
-  PileMeasurement pile;        // SI
-  bool column_failed = false;  // pile height < failed_fraction x fill height
-  double fill_wall_time = 0;   // s, wall clock of the fill phase
-  double slump_wall_time = 0;  // s, wall clock of the release and slump
+  BulkDensity fill;                   // the poured fill in the tube before release
+  double release_time = 0;            // s
+  bool fill_at_rest = false;          // false: released at the fill time limit
+  bool slump_at_rest = false;         // false: stopped at the slump time limit
+  double end_time = 0;                // s
+  std::int64_t steps = 0;             // time steps, both phases
+  size_t particles = 0;               // spheres at the end (frozen base included)
+  double kinetic_energy = 0;          // J, at the end
+  PileMeasurement pile;               // SI
+  bool column_failed = false;         // pile height < failed_fraction x fill height
+  double fill_wall_time = 0;          // s, wall clock of the fill phase
+  double slump_wall_time = 0;         // s, wall clock of the release and slump
   std::vector<std::string> warnings;  // fill off its target height, phases not at rest
+  SimulationDef definition;           // the run's definition with the release motion (for outputs)
 };
 
-// Runs the protocol; `checkpoint_path` is the scratch file for the phase hand-over (removed).
-// Returns the final simulation through `final_state` when given. Throws SimulationError on a
-// blow-up and InputError for a definition the engine refuses.
+// Runs the protocol. Returns the final simulation through `final_state` when given. Throws
+// SimulationError on a blow-up and InputError for a definition the engine refuses.
 SlumpOutcome runSlump(const SlumpScene& scene, const SlumpRigDef& rig,
-                      const std::string& checkpoint_path, const SlumpObserver& observer = {},
+                      const SlumpObserver& observer = {},
                       std::unique_ptr<Simulation>* final_state = nullptr);
 
 // The pile observables of a simulation at rest (SI), with column_failed against `fill_height`.
