@@ -64,6 +64,10 @@ double largestOverlap(const Simulation& s) {
 
 TEST_CASE("pouring places particles at the set rate without overlaps, reproducibly", "[sim][pour]") {
   SimulationDef def = pourIntoTube(600, 20000, 7);
+  // Injected fast enough that each event's particles have left most of the region by the next
+  // event, so every event places its full share.
+  def.pours[0].velocity = {0, 0, -2.0};
+  def.pours[0].attempts = 200;
   Simulation s(def);
   s.step();  // first insertion event: rate x interval = 200 particles
   CHECK(s.particles().size() == 200);
