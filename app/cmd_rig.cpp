@@ -133,7 +133,8 @@ void runRig(const RigRunOptions& options) {
     if (phase == rigs::SlumpPhase::fill) return fill_line.update(s.time(), s.stepCount());
     if (!slump_line) {
       fill_line.finish(s.time(), s.stepCount());
-      slump_line = std::make_unique<ProgressLine>(std::cerr, terminal, s.def().end_time);
+      slump_line =
+          std::make_unique<ProgressLine>(std::cerr, terminal, s.time() + in.rig.slump_time_limit);
       slump_first_step = s.stepCount();
     }
     slump_line->update(s.time(), s.stepCount() - slump_first_step);
