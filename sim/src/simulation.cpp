@@ -523,7 +523,21 @@ void Simulation::computeForcesWith() {
     p.force[j] = f;
     p.torque[j] = t;
     if constexpr (resist) p.spin_resistance[j] = spin;
+    // The particle's forces are complete: its final half kick needs nothing else, so it runs
+    // here rather than in a loop (and a barrier) of its own.
+    if (kick_in_gather_) kickParticle(j, f, t, resist ? spin : 0.0);
   }
+}
+
+void Simulation::kickParticle(std::int32_t i, const Vec3& force, const Vec3& torque, double spin) {
+  ParticleArrays& p = particles_;
+  const double inv_m = p.inv_mass[i];
+  if (inv_m == 0 || p.body[i] >= 0) return;  // frozen, or moved by its clump
+  const double half = 0.5 * def_.dt;
+  p.velocity[i] = p.velocity_half[i] + (half * inv_m) * force;
+  Vec3 w = p.omega_half[i] + (half * p.inv_inertia[i]) * torque;
+  applyRollingResistance(w, spin, p.inv_inertia[i], half);
+  p.omega[i] = w;
 }
 
 void Simulation::drift() {
@@ -589,21 +603,6 @@ void Simulation::checkBlowUp(std::int32_t i, int reason, std::int64_t step) cons
   throw SimulationError(s.str(), GT_CODE_LOCATION);
 }
 
-void Simulation::finalKick() {
-  ParticleArrays& p = particles_;
-  const auto n = static_cast<std::int32_t>(p.size());
-  const double half = 0.5 * def_.dt;
-#pragma omp parallel for num_threads(threads_) schedule(static) if (n >= kMinParallel)
-  for (std::int32_t i = 0; i < n; ++i) {
-    const double inv_m = p.inv_mass[i];
-    if (inv_m == 0 || p.body[i] >= 0) continue;
-    p.velocity[i] = p.velocity_half[i] + (half * inv_m) * p.force[i];
-    Vec3 w = p.omega_half[i] + (half * p.inv_inertia[i]) * p.torque[i];
-    applyRollingResistance(w, p.spin_resistance[i], p.inv_inertia[i], half);
-    p.omega[i] = w;
-  }
-  if (bodies_.size() > 0) kickBodies();
-}
 
 void Simulation::rebuildIfNeeded() {
   if (2 * max_displacement_ < skin_ && max_displacement_ + wall_displacement_ < skin_) return;
@@ -623,8 +622,10 @@ void Simulation::step() {
   ++step_;
   time_ = static_cast<double>(step_) * def_.dt;
   if (particles_.size() > 0) rebuildIfNeeded();
+  kick_in_gather_ = true;  // the final half kick of every sphere happens in the gather pass
   computeForces();
-  finalKick();
+  kick_in_gather_ = false;
+  if (bodies_.size() > 0) kickBodies();
   recordWalls();
   if (step_ % kEnergyCheckEvery == 0) checkEnergy();
 }

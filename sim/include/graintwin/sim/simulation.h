@@ -109,7 +109,7 @@ class Simulation {
   void meshRowContacts(std::int32_t row, std::int32_t i, Vec3& force, Vec3& torque, double& spin);
   void rebuildLists();
   void drift();
-  void finalKick();
+  void kickParticle(std::int32_t i, const Vec3& force, const Vec3& torque, double spin);
   void rebuildIfNeeded();
   void recordWalls();
   [[noreturn]] void checkBlowUp(std::int32_t bad_index, int reason, std::int64_t step) const;
@@ -154,6 +154,7 @@ class Simulation {
   std::int64_t step_ = 0;
   int threads_ = 1;
   HistoryLayout layout_;           // per-contact state the contact model keeps
+  bool kick_in_gather_ = false;    // computeForces() also applies the final half kick
   double interaction_range_ = 0;   // m, largest gap across which a force acts (capillary)
 };
 
