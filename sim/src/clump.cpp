@@ -77,15 +77,31 @@ ClumpShapeProperties scaled(const ClumpShapeProperties& p, double f) {
 }
 
 namespace {
-// Exact rotation of the body about its principal axis `axis` (0, 1, 2) for `dt`.
+
+// sin and cos of a half angle x; DEM steps turn a body by ~1e-4 rad, where the Taylor series to
+// x^7 is exact to double precision and several times cheaper than std::sin and std::cos.
+inline void halfAngleSinCos(double x, double& s, double& c) {
+  if (std::abs(x) < 1e-2) {
+    const double x2 = x * x;
+    s = x * (1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42)));
+    c = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30));
+  } else {
+    s = std::sin(x);
+    c = std::cos(x);
+  }
+}
+
+// Exact rotation of the body about its principal axis `axis` (0, 1, 2) for `dt`: q <- q e^{..}.
 void rotateAbout(int axis, Quaternion& q, const Vec3& L, const Vec3& inertia, double dt) {
   const Vec3 lb = q.rotateInverse(L);
-  const double l[3] = {lb.x, lb.y, lb.z};
-  const double moment[3] = {inertia.x, inertia.y, inertia.z};
-  const double angle = dt * l[axis] / moment[axis];
-  const Vec3 e = axis == 0 ? Vec3{1, 0, 0} : axis == 1 ? Vec3{0, 1, 0} : Vec3{0, 0, 1};
-  q = (q * Quaternion::fromAxisAngle(e, angle)).normalized();
+  const double l = axis == 0 ? lb.x : axis == 1 ? lb.y : lb.z;
+  const double moment = axis == 0 ? inertia.x : axis == 1 ? inertia.y : inertia.z;
+  double s, c;
+  halfAngleSinCos(0.5 * dt * l / moment, s, c);
+  const Quaternion r{c, axis == 0 ? s : 0.0, axis == 1 ? s : 0.0, axis == 2 ? s : 0.0};
+  q = q * r;
 }
+
 }  // namespace
 
 void freeRotation(Quaternion& q, const Vec3& L, const Vec3& inertia, double dt) {
@@ -94,6 +110,7 @@ void freeRotation(Quaternion& q, const Vec3& L, const Vec3& inertia, double dt) 
   rotateAbout(0, q, L, inertia, dt);
   rotateAbout(1, q, L, inertia, 0.5 * dt);
   rotateAbout(2, q, L, inertia, 0.5 * dt);
+  q = q.normalized();  // each factor is a unit quaternion: renormalise once against rounding
 }
 
 }  // namespace graintwin::sim

@@ -29,6 +29,17 @@ void ParticleArrays::resize(size_t n) {
   id.resize(n);
 }
 
+void ParticleArrays::reserve(size_t n) {
+  for (auto* v : {&position, &velocity, &omega, &velocity_half, &omega_half, &force, &torque,
+                  &reference_position, &body_offset})
+    v->reserve(n);
+  for (auto* v : {&radius, &inv_mass, &inv_inertia, &mass, &inv_rolling_inertia, &spin_resistance})
+    v->reserve(n);
+  material.reserve(n);
+  body.reserve(n);
+  id.reserve(n);
+}
+
 void ParticleArrays::permute(const std::vector<std::int32_t>& new_to_old) {
   std::vector<Vec3> scratch3;
   for (auto* v : {&position, &velocity, &omega, &velocity_half, &omega_half, &force, &torque,

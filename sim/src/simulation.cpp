@@ -133,6 +133,14 @@ void Simulation::placeParticles() {
   for (size_t m = 0; m < def_.materials.size(); ++m)
     material_index[def_.materials[m].name] = static_cast<std::int32_t>(m);
   for (const auto& shape : def_.shapes) shape_properties_.push_back(computeShapeProperties(shape));
+  size_t expected = def_.spheres.size();
+  for (const auto& fill : def_.fills) {
+    size_t members = 1;
+    for (size_t k = 0; k < def_.shapes.size(); ++k)
+      if (def_.shapes[k].name == fill.shape) members = def_.shapes[k].members.size();
+    expected += fill.count * members;
+  }
+  particles_.reserve(expected);
   std::int64_t next_id = 0;
   for (const auto& s : def_.spheres) {
     const std::int32_t m = material_index.at(s.material);

@@ -33,6 +33,8 @@ struct ParticleArrays {
 
   size_t size() const { return position.size(); }
   void resize(size_t n);
+  // Reserves room for n particles in every array (no growth slack when the count is known).
+  void reserve(size_t n);
   // Reorders every array: new index k holds what index new_to_old[k] held.
   void permute(const std::vector<std::int32_t>& new_to_old);
   // Appends a sphere; frozen spheres never move (inverse mass and inertia 0).
