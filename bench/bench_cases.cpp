@@ -37,8 +37,15 @@ std::vector<std::string> benchCaseNames() {
 
 namespace {
 
+BenchResult timeInPlace(const std::string& name, Simulation& s, int threads, std::int64_t steps);
+
+// Times a copy, so that every thread count starts from the same settled state.
 BenchResult timeSteps(const std::string& name, const Simulation& settled, int threads, std::int64_t steps) {
   Simulation s = settled;
+  return timeInPlace(name, s, threads, steps);
+}
+
+BenchResult timeInPlace(const std::string& name, Simulation& s, int threads, std::int64_t steps) {
   s.setThreads(threads);
   s.step();  // warm caches
   const auto t0 = std::chrono::steady_clock::now();
@@ -91,7 +98,8 @@ void runMemory(const BenchOptions& o, std::ostream& out) {
     SimulationDef def = settleBedDef(n, 0.1 * std::sqrt(n / 10000.0));
     def.fills[0].velocity_jitter = 0;
     Simulation s(def);
-    const BenchResult r = timeSteps("memory" + std::to_string(n / 1000) + "k", s, 1, 200);
+    // Timed in place: a copy would double the footprint being measured.
+    const BenchResult r = timeInPlace("memory" + std::to_string(n / 1000) + "k", s, 1, 200);
     out << formatBenchLine(r) << std::endl;
     if (o.verbose)
       std::cerr << "memory: " << n << " spheres, " << s.neighbors().pairSlots() << " pair slots, list bytes "
