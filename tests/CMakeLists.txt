@@ -4,11 +4,16 @@ add_library(graintwin_test_main STATIC test_main.cpp)
 target_link_libraries(graintwin_test_main PUBLIC Catch2::Catch2)
 
 function(graintwin_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  # SERIAL: the cases run alone (tests that time signals to child processes).
+  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE graintwin_test_main ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE GRAINTWIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  catch_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  if(ARG_SERIAL)
+    catch_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES RUN_SERIAL TRUE)
+  else()
+    catch_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  endif()
 endfunction()
 
 foreach(module core sim vision ingest compare calibrate app)

@@ -238,34 +238,29 @@ void Simulation::resolveCoefficients() {
                            def_.materials[b].name + "'");
       pair_coefficients_[a * nm + b] = coefficients(def_.materials[a], def_.materials[b], *i);
     }
+  // Walls and meshes alike: one row of coefficients per surface, against every particle material.
+  auto surfaceCoefficients = [&](const std::string& material, const std::string& label,
+                                 InteractionCoefficients* row) {
+    const auto wm = std::find_if(def_.materials.begin(), def_.materials.end(),
+                                 [&](const MaterialDef& m) { return m.name == material; });
+    for (size_t a = 0; a < nm; ++a) {
+      const InteractionDef* i = find(def_.materials[a].name, wm->name);
+      if (!i && !used[a]) continue;
+      if (!i)
+        GT_INPUT_ERROR((InputLocation{"", 0, 0, "interaction"}),
+                       "no [[interaction]] between '" + def_.materials[a].name + "' and '" + wm->name +
+                           "' (" + label + ")");
+      row[a] = coefficients(def_.materials[a], *wm, *i);
+    }
+  };
   wall_coefficients_.assign(def_.walls.size() * nm, InteractionCoefficients{});
-  for (size_t w = 0; w < def_.walls.size(); ++w) {
-    const auto wm = std::find_if(def_.materials.begin(), def_.materials.end(),
-                                 [&](const MaterialDef& m) { return m.name == def_.walls[w].material; });
-    for (size_t a = 0; a < nm; ++a) {
-      const InteractionDef* i = find(def_.materials[a].name, wm->name);
-      if (!i && !used[a]) continue;
-      if (!i)
-        GT_INPUT_ERROR((InputLocation{"", 0, 0, "interaction"}),
-                       "no [[interaction]] between '" + def_.materials[a].name + "' and '" + wm->name +
-                           "' (wall '" + def_.walls[w].name + "')");
-      wall_coefficients_[w * nm + a] = coefficients(def_.materials[a], *wm, *i);
-    }
-  }
+  for (size_t w = 0; w < def_.walls.size(); ++w)
+    surfaceCoefficients(def_.walls[w].material, "wall '" + def_.walls[w].name + "'",
+                        wall_coefficients_.data() + w * nm);
   mesh_coefficients_.assign(def_.meshes.size() * nm, InteractionCoefficients{});
-  for (size_t w = 0; w < def_.meshes.size(); ++w) {
-    const auto wm = std::find_if(def_.materials.begin(), def_.materials.end(),
-                                 [&](const MaterialDef& m) { return m.name == def_.meshes[w].material; });
-    for (size_t a = 0; a < nm; ++a) {
-      const InteractionDef* i = find(def_.materials[a].name, wm->name);
-      if (!i && !used[a]) continue;
-      if (!i)
-        GT_INPUT_ERROR((InputLocation{"", 0, 0, "interaction"}),
-                       "no [[interaction]] between '" + def_.materials[a].name + "' and '" + wm->name +
-                           "' (mesh '" + def_.meshes[w].name + "')");
-      mesh_coefficients_[w * nm + a] = coefficients(def_.materials[a], *wm, *i);
-    }
-  }
+  for (size_t w = 0; w < def_.meshes.size(); ++w)
+    surfaceCoefficients(def_.meshes[w].material, "mesh '" + def_.meshes[w].name + "'",
+                        mesh_coefficients_.data() + w * nm);
   if (def_.cohesion_model == CohesionModelKind::capillary) {
     // The longest bridge: the largest volume any pair can have.
     double r_max = 0;

@@ -11,7 +11,8 @@ graintwin_add_test(test_sim_clumps
 # Outputs (result.h5, VTK, CSV, summary.json), config errors and the sim command line.
 graintwin_add_test(test_sim_output
   SOURCES test_output.cpp test_config_errors.cpp test_cli.cpp test_cli_resume.cpp
-  LIBS graintwin::sim ${HDF5_C_LIBRARIES})
+  LIBS graintwin::sim ${HDF5_C_LIBRARIES}
+  SERIAL)
 target_include_directories(test_sim_output PRIVATE ${HDF5_C_INCLUDE_DIRS})
 if(TARGET graintwin)
   add_dependencies(test_sim_output graintwin)

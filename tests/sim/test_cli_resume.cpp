@@ -126,7 +126,8 @@ size_t vtkFiles(const std::string& out) {
 // The uninterrupted run, once for all test cases.
 const Reference& reference() {
   static const Reference ref = [] {
-    const std::string dir = test::scratchDir("cli-resume-reference");
+    // One directory per process: CTest runs each test case in its own process, in parallel.
+    const std::string dir = test::scratchDir("cli-resume-reference-" + std::to_string(::getpid()));
     test::writeFile(dir + "/run.toml", resumeConfig(kEndTime));
     const int rc = runGraintwin(
         "sim " + quoted(dir + "/run.toml") + " -o " + quoted(dir + "/out") + " --threads 1",
@@ -231,7 +232,7 @@ TEST_CASE("a run stopped by SIGINT checkpoints and resumes bit-identical",
   resumeAndCompare(dir, out);
 }
 
-TEST_CASE("--resume refuses a checkpoint of another config and starts afresh without one",
+TEST_CASE("resume (--resume) refuses a checkpoint of another config and starts afresh without one",
           "[sim][cli][checkpoint]") {
   const std::string dir = test::scratchDir("cli-resume-changed");
   const std::string out = dir + "/out";

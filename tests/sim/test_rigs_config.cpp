@@ -100,7 +100,7 @@ TEST_CASE("the bundled rigs and materials load", "[rigs][config]") {
   CHECK(b.material.reference_youngs_modulus == Approx(2.43e9));
 }
 
-TEST_CASE("--set overrides go to the file holding the key", "[rigs][config]") {
+TEST_CASE("set (--set) overrides go to the file holding the key", "[rigs][config]") {
   const SlumpInputs in = loadSlumpInputs(
       kRig60, kDry,
       {"mu_r=0.05", "fill_height_mm=120", "particles.kind=clumps", "cor=0.78", "seed=7"});
