@@ -8,6 +8,7 @@
 #include "graintwin/core/error.h"
 #include "graintwin/core/units.h"
 #include "input_location.h"
+#include "require_scale.h"
 
 namespace graintwin::vision {
 namespace {
@@ -121,10 +122,7 @@ PileProfile surfaceProfile(const std::vector<EdgePoint>& top_edge, cv::Point2d b
 
 PileImageResult measurePileImage(const cv::Mat& image, const cv::Mat& background,
                                  const CameraModel& camera, const PileImageOptions& options) {
-  if (!camera.mapping.valid())
-    GT_INPUT_ERROR(atKey("camera.mm_per_px"),
-                   "no scale given or found: set camera.mm_per_px, a camera.scale_reference or "
-                   "--scale PX_PER_MM");
+  requireScale(camera);
   const cv::Rect roi = camera.roi.value_or(cv::Rect(0, 0, image.cols, image.rows));
   PileImageResult r;
   r.segmentation = segmentMaterial(image, background, options.segmentation, roi);

@@ -8,6 +8,7 @@
 #include "graintwin/vision/image_io.h"
 #include "graintwin/vision/undistorter.h"
 #include "input_location.h"
+#include "require_scale.h"
 
 namespace graintwin::vision {
 namespace {
@@ -58,10 +59,7 @@ VideoAnalysis analyseVideo(FrameSource& source, const CameraModel& camera,
                    "frame rate unknown: give camera.fps in the manifest or "
                    "--fps (an image sequence carries none)");
   const bool needs_scale = options.mode != VideoMode::onset;
-  if (needs_scale && !camera.mapping.valid())
-    GT_INPUT_ERROR(atKey("camera.mm_per_px"),
-                   "no scale given or found: set camera.mm_per_px, a "
-                   "camera.scale_reference or --scale PX_PER_MM");
+  if (needs_scale) requireScale(camera);
   std::optional<Undistorter> undistort;
   if (camera.intrinsics && !camera.intrinsics->distortion.empty())
     undistort.emplace(*camera.intrinsics);
