@@ -1,0 +1,71 @@
+// The comparison metrics (docs/compare.md gives each definition): simulation minus experiment,
+// in SI, with the uncertainty propagated from the measurement uncertainties where known, and a
+// verdict against the tolerances.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "graintwin/compare/force_alignment.h"
+#include "graintwin/compare/observables.h"
+#include "graintwin/compare/profile_alignment.h"
+#include "graintwin/compare/tolerances.h"
+
+namespace graintwin::compare {
+
+enum class Verdict { pass, fail, not_judged };
+const char* verdictName(Verdict v);  // "pass", "fail", "not judged"
+
+struct Metric {
+  std::string key;    // metrics.json key, e.g. "profile_rmse_mm", "angle_left_difference_deg"
+  std::string label;  // human text for the report
+  std::string unit;   // display unit of the JSON and report: "mm", "deg", "%", "s", "-"
+  double scale = 1;   // display value = SI value * scale (1000 for mm, 100 for %, 180/pi ...)
+  double value = 0;   // SI (m, rad, s, or - for relative errors), signed where it has a sign
+  std::optional<double> uncertainty;  // SI, one standard uncertainty of `value`
+  std::optional<double> experiment;   // SI, the experiment's value compared (when scalar)
+  std::optional<double> simulation;   // SI, the simulation's value compared (when scalar)
+  std::string quantity_unit;          // display unit of experiment/simulation ("mm", "kg/s")
+  double quantity_scale = 1;          // display = SI * quantity_scale for experiment/simulation
+  std::optional<double> tolerance;    // SI, |value| <= tolerance passes
+  Verdict verdict = Verdict::not_judged;
+  std::string note;  // the definition, or why it was not judged
+};
+
+// Profile RMSE and maximum |deviation| over the common support (m). Uncertainty: the two
+// sides' per-sample height uncertainties in quadrature (RMSE of noise-free profiles would be
+// biased up by it; reported, not subtracted).
+Metric profileRmse(const ProfileAlignment& a, double u_exp, double u_sim, double tolerance);
+Metric profileMaxDeviation(const ProfileAlignment& a, double u_exp, double u_sim, double tolerance);
+
+// sim - exp of a scalar; absolute (tolerance in the value's unit) or relative to exp
+// ((sim - exp) / exp, tolerance as a fraction). Uncertainties in quadrature (relative:
+// first-order propagation). nullopt when either side lacks the quantity.
+std::optional<Metric> absoluteDifference(const std::string& key, const std::string& label,
+                                         const std::optional<Quantity>& experiment,
+                                         const std::optional<Quantity>& simulation,
+                                         const std::string& unit, double scale, double tolerance);
+std::optional<Metric> relativeDifference(const std::string& key, const std::string& label,
+                                         const std::optional<Quantity>& experiment,
+                                         const std::optional<Quantity>& simulation,
+                                         const std::string& quantity_unit, double quantity_scale,
+                                         double tolerance);
+
+// Force-time NRMSE over the aligned window: sqrt(mean (F_sim - F_exp)^2) / (max F_exp -
+// min F_exp) on the common base. Uncertainty from the experiment's noise sigma when known:
+// sigma / range / sqrt(2 N) (standard error of an RMS), plus the shift's effect is left out.
+Metric forceNrmse(const ForceAlignment& alignment, std::optional<double> noise_sigma,
+                  double tolerance);
+
+// Every metric both sides allow, in the report's order: pile (profile RMSE, max deviation,
+// angle left/right, pile height, bulk density), hopper (force NRMSE, mass flow rate, discharge
+// time, discharged mass, arrival offset, drained angle), pile below the hopper. Each key is
+// prefixed by its group where two groups share a name ("pile_below." for the hopper's pile).
+std::vector<Metric> computeMetrics(const Observables& experiment, const Observables& simulation,
+                                   const std::optional<ProfileAlignment>& pile,
+                                   const std::optional<ProfileAlignment>& pile_below,
+                                   const std::optional<ForceAlignment>& force,
+                                   const Tolerances& tolerances);
+
+}  // namespace graintwin::compare
