@@ -6,6 +6,9 @@ add_library(graintwin_core
   src/flank_fit.cpp
   src/state_hash.cpp
   src/sha256.cpp
+  src/signal_filters.cpp
+  src/onset_detection.cpp
+  src/discharge_analysis.cpp
 )
 add_library(graintwin::core ALIAS graintwin_core)
 target_include_directories(graintwin_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

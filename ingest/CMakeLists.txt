@@ -11,9 +11,6 @@ add_library(graintwin_ingest
   src/number_text.cpp
   src/csv_dialect.cpp
   src/load_cell_csv.cpp
-  src/signal_filters.cpp
-  src/onset_detection.cpp
-  src/discharge_analysis.cpp
   src/manifest.cpp
   src/load_cell_signal.cpp
   src/frames.cpp

@@ -4,12 +4,13 @@
 #include <cstdint>
 #include <string_view>
 
+#include "graintwin/core/discharge_analysis.h"
 #include "graintwin/core/error.h"
-#include "graintwin/ingest/discharge_analysis.h"
 #include "graintwin/ingest/load_cell_csv.h"
 
 using namespace graintwin;
 using namespace graintwin::ingest;
+using namespace graintwin::signals;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   if (size < 1) return 0;

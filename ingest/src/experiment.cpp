@@ -4,9 +4,9 @@
 #include <ctime>
 #include <filesystem>
 
+#include "graintwin/core/discharge_analysis.h"
 #include "graintwin/core/error.h"
 #include "graintwin/core/sha256.h"
-#include "graintwin/ingest/discharge_analysis.h"
 #include "graintwin/ingest/frames.h"
 #include "graintwin/ingest/iso8601.h"
 #include "graintwin/ingest/load_cell_signal.h"
@@ -78,7 +78,7 @@ void ingestLoadCell(ExperimentRecord& r, const std::string& dir) {
   }
 
   if (m.rig.type != RigType::hopper) return;
-  DischargeSettings settings;
+  signals::DischargeSettings settings;
   settings.gravity = m.load_cell.gravity;
   settings.sample_interval = m.load_cell.sampling_rate > 0 ? 1.0 / m.load_cell.sampling_rate : 0.0;
   settings.drop_height = m.rig.drop_height;
@@ -99,9 +99,9 @@ void ingestLoadCell(ExperimentRecord& r, const std::string& dir) {
           "the gate opening lies more than 292 years from the first load-cell timestamp");
     settings.gate_open_time = double(since_origin) * 1e-9;
   }
-  DischargeResult d;
+  signals::DischargeResult d;
   try {
-    d = analyseDischarge(lc.force, settings);
+    d = signals::analyseDischarge(lc.force, settings);
   } catch (const InputError& e) {
     InputLocation at = e.location();
     at.file =

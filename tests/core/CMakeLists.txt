@@ -1,3 +1,3 @@
 graintwin_add_test(test_core
-  SOURCES test_config.cpp test_flank_fit.cpp test_atomic_file.cpp
+  SOURCES test_config.cpp test_flank_fit.cpp test_atomic_file.cpp test_discharge.cpp
   LIBS graintwin::core)

@@ -10,8 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "graintwin/core/onset_detection.h"
 #include "graintwin/ingest/load_cell_csv.h"
-#include "graintwin/ingest/onset_detection.h"
 
 namespace graintwin::ingest {
 
@@ -127,7 +127,7 @@ struct EventHints {
 };
 
 struct AnalysisSettings {
-  OnsetSettings onset;         // arrival detection
+  signals::OnsetSettings onset;  // arrival detection
   double flow_fit_low = 0.2;   // -, fraction of the discharged mass where the flow fit starts
   double flow_fit_high = 0.8;  // -, where it ends
   double settle_window = 0;    // s, tail for the final reading; 0 = last 10 % after arrival

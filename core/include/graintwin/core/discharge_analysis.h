@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "graintwin/core/onset_detection.h"
 #include "graintwin/core/time_series.h"
-#include "graintwin/ingest/onset_detection.h"
 
-namespace graintwin::ingest {
+namespace graintwin::signals {
 
 struct DischargeSettings {
   double gravity = 9.80665;              // m/s^2, local gravity: mass = force / gravity
@@ -59,4 +59,4 @@ struct DischargeResult {
 // Throws InputError when the signal is too short to analyse.
 DischargeResult analyseDischarge(const TimeSeries& force, const DischargeSettings& settings);
 
-}  // namespace graintwin::ingest
+}  // namespace graintwin::signals

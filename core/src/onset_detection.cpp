@@ -1,13 +1,13 @@
-#include "graintwin/ingest/onset_detection.h"
+#include "graintwin/core/onset_detection.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "graintwin/core/error.h"
-#include "graintwin/ingest/signal_filters.h"
+#include "graintwin/core/signal_filters.h"
 
-namespace graintwin::ingest {
+namespace graintwin::signals {
 
 namespace {
 
@@ -123,4 +123,4 @@ Onset detectOnset(std::span<const double> values, double t0, double dt, size_t b
   return onset;
 }
 
-}  // namespace graintwin::ingest
+}  // namespace graintwin::signals

@@ -4,12 +4,12 @@
 #include <cmath>
 #include <random>
 
-#include "graintwin/ingest/discharge_analysis.h"
-#include "graintwin/ingest/onset_detection.h"
-#include "graintwin/ingest/signal_filters.h"
+#include "graintwin/core/discharge_analysis.h"
+#include "graintwin/core/onset_detection.h"
+#include "graintwin/core/signal_filters.h"
 
 using namespace graintwin;
-using namespace graintwin::ingest;
+using namespace graintwin::signals;
 
 namespace {
 

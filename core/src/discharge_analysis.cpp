@@ -1,4 +1,4 @@
-#include "graintwin/ingest/discharge_analysis.h"
+#include "graintwin/core/discharge_analysis.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <sstream>
 
 #include "graintwin/core/error.h"
-#include "graintwin/ingest/signal_filters.h"
+#include "graintwin/core/signal_filters.h"
 
-namespace graintwin::ingest {
+namespace graintwin::signals {
 
 namespace {
 
@@ -245,4 +245,4 @@ DischargeResult analyseDischarge(const TimeSeries& force, const DischargeSetting
   return out;
 }
 
-}  // namespace graintwin::ingest
+}  // namespace graintwin::signals

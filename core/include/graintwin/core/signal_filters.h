@@ -8,7 +8,7 @@
 
 #include "graintwin/core/time_series.h"
 
-namespace graintwin::ingest {
+namespace graintwin::signals {
 
 // `series` linearly interpolated onto t0, t0 + dt, ... <= last time (t0 = first time).
 TimeSeries resampleUniform(const TimeSeries& series, double dt);
@@ -36,4 +36,4 @@ struct LineFit {
 // Least-squares line through (x[i], y[i]), i in [first, last). Needs >= 2 points.
 LineFit fitLine(std::span<const double> x, std::span<const double> y, size_t first, size_t last);
 
-}  // namespace graintwin::ingest
+}  // namespace graintwin::signals

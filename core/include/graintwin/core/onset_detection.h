@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace graintwin::ingest {
+namespace graintwin::signals {
 
 struct OnsetSettings {
   int median_window = 5;         // samples, odd: running median that removes spikes
@@ -36,4 +36,4 @@ struct Onset {
 Onset detectOnset(std::span<const double> values, double t0, double dt, size_t baseline_end,
                   size_t search_from, const OnsetSettings& settings = {});
 
-}  // namespace graintwin::ingest
+}  // namespace graintwin::signals

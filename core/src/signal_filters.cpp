@@ -1,11 +1,11 @@
-#include "graintwin/ingest/signal_filters.h"
+#include "graintwin/core/signal_filters.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "graintwin/core/error.h"
 
-namespace graintwin::ingest {
+namespace graintwin::signals {
 
 TimeSeries resampleUniform(const TimeSeries& series, double dt) {
   GT_ASSERT(dt > 0 && !series.empty());
@@ -110,4 +110,4 @@ LineFit fitLine(std::span<const double> x, std::span<const double> y, size_t fir
   return fit;
 }
 
-}  // namespace graintwin::ingest
+}  // namespace graintwin::signals
