@@ -30,6 +30,7 @@ add_library(graintwin_sim
   src/rigs/slump_run.cpp
   src/rigs/rig_file.cpp
   src/rigs/slump_report.cpp
+  src/rigs/rig_setup.cpp
 )
 add_library(graintwin::sim ALIAS graintwin_sim)
 target_include_directories(graintwin_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

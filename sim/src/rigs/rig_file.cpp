@@ -90,22 +90,43 @@ bool isRigFile(const std::string& path) {
   }
 }
 
+std::string rigType(const std::string& path) {
+  const ConfigTable root = ConfigTable::fromFile(path);
+  return root.table("rig").choice("type", rigTypes());
+}
+
+MaterialSet loadRigFiles(const std::string& rig_path, const std::string& material_path,
+                         const std::vector<std::string>& overrides,
+                         const std::function<void(const ConfigTable&)>& read_rig,
+                         RigSources& sources) {
+  sources.rig_path = rig_path;
+  sources.material_path = material_path;
+  sources.rig_text = readText(rig_path);
+  sources.material_text = readText(material_path);
+  const Routed r = route(overrides, rig_path, material_path);
+  for (const auto& o : r.rig) sources.overrides.push_back("rig:" + o);
+  for (const auto& o : r.material) sources.overrides.push_back("material:" + o);
+  const ConfigTable rig = ConfigTable::fromFile(rig_path, r.rig);
+  read_rig(rig);
+  rig.finish();
+  const ConfigTable mat = ConfigTable::fromFile(material_path, r.material);
+  MaterialSet material = readMaterialSet(mat);
+  mat.finish();
+  return material;
+}
+
 SlumpInputs loadSlumpInputs(const std::string& rig_path, const std::string& material_path,
                             const std::vector<std::string>& overrides) {
   SlumpInputs in;
-  in.rig_path = rig_path;
-  in.material_path = material_path;
-  in.rig_text = readText(rig_path);
-  in.material_text = readText(material_path);
-  const Routed r = route(overrides, rig_path, material_path);
-  for (const auto& o : r.rig) in.overrides.push_back("rig:" + o);
-  for (const auto& o : r.material) in.overrides.push_back("material:" + o);
-  const ConfigTable rig = ConfigTable::fromFile(rig_path, r.rig);
-  in.rig = readSlumpRig(rig);
-  rig.finish();
-  const ConfigTable mat = ConfigTable::fromFile(material_path, r.material);
-  in.material = readMaterialSet(mat);
-  mat.finish();
+  RigSources src;
+  in.material = loadRigFiles(
+      rig_path, material_path, overrides, [&](const ConfigTable& t) { in.rig = readSlumpRig(t); },
+      src);
+  in.rig_path = src.rig_path;
+  in.material_path = src.material_path;
+  in.rig_text = std::move(src.rig_text);
+  in.material_text = std::move(src.material_text);
+  in.overrides = std::move(src.overrides);
   return in;
 }
 

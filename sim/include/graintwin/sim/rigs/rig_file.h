@@ -10,6 +10,7 @@
 // fill_height_mm (fill.height_mm), e_pa (material.simulation_youngs_modulus_pa).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,48 @@ namespace graintwin::sim::rigs {
 
 // True when the TOML file at `path` has a [rig] table (a rig description, not a scene).
 bool isRigFile(const std::string& path);
+
+// The rig kinds a description's `[rig] type` may name.
+inline const std::vector<std::string>& rigTypes() {
+  static const std::vector<std::string> t{"slump", "hopper", "drop", "incline", "drum"};
+  return t;
+}
+// `[rig] type` of the rig file at `path` (one of rigTypes(); a located InputError otherwise).
+std::string rigType(const std::string& path);
+
+// What a rig run's outputs record of its inputs.
+struct RigSources {
+  std::string rig_path, material_path;  // as given
+  std::string rig_text, material_text;  // verbatim, before overrides
+  std::vector<std::string> overrides;   // as routed: "rig:key=value" or "material:key=value"
+};
+
+// Reads both files with the overrides routed and applied: `read_rig` reads the rig file's root
+// table, the material set is returned; unknown keys are refused in both. Throws InputError
+// naming file, line and key.
+MaterialSet loadRigFiles(const std::string& rig_path, const std::string& material_path,
+                         const std::vector<std::string>& overrides,
+                         const std::function<void(const ConfigTable&)>& read_rig,
+                         RigSources& sources);
+
+// A rig of any kind with its material: `Def read(const ConfigTable& root)` reads the rig.
+template <class Def>
+struct RigInputs {
+  Def rig;
+  MaterialSet material;
+  RigSources sources;
+};
+
+template <class Def>
+RigInputs<Def> loadRigInputs(const std::string& rig_path, const std::string& material_path,
+                             const std::vector<std::string>& overrides,
+                             Def (*read)(const ConfigTable&)) {
+  RigInputs<Def> in;
+  in.material = loadRigFiles(
+      rig_path, material_path, overrides, [&](const ConfigTable& t) { in.rig = read(t); },
+      in.sources);
+  return in;
+}
 
 struct SlumpInputs {
   SlumpRigDef rig;
