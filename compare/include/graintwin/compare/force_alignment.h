@@ -62,6 +62,7 @@ struct PlatformAnchors {
   double arrival_time = 0;         // s, onset of the force (core detectOnset)
   double arrival_uncertainty = 0;  // s
   double noise_sigma = 0;          // N, robust sigma of the baseline
+  double baseline_level = 0;       // N, the baseline line at the arrival
   double onset_snr = 0;            // -, step height / noise sigma (0 without a step)
   bool steady_found = false;
   double steady_slope = 0;                  // N/s, line fit over the steady window: W g

@@ -20,7 +20,8 @@ PileData pileDataFromJson(const nlohmann::json& j, const std::string& source);
 
 // Hopper keys: force_time {time_s, value_N}, arrival_time_s, discharged_mass_kg,
 // discharge_time_s, mass_flow_rate_kg_s, drained_angle_deg (+ drained_angle_stderr_deg), each
-// with an optional "<key without unit>_uncertainty_<unit>" sibling, and pile_below (pile keys).
+// with an optional "<key without unit>_uncertainty_<unit>" sibling, and pile_below (pile keys);
+// also force_noise_sigma_N and drop_height_mm when present.
 HopperData hopperDataFromJson(const nlohmann::json& j, const std::string& source);
 
 // The hopper observables of core's discharge analysis, with its uncertainties (only the

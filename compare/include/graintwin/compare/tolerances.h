@@ -9,6 +9,8 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "graintwin/core/config.h"
 
@@ -34,6 +36,9 @@ Tolerances readTolerances(const ConfigTable& table);
 
 // A TOML file whose only table is [tolerances]; finish() refuses anything else.
 Tolerances readTolerancesFile(const std::string& path);
+
+// (TOML key, value in the key's unit) for every tolerance, in the order of the docs.
+std::vector<std::pair<std::string, double>> toleranceValues(const Tolerances& tolerances);
 
 // The TOML keys, their units and defaults, one line each (for docs and --help).
 std::string describeTolerances(const Tolerances& tolerances = {});

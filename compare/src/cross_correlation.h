@@ -1,0 +1,17 @@
+// Private: the dF/dt cross-correlation estimate of the force alignment.
+#pragma once
+
+#include "graintwin/compare/force_alignment.h"
+
+namespace graintwin::compare::detail {
+
+// `e`, `s`: the two signals on uniform bases of the same interval `dt`.
+ShiftEstimate crossCorrelationShift(const TimeSeries& e, const TimeSeries& s, double dt,
+                                    const ForceAlignmentSettings& settings);
+
+// Moving average over `window` samples (odd; the ends use the samples available).
+std::vector<double> movingAverage(const std::vector<double>& v, size_t window);
+// Central differences (one-sided at the ends) of samples `dt` apart.
+std::vector<double> derivative(const std::vector<double>& v, double dt);
+
+}  // namespace graintwin::compare::detail

@@ -1,0 +1,34 @@
+#include "force_signal.h"
+
+#include <algorithm>
+
+#include "graintwin/core/error.h"
+#include "graintwin/core/signal_filters.h"
+
+namespace graintwin::compare::detail {
+
+void checkForceSignal(const TimeSeries& f, const std::string& side) {
+  const InputLocation where{"", 0, 0, side + ".force_time"};
+  GT_REQUIRE_INPUT(f.time.size() == f.value.size(), where, "time and value lengths differ");
+  GT_REQUIRE_INPUT(f.size() >= kMinForceSamples, where,
+                   std::to_string(f.size()) + " samples; at least " +
+                       std::to_string(kMinForceSamples) + " are needed to align");
+  for (size_t i = 1; i < f.size(); ++i)
+    GT_REQUIRE_INPUT(f.time[i] > f.time[i - 1], where,
+                     "times not strictly increasing at sample " + std::to_string(i));
+}
+
+TimeSeries uniformForce(const TimeSeries& force, double interval) {
+  return signals::resampleUniform(force, interval);
+}
+
+size_t baselineEnd(const TimeSeries& u) {
+  constexpr size_t kMinBaseline = 16;
+  const size_t before_gate =
+      static_cast<size_t>(std::lower_bound(u.time.begin(), u.time.end(), 0.0) - u.time.begin());
+  if (before_gate >= kMinBaseline) return before_gate;
+  const size_t n = u.size();
+  return std::min(std::max(kMinBaseline, n / 50), n / 4);
+}
+
+}  // namespace graintwin::compare::detail

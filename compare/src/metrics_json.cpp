@@ -1,0 +1,124 @@
+#include "graintwin/compare/metrics_json.h"
+
+#include <cmath>
+
+#include "graintwin/core/atomic_file.h"
+
+namespace graintwin::compare {
+namespace {
+
+using nlohmann::json;
+
+// Non-finite numbers (an infinite SNR of a noise-free signal) as null: JSON has no infinity.
+json finite(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
+
+json optionalScaled(const std::optional<double>& v, double scale) {
+  return v ? finite(*v * scale) : json(nullptr);
+}
+
+json shiftJson(const ShiftEstimate& s) {
+  return {{"method", s.method},
+          {"valid", s.valid},
+          {"shift_s", finite(s.shift)},
+          {"uncertainty_s", finite(s.uncertainty)},
+          {"conditioning", finite(s.conditioning)},
+          {"peak_correlation", finite(s.peak_correlation)},
+          {"note", s.note}};
+}
+
+json anchorsJson(const PlatformAnchors& a) {
+  return {{"arrival_found", a.arrival_found},
+          {"arrival_time_s", finite(a.arrival_time)},
+          {"arrival_uncertainty_s", finite(a.arrival_uncertainty)},
+          {"noise_sigma_N", finite(a.noise_sigma)},
+          {"baseline_level_N", finite(a.baseline_level)},
+          {"onset_snr", finite(a.onset_snr)},
+          {"steady_found", a.steady_found},
+          {"steady_slope_N_s", finite(a.steady_slope)},
+          {"steady_slope_stderr_N_s", finite(a.steady_slope_stderr)},
+          {"steady_window_s", {finite(a.steady_start), finite(a.steady_end)}},
+          {"step_height_N", finite(a.step_height)},
+          {"zero_crossing_time_s", finite(a.zero_crossing_time)},
+          {"implied_fall_time_s", finite(a.implied_fall_time)},
+          {"final_force_N", finite(a.final_force)}};
+}
+
+json provenanceJson(const Observables& o) {
+  json hashes = json::object(), params = json::object();
+  for (const auto& [k, v] : o.provenance.hashes) hashes[k] = v;
+  for (const auto& [k, v] : o.provenance.parameters) params[k] = v;
+  return {{"label", o.label},          {"source", o.provenance.source},
+          {"kind", o.provenance.kind}, {"version", o.provenance.version},
+          {"sha256", hashes},          {"parameters", params}};
+}
+
+json metricsObject(const std::vector<Metric>& metrics) {
+  json j = json::object();
+  for (const Metric& m : metrics) j[m.key] = metricJson(m);
+  return j;
+}
+
+}  // namespace
+
+json metricJson(const Metric& m) {
+  return {{"label", m.label},
+          {"unit", m.unit},
+          {"value", finite(m.value * m.scale)},
+          {"uncertainty", optionalScaled(m.uncertainty, m.scale)},
+          {"experiment", optionalScaled(m.experiment, m.quantity_scale)},
+          {"simulation", optionalScaled(m.simulation, m.quantity_scale)},
+          {"quantity_unit", m.quantity_unit},
+          {"tolerance", optionalScaled(m.tolerance, m.scale)},
+          {"verdict", verdictName(m.verdict)},
+          {"note", m.note}};
+}
+
+json forceAlignmentJson(const ForceAlignment& a) {
+  return {{"chosen", a.chosen},
+          {"shift_s", finite(a.shift)},
+          {"shift_uncertainty_s", finite(a.shift_uncertainty)},
+          {"estimates", {shiftJson(a.onset), shiftJson(a.cross_correlation), shiftJson(a.anchor)}},
+          {"anchors",
+           {{"experiment", anchorsJson(a.experiment)}, {"simulation", anchorsJson(a.simulation)}}},
+          {"window_s", {finite(a.base.start), finite(a.base.end())}},
+          {"sample_interval_s", finite(a.base.interval)},
+          {"samples", a.base.count},
+          {"warnings", a.warnings}};
+}
+
+json metricsJson(const Comparison& c) {
+  json j;
+  j["schema"] = kMetricsSchema;
+  j["schema_version"] = kMetricsSchemaVersion;
+  j["graintwin_version"] = GRAINTWIN_VERSION;
+  j["created_utc"] = c.created_utc;
+  j["title"] = c.title;
+  j["passed"] = c.passed();
+  j["counts"] = {{"pass", c.count(Verdict::pass)},
+                 {"fail", c.count(Verdict::fail)},
+                 {"not_judged", c.count(Verdict::not_judged)}};
+  j["metrics"] = metricsObject(c.metrics);
+  j["vision_method_error"] = metricsObject(c.vision_error);
+  j["alignment"] = json::object();
+  if (c.force) j["alignment"]["force_time"] = forceAlignmentJson(*c.force);
+  for (const auto& [key, p] : {std::pair{"pile", &c.pile}, std::pair{"pile_below", &c.pile_below}})
+    if (*p)
+      j["alignment"][key] = {{"method", "pile axis (silhouette centre of mass)"},
+                             {"experiment_axis_mm", (*p)->experiment_axis * 1e3},
+                             {"simulation_axis_mm", (*p)->simulation_axis * 1e3},
+                             {"common_support_points", (*p)->x.size()}};
+  j["tolerances"] = json::object();
+  for (const auto& [key, value] : toleranceValues(c.tolerances)) j["tolerances"][key] = value;
+  j["experiment"] = provenanceJson(c.experiment);
+  j["simulation"] = provenanceJson(c.simulation);
+  j["warnings"] = c.warnings;
+  return j;
+}
+
+void writeMetricsJson(const Comparison& c, const std::string& path) {
+  writeFileAtomically(path, metricsJson(c).dump(2) + "\n");
+}
+
+}  // namespace graintwin::compare
