@@ -4,6 +4,7 @@ add_library(graintwin_core
   src/atomic_file.cpp
   src/pile_profile.cpp
   src/flank_fit.cpp
+  src/drained_angle.cpp
   src/state_hash.cpp
   src/sha256.cpp
   src/signal_filters.cpp

@@ -7,25 +7,14 @@
 
 #include <opencv2/core.hpp>
 
+#include "graintwin/core/drained_angle.h"
 #include "graintwin/core/pile_profile.h"
 #include "graintwin/vision/camera.h"
 #include "graintwin/vision/pile_image.h"
 
 namespace graintwin::vision {
 
-struct DrainedAngle {
-  double angle = 0;                   // rad, mean of the two flank angles of the crater
-  double angle_stderr = 0;            // rad, combined standard error
-  FlankFit left, right;               // fits on the inverted profile (crater flanks), angles in rad
-  double crater_depth = 0;            // m, highest material minus lowest point of the surface
-  double axis_x = 0;                  // m, crater axis in the profile's frame
-  std::vector<std::string> warnings;  // from the crater fit (core measurePile)
-};
-
-// The material left on the flat base slopes down from the walls to the opening: the profile is
-// turned upside down (h' = h_max - h) and measured with core's measurePile, so the crater's
-// flanks get the same 15-85 % window fit as a pile's.
-DrainedAngle measureDrainedAngle(const PileProfile& surface, const FlankWindow& window = {});
+// DrainedAngle and measureDrainedAngle (the crater fit): core/drained_angle.h.
 
 struct HopperImageResult {
   PileProfile surface;              // m, material height above the base against x (plane frame)
