@@ -31,6 +31,11 @@ add_library(graintwin_sim
   src/rigs/rig_file.cpp
   src/rigs/slump_report.cpp
   src/rigs/rig_setup.cpp
+  src/rigs/single_particle.cpp
+  src/rigs/drop_rig.cpp
+  src/rigs/drop_test.cpp
+  src/rigs/bracket_root.cpp
+  src/rigs/cor_search.cpp
 )
 add_library(graintwin::sim ALIAS graintwin_sim)
 target_include_directories(graintwin_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -61,3 +61,8 @@ if(TARGET graintwin)
 else()
   set_source_files_properties(test_rigs_cli.cpp PROPERTIES HEADER_FILE_ONLY ON)
 endif()
+
+# The drop test and CoR search, the inclined plane and the rotating drum (docs/rigs.md).
+graintwin_add_test(test_sim_rigs_small
+  SOURCES test_rigs_drop.cpp
+  LIBS graintwin::sim)

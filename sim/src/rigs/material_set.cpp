@@ -47,12 +47,11 @@ void readParticles(const ConfigTable& t, MaterialSet& m) {
   m.size_scale = t.number("size_scale", 1.0, Range::positive());
   m.size = scaledSize(readSizeDistribution(t.table("size")), m.size_scale);
   const std::string kind = t.choice("kind", "spheres", {"spheres", "clumps"});
+  m.defined_shapes = readShapes(t);  // unused by filled rigs of spheres
   if (kind == "clumps") {
-    m.shapes = readShapes(t);
+    m.shapes = m.defined_shapes;
     if (m.shapes.empty())
       t.fail("kind", "kind = \"clumps\" needs at least one [[particles.shape]]");
-  } else if (t.contains("shape")) {
-    readShapes(t);  // accepted (so a --set kind=clumps finds them) but unused for spheres
   }
 }
 

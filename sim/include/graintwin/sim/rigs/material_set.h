@@ -41,9 +41,11 @@ struct MaterialSet {
   InteractionDef particle_boundary;     // C_e at reference_youngs_modulus
   RollingModelKind rolling_model = RollingModelKind::edem;
   CohesionModelKind cohesion_model = CohesionModelKind::none;
-  SizeDistributionDef size;        // m, radius (clumps: volume-equivalent) after the scale
-  double size_scale = 1;           // -, factor applied to the measured sizes (seed: 4)
-  std::vector<ShapeShare> shapes;  // empty: spheres
+  SizeDistributionDef size;                // m, radius (clumps: volume-equivalent) after the scale
+  double size_scale = 1;                   // -, factor applied to the measured sizes (seed: 4)
+  std::vector<ShapeShare> shapes;          // empty: spheres
+  std::vector<ShapeShare> defined_shapes;  // every [[particles.shape]], whatever the kind (the
+                                           //   single-particle rigs pick one by name)
 };
 
 // Reads a material file's root table; errors name the file, line and key.
