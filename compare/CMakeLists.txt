@@ -17,6 +17,9 @@ add_library(graintwin_compare
   src/observables_io.cpp
   src/comparison.cpp
   src/metrics_json.cpp
+  src/report_sections.cpp
+  src/report_plots.cpp
+  src/report_html.cpp
 )
 add_library(graintwin::compare ALIAS graintwin_compare)
 target_include_directories(graintwin_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

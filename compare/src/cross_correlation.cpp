@@ -122,7 +122,9 @@ ShiftEstimate crossCorrelationShift(const TimeSeries& e, const TimeSeries& s, do
   est.shift = offset + (static_cast<double>(lag_lo + static_cast<long>(peak)) + frac) * dt;
   est.peak_correlation = c[peak];
   est.conditioning = peakToSidelobe(c, peak);
-  est.uncertainty = shiftUncertainty(e, s, est.shift, dt, smooth);
+  // A sampled step places its event only within a sample on each side (uniform: dt / sqrt(12)
+  // each), whatever the fit's residuals say.
+  est.uncertainty = std::max(shiftUncertainty(e, s, est.shift, dt, smooth), dt / std::sqrt(6.0));
   est.valid = c[peak] > 0 && est.conditioning >= settings.min_peak_to_sidelobe &&
               std::isfinite(est.uncertainty);
   if (peak == 0 || peak + 1 == c.size()) {

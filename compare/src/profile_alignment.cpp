@@ -8,6 +8,8 @@
 namespace graintwin::compare {
 namespace {
 
+constexpr double kNoMaterial = 1e-6;  // m: heights up to 1 um are bare floor (rounding)
+
 void checkProfile(const PileProfile& p, const char* side) {
   const InputLocation where{"", 0, 0, std::string(side) + ".profile"};
   GT_REQUIRE_INPUT(p.x.size() == p.h.size(), where,
@@ -36,9 +38,14 @@ ProfileAlignment alignProfiles(const PileProfile& experiment, const PileProfile&
   a.simulation_centred = centredOnAxis(simulation);
   const TimeSeries sim = asSeries(a.simulation_centred);
   const PileProfile& e = a.experiment_centred;
+  // Grid ends that differ by rounding only (the axes are computed) count as inside.
+  const double eps = 1e-6 * (sim.time.back() - sim.time.front()) / static_cast<double>(sim.size());
   for (size_t i = 0; i < e.size(); ++i) {
-    const auto hs = interpolateAt(sim, e.x[i]);
-    if (!hs || (e.h[i] <= 0 && *hs <= 0)) continue;
+    const double x = e.x[i];
+    const auto hs = interpolateAt(sim, std::abs(x - sim.time.front()) < eps  ? sim.time.front()
+                                       : std::abs(x - sim.time.back()) < eps ? sim.time.back()
+                                                                             : x);
+    if (!hs || (e.h[i] <= kNoMaterial && *hs <= kNoMaterial)) continue;
     a.x.push_back(e.x[i]);
     a.h_experiment.push_back(e.h[i]);
     a.h_simulation.push_back(*hs);

@@ -3,7 +3,7 @@
 //
 // Each profile is centred on its own axis; the simulation's is then linearly interpolated onto
 // the experiment's x grid. The common support is the part of the experiment's grid inside both
-// profiles' x ranges where at least one of the two has material (h > 0): empty floor on both
+// profiles' x ranges where at least one of the two has material (h > 1 um): empty floor on both
 // sides would dilute an RMSE, material on one side only is a real difference.
 #pragma once
 

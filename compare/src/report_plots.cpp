@@ -1,0 +1,91 @@
+// The report's plots: profile overlays and the force-time overlay.
+#include <algorithm>
+
+#include "graintwin/compare/html_text.h"
+#include "graintwin/compare/resample.h"
+#include "graintwin/compare/svg_plot.h"
+#include "report_sections.h"
+
+namespace graintwin::compare::detail {
+namespace {
+
+constexpr const char* kExperimentColour = "#1f77b4";
+constexpr const char* kSimulationColour = "#d62728";
+constexpr size_t kMaxPoints = 4000;  // per series: more adds bytes, not detail, at 640 px
+
+// x, y scaled, every k-th point so that at most kMaxPoints remain (the last one kept).
+SvgSeries series(const std::string& label, const std::vector<double>& x,
+                 const std::vector<double>& y, double sx, double sy, const char* colour,
+                 bool dashed) {
+  SvgSeries s;
+  s.label = label;
+  s.colour = colour;
+  s.dashed = dashed;
+  const size_t n = std::min(x.size(), y.size());
+  const size_t stride = std::max<size_t>(1, (n + kMaxPoints - 1) / kMaxPoints);
+  for (size_t i = 0; i < n; i += stride) {
+    s.x.push_back(x[i] * sx);
+    s.y.push_back(y[i] * sy);
+  }
+  if (n > 0 && (n - 1) % stride != 0) {
+    s.x.push_back(x[n - 1] * sx);
+    s.y.push_back(y[n - 1] * sy);
+  }
+  return s;
+}
+
+std::string profilePlot(const std::string& id, const std::string& what, const ProfileAlignment& a,
+                        const Comparison& c) {
+  SvgPlot p;
+  p.id = id;
+  p.title = what + " profile, both centred on their pile axes";
+  p.x_label = "x from the pile axis (mm)";
+  p.y_label = "height above the base (mm)";
+  p.equal_aspect = true;
+  p.width = 760;
+  p.height = 360;
+  p.series.push_back(series(c.experiment.label, a.experiment_centred.x, a.experiment_centred.h, 1e3,
+                            1e3, kExperimentColour, false));
+  p.series.push_back(series(c.simulation.label, a.simulation_centred.x, a.simulation_centred.h, 1e3,
+                            1e3, kSimulationColour, true));
+  return renderSvg(p);
+}
+
+std::string forcePlot(const Comparison& c) {
+  const ForceAlignment& a = *c.force;
+  const TimeSeries& e = *c.experiment.hopper->force_time;
+  const TimeSeries s = shiftedInTime(*c.simulation.hopper->force_time, a.shift);
+  SvgPlot p;
+  p.id = "plot-force";
+  p.title = "Platform force, simulation shifted by " + number(a.shift) + " s (" +
+            (a.chosen.empty() ? std::string("no shift") : a.chosen) + ")";
+  p.x_label = "time after the experiment's gate opening (s)";
+  p.y_label = "platform force (N)";
+  p.width = 760;
+  p.series.push_back(series(c.experiment.label, e.time, e.value, 1, 1, kExperimentColour, false));
+  p.series.push_back(series(c.simulation.label, s.time, s.value, 1, 1, kSimulationColour, true));
+  return renderSvg(p);
+}
+
+}  // namespace
+
+std::string plotsSection(const Comparison& c) {
+  std::string h = "<h2>Overlays</h2>\n<div id='plots'>\n";
+  bool any = false;
+  if (c.pile && c.pile->valid) {
+    h += profilePlot("plot-profile", "Pile", *c.pile, c);
+    any = true;
+  }
+  if (c.pile_below && c.pile_below->valid) {
+    h += profilePlot("plot-profile-below", "Pile below the hopper", *c.pile_below, c);
+    any = true;
+  }
+  if (c.force) {
+    h += forcePlot(c);
+    any = true;
+  }
+  if (!any) h += "<p>No profile or force signal on both sides.</p>\n";
+  return h + "</div>\n";
+}
+
+}  // namespace graintwin::compare::detail

@@ -1,0 +1,3 @@
+graintwin_add_test(test_compare
+  SOURCES test_force_alignment.cpp test_metrics.cpp test_tolerances.cpp
+  LIBS graintwin::compare)
