@@ -36,6 +36,11 @@ add_library(graintwin_sim
   src/rigs/drop_test.cpp
   src/rigs/bracket_root.cpp
   src/rigs/cor_search.cpp
+  src/rigs/incline_rig.cpp
+  src/rigs/incline_test.cpp
+  src/rigs/drum_rig.cpp
+  src/rigs/drum_surface.cpp
+  src/rigs/drum_run.cpp
 )
 add_library(graintwin::sim ALIAS graintwin_sim)
 target_include_directories(graintwin_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

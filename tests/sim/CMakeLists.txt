@@ -64,5 +64,5 @@ endif()
 
 # The drop test and CoR search, the inclined plane and the rotating drum (docs/rigs.md).
 graintwin_add_test(test_sim_rigs_small
-  SOURCES test_rigs_drop.cpp
+  SOURCES test_rigs_drop.cpp test_rigs_incline.cpp test_rigs_drum.cpp
   LIBS graintwin::sim)

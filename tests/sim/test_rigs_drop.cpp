@@ -9,6 +9,7 @@
 
 #include "graintwin/sim/rigs/cor_search.h"
 #include "graintwin/sim/rigs/rig_file.h"
+#include "sim_test_util.h"
 
 using namespace graintwin;
 using namespace graintwin::sim;
@@ -60,6 +61,9 @@ TEST_CASE("CoR search recovers the input CoR of a sphere within 1 %", "[rigs][dr
   CHECK(a.converged);
   CHECK(a.input_restitution == Approx(0.7).epsilon(0.01));
   const CorSearchResult b = searchInputRestitution(rig, in.material, 0.55);
+  GT_REPORT("drop sphere: target " << measured << " (input 0.7) -> " << a.input_restitution
+                                   << "; target 0.55 -> " << b.input_restitution << " in "
+                                   << b.evaluations.size() << " evaluations");
   CHECK(b.converged);
   CHECK(b.input_restitution == Approx(0.55).epsilon(0.01));
   CHECK(std::abs(b.measured - 0.55) <= rig.search_tolerance);
@@ -81,6 +85,9 @@ TEST_CASE("CoR search: a tilted clump needs an input CoR above the target",
   CHECK(tilted.restitution < 0.5);
   CHECK(tilted.drops[0].rebound_spin > 10);
   const CorSearchResult s = searchInputRestitution(rig, in.material, 0.55);
+  GT_REPORT("drop pair tilted 20/30 deg, vertical measure: measured "
+            << tilted.restitution << " at input 0.55; target 0.55 -> input "
+            << s.input_restitution);
   CHECK(s.converged);
   CHECK(s.input_restitution > 0.6);
   CHECK(std::abs(s.measured - 0.55) <= rig.search_tolerance);
@@ -99,6 +106,9 @@ TEST_CASE("CoR search: the speed measure of a tilted clump, as the engine gives 
   CHECK(upright.restitution > 0.6);
   CHECK(upright.drops[0].rebound_spin < 1e-6);
   const CorSearchResult s = searchInputRestitution(rig, in.material, 0.55);
+  GT_REPORT("drop pair upright, speed measure: measured " << upright.restitution
+                                                          << " at input 0.55; target 0.55 -> input "
+                                                          << s.input_restitution);
   CHECK(s.converged);
   CHECK(s.input_restitution < 0.5);
   CHECK(std::abs(s.measured - 0.55) <= rig.search_tolerance);

@@ -1,0 +1,241 @@
+#include "graintwin/sim/rigs/drum_run.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "graintwin/sim/mesh/stl.h"
+#include "graintwin/sim/simulation.h"
+
+namespace graintwin::sim::rigs {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr std::int64_t kProgressEvery = 500;
+
+void addDrumWalls(DrumScene& scene, const DrumRigDef& rig, const std::string& material) {
+  SimulationDef& def = scene.def;
+  const double r = 0.5 * rig.diameter;
+  if (!rig.mesh_file.empty()) {
+    MeshWallDef mesh;
+    mesh.name = "drum_mesh";
+    mesh.material = material;
+    mesh.mesh = std::make_shared<const TriangleMesh>(readStl(rig.mesh_file, rig.mesh_unit));
+    mesh.source = rig.mesh_file;
+    mesh.orientation = Quaternion::fromAxisAngle({1, 0, 0}, -0.5 * kPi);  // file z -> world y
+    scene.mesh = static_cast<int>(def.meshes.size());
+    def.meshes.push_back(mesh);
+    return;
+  }
+  const size_t first = def.walls.size();
+  WallDef w;  // the mantle, then the end disks at y = 0 and y = depth, all facing the inside
+  w.material = material;
+  w.radius = r;
+  w.name = "drum_wall";
+  w.type = WallType::cylinder;
+  w.normal = {0, 1, 0};
+  w.length = rig.depth;
+  def.walls.push_back(w);
+  w.name = "drum_front";
+  w.type = WallType::disk;
+  w.length = 0;
+  def.walls.push_back(w);
+  w.name = "drum_back";
+  w.point = {0, rig.depth, 0};
+  w.normal = {0, -1, 0};
+  def.walls.push_back(w);
+  for (size_t k = first; k < def.walls.size(); ++k) scene.walls.push_back(k);
+}
+
+// The mesh's radius about and extent along its file's z axis must be the rig's.
+void checkMesh(const DrumScene& scene, const DrumRigDef& rig) {
+  if (scene.mesh < 0) return;
+  double radius = 0, zmin = 1e300, zmax = -1e300;
+  for (const Vec3& v : scene.def.meshes[scene.mesh].mesh->vertices()) {
+    radius = std::max(radius, std::hypot(v.x, v.y));
+    zmin = std::min(zmin, v.z);
+    zmax = std::max(zmax, v.z);
+  }
+  const InputLocation at{rig.source, 0, 0, "drum.mesh_file"};
+  if (std::abs(2 * radius / rig.diameter - 1) > 0.02 ||
+      std::abs(zmax - zmin - rig.depth) > 0.02 * rig.depth || std::abs(zmin) > 0.02 * rig.depth)
+    GT_INPUT_ERROR(at, "the mesh (diameter " + std::to_string(2 * radius * 1e3) + " mm, z " +
+                           std::to_string(zmin * 1e3) + " to " + std::to_string(zmax * 1e3) +
+                           " mm) is not the drum of drum.diameter_mm and drum.depth_mm (axis z "
+                           "from 0 to the depth expected)");
+}
+
+// Pours into a box above the axis, inside the drum, spheres or the material's shapes by their
+// fractions.
+std::vector<PourDef> drumPours(const DrumRigDef& rig, const MaterialSet& m, size_t count) {
+  const double r = 0.5 * rig.diameter;
+  const double reach = maxRadius(m.size) * (m.shapes.empty() ? 1.0 : 2.0);
+  PourDef p;
+  p.material = m.particle.name;
+  p.size = m.size;
+  p.region = PourRegion::box;
+  p.region_min = {-0.45 * r + reach, reach, 0.3 * r + reach};
+  p.region_max = {0.45 * r - reach, rig.depth - reach, 0.75 * r - reach};
+  p.interval = 0.005;
+  if (p.region_min.x >= p.region_max.x || p.region_min.y >= p.region_max.y ||
+      p.region_min.z >= p.region_max.z)
+    GT_INPUT_ERROR((InputLocation{rig.source, 0, 0, "drum.diameter_mm"}),
+                   "the drum is too small for the particles to be poured (their reach " +
+                       std::to_string(reach * 1e3) + " mm)");
+  std::vector<PourDef> out;
+  double total = 0;
+  for (const auto& s : m.shapes) total += s.fraction;
+  if (m.shapes.empty()) out.push_back(p);
+  for (const auto& s : m.shapes) {
+    out.push_back(p);
+    out.back().shape = s.shape.name;
+    out.back().count = static_cast<size_t>(std::llround(count * s.fraction / total));
+  }
+  if (m.shapes.empty()) out.back().count = count;
+  for (PourDef& q : out) q.rate = rig.pour_rate * static_cast<double>(q.count) / count;
+  std::erase_if(out, [](const PourDef& q) { return q.count == 0; });
+  return out;
+}
+
+bool poured(const Simulation& s) {
+  return std::all_of(s.pourStates().begin(), s.pourStates().end(),
+                     [](const PourState& p) { return p.done; });
+}
+
+void runTo(Simulation& s, double until, const std::function<void(const Simulation&)>& progress) {
+  while (s.time() + 0.5 * s.dt() < until) {
+    s.step();
+    if (progress && s.stepCount() % kProgressEvery == 0) progress(s);
+  }
+}
+
+// Time average of the samples' surfaces (cells with material in at least half of them).
+DrumSurface meanSurface(const std::vector<DrumSurface>& samples, const DrumRigDef& rig) {
+  DrumSurface mean = samples.front();
+  for (size_t k = 0; k < mean.x.size(); ++k) {
+    double sum = 0;
+    int n = 0;
+    for (const DrumSurface& s : samples)
+      if (!std::isnan(s.h[k])) {
+        sum += s.h[k];
+        ++n;
+      }
+    mean.h[k] = 2 * n >= static_cast<int>(samples.size()) ? sum / n : std::nan("");
+  }
+  fitDrumSurface(mean, rig.chord_fraction);
+  return mean;
+}
+
+}  // namespace
+
+DrumScene buildDrumScene(const DrumRigDef& rig, const MaterialSet& m) {
+  DrumScene scene;
+  SimulationDef& def = scene.def;
+  def.seed = rig.run.seed;
+  def.threads = rig.run.threads;
+  def.expected_impact_speed = rig.run.expected_impact_speed;
+  def.snapshot_interval = rig.run.snapshot_interval;
+  scene.cohesion_pp = addRigMaterials(def, m);
+  const double r = 0.5 * rig.diameter;
+  const double packing =
+      rig.packing_fraction > 0 ? rig.packing_fraction : m.fill_bulk_density / m.particle.density;
+  const double volume = meanVolume(m.size);
+  scene.fill_count = static_cast<size_t>(
+      std::llround(rig.fill_fraction * packing * kPi * r * r * rig.depth / volume));
+  scene.fill_mass = static_cast<double>(scene.fill_count) * volume * m.particle.density;
+  def.pours = drumPours(rig, m, scene.fill_count);
+  addDrumWalls(scene, rig, rig.wall == SurfaceKind::particle ? m.particle.name : m.boundary.name);
+  checkMesh(scene, rig);
+  const double side = r + 0.02;
+  def.domain_min = {-side, -0.02, -side};
+  def.domain_max = {side, rig.depth + 0.02, side};
+  def.end_time = rig.fill_time_limit + rig.fill_settle_time + rig.rotation_settle_time + rig.window;
+  def.dt = 1e-5;  // placeholder for the advice below
+  const TimeStepAdvice advice = adviseTimeStep(def);
+  def.dt = rig.run.dt > 0 ? rig.run.dt
+                          : std::min(rig.run.rayleigh_fraction * advice.rayleigh_time,
+                                     advice.collision_time / rig.run.collision_steps);
+  return scene;
+}
+
+std::vector<MotionSegmentDef> drumRotation(const DrumRigDef& rig, double start, double end) {
+  MotionSegmentDef seg;
+  seg.start = start;
+  seg.end = end;
+  seg.angular_velocity = {0, rig.rpm * 2 * kPi / 60, 0};
+  return {seg};
+}
+
+SphereSet drumSpheres(const Simulation& sim) {
+  SphereSet s;
+  const ParticleArrays& p = sim.particles();
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (p.inv_mass[i] == 0 && p.body[i] < 0) continue;
+    s.centre.push_back(p.position[i]);
+    s.radius.push_back(p.radius[i]);
+  }
+  return s;
+}
+
+DrumMeasurement runDrum(const DrumScene& scene, const DrumRigDef& rig,
+                        const std::function<void(const Simulation&)>& progress,
+                        std::unique_ptr<Simulation>* final_state) {
+  DrumMeasurement out;
+  auto s = std::make_unique<Simulation>(scene.def);
+  while (!poured(*s) && s->time() < rig.fill_time_limit) runTo(*s, s->time() + 0.01, progress);
+  out.poured = poured(*s);
+  if (!out.poured) out.warnings.push_back("not every particle was placed by fill.time_limit_s");
+  runTo(*s, s->time() + rig.fill_settle_time, progress);
+  out.rotation_start = s->time();
+  const double end = out.rotation_start + rig.rotation_settle_time + rig.window + s->dt();
+  out.definition = scene.def;
+  out.definition.end_time = end;
+  const std::vector<MotionSegmentDef> turn = drumRotation(rig, out.rotation_start, end + 1);
+  for (size_t w : scene.walls) {
+    out.definition.walls[w].motion = turn;
+    s->setWallMotion(w, turn);
+  }
+  if (scene.mesh >= 0) {
+    out.definition.meshes[scene.mesh].motion = turn;
+    s->setMeshMotion(static_cast<size_t>(scene.mesh), turn);
+  }
+  runTo(*s, out.rotation_start + rig.rotation_settle_time, progress);
+  const double r = 0.5 * rig.diameter;
+  std::vector<DrumSurface> samples;
+  int right = 0;
+  const double first = s->time();
+  for (int k = 0; first + k * rig.sample_interval <= first + rig.window + 1e-12; ++k) {
+    runTo(*s, first + k * rig.sample_interval, progress);
+    const SphereSet bed = bedSpheres(drumSpheres(*s), r, 0.1 * maxRadius(scene.def.pours[0].size));
+    DrumSurface d = measureDrumSurface(bed, r, rig.grid, rig.chord_fraction);
+    if (!d.valid) continue;
+    out.angle.push(s->time(), d.angle);
+    right += d.rises_to_right ? 1 : 0;
+    out.fit_stderr += d.angle_stderr;
+    samples.push_back(std::move(d));
+  }
+  out.samples = static_cast<int>(samples.size());
+  if (out.samples == 0) {
+    out.warnings.push_back("no free surface found in the window");
+  } else {
+    double sum = 0, sum2 = 0;
+    for (double a : out.angle.value) {
+      sum += a;
+      sum2 += a * a;
+    }
+    const double n = out.samples;
+    out.dynamic_angle = sum / n;
+    out.dynamic_angle_std = n > 1 ? std::sqrt(std::max(0.0, (sum2 - sum * sum / n) / (n - 1))) : 0;
+    out.fit_stderr /= n;
+    out.rises_to_right = 2 * right > out.samples;
+    out.surface = meanSurface(samples, rig);
+  }
+  out.end_time = s->time();
+  out.steps = s->stepCount();
+  out.particles = s->particles().size();
+  if (final_state) *final_state = std::move(s);
+  return out;
+}
+
+}  // namespace graintwin::sim::rigs
