@@ -68,6 +68,14 @@ double shiftUncertainty(const TimeSeries& e, const TimeSeries& s, double shift, 
   return std::sqrt(rr / static_cast<double>(base.count) / dd);
 }
 
+// max(dF/dt, 0): the arrival is an upward step, the end of the flow (the impact stops) a
+// downward one whose time depends on the mass and the flow rate, which differ between the
+// sides; left in, it makes a second correlation peak competing with the arrival's.
+std::vector<double> risingPart(std::vector<double> d) {
+  for (double& v : d) v = std::max(v, 0.0);
+  return d;
+}
+
 }  // namespace
 
 std::vector<double> movingAverage(const std::vector<double>& v, size_t window) {
@@ -98,8 +106,8 @@ ShiftEstimate crossCorrelationShift(const TimeSeries& e, const TimeSeries& s, do
   est.method = "cross-correlation";
   const size_t smooth =
       settings.smoothing > 0 ? 2 * static_cast<size_t>(settings.smoothing / dt / 2) + 1 : 5;
-  const std::vector<double> a = derivative(movingAverage(e.value, smooth), dt);
-  const std::vector<double> b = derivative(movingAverage(s.value, smooth), dt);
+  const std::vector<double> a = risingPart(derivative(movingAverage(e.value, smooth), dt));
+  const std::vector<double> b = risingPart(derivative(movingAverage(s.value, smooth), dt));
   const double shorter = std::min(e.time.back() - e.time.front(), s.time.back() - s.time.front());
   const double max_shift = settings.max_shift > 0 ? settings.max_shift : shorter / 4;
   // shift = (e0 - s0) + lag dt: experiment sample i pairs with simulation sample i - lag.

@@ -24,6 +24,7 @@ td.num { text-align: right; font-variant-numeric: tabular-nums; }
 .summary { font-size: 1.1em; padding: 0.5em; border: 1px solid #ccc; display: inline-block; }
 .pair { display: inline-block; margin: 0 1em 1em 0; vertical-align: top; }
 .pair img { max-width: 420px; border: 1px solid #999; display: block; }
+tr.chosen { font-weight: bold; }
 .warnings li { color: #8a6d3b; } code { font-size: 0.9em; word-break: break-all; }
 )";
 

@@ -32,7 +32,7 @@ std::string rows(const std::vector<std::pair<std::string, std::string>>& kv) {
 }
 
 std::string shiftRow(const ShiftEstimate& s, const std::string& chosen) {
-  return "<tr" + std::string(s.method == chosen ? " class='pass'" : "") + ">" + cell(s.method) +
+  return "<tr" + std::string(s.method == chosen ? " class='chosen'" : "") + ">" + cell(s.method) +
          cell(s.valid ? "yes" : "no") + cell(number(s.shift), "num") +
          cell(number(s.uncertainty), "num") + cell(number(s.conditioning), "num") + cell(s.note) +
          "</tr>\n";
@@ -73,8 +73,9 @@ std::string metricsSection(const std::string& title, const std::string& id,
          cell(scaled(m.uncertainty, m.scale), "num") +
          cell(m.tolerance ? "\u2264 " + number(*m.tolerance * m.scale) + unit : "-", "num") +
          cell(verdictName(m.verdict)) +
-         cell(scaled(m.experiment, m.quantity_scale) + qunit, "num") +
-         cell(scaled(m.simulation, m.quantity_scale) + qunit, "num") + cell(m.note) + "</tr>\n";
+         cell(m.experiment ? scaled(m.experiment, m.quantity_scale) + qunit : "-", "num") +
+         cell(m.simulation ? scaled(m.simulation, m.quantity_scale) + qunit : "-", "num") +
+         cell(m.note) + "</tr>\n";
   }
   return h + "</table>\n";
 }

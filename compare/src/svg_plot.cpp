@@ -106,10 +106,13 @@ std::string line(const Frame& f, const SvgSeries& s) {
 }
 
 std::string legend(const Frame& f, const std::vector<SvgSeries>& series) {
-  std::string s = "<g class='legend'>";
-  double y = f.top + 14;
+  // Top left, on a white box: the plots here start flat (floor, baseline) on the left.
+  std::string s = "<g class='legend'><rect x='" + num(f.left + 6) + "' y='" + num(f.top + 4) +
+                  "' width='190' height='" + num(16.0 * static_cast<double>(series.size()) + 6) +
+                  "' fill='white' fill-opacity='0.85' stroke='#bbb'/>";
+  double y = f.top + 18;
   for (const SvgSeries& e : series) {
-    const double x = f.left + f.w - 150;
+    const double x = f.left + 12;
     s += "<line x1='" + num(x) + "' y1='" + num(y - 4) + "' x2='" + num(x + 24) + "' y2='" +
          num(y - 4) + "' stroke='" + htmlEscape(e.colour) + "' stroke-width='2'" +
          (e.dashed ? " stroke-dasharray='6 4'" : "") + "/>";

@@ -58,7 +58,7 @@ TEST_CASE("force alignment recovers a known shift within one sample by both meth
   CHECK(std::abs(a.onset.shift - true_shift) < std::max(4 * a.onset.uncertainty, 0.3 * dt));
 }
 
-TEST_CASE("force alignment: positive shift, noise-free simulation", "[compare][alignment]") {
+TEST_CASE("force alignment: positive shift and a noise-free simulation", "[compare][alignment]") {
   const double true_shift = 0.1213;  // the experiment's clock lags the simulation's
   const Pair p = shiftedPair(-true_shift, 0.03, 0.0);
   const ForceAlignment a = alignForceTime(p.experiment, p.simulation);
@@ -94,13 +94,17 @@ TEST_CASE("the anchor shift agrees with the true shift", "[compare][alignment]")
   CHECK(a.warnings.empty());
 }
 
-TEST_CASE("onset is refused when the step is lost in noise; cross-correlation is used",
+TEST_CASE("onset is refused when the step is lost in noise and cross-correlation is used",
           "[compare][alignment]") {
   const double true_shift = 0.02;
   const Pair p = shiftedPair(-true_shift, 0.4, 0.0);  // step ~1 N, noise 0.4 N: SNR ~2.5
-  const ForceAlignment a = alignForceTime(p.experiment, p.simulation);
+  ForceAlignmentSettings settings;
+  settings.smoothing = 0.015;  // s: 15 samples before differentiating such a noisy signal
+  const ForceAlignment a = alignForceTime(p.experiment, p.simulation, settings);
   CHECK_FALSE(a.onset.valid);
   CHECK(a.onset.conditioning < 5);
+  INFO("xcorr " << a.cross_correlation.shift << " psr " << a.cross_correlation.conditioning
+                << " peak " << a.cross_correlation.peak_correlation);
   REQUIRE(a.cross_correlation.valid);
   CHECK(a.chosen == "cross-correlation");
   CHECK(std::abs(a.shift - true_shift) < 5 * dt);

@@ -1,6 +1,7 @@
 // Tolerances from TOML: defaults, values in the keys' units, located errors.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <fstream>
 
 #include "graintwin/compare/tolerances.h"
@@ -12,9 +13,12 @@ using namespace graintwin::compare;
 
 namespace {
 
+// Files in the test's output directory; the errors name them as given.
 std::string writeToml(const std::string& name, const std::string& text) {
-  std::ofstream(name) << text;
-  return name;
+  std::filesystem::create_directories(GRAINTWIN_COMPARE_TEST_DIR);
+  const std::string path = std::string(GRAINTWIN_COMPARE_TEST_DIR) + "/" + name;
+  std::ofstream(path) << text;
+  return path;
 }
 
 InputError errorOf(const std::string& path) {
@@ -59,7 +63,7 @@ arrival_time_s = 0.02
 TEST_CASE("tolerance config errors are located", "[compare][tolerances]") {
   const InputError unknown =
       errorOf(writeToml("tol_unknown.toml", "[tolerances]\nangle_deg = 1\nangel_deg = 2\n"));
-  CHECK(unknown.location().file == "tol_unknown.toml");
+  CHECK(unknown.location().file == std::string(GRAINTWIN_COMPARE_TEST_DIR) + "/tol_unknown.toml");
   CHECK(unknown.location().key == "tolerances.angel_deg");
   CHECK(unknown.location().line == 3);
   CHECK_THAT(unknown.detail(), Catch::Contains("unknown key"));

@@ -6,11 +6,13 @@
 //      side; shift = t_arrival(experiment) - t_arrival(simulation). Uncertainty: the two onset
 //      uncertainties in quadrature.
 //  (b) cross-correlation of dF/dt (central differences of the signals after a moving-average
-//      smoothing, on a common time base): the lag maximising the normalised correlation,
-//      refined to a fraction of a sample by a parabola through the peak and its neighbours.
-//      Uncertainty: Gauss-Newton, sqrt(mean r^2 / sum (dF_sim/dt)^2) with r the force residual
-//      after alignment (model misfit and noise both count),
-//      at least dt / sqrt(6) (a sampled step is placed only within a sample on each side).
+//      smoothing, on a common time base; its rising part max(dF/dt, 0) only, so that the end of
+//      the flow, a downward step whose time depends on the mass and rate that differ between
+//      the sides, does not compete with the arrival): the lag maximising the normalised
+//      correlation, refined to a fraction of a sample by a parabola through the peak and its
+//      neighbours. Uncertainty: Gauss-Newton, sqrt(mean r^2 / sum (dF_sim/dt)^2) with r the force
+//      residual after alignment (model misfit and noise both count), at least dt / sqrt(6) (a
+//      sampled step is placed only within a sample on each side).
 // The better-conditioned estimate is used: the one with the smaller standard uncertainty,
 // among the valid ones; cross-correlation is invalid when its peak is not distinct
 // (peak-to-sidelobe ratio below `min_peak_to_sidelobe`) and onset when either side's onset
