@@ -1,6 +1,8 @@
 #include "force_signal.h"
 
 #include <algorithm>
+#include <cmath>
+#include <span>
 
 #include "graintwin/core/error.h"
 #include "graintwin/core/signal_filters.h"
@@ -28,7 +30,19 @@ size_t baselineEnd(const TimeSeries& u) {
       static_cast<size_t>(std::lower_bound(u.time.begin(), u.time.end(), 0.0) - u.time.begin());
   if (before_gate >= kMinBaseline) return before_gate;
   const size_t n = u.size();
-  return std::min(std::max(kMinBaseline, n / 50), n / 4);
+  const size_t fallback = std::min(std::max(kMinBaseline, n / 50), n / 4);
+  // Never into the rise: stop a guard before the first (median-filtered) sample that leaves
+  // the first samples' level by 5 of their noise sigmas (or 1e-6 of the final rise).
+  const std::vector<double> v = signals::runningMedian(u.value, 5);
+  const double final =
+      signals::median(std::vector<double>(v.end() - static_cast<long>(n / 10 + 1), v.end()));
+  const std::span<const double> first(u.value.data(), kMinBaseline);
+  const double departure =
+      std::max(1e-6 * std::abs(final - v.front()), 5 * signals::robustSigma(first));
+  size_t rise = 0;
+  while (rise < n && std::abs(v[rise] - v.front()) <= departure) ++rise;
+  constexpr size_t kGuard = 10;
+  return rise > kGuard + 3 ? std::min(fallback, rise - kGuard) : std::min<size_t>(fallback, 3);
 }
 
 }  // namespace graintwin::compare::detail

@@ -85,6 +85,17 @@ TEST_CASE("platform anchors follow the physics of rigs.md", "[compare][alignment
   CHECK(a.noise_sigma == Approx(0.01).epsilon(0.25));
 }
 
+TEST_CASE("a short fall on a long signal without samples before the gate", "[compare][alignment]") {
+  Platform rig;
+  rig.drop = 0.01;  // t_f = 45 ms: fewer samples before the arrival than n / 50
+  rig.mass = 4.0;   // 8 s of flow
+  const TimeSeries f = rig.signal(0.0, 10.0, dt, 9);
+  const PlatformAnchors a = measureAnchors(f, {});
+  REQUIRE(a.arrival_found);
+  CHECK(a.arrival_time == Approx(rig.fallTime()).margin(dt));
+  CHECK(a.steady_slope == Approx(rig.flow * test::kG).epsilon(0.01));
+}
+
 TEST_CASE("the anchor shift agrees with the true shift", "[compare][alignment]") {
   const double true_shift = 0.05;
   const Pair p = shiftedPair(-true_shift, 0.02, 0.0);
