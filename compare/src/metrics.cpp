@@ -49,6 +49,19 @@ void add(std::vector<Metric>& out, std::optional<Metric> m, const std::string& p
   out.push_back(std::move(*m));
 }
 
+// 1 when one side's column collapsed and the other's did not, 0 when they agree; must be 0.
+std::optional<Metric> columnFailedMismatch(std::optional<bool> e, std::optional<bool> s) {
+  if (!e || !s) return std::nullopt;
+  Metric m = makeMetric("column_failed_mismatch", "column collapse (1 = the sides disagree)", "-",
+                        1, "-", 1, 0.0);
+  m.value = *e != *s ? 1.0 : 0.0;
+  m.experiment = *e ? 1.0 : 0.0;
+  m.simulation = *s ? 1.0 : 0.0;
+  m.note = "column_failed (pile height < 90 % of the fill height): 1 = failed";
+  judge(m);
+  return m;
+}
+
 void pileMetrics(std::vector<Metric>& out, const PileData& e, const PileData& s,
                  const std::optional<ProfileAlignment>& a, const Tolerances& t,
                  const std::string& prefix) {
@@ -73,6 +86,7 @@ void pileMetrics(std::vector<Metric>& out, const PileData& e, const PileData& s,
       relativeDifference("bulk_density_error_rel", "bulk density relative error", e.bulk_density,
                          s.bulk_density, "kg/m^3", 1, t.bulk_density_rel),
       prefix);
+  add(out, columnFailedMismatch(e.column_failed, s.column_failed), prefix);
 }
 
 void hopperMetrics(std::vector<Metric>& out, const HopperData& e, const HopperData& s,

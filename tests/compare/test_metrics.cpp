@@ -100,6 +100,16 @@ TEST_CASE("cones of known angles: the angle difference per flank", "[compare][me
   CHECK(height->verdict == Verdict::pass);
   CHECK(find(ms, "profile_rmse_mm"));
   CHECK_FALSE(find(ms, "bulk_density_error_rel"));  // not on either side
+  CHECK_FALSE(find(ms, "column_failed_mismatch"));
+  e.pile->column_failed = true;
+  s.pile->column_failed = false;
+  const auto with_collapse = computeMetrics(e, s, pile, std::nullopt, std::nullopt, t);
+  REQUIRE(find(with_collapse, "column_failed_mismatch"));
+  CHECK(find(with_collapse, "column_failed_mismatch")->value == 1);
+  CHECK(find(with_collapse, "column_failed_mismatch")->verdict == Verdict::fail);
+  s.pile->column_failed = true;
+  CHECK(find(computeMetrics(e, s, pile, std::nullopt, std::nullopt, t), "column_failed_mismatch")
+            ->verdict == Verdict::pass);
 }
 
 TEST_CASE("relative and absolute differences with propagated uncertainty", "[compare][metrics]") {
