@@ -10,6 +10,28 @@ namespace graintwin::compare::detail {
 namespace {
 
 constexpr double kMaxPeakToSidelobe = 1000;  // reported when no other local maximum exists
+constexpr long kMaxFullLags = 2000;          // above: a coarse pass first
+
+long floorDiv(long a, long b) {
+  return a >= 0 ? a / b : -((-a + b - 1) / b);
+}
+
+size_t argMax(const std::vector<double>& c) {
+  return static_cast<size_t>(std::max_element(c.begin(), c.end()) - c.begin());
+}
+
+// Means of consecutive blocks of k samples (the last block may be shorter).
+std::vector<double> blockMeans(const std::vector<double>& v, long k) {
+  if (k <= 1) return v;
+  std::vector<double> out;
+  for (size_t i = 0; i < v.size(); i += static_cast<size_t>(k)) {
+    const size_t end = std::min(v.size(), i + static_cast<size_t>(k));
+    double sum = 0;
+    for (size_t j = i; j < end; ++j) sum += v[j];
+    out.push_back(sum / static_cast<double>(end - i));
+  }
+  return out;
+}
 
 // Pearson correlation of a[i] with b[i - lag] over their overlap.
 double correlationAt(const std::vector<double>& a, const std::vector<double>& b, long lag) {
@@ -31,6 +53,15 @@ double correlationAt(const std::vector<double>& a, const std::vector<double>& b,
     bb += db * db;
   }
   return aa > 0 && bb > 0 ? ab / std::sqrt(aa * bb) : 0;
+}
+
+// The correlation at every lag in [lo, hi].
+std::vector<double> correlationCurve(const std::vector<double>& a, const std::vector<double>& b,
+                                     long lo, long hi) {
+  std::vector<double> c;
+  c.reserve(static_cast<size_t>(hi - lo + 1));
+  for (long lag = lo; lag <= hi; ++lag) c.push_back(correlationAt(a, b, lag));
+  return c;
 }
 
 // Peak over the highest other local maximum outside the peak's main lobe (the contiguous lags
@@ -118,24 +149,35 @@ ShiftEstimate crossCorrelationShift(const TimeSeries& e, const TimeSeries& s, do
     est.note = "the search range holds fewer than 3 lags";
     return est;
   }
-  std::vector<double> c;
-  c.reserve(static_cast<size_t>(lag_hi - lag_lo + 1));
-  for (long lag = lag_lo; lag <= lag_hi; ++lag) c.push_back(correlationAt(a, b, lag));
-  const size_t peak = static_cast<size_t>(std::max_element(c.begin(), c.end()) - c.begin());
+  // Coarse pass on block means when the range is long (cost lags x samples), then the full
+  // resolution around the coarse peak; the peak-to-sidelobe ratio is the coarse curve's, which
+  // spans the whole range.
+  const long k =
+      (lag_hi - lag_lo + 1) > kMaxFullLags ? (lag_hi - lag_lo + 1) / (kMaxFullLags / 2) : 1;
+  const long coarse_lo = floorDiv(lag_lo, k), coarse_hi = -floorDiv(-lag_hi, k);
+  const std::vector<double> coarse =
+      correlationCurve(blockMeans(a, k), blockMeans(b, k), coarse_lo, coarse_hi);
+  const size_t coarse_peak = argMax(coarse);
+  est.conditioning = peakToSidelobe(coarse, coarse_peak);
+  const bool at_edge = coarse_peak == 0 || coarse_peak + 1 == coarse.size();
+  const long centre = (coarse_lo + static_cast<long>(coarse_peak)) * k;
+  const long fine_lo = k == 1 ? lag_lo : std::max(lag_lo, centre - 2 * k);
+  const long fine_hi = k == 1 ? lag_hi : std::min(lag_hi, centre + 2 * k);
+  const std::vector<double> c = k == 1 ? coarse : correlationCurve(a, b, fine_lo, fine_hi);
+  const size_t peak = argMax(c);
   double frac = 0;  // parabola through the peak and its neighbours
   if (peak > 0 && peak + 1 < c.size()) {
     const double den = c[peak - 1] - 2 * c[peak] + c[peak + 1];
     if (den < 0) frac = std::clamp(0.5 * (c[peak - 1] - c[peak + 1]) / den, -0.5, 0.5);
   }
-  est.shift = offset + (static_cast<double>(lag_lo + static_cast<long>(peak)) + frac) * dt;
+  est.shift = offset + (static_cast<double>(fine_lo + static_cast<long>(peak)) + frac) * dt;
   est.peak_correlation = c[peak];
-  est.conditioning = peakToSidelobe(c, peak);
   // A sampled step places its event only within a sample on each side (uniform: dt / sqrt(12)
   // each), whatever the fit's residuals say.
   est.uncertainty = std::max(shiftUncertainty(e, s, est.shift, dt, smooth), dt / std::sqrt(6.0));
   est.valid = c[peak] > 0 && est.conditioning >= settings.min_peak_to_sidelobe &&
               std::isfinite(est.uncertainty);
-  if (peak == 0 || peak + 1 == c.size()) {
+  if (at_edge) {
     est.valid = false;
     est.note = "the correlation peaks at the edge of the search range";
   } else if (!est.valid) {

@@ -67,6 +67,21 @@ TEST_CASE("force alignment: positive shift and a noise-free simulation", "[compa
   CHECK(std::abs(a.shift - true_shift) < dt);
 }
 
+TEST_CASE("a long search range (coarse pass first) still recovers the shift within a sample",
+          "[compare][alignment]") {
+  const double fine = 2e-4;  // s: 5 kHz, +-0.75 s = 7500 lags, above the full-resolution limit
+  Platform exp;
+  exp.noise = 0.02;
+  Platform sim = exp;
+  sim.noise = 0;
+  sim.gate = 0.0731;
+  const ForceAlignment a =
+      alignForceTime(exp.signal(-0.5, 3.0, fine, 21), sim.signal(0.0, 3.0, fine, 22));
+  REQUIRE(a.cross_correlation.valid);
+  CHECK(std::abs(a.cross_correlation.shift + 0.0731) < fine);
+  CHECK(std::abs(a.shift + 0.0731) < fine);
+}
+
 TEST_CASE("platform anchors follow the physics of rigs.md", "[compare][alignment]") {
   Platform rig;  // W = 0.5 kg/s, h = 0.2 m
   rig.noise = 0.01;
