@@ -3,6 +3,8 @@
 #include <chrono>
 #include <ctime>
 
+#include "graintwin/core/error.h"
+
 namespace graintwin::compare {
 namespace {
 
@@ -41,9 +43,14 @@ std::optional<ForceAlignment> force(const Observables& e, const Observables& s,
   if (!e.hopper || !s.hopper) return std::nullopt;
   oneSided(e.hopper->force_time, s.hopper->force_time, "force_time", warnings);
   if (!e.hopper->force_time || !s.hopper->force_time) return std::nullopt;
-  ForceAlignment a = alignForceTime(*e.hopper->force_time, *s.hopper->force_time, settings);
-  for (const std::string& w : a.warnings) warnings.push_back("force alignment: " + w);
-  return a;
+  try {
+    ForceAlignment a = alignForceTime(*e.hopper->force_time, *s.hopper->force_time, settings);
+    for (const std::string& w : a.warnings) warnings.push_back("force alignment: " + w);
+    return a;
+  } catch (const InputError& error) {  // a signal too short to align: the rest is still compared
+    warnings.push_back(std::string("force_time not compared: ") + error.what());
+    return std::nullopt;
+  }
 }
 
 // Metrics of one pair of sides (pile and hopper alignments included).

@@ -11,6 +11,7 @@ namespace {
 
 constexpr const char* kExperimentColour = "#1f77b4";
 constexpr const char* kSimulationColour = "#d62728";
+constexpr const char* kRenderedColour = "#2ca02c";
 constexpr size_t kMaxPoints = 4000;  // per series: more adds bytes, not detail, at 640 px
 
 // x, y scaled, every k-th point so that at most kMaxPoints remain (the last one kept).
@@ -34,8 +35,9 @@ SvgSeries series(const std::string& label, const std::vector<double>& x,
   return s;
 }
 
+// `rendered`: the rendered simulation's pile of the same kind, drawn as a third line.
 std::string profilePlot(const std::string& id, const std::string& what, const ProfileAlignment& a,
-                        const Comparison& c) {
+                        const Comparison& c, const PileData* rendered) {
   SvgPlot p;
   p.id = id;
   p.title = what + " profile, both centred on their pile axes";
@@ -48,6 +50,11 @@ std::string profilePlot(const std::string& id, const std::string& what, const Pr
                             1e3, kExperimentColour, false));
   p.series.push_back(series(c.simulation.label, a.simulation_centred.x, a.simulation_centred.h, 1e3,
                             1e3, kSimulationColour, true));
+  if (rendered && rendered->profile) {  // the vision method's view of the same simulation
+    const PileProfile r = centredOnAxis(*rendered->profile);
+    p.series.push_back(
+        series(c.simulation_rendered->label, r.x, r.h, 1e3, 1e3, kRenderedColour, true));
+  }
   return renderSvg(p);
 }
 
@@ -72,12 +79,15 @@ std::string forcePlot(const Comparison& c) {
 std::string plotsSection(const Comparison& c) {
   std::string h = "<h2>Overlays</h2>\n<div id='plots'>\n";
   bool any = false;
+  const Observables* r = c.simulation_rendered ? &*c.simulation_rendered : nullptr;
   if (c.pile && c.pile->valid) {
-    h += profilePlot("plot-profile", "Pile", *c.pile, c);
+    h += profilePlot("plot-profile", "Pile", *c.pile, c, r && r->pile ? &*r->pile : nullptr);
     any = true;
   }
   if (c.pile_below && c.pile_below->valid) {
-    h += profilePlot("plot-profile-below", "Pile below the hopper", *c.pile_below, c);
+    const PileData* below =
+        r && r->hopper && r->hopper->pile_below ? &*r->hopper->pile_below : nullptr;
+    h += profilePlot("plot-profile-below", "Pile below the hopper", *c.pile_below, c, below);
     any = true;
   }
   if (c.force) {

@@ -160,20 +160,24 @@ std::string renderSvg(const SvgPlot& p) {
   f.x1 = std::ceil(ex.hi / xs - 1e-9) * xs;
   f.y0 = std::floor(ey.lo / ys + 1e-9) * ys;
   f.y1 = std::ceil(ey.hi / ys - 1e-9) * ys;
-  if (p.equal_aspect) {  // grow the shorter span so one data unit is as long on both axes
+  SvgPlot sized = p;     // equal aspect may make the plot lower than asked
+  if (p.equal_aspect) {  // one data unit as long on both axes
     const double sx = (f.x1 - f.x0) / f.w, sy = (f.y1 - f.y0) / f.h;
-    if (sx > sy)
+    if (sx > sy) {  // flat data: a lower plot (at least 120 px of plot area), then a taller y span
+      f.h = std::max(120.0, (f.y1 - f.y0) / sx);
+      sized.height = f.h + f.top + f.bottom;
       f.y1 = f.y0 + sx * f.h;
-    else
+    } else {
       f.x1 = f.x0 + sy * f.w;
+    }
   }
   xt = niceTicks(f.x0, f.x1);
   yt = niceTicks(f.y0, f.y1);
   std::string s = "<svg xmlns='http://www.w3.org/2000/svg' class='plot' id='" + htmlEscape(p.id) +
-                  "' width='" + num(p.width) + "' height='" + num(p.height) + "' viewBox='0 0 " +
-                  num(p.width) + " " + num(p.height) +
+                  "' width='" + num(p.width) + "' height='" + num(sized.height) +
+                  "' viewBox='0 0 " + num(p.width) + " " + num(sized.height) +
                   "' font-family='sans-serif' font-size='12'>\n";
-  s += axes(f, xt, yt, p);
+  s += axes(f, xt, yt, sized);
   for (const SvgSeries& e : p.series) s += line(f, e);
   s += legend(f, p.series);
   return s + "</svg>\n";

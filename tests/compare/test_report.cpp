@@ -167,6 +167,20 @@ TEST_CASE("metrics.json and the report are written and the index links them", "[
   CHECK_THAT(index, Catch::Contains("<tr class='fail'>"));
 }
 
+TEST_CASE("a force signal too short to align is a warning and the rest is compared",
+          "[compare][report]") {
+  Comparison c = test::sampleComparison();
+  Observables e = c.experiment;
+  e.hopper->force_time = TimeSeries{"force_time", "N", {0, 1, 2}, {0, 1, 2}};
+  const Comparison d = compareObservables(e, c.simulation);
+  CHECK_FALSE(d.force);
+  bool warned = false;
+  for (const std::string& w : d.warnings) warned |= w.find("force_time not compared") == 0;
+  CHECK(warned);
+  CHECK(d.metrics.size() == c.metrics.size() - 1);  // all but the force NRMSE
+  CHECK_THAT(reportHtml(d), !Catch::Contains("id='plot-force'"));
+}
+
 TEST_CASE("an image that is not a PNG is refused with its file", "[compare][report]") {
   Comparison c = test::sampleComparison();
   c.images[0].simulation.png.clear();

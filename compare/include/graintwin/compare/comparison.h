@@ -52,7 +52,8 @@ struct Comparison {
 };
 
 // Aligns whatever both sides carry, computes the metrics and pairs the images. A quantity on
-// one side only is listed in `warnings`, never an error.
+// one side only, or a force signal too short to align, is listed in `warnings`, never an error;
+// malformed profiles (unequal lengths, x not increasing) are InputErrors.
 Comparison compareObservables(const Observables& experiment, const Observables& simulation,
                               const CompareSettings& settings = {},
                               const std::optional<Observables>& simulation_rendered = {});
