@@ -41,6 +41,8 @@ add_library(graintwin_sim
   src/rigs/drum_rig.cpp
   src/rigs/drum_surface.cpp
   src/rigs/drum_run.cpp
+  src/rigs/rig_observables.cpp
+  src/rigs/small_rig_observables.cpp
 )
 add_library(graintwin::sim ALIAS graintwin_sim)
 target_include_directories(graintwin_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
