@@ -11,6 +11,8 @@
 namespace graintwin::compare::detail {
 namespace {
 
+constexpr double kGravity = 9.80665;  // m/s^2, standard gravity (the alignment's default)
+
 std::string cell(const std::string& text, const char* cls = nullptr) {
   return std::string("<td") + (cls ? std::string(" class='") + cls + "'" : "") + ">" +
          htmlEscape(text) + "</td>";
@@ -46,6 +48,20 @@ std::string anchorRow(const std::string& side, const PlatformAnchors& a) {
          cell(a.steady_found ? number(a.zero_crossing_time) : "-", "num") +
          cell(a.steady_found ? number(a.implied_fall_time) : "-", "num") +
          cell(number(a.final_force), "num") + "</tr>\n";
+}
+
+// The free-fall time sqrt(2 h / g) of each side's drop height, next to the implied ones.
+std::string fallTimeNote(const Comparison& c) {
+  std::string parts;
+  for (const Observables* o : {&c.experiment, &c.simulation}) {
+    if (!o->hopper || !o->hopper->drop_height) continue;
+    const double h = *o->hopper->drop_height;
+    parts += (parts.empty() ? "" : "; ") + o->label + ": h = " + number(h * 1e3) +
+             " mm, t_f = " + number(std::sqrt(2 * h / kGravity)) + " s";
+  }
+  return parts.empty()
+             ? ""
+             : "<p>Free fall from the drop height, sqrt(2 h / g): " + htmlEscape(parts) + ".</p>\n";
 }
 
 }  // namespace
@@ -127,7 +143,7 @@ std::string alignmentSection(const Comparison& c) {
        "<th>steady line at baseline (s)</th><th>implied t_f (s)</th><th>final (N)</th></tr>\n" +
        anchorRow(c.experiment.label, a.experiment) + anchorRow(c.simulation.label, a.simulation) +
        "</table>\n";
-  return h;
+  return h + fallTimeNote(c);
 }
 
 std::string tolerancesSection(const Tolerances& t) {

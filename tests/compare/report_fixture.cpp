@@ -92,6 +92,7 @@ Observables side(const std::string& label, double angle_left, double angle_right
   o.hopper = hopperDataFromDischarge(
       signals::analyseDischarge(rig.signal(gate - 0.5, gate + 3.0, 1e-3, 3), ds));
   o.hopper->drained_angle = Quantity{(angle_left + 6) * units::deg, 0.4 * units::deg};
+  o.hopper->drop_height = rig.drop;
   return o;
 }
 
