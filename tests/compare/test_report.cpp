@@ -99,7 +99,7 @@ TEST_CASE("the report holds every section escaped and self-contained", "[compare
   CHECK_THAT(html, Catch::Contains("id='alignment'"));
   CHECK_THAT(html, Catch::Contains("id='anchors'"));
   CHECK_THAT(html, Catch::Contains("id='tolerances'"));
-  CHECK_THAT(html, Catch::Contains("h = 200 mm, t_f = 0.2019 s"));          // sqrt(2 x 0.2 / g)
+  CHECK_THAT(html, Catch::Contains("h = 200 mm, t_f = 0.202 s"));  // sqrt(2 x 0.2 / g) = 0.20196
   CHECK(occurrences(html, "src='data:image/png;base64,iVBORw0KGgo") == 6);  // 3 pairs x 2
   // No script, no network, the hostile provenance text neutralised.
   CHECK(html.find("<script") == std::string::npos);
