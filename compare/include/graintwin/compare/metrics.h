@@ -54,14 +54,16 @@ std::optional<Metric> relativeDifference(const std::string& key, const std::stri
 
 // Force-time NRMSE over the aligned window: sqrt(mean (F_sim - F_exp)^2) / (max F_exp -
 // min F_exp) on the common base. Uncertainty from the experiment's noise sigma when known:
-// sigma / range / sqrt(2 N) (standard error of an RMS), plus the shift's effect is left out.
+// sigma / range / sqrt(2 N) (standard error of an RMS). The shift's own uncertainty is not
+// propagated (to first order it does not change an RMS at its minimum).
 Metric forceNrmse(const ForceAlignment& alignment, std::optional<double> noise_sigma,
                   double tolerance);
 
 // Every metric both sides allow, in the report's order: pile (profile RMSE, max deviation,
-// angle left/right, pile height, bulk density), hopper (force NRMSE, mass flow rate, discharge
-// time, discharged mass, arrival offset, drained angle), pile below the hopper. Each key is
-// prefixed by its group where two groups share a name ("pile_below." for the hopper's pile).
+// angle left/right, pile height, bulk density, column collapse), hopper (force NRMSE, mass flow
+// rate, discharge time, discharged mass, arrival offset, drained angle), pile below the hopper.
+// Each key is prefixed by its group where two groups share a name ("pile_below." for the
+// hopper's pile).
 std::vector<Metric> computeMetrics(const Observables& experiment, const Observables& simulation,
                                    const std::optional<ProfileAlignment>& pile,
                                    const std::optional<ProfileAlignment>& pile_below,
