@@ -132,7 +132,7 @@ std::vector<double> derivative(const std::vector<double>& v, double dt) {
 }
 
 ShiftEstimate crossCorrelationShift(const TimeSeries& e, const TimeSeries& s, double dt,
-                                    const ForceAlignmentSettings& settings) {
+                                    const ForceAlignmentSettings& settings, double centre) {
   ShiftEstimate est;
   est.method = "cross-correlation";
   const size_t smooth =
@@ -143,8 +143,8 @@ ShiftEstimate crossCorrelationShift(const TimeSeries& e, const TimeSeries& s, do
   const double max_shift = settings.max_shift > 0 ? settings.max_shift : shorter / 4;
   // shift = (e0 - s0) + lag dt: experiment sample i pairs with simulation sample i - lag.
   const double offset = e.time.front() - s.time.front();
-  const long lag_lo = static_cast<long>(std::ceil((-max_shift - offset) / dt));
-  const long lag_hi = static_cast<long>(std::floor((max_shift - offset) / dt));
+  const long lag_lo = static_cast<long>(std::ceil((centre - max_shift - offset) / dt));
+  const long lag_hi = static_cast<long>(std::floor((centre + max_shift - offset) / dt));
   if (lag_hi - lag_lo < 2) {
     est.note = "the search range holds fewer than 3 lags";
     return est;
@@ -160,9 +160,9 @@ ShiftEstimate crossCorrelationShift(const TimeSeries& e, const TimeSeries& s, do
   const size_t coarse_peak = argMax(coarse);
   est.conditioning = peakToSidelobe(coarse, coarse_peak);
   const bool at_edge = coarse_peak == 0 || coarse_peak + 1 == coarse.size();
-  const long centre = (coarse_lo + static_cast<long>(coarse_peak)) * k;
-  const long fine_lo = k == 1 ? lag_lo : std::max(lag_lo, centre - 2 * k);
-  const long fine_hi = k == 1 ? lag_hi : std::min(lag_hi, centre + 2 * k);
+  const long coarse_lag = (coarse_lo + static_cast<long>(coarse_peak)) * k;
+  const long fine_lo = k == 1 ? lag_lo : std::max(lag_lo, coarse_lag - 2 * k);
+  const long fine_hi = k == 1 ? lag_hi : std::min(lag_hi, coarse_lag + 2 * k);
   const std::vector<double> c = k == 1 ? coarse : correlationCurve(a, b, fine_lo, fine_hi);
   const size_t peak = argMax(c);
   double frac = 0;  // parabola through the peak and its neighbours

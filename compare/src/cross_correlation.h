@@ -5,9 +5,10 @@
 
 namespace graintwin::compare::detail {
 
-// `e`, `s`: the two signals on uniform bases of the same interval `dt`.
+// `e`, `s`: the two signals on uniform bases of the same interval `dt`; shifts searched within
+// `centre` (s) +- the settings' range.
 ShiftEstimate crossCorrelationShift(const TimeSeries& e, const TimeSeries& s, double dt,
-                                    const ForceAlignmentSettings& settings);
+                                    const ForceAlignmentSettings& settings, double centre);
 
 // Moving average over `window` samples (odd; the ends use the samples available).
 std::vector<double> movingAverage(const std::vector<double>& v, size_t window);

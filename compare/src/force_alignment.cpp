@@ -103,7 +103,10 @@ ForceAlignment alignForceTime(const TimeSeries& experiment, const TimeSeries& si
   out.onset = onsetShift(out.experiment, out.simulation, settings);
   const TimeSeries e = detail::uniformForce(experiment, dt);
   const TimeSeries s = detail::uniformForce(simulation, dt);
-  out.cross_correlation = detail::crossCorrelationShift(e, s, dt, settings);
+  // The search range is centred on a valid onset shift: a lab clock whose zero is only the
+  // first sample can be seconds off, more than the range.
+  out.cross_correlation =
+      detail::crossCorrelationShift(e, s, dt, settings, out.onset.valid ? out.onset.shift : 0.0);
   out.anchor = anchorShift(out.experiment, out.simulation);
   if (const ShiftEstimate* best = choose(out.onset, out.cross_correlation)) {
     out.chosen = best->method;

@@ -30,7 +30,6 @@ size_t baselineEnd(const TimeSeries& u) {
       static_cast<size_t>(std::lower_bound(u.time.begin(), u.time.end(), 0.0) - u.time.begin());
   if (before_gate >= kMinBaseline) return before_gate;
   const size_t n = u.size();
-  const size_t fallback = std::min(std::max(kMinBaseline, n / 50), n / 4);
   // Never into the rise: stop a guard before the first (median-filtered) sample that leaves
   // the first samples' level by 5 of their noise sigmas (or 1e-6 of the final rise).
   const std::vector<double> v = signals::runningMedian(u.value, 5);
@@ -42,7 +41,9 @@ size_t baselineEnd(const TimeSeries& u) {
   size_t rise = 0;
   while (rise < n && std::abs(v[rise] - v.front()) <= departure) ++rise;
   constexpr size_t kGuard = 10;
-  return rise > kGuard + 3 ? std::min(fallback, rise - kGuard) : std::min<size_t>(fallback, 3);
+  // All of the flat start (a long baseline pins its drift line; a short one extrapolated over
+  // seconds can cross the threshold by itself), at most half the signal.
+  return rise > kGuard + 3 ? std::min(n / 2, rise - kGuard) : 3;
 }
 
 }  // namespace graintwin::compare::detail

@@ -16,9 +16,8 @@ void checkForceSignal(const TimeSeries& force, const std::string& side);
 TimeSeries uniformForce(const TimeSeries& force, double interval);
 
 // Samples of the baseline on a uniform signal with t = 0 at the gate: those before t = 0 when
-// there are >= 16 of them, else min(max(16, n / 50), n / 4) but ending 10 samples before the
-// signal first leaves its start by 5 noise sigmas of its first 16 samples (a short fall
-// time leaves a short baseline).
+// there are >= 16 of them, else the flat start: up to 10 samples before the signal first
+// leaves its start by 5 noise sigmas of its first 16 samples, at most half the signal.
 size_t baselineEnd(const TimeSeries& uniform);
 
 }  // namespace graintwin::compare::detail

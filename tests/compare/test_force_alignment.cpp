@@ -82,6 +82,23 @@ TEST_CASE("a long search range (coarse pass first) still recovers the shift with
   CHECK(std::abs(a.shift + 0.0731) < fine);
 }
 
+TEST_CASE("a clock offset beyond the search range is found about the onset shift",
+          "[compare][alignment]") {
+  // The lab clock starts 1.6 s before the gate; the simulation's range is +-0.75 s.
+  Platform exp;
+  exp.noise = 0.02;
+  exp.gate = 1.6;
+  Platform sim = exp;
+  sim.noise = 0;
+  sim.gate = 0;
+  const ForceAlignment a =
+      alignForceTime(exp.signal(0.0, 4.5, dt, 31), sim.signal(0.0, 3.0, dt, 32));
+  REQUIRE(a.onset.valid);
+  REQUIRE(a.cross_correlation.valid);
+  CHECK(std::abs(a.cross_correlation.shift - 1.6) < dt);
+  CHECK(std::abs(a.shift - 1.6) < dt);
+}
+
 TEST_CASE("platform anchors follow the physics of rigs.md", "[compare][alignment]") {
   Platform rig;  // W = 0.5 kg/s, h = 0.2 m
   rig.noise = 0.01;

@@ -36,8 +36,9 @@ namespace graintwin::compare {
 struct ForceAlignmentSettings {
   double gravity = 9.80665;           // m/s^2
   double sample_interval = 0;         // s, common time base; 0 = the coarser median interval
-  double max_shift = 0;               // s, cross-correlation search range +-; 0 = a quarter of
-                                      // the shorter signal's duration
+  double max_shift = 0;               // s, cross-correlation search range +- about the valid
+                                      // onset shift (else 0); 0 = a quarter of the shorter
+                                      // signal's duration
   double smoothing = 0;               // s, moving-average width before differentiating;
                                       // 0 = 5 samples of the common base
   double min_peak_to_sidelobe = 1.5;  // -, below it the correlation peak is ambiguous
