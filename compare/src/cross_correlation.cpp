@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "graintwin/compare/resample.h"
+#include "graintwin/core/signal_filters.h"
 
 namespace graintwin::compare::detail {
 namespace {
@@ -137,8 +138,13 @@ ShiftEstimate crossCorrelationShift(const TimeSeries& e, const TimeSeries& s, do
   est.method = "cross-correlation";
   const size_t smooth =
       settings.smoothing > 0 ? 2 * static_cast<size_t>(settings.smoothing / dt / 2) + 1 : 5;
-  const std::vector<double> a = risingPart(derivative(movingAverage(e.value, smooth), dt));
-  const std::vector<double> b = risingPart(derivative(movingAverage(s.value, smooth), dt));
+  // Running median first (impact spikes out, steps kept in place), then the moving average.
+  const int median = settings.onset.median_window;
+  auto prepared = [&](const TimeSeries& f) {
+    return risingPart(
+        derivative(movingAverage(signals::runningMedian(f.value, median), smooth), dt));
+  };
+  const std::vector<double> a = prepared(e), b = prepared(s);
   const double shorter = std::min(e.time.back() - e.time.front(), s.time.back() - s.time.front());
   const double max_shift = settings.max_shift > 0 ? settings.max_shift : shorter / 4;
   // shift = (e0 - s0) + lag dt: experiment sample i pairs with simulation sample i - lag.

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <random>
 
 #include "graintwin/compare/force_alignment.h"
 #include "graintwin/compare/resample.h"
@@ -97,6 +98,26 @@ TEST_CASE("a clock offset beyond the search range is found about the onset shift
   REQUIRE(a.cross_correlation.valid);
   CHECK(std::abs(a.cross_correlation.shift - 1.6) < dt);
   CHECK(std::abs(a.shift - 1.6) < dt);
+}
+
+TEST_CASE("impact spikes on the simulated signal leave both estimates usable",
+          "[compare][alignment]") {
+  Pair p = shiftedPair(0.0437, 0.02, 0.05);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  size_t spikes = 0;
+  for (size_t i = 0; i < p.simulation.size(); ++i)
+    if (p.simulation.time[i] > 0.25 && u(rng) < 0.01) {  // 1 % of the samples, +2 to +4 N
+      p.simulation.value[i] += 2 + 2 * u(rng);
+      ++spikes;
+    }
+  REQUIRE(spikes > 20);
+  const ForceAlignment a = alignForceTime(p.experiment, p.simulation);
+  REQUIRE(a.onset.valid);
+  REQUIRE(a.cross_correlation.valid);  // the running median takes the spikes out
+  CHECK(a.cross_correlation.conditioning > 3);
+  CHECK(std::abs(a.onset.shift + 0.0437) < dt);
+  CHECK(std::abs(a.cross_correlation.shift + 0.0437) < dt);
 }
 
 TEST_CASE("platform anchors follow the physics of rigs.md", "[compare][alignment]") {

@@ -5,8 +5,9 @@
 //  (a) onset: the arrival (first departure from the noise band, core's detectOnset) on each
 //      side; shift = t_arrival(experiment) - t_arrival(simulation). Uncertainty: the two onset
 //      uncertainties in quadrature.
-//  (b) cross-correlation of dF/dt (central differences of the signals after a moving-average
-//      smoothing, on a common time base; its rising part max(dF/dt, 0) only, so that the end of
+//  (b) cross-correlation of dF/dt (central differences of the signals after a running median,
+//      which takes impact spikes out and keeps steps, and a moving-average smoothing, on a
+//      common time base; its rising part max(dF/dt, 0) only, so that the end of
 //      the flow, a downward step whose time depends on the mass and rate that differ between
 //      the sides, does not compete with the arrival): the lag maximising the normalised
 //      correlation, refined to a fraction of a sample by a parabola through the peak and its
