@@ -30,8 +30,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_compile_definitions(GRAINTWIN_VERSION="${PROJECT_VERSION}")
 
 add_subdirectory(core)
-# Modules in dependency order: core <- sim, vision, ingest <- compare <- calibrate <- app.
-foreach(module sim vision ingest compare calibrate)
+# Modules in dependency order: core <- sim, vision, ingest <- compare <- twin <- calibrate <- app.
+foreach(module sim vision ingest compare twin calibrate)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

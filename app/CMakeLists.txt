@@ -8,5 +8,6 @@ add_executable(graintwin
   cmd_cohesion.cpp
   cmd_ingest.cpp
   cmd_vision.cpp
+  cmd_twin.cpp
 )
-target_link_libraries(graintwin PRIVATE graintwin::core graintwin::sim graintwin::bench graintwin::ingest graintwin::vision CLI11::CLI11)
+target_link_libraries(graintwin PRIVATE graintwin::core graintwin::sim graintwin::bench graintwin::ingest graintwin::vision graintwin::twin CLI11::CLI11)

@@ -13,5 +13,7 @@ void addCohesionCommand(CLI::App& app);
 void addIngestCommands(CLI::App& app);
 // graintwin vision profile|video|drum|hopper (docs/vision.md)
 void addVisionCommands(CLI::App& app);
+// graintwin twin RECORDING -o REPORT_DIR, graintwin make-synthetic (docs/twin.md)
+void addTwinCommands(CLI::App& app);
 
 }  // namespace graintwin::app

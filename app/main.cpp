@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   graintwin::app::addCohesionCommand(app);
   graintwin::app::addIngestCommands(app);
   graintwin::app::addVisionCommands(app);
+  graintwin::app::addTwinCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

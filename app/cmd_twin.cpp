@@ -1,0 +1,193 @@
+// `graintwin twin EXPERIMENT_DIR_OR_RECORD [--material M] -o REPORT_DIR` (docs/twin.md): the
+// recording measured by vision, the same rig simulated, both compared; a folder of recordings
+// gives one report per recording and REPORT_DIR/index.html. `graintwin make-synthetic`: a
+// synthetic slump recording made by the simulator and the renderer.
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "graintwin/compare/report_html.h"
+#include "graintwin/core/error.h"
+#include "graintwin/twin/experiment_source.h"
+#include "graintwin/twin/rig_selection.h"
+#include "graintwin/twin/synthetic.h"
+#include "graintwin/twin/twin_run.h"
+#include "progress_line.h"
+
+namespace graintwin::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Progress of the rig run on stderr: one ProgressLine per phase.
+twin::RunProgress progressPrinter() {
+  struct State {
+    std::string phase;
+    std::unique_ptr<ProgressLine> line;
+    long long first_step = 0;
+  };
+  auto st = std::make_shared<State>();
+  const bool terminal = ::isatty(STDERR_FILENO) == 1;
+  return [st, terminal](const std::string& phase, double t, long long steps, double aim) {
+    if (phase != st->phase) {
+      if (st->line) st->line->finish(t, steps - st->first_step);
+      std::cerr << "twin: " << phase << " phase\n";
+      st->line = std::make_unique<ProgressLine>(std::cerr, terminal, aim);
+      st->phase = phase;
+      st->first_step = steps;
+    }
+    st->line->update(t, steps - st->first_step);
+  };
+}
+
+// The recordings of a folder that is not itself a recording: sub-folders with manifest.toml
+// and .h5 records, in name order.
+std::vector<std::string> recordingsIn(const std::string& folder) {
+  std::vector<std::string> out;
+  for (const auto& entry : fs::directory_iterator(folder))
+    if (twin::isExperiment(entry.path().string())) out.push_back(entry.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void printResult(const twin::TwinResult& r) {
+  const auto& c = r.comparison;
+  std::cout << c.title << "\n";
+  for (const auto& m : c.metrics)
+    std::cout << "  " << m.key << " = " << m.value * m.scale << " " << m.unit << "  ["
+              << compare::verdictName(m.verdict) << "]\n";
+  for (const auto& m : c.vision_error)
+    std::cout << "  vision error " << m.key << " = " << m.value * m.scale << " " << m.unit << "\n";
+  for (const auto& w : c.warnings) std::cout << "  warning: " << w << "\n";
+  std::cout << "report: " << r.report_html << "\nmetrics: " << r.metrics_json
+            << "\nwall time: " << r.wall_time << " s (simulation " << r.simulation_wall_time
+            << " s)\n";
+}
+
+void runFolder(const twin::TwinOptions& base, const std::vector<std::string>& recordings) {
+  std::vector<compare::ReportEntry> entries;
+  int failed = 0;
+  for (const auto& rec : recordings) {
+    twin::TwinOptions o = base;
+    o.experiment = rec;
+    const std::string name = fs::path(rec).stem().string();
+    o.output = (fs::path(base.output) / name).string();
+    std::cerr << "twin: " << rec << " -> " << o.output << "\n";
+    try {
+      const twin::TwinResult r = twin::runTwin(o);
+      printResult(r);
+      entries.push_back(compare::reportEntry(r.comparison, name + "/report.html"));
+    } catch (const InputError& e) {
+      ++failed;
+      std::cerr << "error: " << rec << ": " << e.what() << "\n";
+    }
+  }
+  fs::create_directories(base.output);
+  const std::string index = (fs::path(base.output) / "index.html").string();
+  compare::writeIndex(entries, "graintwin twin: " + base.experiment, index);
+  std::cout << "index: " << index << " (" << entries.size() << " reports, " << failed
+            << " recordings refused)\n";
+  if (failed)
+    GT_INPUT_ERROR((InputLocation{base.experiment, 0, 0, ""}),
+                   std::to_string(failed) + " of " + std::to_string(recordings.size()) +
+                       " recordings could not be twinned (see above)");
+}
+
+void runTwinCommand(twin::TwinOptions o) {
+  o.progress = progressPrinter();
+  if (fs::is_directory(o.experiment) && !twin::isExperiment(o.experiment)) {
+    const auto recordings = recordingsIn(o.experiment);
+    if (recordings.empty())
+      GT_INPUT_ERROR((InputLocation{o.experiment, 0, 0, ""}),
+                     "neither a recording (no manifest.toml) nor a folder of recordings");
+    return runFolder(o, recordings);
+  }
+  printResult(twin::runTwin(o));
+}
+
+}  // namespace
+
+void addTwinCommands(CLI::App& app) {
+  auto o = std::make_shared<twin::TwinOptions>();
+  auto* t = app.add_subcommand(
+      "twin",
+      "Recording in, report out: vision on the frames, the same rig simulated, compared "
+      "(REPORT_DIR/report.html, metrics.json, figures/)");
+  t->add_option("EXPERIMENT_DIR_OR_RECORD", o->experiment,
+                "experiment folder (manifest.toml), .h5 record, or a folder of recordings")
+      ->required();
+  t->add_option("--material", o->material,
+                "material description (default: the manifest's material.material_file)")
+      ->check(CLI::ExistingFile);
+  t->add_option("--set", o->overrides, "override a rig or material key (key=value, repeatable)");
+  t->add_option("--tolerances", o->tolerances, "TOML file with a [tolerances] table")
+      ->check(CLI::ExistingFile);
+  t->add_option("--rig", o->rig, "rig description (default: chosen for the manifest)")
+      ->check(CLI::ExistingFile);
+  o->rigs_dir = twin::bundledRigsDir();
+  t->add_option("--rigs-dir", o->rigs_dir, "where rig descriptions are looked up")
+      ->capture_default_str();
+  t->add_option("--threads", o->threads, "OpenMP threads (default: the rig's)");
+  t->add_option("--figures", o->figure_frames, "photo / rendering pairs in the report")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  t->add_option("-o,--output", o->output, "REPORT_DIR")->required();
+  t->callback([o] { runTwinCommand(*o); });
+
+  auto s = std::make_shared<twin::SyntheticOptions>();
+  auto* m = app.add_subcommand(
+      "make-synthetic",
+      "A synthetic slump recording: run a rig, render its frames through a side camera, write an "
+      "experiment folder (manifest, frames, rig and material as run, truth.json, README)");
+  m->add_option("RIG", s->rig, "rig description (datasets/rigs/*.toml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  m->add_option("--material", s->material, "material description")
+      ->required()
+      ->check(CLI::ExistingFile);
+  m->add_option("--set", s->overrides, "override a rig or material key (key=value)");
+  m->add_option("--seed", s->seed, "run.seed of the rig")->capture_default_str();
+  m->add_option("--threads", s->threads, "OpenMP threads (default: the rig's)");
+  m->add_option("--id", s->id, "experiment id (default: <rig>-synthetic-<seed>)");
+  m->add_option("--fps", s->camera.fps, "frame rate")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  m->add_option("--mm-per-px", s->camera.mm_per_px, "scale at the pile axis")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  m->add_option("--width", s->camera.width, "frame width in px")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  m->add_option("--height", s->camera.height, "frame height in px")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  m->add_option("--focal-px", s->camera.focal_px, "pinhole focal length (distance = focal x scale)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  m->add_option("--noise", s->camera.noise_sigma, "sensor noise sigma (fraction of full scale)")
+      ->capture_default_str();
+  m->add_option("-o,--output", s->output, "experiment folder to write")->required();
+  m->callback([s] {
+    twin::SyntheticOptions opts = *s;
+    opts.progress = progressPrinter();
+    opts.command_line = "graintwin make-synthetic " + opts.rig + " --material " + opts.material;
+    for (const auto& ov : opts.overrides) opts.command_line += " --set " + ov;
+    const auto& c = opts.camera;
+    opts.command_line += " --seed " + std::to_string(opts.seed) + " --fps " +
+                         std::to_string(c.fps) + " --mm-per-px " + std::to_string(c.mm_per_px) +
+                         " --width " + std::to_string(c.width) + " --height " +
+                         std::to_string(c.height) + " --noise " + std::to_string(c.noise_sigma) +
+                         " -o " + opts.output;
+    const twin::SyntheticResult r = twin::makeSyntheticSlump(opts);
+    std::cout << "wrote " << opts.output << ": " << r.frames << " frames (release frame "
+              << r.release_frame << "), " << r.png_bytes / 1024 << " KiB of PNG, simulated "
+              << r.simulated_time << " s in " << r.wall_time << " s\n";
+  });
+}
+
+}  // namespace graintwin::app

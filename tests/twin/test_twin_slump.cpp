@@ -1,0 +1,150 @@
+// graintwin twin end to end on a small synthetic slump recording (made here by
+// makeSyntheticSlump with the simulator and the renderer): with the parameters that made it the
+// metrics show agreement to within the vision method's error; with a wrong mu_r they show the
+// pile flatter and lower by about what the particles say (truth.json of the recording).
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "graintwin/core/error.h"
+#include "graintwin/core/units.h"
+#include "graintwin/twin/synthetic.h"
+#include "graintwin/twin/twin_run.h"
+
+using namespace graintwin;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kSource = GRAINTWIN_SOURCE_DIR;
+
+fs::path scratch() {
+  static const fs::path dir =
+      fs::temp_directory_path() / ("graintwin-test-twin-" + std::to_string(::getpid()));
+  return dir;
+}
+
+// The recording every case of this file uses: the small rig as bundled (40 mm tube filled to
+// 80 mm, about 730 spheres), seed 7, made once.
+const fs::path& recording() {
+  static const fs::path dir = [] {
+    const fs::path d = scratch() / "slump-recording";
+    fs::remove_all(d);
+    twin::SyntheticOptions o;
+    o.rig = kSource + "/datasets/rigs/slump-small.toml";
+    o.material = kSource + "/datasets/materials/washed-coal-dry.toml";
+    o.seed = 7;
+    o.threads = 1;
+    o.output = d.string();
+    o.command_line = "test_twin";
+    const auto r = twin::makeSyntheticSlump(o);
+    std::printf("synthetic recording: %d frames, release frame %d, %ju KiB, %.1f s wall\n",
+                r.frames, r.release_frame, r.png_bytes / 1024, r.wall_time);
+    return d;
+  }();
+  return dir;
+}
+
+nlohmann::json readJson(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+const compare::Metric& metric(const std::vector<compare::Metric>& ms, const std::string& key) {
+  for (const auto& m : ms)
+    if (m.key == key) return m;
+  FAIL("no metric " << key);
+  throw;
+}
+
+twin::TwinResult twinOf(const std::string& out, const std::vector<std::string>& overrides) {
+  twin::TwinOptions t;
+  t.experiment = recording().string();
+  t.output = (scratch() / out).string();
+  t.overrides = overrides;
+  t.threads = 1;
+  t.rigs_dir = kSource + "/datasets/rigs";
+  const auto r = twin::runTwin(t);
+  for (const auto& m : r.comparison.metrics)
+    std::printf("  %s %-32s %9.3f %s\n", out.c_str(), m.key.c_str(), m.value * m.scale,
+                m.unit.c_str());
+  for (const auto& m : r.comparison.vision_error)
+    std::printf("  %s vision error %-19s %9.3f %s\n", out.c_str(), m.key.c_str(), m.value * m.scale,
+                m.unit.c_str());
+  std::printf("  %s wall %.1f s (simulation %.1f s)\n", out.c_str(), r.wall_time,
+              r.simulation_wall_time);
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("twin of a synthetic recording with the parameters that made it agrees", "[twin][slow]") {
+  const auto r = twinOf("same", {});
+  const auto& ms = r.comparison.metrics;
+  CHECK(metric(ms, "profile_rmse_mm").value < 2e-3);
+  CHECK(std::abs(metric(ms, "angle_left_difference_deg").value) < 1 * units::deg);
+  CHECK(std::abs(metric(ms, "angle_right_difference_deg").value) < 1 * units::deg);
+  // The vision method's own error (rendered + vision against the particles) is reported.
+  CHECK(metric(r.comparison.vision_error, "profile_rmse_mm").value < 2e-3);
+  REQUIRE(r.comparison.simulation_rendered);
+  CHECK(r.comparison.simulation_rendered->label == "simulation (particles)");
+  // The outputs exist and metrics.json holds what the comparison holds.
+  CHECK(fs::is_regular_file(r.report_html));
+  REQUIRE(fs::is_regular_file(r.metrics_json));
+  REQUIRE_FALSE(r.figures.empty());
+  for (const auto& f : r.figures) CHECK(fs::file_size(f) > 1000);
+  const auto j = readJson(r.metrics_json);
+  CHECK(j.dump().find("profile_rmse_mm") != std::string::npos);
+  // The experiment's angle read by vision matches the particles of the run that made it within
+  // the vision method's error on a pile of ~5 mm grains (fit standard error ~1 deg).
+  const auto truth = readJson(recording() / "truth.json");
+  const auto& left = metric(ms, "angle_left_difference_deg");
+  REQUIRE(left.experiment);
+  CHECK(*left.experiment / units::deg == Approx(truth["angle_left_deg"].get<double>()).margin(2.0));
+}
+
+TEST_CASE("twin with a wrong mu_r shows a flatter, lower pile by the right amount",
+          "[twin][slow]") {
+  const auto r = twinOf("mu_r_low", {"mu_r=0.02"});
+  const auto& ms = r.comparison.metrics;
+  const auto truth = readJson(recording() / "truth.json");
+  // Angle of repose (mean of the flanks: one flank of a pile of ~5 mm grains can be off by a
+  // degree or two on its own).
+  const auto& left = metric(ms, "angle_left_difference_deg");
+  const auto& right = metric(ms, "angle_right_difference_deg");
+  const double mean = 0.5 * (left.value + right.value);
+  // Right sign and a size well outside the vision error: the seed's trend (rigs.md) is several
+  // degrees flatter for a much smaller mu_r.
+  CHECK(mean < -3 * units::deg);
+  // Right size: the difference the particles of both runs give (the rig's own measurements, no
+  // image involved), within the two vision measurements' errors.
+  const auto& particles = r.comparison.simulation_rendered->pile;
+  REQUIRE(particles);
+  REQUIRE(particles->angle_left);
+  REQUIRE(particles->angle_right);
+  const double expected = 0.5 * (particles->angle_left->value + particles->angle_right->value) -
+                          truth["angle_of_repose_deg"].get<double>() * units::deg;
+  std::printf("mean angle difference %.2f deg, from the particles %.2f deg\n", mean / units::deg,
+              expected / units::deg);
+  CHECK(mean / units::deg == Approx(expected / units::deg).margin(1.0));
+  CHECK((left.verdict == compare::Verdict::fail || right.verdict == compare::Verdict::fail));
+  CHECK(metric(ms, "pile_height_error_rel").value < -0.05);
+  CHECK(metric(ms, "profile_rmse_mm").value > 2e-3);
+}
+
+TEST_CASE("twin refuses bad input with its location", "[twin]") {
+  const fs::path bad = scratch() / "bad";
+  fs::remove_all(bad);
+  fs::create_directories(bad);
+  twin::TwinOptions t;
+  t.experiment = bad.string();
+  t.output = (scratch() / "bad-out").string();
+  CHECK_THROWS_AS(twin::runTwin(t), InputError);  // no manifest.toml
+  t.experiment = (bad / "nothing.h5").string();
+  CHECK_THROWS_AS(twin::runTwin(t), InputError);
+}

@@ -1,0 +1,37 @@
+// The simulator's rig for a recording: a rig description (datasets/rigs/*.toml) chosen for the
+// manifest, with the manifest's rig dimensions as overrides (the manifest's [rig.<table>] keys
+// are the description's [<table>] keys, docs/manifest.md), so the simulation is built with the
+// lab's tube diameter, fill height, base and release and the description's simulation-only
+// settings (pour, time step, rest criteria, measurement window). docs/twin.md lists the order.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "graintwin/ingest/manifest.h"
+
+namespace graintwin::twin {
+
+struct RigSelection {
+  std::string rig_file;                // the rig description used
+  std::string reason;                  // how it was chosen ("--rig", "rig.toml in the folder",
+                                       //   "datasets/rigs/<rig.name>.toml", "default for type")
+  std::vector<std::string> overrides;  // "table.key=value" from the manifest, in file order
+};
+
+// Chooses the description, first match: `explicit_rig` (--rig); `rig.toml` in the experiment
+// folder; `<rigs_dir>/<rig.name>.toml`; `<rigs_dir>/<type default>` (slump: slump-60mm.toml,
+// hopper: hopper-40mm.toml). Throws InputError (at the manifest's rig.type or rig.name) when none
+// exists or the rig type has no simulator rig.
+RigSelection selectRig(const ingest::ExperimentManifest& manifest, const std::string& folder,
+                       const std::string& explicit_rig, const std::string& rigs_dir);
+
+// The manifest's rig values as overrides of a rig description: every numeric dimension as given
+// (ingest's RigDescription::parameters, in the unit of its key) and the slump's release and base
+// types.
+std::vector<std::string> manifestRigOverrides(const ingest::ExperimentManifest& manifest);
+
+// The bundled rig descriptions (this source tree's datasets/rigs), for the default --rigs-dir.
+std::string bundledRigsDir();
+
+}  // namespace graintwin::twin

@@ -1,0 +1,54 @@
+// `graintwin twin`: one recording in, one report out (docs/twin.md).
+//  1. the recording (folder or record) is opened and its frames measured with vision: the
+//     release frame, the pile at rest in the last frame;
+//  2. the simulator's rig is chosen for the manifest (rig_selection.h) and run with the
+//     material and the overrides, keeping the states at the figure frames' times;
+//  3. the simulated pile is measured twice: from the particles (the rig's own measurement) and
+//     rendered through the recording's camera and measured by the same vision pipeline (their
+//     difference is the vision method's own error);
+//  4. compare aligns, computes the metrics against the tolerances and writes
+//     REPORT_DIR/report.html, REPORT_DIR/metrics.json; the figures (photo next to the rendered
+//     simulation at matching times after the release) go to REPORT_DIR/figures/.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "graintwin/compare/comparison.h"
+#include "graintwin/twin/slump_capture.h"
+
+namespace graintwin::twin {
+
+struct TwinOptions {
+  std::string experiment;              // folder with manifest.toml, or an .h5 record
+  std::string material;                // material description; "" = the manifest's
+                                       //   material.material_file (relative to the folder)
+  std::vector<std::string> overrides;  // --set key=value, applied after the manifest's values
+  std::string tolerances;              // TOML with [tolerances]; "" = compare's defaults
+  std::string rig;                     // --rig: rig description; "" = chosen (rig_selection.h)
+  std::string rigs_dir;                // where rig descriptions are looked up by name / type
+  std::string output;                  // REPORT_DIR
+  int threads = -1;                    // OpenMP threads; -1: as the rig says
+  size_t figure_frames = 4;            // photo / rendering pairs in the report (>= 1)
+  RunProgress progress;                // progress of the simulation (may be empty)
+};
+
+struct TwinResult {
+  compare::Comparison comparison;
+  std::string report_html, metrics_json;  // paths written
+  std::vector<std::string> figures;       // paths written
+  double wall_time = 0;                   // s, the whole run
+  double simulation_wall_time = 0;        // s, the rig run
+};
+
+// Runs the pipeline and writes the outputs (each atomically; REPORT_DIR is created). Throws
+// InputError for bad input (located), Error otherwise.
+TwinResult runTwin(const TwinOptions& options);
+
+// The material description for a recording: `material` when given, else the manifest's
+// material.material_file resolved against the experiment folder. InputError when neither.
+std::string materialFor(const std::string& material, const ingest::ExperimentManifest& manifest,
+                        const std::string& folder);
+
+}  // namespace graintwin::twin

@@ -1,0 +1,62 @@
+#include "graintwin/twin/pile_vision.h"
+
+#include <cmath>
+
+#include "graintwin/core/error.h"
+#include "graintwin/vision/motion_onset.h"
+
+namespace graintwin::twin {
+
+vision::PileImageOptions pileOptions(bool have_background, const FlankWindow& window,
+                                     double grid_step) {
+  vision::PileImageOptions o;
+  o.segmentation.method =
+      have_background ? vision::SegmentationMethod::background : vision::SegmentationMethod::otsu;
+  o.window = window;
+  o.grid_step = grid_step;
+  return o;
+}
+
+ReleaseFrame findReleaseFrame(const ExperimentSource& e) {
+  const auto& ev = e.record.manifest.events;
+  const double fps = e.camera.fps;
+  const int count = static_cast<int>(e.frameCount());
+  ReleaseFrame r;
+  const auto ingested = e.record.events.find("release_time_s");
+  if (ev.release_frame && ingested != e.record.events.end()) {
+    // ingest put the release frame on the sequence's clock (frame - first) / fps.
+    r.frame = static_cast<int>(std::lround(ingested->second * fps));
+    r.source = "events.release_frame";
+  } else if (ev.release_time) {
+    r.frame = static_cast<int>(std::lround(*ev.release_time * fps));
+    r.source = "events.release_time_s";
+  } else {
+    vision::MotionOnsetDetector detector({}, e.camera.roi.value_or(cv::Rect()));
+    for (int k = 0; k < count; ++k) detector.add(e.frame(k));
+    r.frame = detector.onsetFrame();
+    r.source = "motion onset";
+    if (r.frame < 0)
+      GT_INPUT_ERROR((InputLocation{e.record.manifest.source, 0, 0, "events.release_frame"}),
+                     "no motion found in the frames (the recording needs still frames before the "
+                     "release, or give events.release_frame)");
+  }
+  if (r.frame < 0 || r.frame >= count)
+    GT_INPUT_ERROR((InputLocation{e.record.manifest.source, 0, 0, r.source}),
+                   "the release frame " + std::to_string(r.frame) + " is outside the " +
+                       std::to_string(count) + " frames");
+  r.time = r.frame / fps;
+  return r;
+}
+
+vision::PileImageResult measurePile(const cv::Mat& image, const cv::Mat& background,
+                                    const vision::CameraModel& camera,
+                                    const vision::PileImageOptions& options,
+                                    const std::string& what) {
+  try {
+    return vision::measurePileImage(image, background, camera, options);
+  } catch (const InputError& err) {
+    GT_INPUT_ERROR((InputLocation{what, 0, 0, ""}), std::string("vision: ") + err.what());
+  }
+}
+
+}  // namespace graintwin::twin
