@@ -41,6 +41,11 @@ add_library(graintwin_sim
   src/rigs/drum_rig.cpp
   src/rigs/drum_surface.cpp
   src/rigs/drum_run.cpp
+  src/rigs/rig_scene_parts.cpp
+  src/rigs/hopper_rig.cpp
+  src/rigs/hopper_scene.cpp
+  src/rigs/hopper_run.cpp
+  src/rigs/hopper_report.cpp
   src/rigs/rig_observables.cpp
   src/rigs/small_rig_observables.cpp
 )

@@ -66,3 +66,9 @@ endif()
 graintwin_add_test(test_sim_rigs_small
   SOURCES test_rigs_drop.cpp test_rigs_incline.cpp test_rigs_drum.cpp
   LIBS graintwin::sim)
+
+# The flat-bottomed hopper (docs/rigs.md): mass accounting, platform weight, arrival time, the
+# bundled description and its located errors.
+graintwin_add_test(test_sim_rigs_hopper
+  SOURCES test_rigs_hopper.cpp
+  LIBS graintwin::sim)

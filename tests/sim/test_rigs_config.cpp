@@ -8,9 +8,11 @@
 #include <sstream>
 
 #include "graintwin/sim/rigs/rig_file.h"
+#include "rig_file_edit.h"
 
 using namespace graintwin;
 using namespace graintwin::sim::rigs;
+using namespace graintwin::test;
 
 namespace {
 
@@ -18,48 +20,6 @@ const std::string kRoot = GRAINTWIN_SOURCE_DIR;
 const std::string kRig60 = kRoot + "/datasets/rigs/slump-60mm.toml";
 const std::string kRig100 = kRoot + "/datasets/rigs/slump-100mm.toml";
 const std::string kDry = kRoot + "/datasets/materials/washed-coal-dry.toml";
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// `path`'s text with the first line matching `pattern` replaced (or removed when empty).
-std::string edited(const std::string& path, const std::string& pattern, const std::string& with) {
-  std::istringstream in(readText(path));
-  std::ostringstream out;
-  std::string line;
-  bool done = false;
-  while (std::getline(in, line)) {
-    if (!done && std::regex_search(line, std::regex(pattern))) {
-      done = true;
-      if (!with.empty()) out << with << "\n";
-      continue;
-    }
-    out << line << "\n";
-  }
-  REQUIRE(done);
-  return out.str();
-}
-
-std::string writeTemp(const std::string& name, const std::string& text) {
-  const std::string path = "/tmp/graintwin-test-rigs-" + std::to_string(::getpid()) + "-" + name;
-  std::ofstream(path) << text;
-  return path;
-}
-
-// 1-based line of the first line of `text` starting with `prefix` (after spaces).
-int lineOf(const std::string& text, const std::string& prefix) {
-  std::istringstream in(text);
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n)
-    if (line.find_first_not_of(' ') != std::string::npos &&
-        line.substr(line.find_first_not_of(' ')).rfind(prefix, 0) == 0)
-      return n;
-  return -1;
-}
 
 struct Failure {
   InputLocation where;

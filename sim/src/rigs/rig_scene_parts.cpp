@@ -1,0 +1,66 @@
+#include "graintwin/sim/rigs/rig_scene_parts.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "graintwin/sim/simulation.h"
+
+namespace graintwin::sim::rigs {
+
+WallDef rigWall(const std::string& name, const std::string& material, WallType type, Vec3 point,
+                Vec3 normal, double radius, double length, bool inside) {
+  WallDef w;
+  w.name = name;
+  w.material = material;
+  w.type = type;
+  w.point = point;
+  w.normal = normal;
+  w.radius = radius;
+  w.length = length;
+  w.inside = inside;
+  return w;
+}
+
+double reachRadius(const MaterialSet& m) {
+  double factor = 1;
+  for (const auto& s : m.shapes) {
+    const ClumpShapeProperties p = computeShapeProperties(s.shape, 40);
+    factor = std::max(factor, p.bounding_radius / p.equivalent_radius);
+  }
+  return maxRadius(m.size) * factor;
+}
+
+std::vector<PourDef> rigPours(const MaterialSet& m, PourDef base, size_t count, double rate) {
+  base.material = m.particle.name;
+  base.size = m.size;
+  if (m.shapes.empty()) {
+    base.count = count;
+    base.rate = rate;
+    return {base};
+  }
+  double total = 0;
+  for (const auto& s : m.shapes) total += s.fraction;
+  std::vector<PourDef> out;
+  for (const auto& s : m.shapes) {
+    PourDef q = base;
+    q.shape = s.shape.name;
+    q.count = std::max<size_t>(1, static_cast<size_t>(std::llround(count * s.fraction / total)));
+    q.rate = rate * s.fraction / total;
+    out.push_back(q);
+  }
+  return out;
+}
+
+void setRigTimeStep(SimulationDef& def, double dt, double rayleigh_fraction,
+                    double collision_steps) {
+  if (dt > 0) {
+    def.dt = dt;
+    return;
+  }
+  def.dt = 1e-5;  // placeholder for the advice
+  const TimeStepAdvice advice = adviseTimeStep(def);
+  def.dt =
+      std::min(rayleigh_fraction * advice.rayleigh_time, advice.collision_time / collision_steps);
+}
+
+}  // namespace graintwin::sim::rigs
