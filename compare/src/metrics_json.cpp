@@ -113,6 +113,7 @@ json metricsJson(const Comparison& c) {
   for (const auto& [key, value] : toleranceValues(c.tolerances)) j["tolerances"][key] = value;
   j["experiment"] = provenanceJson(c.experiment);
   j["simulation"] = provenanceJson(c.simulation);
+  if (c.simulation_rendered) j["simulation_rendered"] = provenanceJson(*c.simulation_rendered);
   j["warnings"] = c.warnings;
   return j;
 }

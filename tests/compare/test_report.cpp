@@ -157,6 +157,8 @@ TEST_CASE("metrics.json and the report are written and the index links them", "[
   CHECK(j["tolerances"]["angle_deg"].get<double>() == Approx(2.0));
   CHECK(j["alignment"]["force_time"]["estimates"].size() == 3);
   CHECK(j["experiment"]["source"] == test::kHostileText);
+  CHECK(j["simulation_rendered"]["label"] == "simulation (rendered)");
+  CHECK(j["vision_method_error"].size() == c.vision_error.size());
   CHECK(j["passed"] == c.passed());
   CHECK(slurp(out("report.html")) == reportHtml(c));  // the file is the report, whole
   std::vector<ReportEntry> entries{reportEntry(c, "run <1>/report.html"), reportEntry(c, "b.html")};
