@@ -2,6 +2,8 @@ add_executable(graintwin
   main.cpp
   cmd_sim.cpp
   cmd_rig.cpp
+  cmd_rig_hopper.cpp
+  rig_outputs.cpp
   progress_line.cpp
   stop_signal.cpp
   cmd_bench.cpp

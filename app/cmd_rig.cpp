@@ -1,4 +1,5 @@
-// The rig form of `graintwin sim` (rig_command.h): fill, release, rest, measure; writes
+// The rig form of `graintwin sim` (rig_command.h), dispatched by the rig file's [rig] type
+// (the hopper: cmd_rig_hopper.cpp). The slump: fill, release, rest, measure; writes
 // OUTDIR/result.h5 (snapshots, walls, /observables), OUTDIR/vtk/, OUTDIR/walls.csv and
 // OUTDIR/summary.json with the observables.md keys at its top level.
 #include <unistd.h>
@@ -18,6 +19,7 @@
 #include "graintwin/sim/simulation.h"
 #include "progress_line.h"
 #include "rig_command.h"
+#include "rig_outputs.h"
 
 namespace graintwin::app {
 
@@ -25,75 +27,13 @@ namespace {
 
 using namespace sim;
 
-// The output writers are gaining mesh walls (walls then meshes, as Simulation::wallForces());
-// these two calls work with the writers before and after that change.
-template <class Writer>
-void writeVtk(Writer& vtk, const Snapshot& snap, const Simulation& s) {
-  if constexpr (requires {
-                  vtk.write(snap, 0, s.walls(), s.meshes(), s.def().domain_min, s.def().domain_max);
-                })
-    vtk.write(snap, s.stepCount(), s.walls(), s.meshes(), s.def().domain_min, s.def().domain_max);
-  else
-    vtk.write(snap, s.stepCount(), s.walls(), s.def().domain_min, s.def().domain_max);
-}
-
-template <class Writer>
-void writeWallGroups(Writer& w, const std::vector<WallForceHistory>& forces,
-                     const SimulationDef& def) {
-  if constexpr (requires { w.writeWalls(forces, def); }) {
-    w.writeWalls(forces, def);
-  } else {
-    // Analytic walls only (the tube meshes' forces are in walls.csv).
-    const std::vector<WallForceHistory> walls(forces.begin(), forces.begin() + def.walls.size());
-    w.writeWalls(walls, def.walls);
-  }
-}
-
-struct StoredSnapshot {
-  Snapshot state;
-  std::int64_t step = 0;
-};
-
-// Keeps snapshots every interval (and the phase ends), writes VTK as they come.
-class SnapshotRecorder {
- public:
-  SnapshotRecorder(const std::string& out, bool vtk, double interval) : interval_(interval) {
-    if (vtk) vtk_ = std::make_unique<VtkSeriesWriter>(out + "/vtk");
-  }
-  void offer(const Simulation& s, bool force) {
-    const bool due = interval_ > 0 && s.time() + 0.5 * s.dt() >= next_;
-    if (!(due || force) || s.stepCount() == last_step_) return;
-    stored_.push_back({s.snapshot(), s.stepCount()});
-    if (vtk_) writeVtk(*vtk_, stored_.back().state, s);
-    last_step_ = s.stepCount();
-    while (interval_ > 0 && next_ <= s.time() + 0.5 * s.dt()) next_ += interval_;
-  }
-  const std::vector<StoredSnapshot>& stored() const { return stored_; }
-
- private:
-  double interval_;
-  double next_ = 0;
-  std::int64_t last_step_ = -1;
-  std::vector<StoredSnapshot> stored_;
-  std::unique_ptr<VtkSeriesWriter> vtk_;
-};
-
 void writeResult(const std::string& out, const rigs::SlumpInputs& in, const Simulation& s,
                  const SnapshotRecorder& rec, const RunSummary& summary,
                  const rigs::SlumpOutcome& o) {
-  // Written under a scratch name, completed with the observables, then renamed in.
-  const std::string scratch = out + "/.result-rig.h5";
-  {
-    ResultWriter w(scratch, o.definition,
-                   {in.rig_path,
-                    in.rig_text + "\n# --material " + in.material_path + "\n" + in.material_text});
-    for (const auto& snap : rec.stored()) w.writeSnapshot(snap.state, snap.step);
-    writeWallGroups(w, s.wallForces(), o.definition);
-    w.writeRun(summary);
-    w.close();
-  }
-  rigs::writeSlumpObservablesH5(scratch, o);
-  std::filesystem::rename(scratch, out + "/result.h5");
+  writeRigResult(out, o.definition, in.rig_path,
+                 in.rig_text + "\n# --material " + in.material_path + "\n" + in.material_text, s,
+                 rec, summary,
+                 [&](const std::string& path) { rigs::writeSlumpObservablesH5(path, o); });
 }
 
 nlohmann::json summaryJson(const RunSummary& run, const rigs::SlumpInputs& in,
@@ -115,6 +55,9 @@ nlohmann::json summaryJson(const RunSummary& run, const rigs::SlumpInputs& in,
 }  // namespace
 
 void runRig(const RigRunOptions& options) {
+  const std::string type = rigs::rigType(options.rig);
+  if (type == "hopper") return runHopperRig(options);
+  if (type == "drop" || type == "incline" || type == "drum") return runSmallRig(options, type);
   rigs::SlumpInputs in = rigs::loadSlumpInputs(options.rig, options.material, options.overrides);
   if (options.threads >= 0) in.rig.threads = options.threads;
   const rigs::SlumpScene scene = rigs::buildSlumpScene(in.rig, in.material);

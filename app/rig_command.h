@@ -18,5 +18,8 @@ struct RigRunOptions {
 };
 
 void runRig(const RigRunOptions& options);
+// The flat-bottomed hopper (`[rig] type = "hopper"`): fill, gate, discharge, measure
+// (cmd_rig_hopper.cpp).
+void runHopperRig(const RigRunOptions& options);
 
 }  // namespace graintwin::app
