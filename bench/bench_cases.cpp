@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "graintwin/core/error.h"
+#include "hopper_bench.h"
 #include "settle_bed.h"
 #include "slump_bench.h"
 
@@ -32,7 +33,7 @@ double peakRssMb() {
 }
 
 std::vector<std::string> benchCaseNames() {
-  return {"settle10k", "settle100k", "clumps10k", "mesh5k", "memory", "slump60"};
+  return {"settle10k", "settle100k", "clumps10k", "mesh5k", "memory", "slump60", "hopper20k"};
 }
 
 namespace {
@@ -125,6 +126,8 @@ void runBench(const BenchOptions& o, std::ostream& out) {
       runMemory(o, out);
     } else if (c == "slump60") {
       runSlumpBench(o, out);
+    } else if (c == "hopper20k") {
+      runHopperBench(o, out);
     } else if (c == "settle100k") {
       // Same bed, ten times the particles in a box of sqrt(10) the side: the same depth.
       runSettle(c, 100000, 0.1 * std::sqrt(10.0), o, out);
