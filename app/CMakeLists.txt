@@ -2,6 +2,9 @@ add_executable(graintwin
   main.cpp
   cmd_sim.cpp
   cmd_rig.cpp
+  cmd_rig_small.cpp
+  cmd_cor_search.cpp
+  small_rig_outputs.cpp
   cmd_rig_hopper.cpp
   rig_outputs.cpp
   progress_line.cpp

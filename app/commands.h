@@ -7,6 +7,8 @@
 namespace graintwin::app {
 
 void addSimCommand(CLI::App& app);
+// graintwin cor-search RIG --material MATERIAL [--target E] -o OUTDIR (docs/rigs.md)
+void addCorSearchCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);
 void addCohesionCommand(CLI::App& app);
 // graintwin ingest EXPERIMENT_DIR -o record.h5, graintwin inspect FILE.h5

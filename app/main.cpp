@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("graintwin ") + GRAINTWIN_VERSION);
   graintwin::app::addSimCommand(app);
+  graintwin::app::addCorSearchCommand(app);
   graintwin::app::addBenchCommand(app);
   graintwin::app::addCohesionCommand(app);
   graintwin::app::addIngestCommands(app);

@@ -18,6 +18,9 @@ struct RigRunOptions {
 };
 
 void runRig(const RigRunOptions& options);
+// The drop test, inclined plane and rotating drum (`[rig] type` "drop", "incline", "drum";
+// cmd_rig_small.cpp).
+void runSmallRig(const RigRunOptions& options, const std::string& type);
 // The flat-bottomed hopper (`[rig] type = "hopper"`): fill, gate, discharge, measure
 // (cmd_rig_hopper.cpp).
 void runHopperRig(const RigRunOptions& options);

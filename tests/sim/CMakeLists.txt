@@ -64,7 +64,7 @@ endif()
 
 # The drop test and CoR search, the inclined plane and the rotating drum (docs/rigs.md).
 graintwin_add_test(test_sim_rigs_small
-  SOURCES test_rigs_drop.cpp test_rigs_incline.cpp test_rigs_drum.cpp
+  SOURCES test_rigs_drop.cpp test_rigs_incline.cpp test_rigs_drum.cpp test_rigs_small_config.cpp
   LIBS graintwin::sim)
 
 # The flat-bottomed hopper (docs/rigs.md): mass accounting, platform weight, arrival time, the

@@ -87,3 +87,60 @@ TEST_CASE("graintwin sim RIG --material exits 2 on a bad rig value, naming file,
   CHECK_THAT(log, Catch::Contains("slump-60mm.toml:") && Catch::Contains("fill.height_mm"));
   CHECK_FALSE(std::filesystem::exists(dir + "/out/summary.json"));
 }
+
+TEST_CASE("graintwin sim runs the drop test, incline and drum rigs; cor-search finds the CoR",
+          "[rigs][cli]") {
+  const std::string dir = scratch("small");
+  const std::string material =
+      " --material '" + kRoot + "/datasets/materials/washed-coal-dry.toml'";
+  const auto rig = [](const char* name) { return " '" + kRoot + "/datasets/rigs/" + name + "'"; };
+  struct Run {
+    std::string args;
+    const char* out;
+    std::vector<const char*> keys;  // observables.md keys in summary.json
+  };
+  const std::vector<Run> runs = {
+      {"sim" + rig("drop-test.toml") + material + " --set particle.shape=sphere",
+       "drop",
+       {"restitution"}},
+      {"sim" + rig("incline.toml") + material + " --set plane.start_angle_deg=20",
+       "incline",
+       {"slip_angle_deg"}},
+      {"sim" + rig("drum-84mm.toml") + material +
+           " --set particles.size_scale=7 --set fill.fraction=0.3 --set rpm=30"
+           " --set fill.settle_time_s=0.1 --set measure.settle_time_s=0.2"
+           " --set measure.window_s=0.2 --set measure.sample_interval_s=0.05",
+       "drum",
+       {"dynamic_angle_deg", "free_surface"}},
+      {"cor-search" + rig("drop-test.toml") + material +
+           " --set particle.shape=sphere --target 0.6",
+       "cor",
+       {"input_restitution", "restitution"}},
+  };
+  for (const Run& r : runs) {
+    const int rc = runGraintwin(r.args + " --threads 1 --no-vtk -o '" + dir + "/" + r.out + "'",
+                                dir + "/log.txt");
+    const std::string log = readFile(dir + "/log.txt");
+    INFO(r.args << "\n" << log);
+    REQUIRE(rc == 0);
+    CHECK(std::filesystem::exists(dir + "/" + r.out + "/result.h5"));
+    const auto j = nlohmann::json::parse(readFile(dir + "/" + r.out + "/summary.json"));
+    for (const char* key : r.keys) CHECK(j.contains(key));
+    CHECK(log.find(r.keys[0]) != std::string::npos);  // the printed summary
+  }
+  const auto drop = nlohmann::json::parse(readFile(dir + "/drop/summary.json"));
+  CHECK(drop["restitution"].get<double>() == Approx(0.55).epsilon(0.01));  // a sphere: the input
+  const auto cor = nlohmann::json::parse(readFile(dir + "/cor/summary.json"));
+  CHECK(cor["input_restitution"].get<double>() == Approx(0.6).epsilon(0.01));
+  const auto incline = nlohmann::json::parse(readFile(dir + "/incline/summary.json"));
+  CHECK(incline["slip_angle_deg"].get<double>() == Approx(23.27).margin(1.0));  // atan(0.43)
+  const auto drum = nlohmann::json::parse(readFile(dir + "/drum/summary.json"));
+  CHECK(drum["dynamic_angle_deg"].get<double>() > 5);
+  CHECK(drum["free_surface"]["x_mm"].size() == drum["free_surface"]["h_mm"].size());
+  // A bad value exits 2 naming the file, line and key.
+  const int bad = runGraintwin(
+      "sim" + rig("drum-84mm.toml") + material + " --set fill.fraction=0.9 -o '" + dir + "/bad'",
+      dir + "/log.txt");
+  CHECK(bad == 2);
+  CHECK(readFile(dir + "/log.txt").find("fill.fraction") != std::string::npos);
+}

@@ -1,0 +1,88 @@
+// The drop test, inclined plane and rotating drum forms of `graintwin sim RIG --material
+// MATERIAL` (rig_command.h): run the rig, write OUTDIR/summary.json (the observables.md keys at
+// its top level: restitution, slip_angle_deg, dynamic_angle_deg and free_surface),
+// OUTDIR/result.h5 (snapshots, wall forces, /observables), OUTDIR/walls.csv and OUTDIR/vtk/, and
+// print the summary.
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "graintwin/sim/rigs/rig_file.h"
+#include "graintwin/sim/rigs/small_rig_observables.h"
+#include "graintwin/sim/simulation.h"
+#include "small_rig_outputs.h"
+
+namespace graintwin::app {
+
+namespace {
+
+using namespace sim;
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void runDropRig(const RigRunOptions& o) {
+  auto in = rigs::loadRigInputs(o.rig, o.material, o.overrides, rigs::readDropRig);
+  if (o.threads >= 0) in.rig.run.threads = o.threads;
+  const double e = rigs::plateRestitution(in.rig, in.material);
+  std::cerr << in.rig.name << ": " << in.rig.particle.shape << " dropped from "
+            << in.rig.height * 1e3 << " mm in " << in.rig.orientations.size()
+            << " orientation(s), input CoR " << e << "\n";
+  const auto t0 = std::chrono::steady_clock::now();
+  std::unique_ptr<Simulation> last;
+  const rigs::DropSeries d = rigs::runDrops(in.rig, in.material, e, &last);
+  SnapshotRecorder rec(o.output, o.vtk, 0);
+  const rigs::RigObservables obs = rigs::dropObservables(in.rig, in.material, d);
+  writeSmallRigOutputs({&o, &in.sources, "rig_drop", in.rig.name, in.material.particle.name,
+                        last.get(), &last->def(), &rec, secondsSince(t0), &obs,
+                        std::to_string(d.drops.size()) + " drop(s); the snapshots are the last"});
+}
+
+void runInclineRig(const RigRunOptions& o) {
+  auto in = rigs::loadRigInputs(o.rig, o.material, o.overrides, rigs::readInclineRig);
+  if (o.threads >= 0) in.rig.run.threads = o.threads;
+  std::cerr << in.rig.name << ": " << in.rig.particle.shape << " on a tilting plane from "
+            << in.rig.start_angle * 180 / 3.141592653589793 << " deg\n";
+  const auto t0 = std::chrono::steady_clock::now();
+  std::unique_ptr<Simulation> s;
+  const rigs::InclineMeasurement r = rigs::runIncline(in.rig, in.material, &s);
+  SnapshotRecorder rec(o.output, o.vtk, 0);
+  const rigs::RigObservables obs = rigs::inclineObservables(in.rig, r);
+  writeSmallRigOutputs({&o, &in.sources, "rig_incline", in.rig.name, in.material.particle.name,
+                        s.get(), &s->def(), &rec, secondsSince(t0), &obs,
+                        r.slipped ? "slipped at t = " + std::to_string(r.slip_time) + " s"
+                                  : "no slip up to the maximum tilt"});
+}
+
+void runDrumRig(const RigRunOptions& o) {
+  auto in = rigs::loadRigInputs(o.rig, o.material, o.overrides, rigs::readDrumRig);
+  if (o.threads >= 0) in.rig.run.threads = o.threads;
+  const rigs::DrumScene scene = rigs::buildDrumScene(in.rig, in.material);
+  std::filesystem::create_directories(o.output);
+  std::cerr << in.rig.name << ": pouring " << scene.fill_count
+            << (in.material.shapes.empty() ? " spheres" : " clumps") << ", dt = " << scene.def.dt
+            << " s, " << in.rig.rpm << " rpm\n";
+  SnapshotRecorder rec(o.output, o.vtk, in.rig.run.snapshot_interval);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::unique_ptr<Simulation> s;
+  const rigs::DrumMeasurement r = rigs::runDrum(
+      scene, in.rig, [&](const Simulation& sim) { rec.offer(sim, false); }, &s);
+  const rigs::RigObservables obs = rigs::drumObservables(in.rig, scene, r);
+  writeSmallRigOutputs({&o, &in.sources, "rig_drum", in.rig.name, in.material.particle.name,
+                        s.get(), &r.definition, &rec, secondsSince(t0), &obs,
+                        "rotating from t = " + std::to_string(r.rotation_start) + " s, " +
+                            std::to_string(r.samples) + " surface samples"});
+}
+
+}  // namespace
+
+void runSmallRig(const RigRunOptions& options, const std::string& type) {
+  std::filesystem::create_directories(options.output);
+  if (type == "drop") return runDropRig(options);
+  if (type == "incline") return runInclineRig(options);
+  runDrumRig(options);
+}
+
+}  // namespace graintwin::app
