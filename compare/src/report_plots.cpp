@@ -12,6 +12,7 @@ namespace {
 constexpr const char* kExperimentColour = "#1f77b4";
 constexpr const char* kSimulationColour = "#d62728";
 constexpr const char* kRenderedColour = "#2ca02c";
+constexpr const char* kDifferenceColour = "#555555";
 constexpr size_t kMaxPoints = 4000;  // per series: more adds bytes, not detail, at 640 px
 
 // x, y scaled, every k-th point so that at most kMaxPoints remain (the last one kept).
@@ -74,6 +75,31 @@ std::string forcePlot(const Comparison& c) {
   return renderSvg(p);
 }
 
+// Simulation minus experiment where the metrics were computed (a profile's common support, the
+// force's aligned window), next to its overlay.
+std::string differencePlot(const std::string& id, const std::string& title,
+                           const std::string& x_label, const std::string& y_label,
+                           const std::vector<double>& x, const std::vector<double>& e,
+                           const std::vector<double>& s, double sx, double sy) {
+  std::vector<double> d(x.size());
+  for (size_t i = 0; i < x.size(); ++i) d[i] = s[i] - e[i];
+  SvgPlot p;
+  p.id = id;
+  p.title = title;
+  p.x_label = x_label;
+  p.y_label = y_label;
+  p.width = 760;
+  p.height = 220;
+  p.series.push_back(series("simulation - experiment", x, d, sx, sy, kDifferenceColour, false));
+  return renderSvg(p);
+}
+
+std::string profileDifference(const std::string& id, const ProfileAlignment& a) {
+  return differencePlot(id, "Profile difference over the common support",
+                        "x from the pile axis (mm)", "h_sim - h_exp (mm)", a.x, a.h_experiment,
+                        a.h_simulation, 1e3, 1e3);
+}
+
 }  // namespace
 
 std::string plotsSection(const Comparison& c) {
@@ -82,16 +108,23 @@ std::string plotsSection(const Comparison& c) {
   const Observables* r = c.simulation_rendered ? &*c.simulation_rendered : nullptr;
   if (c.pile && c.pile->valid) {
     h += profilePlot("plot-profile", "Pile", *c.pile, c, r && r->pile ? &*r->pile : nullptr);
+    h += profileDifference("plot-profile-difference", *c.pile);
     any = true;
   }
   if (c.pile_below && c.pile_below->valid) {
     const PileData* below =
         r && r->hopper && r->hopper->pile_below ? &*r->hopper->pile_below : nullptr;
     h += profilePlot("plot-profile-below", "Pile below the hopper", *c.pile_below, c, below);
+    h += profileDifference("plot-profile-below-difference", *c.pile_below);
     any = true;
   }
   if (c.force) {
     h += forcePlot(c);
+    if (c.force->base.count >= 2)
+      h += differencePlot("plot-force-difference", "Force difference over the aligned window",
+                          "time after the experiment's gate opening (s)", "F_sim - F_exp (N)",
+                          c.force->experiment_aligned.time, c.force->experiment_aligned.value,
+                          c.force->simulation_aligned.value, 1, 1);
     any = true;
   }
   if (!any) h += "<p>No profile or force signal on both sides.</p>\n";

@@ -179,7 +179,7 @@ std::string renderSvg(const SvgPlot& p) {
                   "' font-family='sans-serif' font-size='12'>\n";
   s += axes(f, xt, yt, sized);
   for (const SvgSeries& e : p.series) s += line(f, e);
-  s += legend(f, p.series);
+  if (p.series.size() > 1) s += legend(f, p.series);  // one line: the y label says it
   return s + "</svg>\n";
 }
 

@@ -94,6 +94,8 @@ TEST_CASE("the report holds every section escaped and self-contained", "[compare
   CHECK(html.rfind("<!DOCTYPE html>", 0) == 0);
   CHECK_THAT(html, Catch::Contains("id='plot-profile'"));
   CHECK_THAT(html, Catch::Contains("id='plot-force'"));
+  CHECK_THAT(html, Catch::Contains("id='plot-profile-difference'"));
+  CHECK_THAT(html, Catch::Contains("id='plot-force-difference'"));
   CHECK_THAT(html, Catch::Contains("id='metrics'"));
   CHECK_THAT(html, Catch::Contains("id='vision-error'"));
   CHECK_THAT(html, Catch::Contains("id='alignment'"));

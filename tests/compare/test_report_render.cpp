@@ -123,8 +123,9 @@ int main() {
   const std::string result =
       at == std::string::npos ? "(no probe result)"
                               : probe_dom.substr(at + 23, probe_dom.find("</pre>", at) - at - 23);
-  // Lines: profile (experiment, simulation, rendered simulation) and force (two).
-  const std::string want = "svg=2 laid=2 lines=5 img=" + std::to_string(2 * c.images.size()) +
+  // Plots: profile, its difference, force, its difference. Lines: profile (experiment,
+  // simulation, rendered simulation), force (two), one per difference.
+  const std::string want = "svg=4 laid=4 lines=7 img=" + std::to_string(2 * c.images.size()) +
                            " decoded=" + std::to_string(2 * c.images.size()) + " errors=0";
   ok &= check(rc == 0 && result == want, "probe: '" + result + "', expected '" + want + "'");
 

@@ -1,5 +1,6 @@
 // A small SVG line-plot writer for the report: axes with "nice" ticks (1, 2, 5 x 10^k), tick
-// labels, axis labels, a title, a legend and polylines (solid or dashed). All text escaped.
+// labels, axis labels, a title, a legend (for two or more series) and polylines (solid or dashed).
+// All text escaped.
 #pragma once
 
 #include <string>
