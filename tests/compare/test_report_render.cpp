@@ -129,7 +129,18 @@ int main() {
                            " decoded=" + std::to_string(2 * c.images.size()) + " errors=0";
   ok &= check(rc == 0 && result == want, "probe: '" + result + "', expected '" + want + "'");
 
-  // 3. A screenshot, kept as the test's artefact.
+  // 3. The index page over reports: renders, links them, no console messages.
+  writeIndex({reportEntry(c, "report.html"), reportEntry(c, "report_probe.html")}, "Reports",
+             (dir / "index.html").string());
+  rc = runChromium(chromium, dir, "--dump-dom", dir / "index.html", dir / "index_dom.html",
+                   dir / "chromium-index.log");
+  const std::string index_dom = slurp(dir / "index_dom.html");
+  const std::string index_console = consoleLines(slurp(dir / "chromium-index.log"));
+  ok &= check(rc == 0 && index_dom.find("<a href=\"report.html\">") != std::string::npos &&
+                  index_console.empty(),
+              "index.html renders with its links and no console messages" + index_console);
+
+  // 4. A screenshot, kept as the test's artefact.
   const fs::path shot = fs::absolute(dir / "report.png");
   fs::remove(shot);
   rc = runChromium(chromium, dir, "--screenshot='" + shot.string() + "'", dir / "report.html",
