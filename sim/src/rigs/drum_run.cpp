@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "graintwin/sim/mesh/stl.h"
+#include "graintwin/sim/rigs/rig_scene_parts.h"
 #include "graintwin/sim/simulation.h"
 
 namespace graintwin::sim::rigs {
@@ -70,10 +71,8 @@ void checkMesh(const DrumScene& scene, const DrumRigDef& rig) {
 // fractions.
 std::vector<PourDef> drumPours(const DrumRigDef& rig, const MaterialSet& m, size_t count) {
   const double r = 0.5 * rig.diameter;
-  const double reach = maxRadius(m.size) * (m.shapes.empty() ? 1.0 : 2.0);
+  const double reach = reachRadius(m);
   PourDef p;
-  p.material = m.particle.name;
-  p.size = m.size;
   p.region = PourRegion::box;
   p.region_min = {-0.45 * r + reach, reach, 0.3 * r + reach};
   p.region_max = {0.45 * r - reach, rig.depth - reach, 0.75 * r - reach};
@@ -83,19 +82,7 @@ std::vector<PourDef> drumPours(const DrumRigDef& rig, const MaterialSet& m, size
     GT_INPUT_ERROR((InputLocation{rig.source, 0, 0, "drum.diameter_mm"}),
                    "the drum is too small for the particles to be poured (their reach " +
                        std::to_string(reach * 1e3) + " mm)");
-  std::vector<PourDef> out;
-  double total = 0;
-  for (const auto& s : m.shapes) total += s.fraction;
-  if (m.shapes.empty()) out.push_back(p);
-  for (const auto& s : m.shapes) {
-    out.push_back(p);
-    out.back().shape = s.shape.name;
-    out.back().count = static_cast<size_t>(std::llround(count * s.fraction / total));
-  }
-  if (m.shapes.empty()) out.back().count = count;
-  for (PourDef& q : out) q.rate = rig.pour_rate * static_cast<double>(q.count) / count;
-  std::erase_if(out, [](const PourDef& q) { return q.count == 0; });
-  return out;
+  return rigPours(m, p, count, rig.pour_rate);
 }
 
 bool poured(const Simulation& s) {
