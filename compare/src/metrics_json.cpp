@@ -100,6 +100,8 @@ json metricsJson(const Comparison& c) {
                  {"fail", c.count(Verdict::fail)},
                  {"not_judged", c.count(Verdict::not_judged)}};
   j["metrics"] = metricsObject(c.metrics);
+  j["metric_order"] = json::array();  // the objects' keys are sorted; this is the report's order
+  for (const Metric& m : c.metrics) j["metric_order"].push_back(m.key);
   j["vision_method_error"] = metricsObject(c.vision_error);
   j["alignment"] = json::object();
   if (c.force) j["alignment"]["force_time"] = forceAlignmentJson(*c.force);

@@ -152,6 +152,8 @@ TEST_CASE("metrics.json and the report are written and the index links them", "[
   CHECK(j["schema"] == kMetricsSchema);
   CHECK(j["schema_version"] == 1);
   CHECK(j["metrics"].size() == c.metrics.size());
+  REQUIRE(j["metric_order"].size() == c.metrics.size());
+  CHECK(j["metric_order"][0] == c.metrics[0].key);
   CHECK(j["metrics"]["profile_rmse_mm"]["unit"] == "mm");
   CHECK(j["metrics"]["bulk_density_error_rel"]["value"].get<double>() ==
         Approx(-100.0 * 20 / 1520));
