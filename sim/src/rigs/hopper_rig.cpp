@@ -60,6 +60,7 @@ void readRun(const ConfigTable& t, HopperRigDef& r) {
   r.collision_steps = t.number("collision_steps", r.collision_steps, Range::closed(10, 1e6));
   r.expected_impact_speed =
       t.number("expected_impact_speed_m_s", r.expected_impact_speed, Range::positive());
+  r.neighbor_skin = lengthMm(t, "neighbor_skin_mm", false, 0.0, Range::nonNegative());
   r.rest_speed = lengthMm(t, "rest_speed_mm_s", false, r.rest_speed, Range::positive());
   r.flow_stop_time = t.number("flow_stop_time_s", r.flow_stop_time, Range::positive());
   r.discharge_time_limit = t.number("time_limit_s", r.discharge_time_limit, Range::positive());

@@ -92,6 +92,7 @@ HopperScene buildHopperScene(const HopperRigDef& rig, const MaterialSet& m) {
   def.domain_max = {side, side, scene.base_z + rig.wall_height + 0.05};
   def.end_time = rig.fill_time_limit;
   def.snapshot_interval = rig.snapshot_interval;
+  def.skin = rig.neighbor_skin;
   setRigTimeStep(def, rig.dt, rig.rayleigh_fraction, rig.collision_steps);
   def.rest_kinetic_energy = 0.5 * scene.fill_mass * rig.rest_speed * rig.rest_speed;
   def.rest_min_time = scene.pour_end + 0.1;
