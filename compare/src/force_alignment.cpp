@@ -63,13 +63,13 @@ const ShiftEstimate* choose(const ShiftEstimate& a, const ShiftEstimate& b) {
 }
 
 void alignedWindow(const TimeSeries& e, const TimeSeries& s, double dt, ForceAlignment& out) {
-  const TimeSeries shifted = shiftedInTime(s, out.shift);
+  const TimeSeries shifted = shiftedInTime(averagedOver(s, dt), out.shift);
   out.base = commonTimeBase(e, shifted, dt);
   if (out.base.count < 2) {
     out.warnings.push_back("the aligned signals do not overlap");
     return;
   }
-  out.experiment_aligned = resampleOnto(e, out.base);
+  out.experiment_aligned = resampleOnto(averagedOver(e, dt), out.base);
   out.simulation_aligned = resampleOnto(shifted, out.base);
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <span>
 
+#include "graintwin/compare/resample.h"
 #include "graintwin/core/error.h"
 #include "graintwin/core/signal_filters.h"
 
@@ -21,7 +22,7 @@ void checkForceSignal(const TimeSeries& f, const std::string& side) {
 }
 
 TimeSeries uniformForce(const TimeSeries& force, double interval) {
-  return signals::resampleUniform(force, interval);
+  return signals::resampleUniform(averagedOver(force, interval), interval);
 }
 
 size_t baselineEnd(const TimeSeries& u) {

@@ -12,7 +12,8 @@ inline constexpr size_t kMinForceSamples = 20;
 // InputError at `<side>.force_time` unless >= 20 samples, equal lengths, increasing times.
 void checkForceSignal(const TimeSeries& force, const std::string& side);
 
-// The signal on a uniform base of `interval` (linear interpolation) from its first sample.
+// The signal on a uniform base of `interval` (linear interpolation, after averagedOver()) from
+// its first sample.
 TimeSeries uniformForce(const TimeSeries& force, double interval);
 
 // Samples of the baseline on a uniform signal with t = 0 at the gate: those before t = 0 when

@@ -33,6 +33,20 @@ TimeSeries resampleOnto(const TimeSeries& s, const TimeBase& base) {
   return out;
 }
 
+TimeSeries averagedOver(const TimeSeries& s, double interval) {
+  if (s.size() < 3 || !(medianSampleInterval(s) < interval / 1.5)) return s;
+  TimeSeries out = s;
+  std::vector<double> prefix(s.size() + 1, 0.0);
+  for (size_t i = 0; i < s.size(); ++i) prefix[i + 1] = prefix[i] + s.value[i];
+  size_t lo = 0, hi = 0;  // window [lo, hi) of samples within +- interval / 2
+  for (size_t i = 0; i < s.size(); ++i) {
+    while (s.time[lo] < s.time[i] - interval / 2) ++lo;
+    while (hi < s.size() && s.time[hi] <= s.time[i] + interval / 2) ++hi;
+    out.value[i] = (prefix[hi] - prefix[lo]) / static_cast<double>(hi - lo);
+  }
+  return out;
+}
+
 TimeSeries shiftedInTime(const TimeSeries& s, double shift) {
   TimeSeries out = s;
   for (double& t : out.time) t += shift;

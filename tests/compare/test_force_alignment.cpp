@@ -120,6 +120,38 @@ TEST_CASE("impact spikes on the simulated signal leave both estimates usable",
   CHECK(std::abs(a.cross_correlation.shift + 0.0437) < dt);
 }
 
+TEST_CASE("a finer-sampled noisy simulation is averaged onto the common base",
+          "[compare][alignment]") {
+  Platform exp;  // 1 kHz, noise-free
+  Platform sim = exp;
+  sim.noise = 0.05;  // N, at 10 kHz: a mean of ~10 samples per common sample
+  const ForceAlignment a =
+      alignForceTime(exp.signal(-0.5, 3.0, dt, 41), sim.signal(0.0, 3.0, dt / 10, 42));
+  REQUIRE(a.base.interval == Approx(dt));
+  REQUIRE(a.valid());
+  CHECK(std::abs(a.shift) < dt);
+  // The residual off the two steps is the averaged noise: sigma / sqrt(11) (+- dt / 2 holds
+  // 11 samples at 0.1 ms), not sigma.
+  double sum = 0;
+  size_t n = 0;
+  for (size_t k = 0; k < a.base.count; ++k) {
+    const double t = a.base.time(k);
+    if (std::abs(t - exp.fallTime()) < 5 * dt || std::abs(t - exp.fallTime() - 2.0) < 5 * dt)
+      continue;
+    sum += std::pow(a.simulation_aligned.value[k] - a.experiment_aligned.value[k], 2);
+    ++n;
+  }
+  CHECK(std::sqrt(sum / n) == Approx(0.05 / std::sqrt(11.0)).epsilon(0.15));
+}
+
+TEST_CASE("averaging before resampling", "[compare][resample]") {
+  TimeSeries fine{"f", "N", {}, {}};
+  for (int i = 0; i <= 100; ++i) fine.push(i * 0.1, i % 2 ? 1.0 : -1.0);  // +-1 alternating
+  const TimeSeries avg = averagedOver(fine, 1.0);  // 11 samples per window: mean -1/11 or +1/11
+  CHECK(std::abs(avg.value[50]) == Approx(1.0 / 11));
+  CHECK(averagedOver(fine, 0.12).value[50] == fine.value[50]);  // not finer: unchanged
+}
+
 TEST_CASE("platform anchors follow the physics of rigs.md", "[compare][alignment]") {
   Platform rig;  // W = 0.5 kg/s, h = 0.2 m
   rig.noise = 0.01;

@@ -26,6 +26,11 @@ std::optional<double> interpolateAt(const TimeSeries& series, double t);
 // outside the series' span.
 TimeSeries resampleOnto(const TimeSeries& series, const TimeBase& base);
 
+// Anti-aliasing before resampling onto a coarser base: when the series is sampled finer than
+// `interval` (median sample interval below interval / 1.5), each sample replaced by the mean
+// of the samples within +- interval / 2 of it; otherwise the series unchanged.
+TimeSeries averagedOver(const TimeSeries& series, double interval);
+
 // The same series with `shift` (s) added to every time.
 TimeSeries shiftedInTime(const TimeSeries& series, double shift);
 
