@@ -14,4 +14,4 @@ target_compile_definitions(test_compare_render PRIVATE
   GRAINTWIN_COMPARE_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/report_artefacts")
 add_test(NAME compare_report_renders_in_chromium COMMAND test_compare_render
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(compare_report_renders_in_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400)
+set_tests_properties(compare_report_renders_in_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 540)  # 4 chromium runs of at most 120 s each
