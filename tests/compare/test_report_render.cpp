@@ -149,5 +149,7 @@ int main() {
   ok &=
       check(rc == 0 && png.size() > 10000 && png.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0,
             "screenshot " + shot.string() + " written (" + std::to_string(png.size()) + " bytes)");
+  std::error_code ignored;
+  fs::remove_all(dir / "chromium-profile", ignored);  // browser state, not an artefact
   return ok ? 0 : 1;
 }
