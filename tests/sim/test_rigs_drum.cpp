@@ -85,6 +85,18 @@ TEST_CASE("drum free surface: the angle of a segment below a tilted line", "[rig
   s.centre.push_back({0, 0.01, 0.03});
   s.radius.push_back(r);
   CHECK(bedSpheres(s, R, 0.2e-3).centre.size() == bed);
+  // A pair in flight (two members of one clump touching each other) is not either.
+  std::vector<std::int64_t> body(s.centre.size());
+  for (size_t k = 0; k < body.size(); ++k) body[k] = static_cast<std::int64_t>(k);
+  body.back() = -1;
+  s.centre.push_back({2 * r, 0.01, 0.03});
+  s.radius.push_back(r);
+  body.push_back(-1);
+  CHECK(bedSpheres(s, R, 0.2e-3).centre.size() == bed + 2);  // as spheres they touch
+  CHECK(bedSpheres(s, R, 0.2e-3, body).centre.size() == bed);
+  // One clump of every sphere, a member of it at the wall: kept whole.
+  const SphereSet top = bedSpheres(s, R, 3e-3, std::vector<std::int64_t>(s.centre.size(), 7));
+  CHECK(top.centre.size() == s.centre.size());
 }
 
 TEST_CASE("drum: a small run's dynamic angle is positive and rises with mu_r", "[rigs][drum]") {

@@ -154,13 +154,16 @@ std::vector<MotionSegmentDef> drumRotation(const DrumRigDef& rig, double start, 
   return {seg};
 }
 
-SphereSet drumSpheres(const Simulation& sim) {
+SphereSet drumSpheres(const Simulation& sim, std::vector<std::int64_t>* body) {
   SphereSet s;
   const ParticleArrays& p = sim.particles();
   for (size_t i = 0; i < p.size(); ++i) {
     if (p.inv_mass[i] == 0 && p.body[i] < 0) continue;
     s.centre.push_back(p.position[i]);
     s.radius.push_back(p.radius[i]);
+    // Clump members by their body, free spheres by their id (offset past every body index).
+    if (body)
+      body->push_back(p.body[i] >= 0 ? p.body[i] : static_cast<std::int64_t>(p.size()) + p.id[i]);
   }
   return s;
 }
@@ -194,7 +197,9 @@ DrumMeasurement runDrum(const DrumScene& scene, const DrumRigDef& rig,
   const double first = s->time();
   for (int k = 0; first + k * rig.sample_interval <= first + rig.window + 1e-12; ++k) {
     runTo(*s, first + k * rig.sample_interval, progress);
-    const SphereSet bed = bedSpheres(drumSpheres(*s), r, 0.1 * maxRadius(scene.def.pours[0].size));
+    std::vector<std::int64_t> body;
+    const SphereSet all = drumSpheres(*s, &body);
+    const SphereSet bed = bedSpheres(all, r, 0.1 * maxRadius(scene.def.pours[0].size), body);
     DrumSurface d = measureDrumSurface(bed, r, rig.grid, rig.chord_fraction);
     if (!d.valid) continue;
     out.angle.push(s->time(), d.angle);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
 
 #include "graintwin/core/signal_filters.h"
 
@@ -69,20 +70,28 @@ DrumSurface measureDrumSurface(const SphereSet& spheres, double radius, double g
   return d;
 }
 
-SphereSet bedSpheres(const SphereSet& s, double radius, double wall_gap) {
-  SphereSet out;
+SphereSet bedSpheres(const SphereSet& s, double radius, double wall_gap,
+                     const std::vector<std::int64_t>& body) {
   const size_t n = s.centre.size();
+  const auto particle = [&](size_t i) {
+    return body.empty() ? static_cast<std::int64_t>(i) : body[i];
+  };
+  std::set<std::int64_t> in_bed;
   for (size_t i = 0; i < n; ++i) {
     const Vec3& c = s.centre[i];
     bool keep = std::hypot(c.x, c.z) + s.radius[i] >= radius - wall_gap;
     for (size_t j = 0; j < n && !keep; ++j) {
-      if (j == i) continue;
+      if (particle(j) == particle(i)) continue;
       const double reach = kTouch * (s.radius[i] + s.radius[j]);
       const Vec3 d = s.centre[j] - c;
       keep = dot(d, d) < reach * reach;
     }
-    if (!keep) continue;
-    out.centre.push_back(c);
+    if (keep) in_bed.insert(particle(i));
+  }
+  SphereSet out;
+  for (size_t i = 0; i < n; ++i) {
+    if (!in_bed.contains(particle(i))) continue;
+    out.centre.push_back(s.centre[i]);
     out.radius.push_back(s.radius[i]);
   }
   return out;

@@ -51,8 +51,9 @@ struct DrumMeasurement {
   SimulationDef definition;  // with the rotation, for outputs
 };
 
-// The sampled spheres (moving particles) in the drum frame (x, z from the axis).
-SphereSet drumSpheres(const Simulation& sim);
+// The sampled spheres (moving particles) in the drum frame (x, z from the axis); `body`, when
+// given, receives each sphere's particle (bedSpheres).
+SphereSet drumSpheres(const Simulation& sim, std::vector<std::int64_t>* body = nullptr);
 
 DrumMeasurement runDrum(const DrumScene& scene, const DrumRigDef& rig,
                         const std::function<void(const Simulation&)>& progress = {},

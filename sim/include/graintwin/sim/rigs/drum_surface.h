@@ -6,6 +6,7 @@
 // out, as a time-averaged image leaves them out.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "graintwin/sim/rigs/pile_measure.h"
@@ -33,8 +34,11 @@ DrumSurface measureDrumSurface(const SphereSet& spheres, double radius, double g
 // with material); clears any earlier fit.
 void fitDrumSurface(DrumSurface& d, double chord_fraction);
 
-// The spheres of `spheres` that touch another one or lie within `wall_gap` [m] of the drum's
-// wall (radius `radius`): the bed without the particles in flight.
-SphereSet bedSpheres(const SphereSet& spheres, double radius, double wall_gap);
+// The spheres of `spheres` that touch another particle or lie within `wall_gap` [m] of the
+// drum's wall (radius `radius`): the bed without the particles in flight. `body` (empty: every
+// sphere its own particle) gives each sphere's particle: the members of one clump do not count
+// as touching each other, and a clump is kept whole when one of its members is in the bed.
+SphereSet bedSpheres(const SphereSet& spheres, double radius, double wall_gap,
+                     const std::vector<std::int64_t>& body = {});
 
 }  // namespace graintwin::sim::rigs
