@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "commands.h"
 #include "graintwin/compare/report_html.h"
@@ -178,11 +179,11 @@ void addTwinCommands(CLI::App& app) {
     opts.command_line = "graintwin make-synthetic " + opts.rig + " --material " + opts.material;
     for (const auto& ov : opts.overrides) opts.command_line += " --set " + ov;
     const auto& c = opts.camera;
-    opts.command_line += " --seed " + std::to_string(opts.seed) + " --fps " +
-                         std::to_string(c.fps) + " --mm-per-px " + std::to_string(c.mm_per_px) +
-                         " --width " + std::to_string(c.width) + " --height " +
-                         std::to_string(c.height) + " --noise " + std::to_string(c.noise_sigma) +
-                         " -o " + opts.output;
+    std::ostringstream cmd;
+    cmd << " --seed " << opts.seed << " --fps " << c.fps << " --mm-per-px " << c.mm_per_px
+        << " --width " << c.width << " --height " << c.height << " --focal-px " << c.focal_px
+        << " --noise " << c.noise_sigma << " -o " << opts.output;
+    opts.command_line += cmd.str();
     const twin::SyntheticResult r = twin::makeSyntheticSlump(opts);
     std::cout << "wrote " << opts.output << ": " << r.frames << " frames (release frame "
               << r.release_frame << "), " << r.png_bytes / 1024 << " KiB of PNG, simulated "

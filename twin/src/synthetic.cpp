@@ -62,8 +62,9 @@ std::string manifestText(const SyntheticOptions& o, const sim::rigs::SlumpInputs
     << "\"\ndiameter_mm = " << numberText(r.base_diameter * 1e3, 10) << "\n\n[material]\n"
     << "name = \"" << in.material.particle.name << "\"\nmaterial_file = \"material.toml\"\n\n"
     << "[camera]\nfps = " << numberText(c.fps, 10) << "\nresolution_px = [" << c.width << ", "
-    << c.height << "]\nmm_per_px = " << numberText(c.mm_per_px, 10) << "\norigin_px = ["
-    << numberText(u0, 10) << ", " << numberText(v0, 10)
+    << c.height << "]\nmm_per_px = " << numberText(c.mm_per_px, 10)
+    << "\nbase_row_px = " << numberText(v0, 10) << "\norigin_px = [" << numberText(u0, 10) << ", "
+    << numberText(v0, 10)
     << "]\nmodel = \"graintwin renderer (pinhole, level, looking along +y)\"\n\n"
     << "[camera.intrinsics]\nfx = " << numberText(c.focal_px, 10)
     << "\nfy = " << numberText(c.focal_px, 10) << "\ncx = " << numberText(0.5 * (c.width - 1), 10)
