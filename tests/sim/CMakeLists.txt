@@ -68,7 +68,13 @@ graintwin_add_test(test_sim_rigs_small
   LIBS graintwin::sim)
 
 # The flat-bottomed hopper (docs/rigs.md): mass accounting, platform weight, arrival time, the
-# bundled description and its located errors.
+# bundled description and its located errors, the command line end to end.
 graintwin_add_test(test_sim_rigs_hopper
-  SOURCES test_rigs_hopper.cpp
+  SOURCES test_rigs_hopper.cpp test_rigs_hopper_cli.cpp
   LIBS graintwin::sim)
+if(TARGET graintwin)
+  add_dependencies(test_sim_rigs_hopper graintwin)
+  target_compile_definitions(test_sim_rigs_hopper PRIVATE GRAINTWIN_BINARY="$<TARGET_FILE:graintwin>")
+else()
+  set_source_files_properties(test_rigs_hopper_cli.cpp PROPERTIES HEADER_FILE_ONLY ON)
+endif()
