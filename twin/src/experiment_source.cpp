@@ -23,9 +23,10 @@ bool isRecordPath(const std::string& path) {
   return ext == ".h5" || ext == ".hdf5";
 }
 
-// The empty rig next to the frames: <frames folder>/background.png (docs/twin.md).
+// The empty rig next to the frames: <frames folder>/background.png (docs/twin.md); for a record,
+// in the recording folder it was ingested from, when that is still there.
 cv::Mat findBackground(const ExperimentSource& e) {
-  if (e.from_record || e.record.manifest.files.frames.empty()) return {};
+  if (e.record.manifest.files.frames.empty()) return {};
   const fs::path dir = fs::path(e.folder) / fs::path(e.record.manifest.files.frames).parent_path();
   const fs::path bg = dir / "background.png";
   if (!fs::is_regular_file(bg)) return {};
@@ -79,8 +80,6 @@ ExperimentSource openExperiment(const std::string& path) {
     GT_INPUT_ERROR((InputLocation{path, 0, 0, "/frames/pixels"}),
                    "the record holds no frame pixels (ingest with record.embed_frames = true)");
   e.camera = cameraOf(e);
-  for (const auto& in : e.record.inputs)
-    e.input_hashes.push_back(in.role + " " + in.path + " " + in.sha256);
   e.background = findBackground(e);
   if (!e.camera.mapping.valid() && e.frameCount() > 0) vision::resolveScale(e.camera, e.frame(0));
   return e;

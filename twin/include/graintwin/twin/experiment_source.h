@@ -14,15 +14,13 @@
 namespace graintwin::twin {
 
 struct ExperimentSource {
-  std::string path;                       // folder or .h5 as given
-  std::string folder;                     // folder the manifest's relative paths refer to
-  bool from_record = false;               // read from an HDF5 record (frames from its pixels)
-  ingest::ExperimentRecord record;        // the ingested or read record
-  vision::CameraModel camera;             // the manifest's [camera] (scale resolved when possible)
-  cv::Mat background;                     // px, BGR: the empty rig (background.png beside the
-                                          //   frames, or the record's input of role "background");
-                                          //   empty when there is none
-  std::vector<std::string> input_hashes;  // "role path sha256" of every input, for the report
+  std::string path;                 // folder or .h5 as given
+  std::string folder;               // folder the manifest's relative paths refer to
+  bool from_record = false;         // read from an HDF5 record (frames from its pixels)
+  ingest::ExperimentRecord record;  // the ingested or read record
+  vision::CameraModel camera;       // the manifest's [camera] (scale resolved when possible)
+  cv::Mat background;  // px, BGR: the empty rig, background.png beside the frames (for a record:
+                       //   beside the frames of the folder it was ingested from); empty if none
 
   size_t frameCount() const;
   // Frame `index` (0-based in the sequence), 8-bit BGR, undistorted, checked against the
