@@ -8,3 +8,9 @@ graintwin_add_test(test_twin
     test_render_view.cpp
     test_twin_slump.cpp
   LIBS graintwin::twin)
+
+# graintwin twin over a folder of recordings (two runs of the bundled example, ~25 s).
+if(TARGET graintwin)
+  add_test(NAME twin_cli_folder
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_folder.sh $<TARGET_FILE:graintwin> ${PROJECT_SOURCE_DIR})
+endif()

@@ -14,6 +14,7 @@
 #include "graintwin/twin/rig_selection.h"
 #include "graintwin/twin/side_observables.h"
 #include "graintwin/vision/image_io.h"
+#include "number_text.h"
 
 namespace graintwin::twin {
 
@@ -148,7 +149,7 @@ TwinResult runTwin(const TwinOptions& o) {
     exp.images.frames.push_back(
         {f.frame / e.camera.fps, encodePng(f.photo), "", e.frameName(f.frame)});
     sim.images.frames.push_back(
-        {f.tau, encodePng(f.rendering), "", "rendered, t = " + std::to_string(f.tau) + " s"});
+        {f.tau, encodePng(f.rendering), "", "rendered, t = " + numberText(f.tau, 4) + " s"});
     settings.image_times.push_back(f.tau);
   }
   settings.title = e.record.manifest.id + ": " + ingest::rigTypeName(e.record.manifest.rig.type) +
