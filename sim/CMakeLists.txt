@@ -46,6 +46,7 @@ add_library(graintwin_sim
   src/rigs/hopper_scene.cpp
   src/rigs/hopper_run.cpp
   src/rigs/hopper_report.cpp
+  src/rigs/hopper_box_mesh.cpp
   src/rigs/rig_observables.cpp
   src/rigs/small_rig_observables.cpp
 )

@@ -11,6 +11,7 @@
 #include <memory>
 #include <numbers>
 
+#include "graintwin/sim/rigs/hopper_box_mesh.h"
 #include "graintwin/sim/rigs/hopper_run.h"
 #include "graintwin/sim/rigs/rig_file.h"
 #include "graintwin/sim/simulation.h"
@@ -79,12 +80,17 @@ struct SmallRun {
   std::unique_ptr<Simulation> final_state;
 };
 
-const SmallRun& smallRun(GateKind gate) {
-  static std::map<GateKind, std::unique_ptr<SmallRun>> runs;
-  auto& run = runs[gate];
+const SmallRun& smallRun(GateKind gate, HopperShape shape = HopperShape::cylindrical) {
+  static std::map<std::pair<GateKind, HopperShape>, std::unique_ptr<SmallRun>> runs;
+  auto& run = runs[{gate, shape}];
   if (!run) {
     run = std::make_unique<SmallRun>();
     run->rig = smallHopper(gate);
+    if (shape == HopperShape::rectangular) {
+      run->rig.shape = shape;
+      run->rig.width = 0.056;
+      run->rig.depth = 0.05;
+    }
     run->scene = buildHopperScene(run->rig, coarseCoal());
     run->outcome = runHopper(run->scene, run->rig, {}, &run->final_state);
     const HopperOutcome& o = run->outcome;
@@ -136,6 +142,54 @@ TEST_CASE("hopper: every grain is accounted for and the platform weighs the disc
   CHECK(finalForce(o.force_time, 0.05) == Approx(weight).epsilon(0.01));
   REQUIRE(o.discharge.mass_valid);
   CHECK(o.discharge.discharged_mass == Approx(m.on_platform_kg).epsilon(0.01));
+}
+
+TEST_CASE("hopper: the rectangular hopper's base covers the rectangle less the opening",
+          "[rigs][hopper]") {
+  const double w = 0.08, d = 0.05, r = 0.015;
+  const TriangleMesh plate = makeHoledPlateMesh(w, d, r, 64);
+  double area = 0;
+  for (const auto& t : plate.triangles()) {
+    const Vec3 a = plate.vertices()[t[0]], b = plate.vertices()[t[1]], c = plate.vertices()[t[2]];
+    const Vec3 n = cross(b - a, c - a);
+    CHECK(std::abs(n.x) + std::abs(n.y) < 1e-15);  // flat, in z = 0
+    area += 0.5 * norm(n);
+  }
+  for (const Vec3& v : plate.vertices()) {
+    CHECK(v.z == 0);
+    CHECK(std::abs(v.x) <= 0.5 * w + 1e-15);
+    CHECK(std::abs(v.y) <= 0.5 * d + 1e-15);
+    CHECK(std::hypot(v.x, v.y) >= r * (1 - 1e-12));
+  }
+  // The hole is a polygon inscribed in the circle: at most 0.2 % of its area short with 64 rays.
+  const double hole = std::numbers::pi * r * r;
+  CHECK(area <= w * d - hole * (1 - 0.002));
+  CHECK(area >= w * d - hole - 1e-15);
+  const TriangleMesh box = makeHopperBoxMesh(w, d, 0.06, r, 64, 3);
+  double walls = 0;
+  for (const auto& t : box.triangles()) {
+    const Vec3 a = box.vertices()[t[0]], b = box.vertices()[t[1]], c = box.vertices()[t[2]];
+    walls += 0.5 * norm(cross(b - a, c - a));
+  }
+  CHECK(walls - area == Approx(2 * (w + d) * 0.06).epsilon(1e-12));
+}
+
+TEST_CASE("hopper: a rectangular hopper discharges with every grain accounted for",
+          "[rigs][hopper]") {
+  const SmallRun& r = smallRun(GateKind::slide, HopperShape::rectangular);
+  const HopperOutcome& o = r.outcome;
+  CHECK(o.discharge_ended);
+  const MassAccount& m = o.mass;
+  CHECK(m.filled == r.scene.fill_count);
+  CHECK(m.in_hopper + m.on_platform + m.lost + m.in_flight == m.filled);
+  CHECK(m.in_flight == 0);
+  CHECK(m.on_platform > m.filled / 2);
+  CHECK(m.in_hopper > 0);
+  CHECK(finalForce(o.force_time, 0.05) ==
+        Approx(m.on_platform_kg * norm(r.scene.def.gravity)).epsilon(0.01));
+  CHECK(o.drained.left.valid);
+  CHECK(o.drained.right.valid);
+  CHECK(o.fill.density == Approx(800).epsilon(0.15));
 }
 
 TEST_CASE("hopper: the signal's discharge time and flow rate agree with each other",

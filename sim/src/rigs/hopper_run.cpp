@@ -85,9 +85,11 @@ bool runDischarge(Simulation& s, const HopperScene& scene, const HopperRigDef& r
 
 ContainerRegion hopperRegion(const HopperScene& scene, const HopperRigDef& rig) {
   ContainerRegion c;
-  c.cylinder = true;
+  c.cylinder = rig.shape == HopperShape::cylindrical;
   c.base_center = {0, 0, scene.base_z};
   c.radius = rig.innerHalfWidth();
+  c.box_min = {-0.5 * rig.width, -0.5 * rig.depth, scene.base_z};
+  c.box_max = {0.5 * rig.width, 0.5 * rig.depth, scene.base_z + rig.wall_height};
   return c;
 }
 
@@ -117,11 +119,22 @@ void checkOutcome(const HopperRigDef& rig, HopperOutcome& out) {
                            " grains were still in flight at the end");
 }
 
-// The surface left in the hopper: h(r) about the axis above the base, mirrored to -r.
+// The surface left in the hopper above the base. Cylindrical: h(r) about the axis, mirrored to
+// -r. Rectangular: h(x) of the side view of a slab |y| < one particle diameter through the axis
+// (the section a camera sees at a wall of a plane-flow hopper, without the walls' friction).
 PileProfile hopperSurface(const Simulation& sim, const HopperScene& scene,
                           const HopperRigDef& rig) {
   const SphereSet left =
       spheresBetween(sim, scene.base_z - scene.reach, std::numeric_limits<double>::infinity());
+  if (rig.shape == HopperShape::rectangular) {
+    SphereSet slab;
+    for (size_t i = 0; i < left.centre.size(); ++i)
+      if (std::abs(left.centre[i].y) < 2 * scene.reach) {
+        slab.centre.push_back(left.centre[i]);
+        slab.radius.push_back(left.radius[i]);
+      }
+    return sideViewProfile(slab, scene.base_z, rig.profile_grid, true);
+  }
   const PileProfile radial =
       radialProfile(left, 0, 0, scene.base_z, rig.profile_grid, rig.radial_sectors);
   PileProfile out;

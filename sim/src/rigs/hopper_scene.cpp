@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "graintwin/core/error.h"
+#include "graintwin/sim/rigs/hopper_box_mesh.h"
 #include "graintwin/sim/rigs/rig_scene_parts.h"
 #include "graintwin/sim/rigs/rig_setup.h"
 
@@ -14,8 +15,24 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
+// The rectangular hopper: walls and holed base as one mesh `hopper` (64 rays around the hole).
+void addHopperMesh(SimulationDef& def, const HopperRigDef& rig, const std::string& boundary,
+                   double base_z) {
+  MeshWallDef mesh;
+  mesh.name = "hopper";
+  mesh.material = boundary;
+  const int rows = std::max(1, static_cast<int>(std::ceil(rig.wall_height / 0.02)));
+  mesh.mesh = std::make_shared<TriangleMesh>(makeHopperBoxMesh(
+      rig.width, rig.depth, rig.wall_height, 0.5 * rig.opening_diameter, 64, rows));
+  mesh.source = "generated: rectangular hopper " + std::to_string(rig.width) + " x " +
+                std::to_string(rig.depth) + " m";
+  mesh.translation = {0, 0, base_z};
+  def.meshes.push_back(mesh);
+}
+
 void addHopperWalls(SimulationDef& def, const HopperRigDef& rig, const std::string& boundary,
                     double base_z) {
+  if (rig.shape == HopperShape::rectangular) return addHopperMesh(def, rig, boundary, base_z);
   const double r = 0.5 * rig.inner_diameter, r_open = 0.5 * rig.opening_diameter;
   def.walls.push_back(rigWall("hopper_wall", boundary, WallType::cylinder, {0, 0, base_z},
                               {0, 0, 1}, r, rig.wall_height, true));
@@ -37,10 +54,19 @@ void addPlatformAndCatch(SimulationDef& def, const HopperRigDef& rig, const std:
 
 PourDef hopperPour(const HopperRigDef& rig, double base_z, double reach) {
   PourDef p;
-  p.region = PourRegion::cylinder;
-  p.radius = rig.innerHalfWidth() - 1.05 * reach;
-  p.center = {0, 0, base_z + rig.wall_height - rig.pour_region_height};
-  p.height = std::max(0.0, rig.pour_region_height - reach);
+  const double bottom = base_z + rig.wall_height - rig.pour_region_height;
+  const double height = std::max(0.0, rig.pour_region_height - reach);
+  if (rig.shape == HopperShape::rectangular) {
+    p.region = PourRegion::box;
+    const double hx = 0.5 * rig.width - 1.05 * reach, hy = 0.5 * rig.depth - 1.05 * reach;
+    p.region_min = {-hx, -hy, bottom};
+    p.region_max = {hx, hy, bottom + height};
+  } else {
+    p.region = PourRegion::cylinder;
+    p.radius = rig.innerHalfWidth() - 1.05 * reach;
+    p.center = {0, 0, bottom};
+    p.height = height;
+  }
   p.velocity = {0, 0, -rig.pour_speed};
   p.interval = 0.002;
   return p;
@@ -51,16 +77,13 @@ size_t fillCount(const HopperRigDef& rig, const MaterialSet& m) {
       rig.packing_fraction > 0 ? rig.packing_fraction : m.fill_bulk_density / m.particle.density;
   const double r = rig.innerHalfWidth();
   // The fill covers the whole base, the shut opening included.
-  return static_cast<size_t>(
-      std::llround(packing * kPi * r * r * rig.fill_height / meanVolume(m.size)));
+  const double area = rig.shape == HopperShape::rectangular ? rig.width * rig.depth : kPi * r * r;
+  return static_cast<size_t>(std::llround(packing * area * rig.fill_height / meanVolume(m.size)));
 }
 
 }  // namespace
 
 HopperScene buildHopperScene(const HopperRigDef& rig, const MaterialSet& m) {
-  if (rig.shape != HopperShape::cylindrical)
-    GT_INPUT_ERROR((InputLocation{rig.source, 0, 0, "hopper.shape"}),
-                   "only the cylindrical hopper is built so far");
   HopperScene scene;
   SimulationDef& def = scene.def;
   def.seed = rig.seed;
@@ -87,7 +110,10 @@ HopperScene buildHopperScene(const HopperRigDef& rig, const MaterialSet& m) {
                               {0, 0, scene.base_z - rig.gate_clearance}, {0, 0, 1},
                               scene.gate_radius));
   addPlatformAndCatch(def, rig, boundary, scene);
-  const double side = 0.5 * rig.catch_diameter + 0.02;
+  const double hopper_reach = rig.shape == HopperShape::rectangular
+                                  ? 0.5 * std::hypot(rig.width, rig.depth)
+                                  : rig.innerHalfWidth();
+  const double side = std::max(0.5 * rig.catch_diameter, hopper_reach) + 0.02;
   def.domain_min = {-side, -side, -rig.catch_depth - 0.02};
   def.domain_max = {side, side, scene.base_z + rig.wall_height + 0.05};
   def.end_time = rig.fill_time_limit;
@@ -104,9 +130,10 @@ std::vector<MotionSegmentDef> gateMotion(const HopperScene& scene, const HopperR
   MotionSegmentDef seg;
   seg.start = gate_time;
   if (rig.gate == GateKind::slide) {
-    const double travel = rig.slide_travel > 0
-                              ? rig.slide_travel
-                              : rig.innerHalfWidth() + scene.gate_radius + 2 * scene.reach;
+    const double half_x =
+        rig.shape == HopperShape::rectangular ? 0.5 * rig.width : rig.innerHalfWidth();
+    const double travel =
+        rig.slide_travel > 0 ? rig.slide_travel : half_x + scene.gate_radius + 2 * scene.reach;
     seg.end = gate_time + travel / rig.slide_speed;
     seg.velocity = {rig.slide_speed, 0, 0};
   } else {

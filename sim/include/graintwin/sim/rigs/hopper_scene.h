@@ -2,7 +2,8 @@
 // platform surface at z = 0, hopper base at z = drop_height, axis on z; see hopper_rig.h).
 //
 // Walls (boundary material, perspex): the hopper's vertical wall `hopper_wall` (a cylinder), its
-// flat base `hopper_base` (an annulus around the opening), the gate `gate` (a disk a clearance
+// flat base `hopper_base` (an annulus around the opening); rectangular: walls and base as one
+// mesh `hopper` (hopper_box_mesh.h). Then the gate `gate` (a disk a clearance
 // below the base, covering the opening with one largest particle diameter to spare), the load
 // platform `platform` (a disk at z = 0), the catch floor `catch_floor` (a plane catch_depth
 // below the platform) with its rim `catch_rim`. Fill: poured at the rig's rate from the top of
