@@ -147,4 +147,14 @@ TEST_CASE("twin refuses bad input with its location", "[twin]") {
   CHECK_THROWS_AS(twin::runTwin(t), InputError);  // no manifest.toml
   t.experiment = (bad / "nothing.h5").string();
   CHECK_THROWS_AS(twin::runTwin(t), InputError);
+  // Refused before any simulation runs, at the manifest key.
+  t.material = kSource + "/datasets/materials/washed-coal-dry.toml";
+  t.rigs_dir = kSource + "/datasets/rigs";
+  t.experiment = kSource + "/datasets/examples/hopper-synthetic";
+  CHECK_THROWS_WITH(twin::runTwin(t), Catch::Contains("'rig.type'"));
+  t.experiment = kSource + "/datasets/examples/slump-synthetic";  // no camera.origin_px
+  CHECK_THROWS_WITH(twin::runTwin(t), Catch::Contains("'camera.origin_px'"));
+  t.experiment = recording().string();
+  t.overrides = {"no_such_key=1"};
+  CHECK_THROWS_WITH(twin::runTwin(t), Catch::Contains("no_such_key"));
 }

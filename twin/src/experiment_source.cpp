@@ -70,6 +70,11 @@ ExperimentSource openExperiment(const std::string& path) {
                    "expected an experiment folder holding manifest.toml or an .h5 record "
                    "written by graintwin ingest");
   }
+  const bool slump = e.record.manifest.rig.type == ingest::RigType::slump;
+  if (!slump)
+    GT_INPUT_ERROR((InputLocation{e.record.manifest.source, 0, 0, "rig.type"}),
+                   "the twin runs slump recordings (rig type '" +
+                       ingest::rigTypeName(e.record.manifest.rig.type) + "' is not supported yet)");
   if (!e.record.frames.present)
     GT_INPUT_ERROR((InputLocation{e.record.manifest.source, 0, 0, "files.frames"}),
                    "the twin needs camera frames (files.frames)");

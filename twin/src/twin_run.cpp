@@ -43,10 +43,6 @@ std::vector<int> figureFrames(int release, int last, size_t n) {
 sim::rigs::SlumpInputs simulationInputs(const TwinOptions& o, const ExperimentSource& e,
                                         RigSelection& rig) {
   const ingest::ExperimentManifest& m = e.record.manifest;
-  if (m.rig.type != ingest::RigType::slump)
-    GT_INPUT_ERROR((InputLocation{m.source, 0, 0, "rig.type"}),
-                   "the twin runs slump recordings (rig type '" + ingest::rigTypeName(m.rig.type) +
-                       "' is not supported yet)");
   rig = selectRig(m, e.folder, o.rig, o.rigs_dir.empty() ? bundledRigsDir() : o.rigs_dir);
   std::vector<std::string> overrides = rig.overrides;  // the manifest's, then the user's
   overrides.insert(overrides.end(), o.overrides.begin(), o.overrides.end());
