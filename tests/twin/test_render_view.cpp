@@ -8,6 +8,7 @@
 #include "graintwin/ingest/manifest.h"
 #include "graintwin/twin/render_view.h"
 #include "graintwin/vision/camera_config.h"
+#include "manifest_text.h"
 
 using namespace graintwin;
 
@@ -19,27 +20,10 @@ struct Cam {
 };
 
 Cam camera(const std::string& extra) {
-  const std::string text = R"(schema_version = 1
-[experiment]
-id = "t"
-date = "2026-12-14"
-[rig]
-type = "slump"
-[rig.tube]
-inner_diameter_mm = 40
-[rig.fill]
-height_mm = 80
-[rig.release]
-type = "swing_arm"
-[rig.base]
-diameter_mm = 100
-[material]
-name = "coal"
-[camera]
-fps = 10
-resolution_px = [400, 300]
-mm_per_px = 0.5
-)" + extra;
+  const std::string text = slumpManifestText(
+      "[rig.tube]\ninner_diameter_mm = 40\n[rig.fill]\nheight_mm = 80\n[rig.release]\n"
+      "type = \"swing_arm\"\n[rig.base]\ndiameter_mm = 100\n",
+      "[camera]\nfps = 10\nresolution_px = [400, 300]\nmm_per_px = 0.5\n" + extra);
   const auto m = ingest::parseManifest(text, "m.toml");
   const ConfigTable root = ConfigTable::fromString(text, "m.toml");
   return {vision::cameraFromConfig(root.table("camera")), m.camera};

@@ -10,6 +10,7 @@
 #include "graintwin/ingest/manifest.h"
 #include "graintwin/sim/rigs/rig_file.h"
 #include "graintwin/twin/rig_selection.h"
+#include "manifest_text.h"
 
 using namespace graintwin;
 namespace fs = std::filesystem;
@@ -21,28 +22,11 @@ const std::string kMaterial =
     std::string(GRAINTWIN_SOURCE_DIR) + "/datasets/materials/washed-coal-dry.toml";
 
 ingest::ExperimentManifest manifest(const std::string& rig_name, double tube_mm, double fill_mm) {
-  const std::string text = R"(schema_version = 1
-[experiment]
-id = "t"
-date = "2026-12-14"
-[rig]
-type = "slump"
-name = ")" + rig_name + R"("
-[rig.tube]
-inner_diameter_mm = )" + std::to_string(tube_mm) +
-                           R"(
-[rig.fill]
-height_mm = )" + std::to_string(fill_mm) +
-                           R"(
-[rig.release]
-type = "lift"
-lift_speed_mm_s = 50
-[rig.base]
-type = "plate"
-diameter_mm = 150
-[material]
-name = "coal"
-)";
+  const std::string text = slumpManifestText(
+      "name = \"" + rig_name + "\"\n[rig.tube]\ninner_diameter_mm = " + std::to_string(tube_mm) +
+      "\n[rig.fill]\nheight_mm = " + std::to_string(fill_mm) +
+      "\n[rig.release]\ntype = \"lift\"\nlift_speed_mm_s = 50\n"
+      "[rig.base]\ntype = \"plate\"\ndiameter_mm = 150\n");
   return ingest::parseManifest(text, "manifest.toml");
 }
 
