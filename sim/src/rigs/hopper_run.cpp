@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "graintwin/core/error.h"
+#include "graintwin/sim/rigs/rig_scene_parts.h"
 #include "graintwin/sim/simulation.h"
 
 namespace graintwin::sim::rigs {
@@ -44,15 +45,6 @@ SphereSet spheresBetween(const Simulation& sim, double z_lo, double z_hi) {
     s.radius.push_back(p.radius[i]);
   }
   return s;
-}
-
-// The fill phase: to the fill time limit, or rest as the fill definition sets it; true at rest.
-bool runFill(Simulation& s, const HopperObserver& o) {
-  const double end = s.def().end_time;
-  s.run(
-      end, [&](const Simulation& sim) { report(sim, HopperPhase::fill, o); }, o.every);
-  report(s, HopperPhase::fill, o);
-  return s.time() + 0.5 * s.dt() < end;
 }
 
 // After the gate opens: to released.end_time, or the end of the discharge (checked every 100
@@ -102,12 +94,8 @@ SimulationDef openedDef(const HopperScene& scene, const HopperRigDef& rig, doubl
 }
 
 void checkOutcome(const HopperRigDef& rig, HopperOutcome& out) {
-  const double off = out.fill.fill_height / rig.fill_height - 1;
-  if (std::abs(off) > 0.05)
-    out.warnings.push_back("fill height " + std::to_string(out.fill.fill_height * 1e3) + " mm is " +
-                           std::to_string(static_cast<int>(std::lround(off * 100))) +
-                           " % off the target; adjust fill.packing_fraction or the material's "
-                           "fill_bulk_density_kg_m3");
+  if (const std::string w = fillHeightWarning(out.fill.fill_height, rig.fill_height); !w.empty())
+    out.warnings.push_back(w);
   if (!out.fill_at_rest)
     out.warnings.push_back("the fill was not at rest at fill.time_limit_s; the gate opened anyway");
   if (!out.discharge_ended)
@@ -225,7 +213,8 @@ HopperOutcome runHopper(const HopperScene& scene, const HopperRigDef& rig,
   HopperOutcome out;
   const auto t0 = std::chrono::steady_clock::now();
   auto s = std::make_unique<Simulation>(scene.def);
-  out.fill_at_rest = runFill(*s, observer);
+  out.fill_at_rest = runFillPhase(
+      *s, [&](const Simulation& sim) { report(sim, HopperPhase::fill, observer); }, observer.every);
   out.fill = measureBulkDensity(*s, hopperRegion(scene, rig));
   out.gate_time = s->time();
   out.gate = gateTiming(scene, rig);

@@ -63,4 +63,21 @@ void setRigTimeStep(SimulationDef& def, double dt, double rayleigh_fraction,
       std::min(rayleigh_fraction * advice.rayleigh_time, advice.collision_time / collision_steps);
 }
 
+bool runFillPhase(Simulation& s, const std::function<void(const Simulation&)>& progress,
+                  std::int64_t every) {
+  const double end = s.def().end_time;
+  s.run(end, progress, every);
+  if (progress) progress(s);
+  return s.time() + 0.5 * s.dt() < end;
+}
+
+std::string fillHeightWarning(double measured, double target) {
+  const double off = measured / target - 1;
+  if (std::abs(off) <= 0.05) return "";
+  return "fill height " + std::to_string(measured * 1e3) + " mm is " +
+         std::to_string(static_cast<int>(std::lround(off * 100))) +
+         " % off the target; adjust fill.packing_fraction or the material's "
+         "fill_bulk_density_kg_m3";
+}
+
 }  // namespace graintwin::sim::rigs

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "graintwin/sim/rigs/rig_scene_parts.h"
 #include "graintwin/sim/simulation.h"
 
 namespace graintwin::sim::rigs {
@@ -16,15 +17,6 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 
 void report(const Simulation& s, SlumpPhase phase, const SlumpObserver& o) {
   if (o.progress) o.progress(s, phase);
-}
-
-// The fill phase: to the fill time limit, or rest as the fill definition sets it; true at rest.
-bool runFill(Simulation& s, const SlumpObserver& o) {
-  const double end = s.def().end_time;
-  s.run(
-      end, [&](const Simulation& sim) { report(sim, SlumpPhase::fill, o); }, o.every);
-  report(s, SlumpPhase::fill, o);
-  return s.time() + 0.5 * s.dt() < end;
 }
 
 // After release: to `released.end_time`, or rest (kinetic energy below
@@ -53,12 +45,8 @@ ContainerRegion tubeRegion(const SlumpRigDef& rig) {
 }
 
 void checkFill(const SlumpRigDef& rig, SlumpOutcome& out) {
-  const double off = out.fill.fill_height / rig.fill_height - 1;
-  if (std::abs(off) > 0.05)
-    out.warnings.push_back("fill height " + std::to_string(out.fill.fill_height * 1e3) + " mm is " +
-                           std::to_string(static_cast<int>(std::lround(off * 100))) +
-                           " % off the target; adjust fill.packing_fraction or the material's "
-                           "fill_bulk_density_kg_m3");
+  if (const std::string w = fillHeightWarning(out.fill.fill_height, rig.fill_height); !w.empty())
+    out.warnings.push_back(w);
   if (!out.fill_at_rest)
     out.warnings.push_back("the fill was not at rest at fill.time_limit_s; released anyway");
 }
@@ -77,7 +65,8 @@ SlumpOutcome runSlump(const SlumpScene& scene, const SlumpRigDef& rig,
   SlumpOutcome out;
   const auto t0 = std::chrono::steady_clock::now();
   auto s = std::make_unique<Simulation>(scene.def);
-  out.fill_at_rest = runFill(*s, observer);
+  out.fill_at_rest = runFillPhase(
+      *s, [&](const Simulation& sim) { report(sim, SlumpPhase::fill, observer); }, observer.every);
   out.fill = measureBulkDensity(*s, tubeRegion(rig));
   out.release_time = s->time();
   out.fill_wall_time = secondsSince(t0);

@@ -3,11 +3,17 @@
 // whole definition's advice.
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "graintwin/sim/rigs/material_set.h"
 #include "graintwin/sim/simulation_def.h"
+
+namespace graintwin::sim {
+class Simulation;
+}
 
 namespace graintwin::sim::rigs {
 
@@ -26,5 +32,13 @@ std::vector<PourDef> rigPours(const MaterialSet& m, PourDef base, size_t count, 
 // the definition's advice (materials, sizes, expected impact speed).
 void setRigTimeStep(SimulationDef& def, double dt, double rayleigh_fraction,
                     double collision_steps);
+
+// A fill phase: runs `s` to its definition's end time, or rest as the definition sets it,
+// calling `progress` every `every` steps and once at the end. True when it stopped at rest.
+bool runFillPhase(Simulation& s, const std::function<void(const Simulation&)>& progress,
+                  std::int64_t every);
+
+// The warning for a measured fill height [m] more than 5 % off the target [m]; "" otherwise.
+std::string fillHeightWarning(double measured, double target);
 
 }  // namespace graintwin::sim::rigs
