@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "free_rotation.h"
 #include "graintwin/core/error.h"
 
 namespace graintwin::sim {
@@ -16,12 +17,15 @@ ClumpShapeProperties computeShapeProperties(const ClumpShapeDef& shape, int reso
   for (const auto& m : shape.members) {
     c.push_back(m.center * shape.scale);
     r.push_back(m.radius * shape.scale);
-    lo = {std::min(lo.x, c.back().x - r.back()), std::min(lo.y, c.back().y - r.back()), std::min(lo.z, c.back().z - r.back())};
-    hi = {std::max(hi.x, c.back().x + r.back()), std::max(hi.y, c.back().y + r.back()), std::max(hi.z, c.back().z + r.back())};
+    lo = {std::min(lo.x, c.back().x - r.back()), std::min(lo.y, c.back().y - r.back()),
+          std::min(lo.z, c.back().z - r.back())};
+    hi = {std::max(hi.x, c.back().x + r.back()), std::max(hi.y, c.back().y + r.back()),
+          std::max(hi.z, c.back().z + r.back())};
   }
   const Vec3 extent = hi - lo;
   const double h = std::max({extent.x, extent.y, extent.z}) / resolution;
-  const int nx = static_cast<int>(std::ceil(extent.x / h)), ny = static_cast<int>(std::ceil(extent.y / h)),
+  const int nx = static_cast<int>(std::ceil(extent.x / h)),
+            ny = static_cast<int>(std::ceil(extent.y / h)),
             nz = static_cast<int>(std::ceil(extent.z / h));
   // First and second moments of the union by the midpoint rule on cell centres.
   double volume = 0;
@@ -37,20 +41,26 @@ ClumpShapeProperties computeShapeProperties(const ClumpShapeDef& shape, int reso
         if (!inside) continue;
         volume += dv;
         first += p * dv;
-        sxx += p.x * p.x * dv; syy += p.y * p.y * dv; szz += p.z * p.z * dv;
-        sxy += p.x * p.y * dv; sxz += p.x * p.z * dv; syz += p.y * p.z * dv;
+        sxx += p.x * p.x * dv;
+        syy += p.y * p.y * dv;
+        szz += p.z * p.z * dv;
+        sxy += p.x * p.y * dv;
+        sxz += p.x * p.z * dv;
+        syz += p.y * p.z * dv;
       }
   ClumpShapeProperties out;
   out.volume = volume;
   out.center_of_mass = first / volume;
   const Vec3 g = out.center_of_mass;
   // Second moments about the centre of mass, then the inertia tensor (unit density).
-  const double cxx = sxx - volume * g.x * g.x, cyy = syy - volume * g.y * g.y, czz = szz - volume * g.z * g.z;
-  const double cxy = sxy - volume * g.x * g.y, cxz = sxz - volume * g.x * g.z, cyz = syz - volume * g.y * g.z;
+  const double cxx = sxx - volume * g.x * g.x, cyy = syy - volume * g.y * g.y,
+               czz = szz - volume * g.z * g.z;
+  const double cxy = sxy - volume * g.x * g.y, cxz = sxz - volume * g.x * g.z,
+               cyz = syz - volume * g.y * g.z;
   Eigen::Matrix3d inertia;
   inertia << cyy + czz, -cxy, -cxz, -cxy, cxx + czz, -cyz, -cxz, -cyz, cxx + cyy;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(inertia);
-  Eigen::Matrix3d axes = eig.eigenvectors();  // columns: principal axes in the shape frame
+  Eigen::Matrix3d axes = eig.eigenvectors();      // columns: principal axes in the shape frame
   if (axes.determinant() < 0) axes.col(2) *= -1;  // a proper rotation
   const Eigen::Quaterniond q(axes);
   out.principal_axes = Quaternion{q.w(), q.x(), q.y(), q.z()}.normalized();
@@ -76,41 +86,9 @@ ClumpShapeProperties scaled(const ClumpShapeProperties& p, double f) {
   return out;
 }
 
-namespace {
-
-// sin and cos of a half angle x; DEM steps turn a body by ~1e-4 rad, where the Taylor series to
-// x^7 is exact to double precision and several times cheaper than std::sin and std::cos.
-inline void halfAngleSinCos(double x, double& s, double& c) {
-  if (std::abs(x) < 1e-2) {
-    const double x2 = x * x;
-    s = x * (1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42)));
-    c = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30));
-  } else {
-    s = std::sin(x);
-    c = std::cos(x);
-  }
-}
-
-// Exact rotation of the body about its principal axis `axis` (0, 1, 2) for `dt`: q <- q e^{..}.
-void rotateAbout(int axis, Quaternion& q, const Vec3& L, const Vec3& inertia, double dt) {
-  const Vec3 lb = q.rotateInverse(L);
-  const double l = axis == 0 ? lb.x : axis == 1 ? lb.y : lb.z;
-  const double moment = axis == 0 ? inertia.x : axis == 1 ? inertia.y : inertia.z;
-  double s, c;
-  halfAngleSinCos(0.5 * dt * l / moment, s, c);
-  const Quaternion r{c, axis == 0 ? s : 0.0, axis == 1 ? s : 0.0, axis == 2 ? s : 0.0};
-  q = q * r;
-}
-
-}  // namespace
-
 void freeRotation(Quaternion& q, const Vec3& L, const Vec3& inertia, double dt) {
-  rotateAbout(2, q, L, inertia, 0.5 * dt);
-  rotateAbout(1, q, L, inertia, 0.5 * dt);
-  rotateAbout(0, q, L, inertia, dt);
-  rotateAbout(1, q, L, inertia, 0.5 * dt);
-  rotateAbout(2, q, L, inertia, 0.5 * dt);
-  q = q.normalized();  // each factor is a unit quaternion: renormalise once against rounding
+  Vec3 lb = q.rotateInverse(L);
+  freeRotationBodyFrame(q, lb, inertia, dt);
 }
 
 }  // namespace graintwin::sim

@@ -625,10 +625,9 @@ void Simulation::step() {
   ++step_;
   time_ = static_cast<double>(step_) * def_.dt;
   if (particles_.size() > 0) rebuildIfNeeded();
-  kick_in_gather_ = true;  // the final half kick of every sphere happens in the gather pass
+  kick_in_gather_ = true;  // the final half kick of every sphere and body happens in the gather passes
   computeForces();
   kick_in_gather_ = false;
-  if (bodies_.size() > 0) kickBodies();
   recordWalls();
   if (step_ % kEnergyCheckEvery == 0) checkEnergy();
 }

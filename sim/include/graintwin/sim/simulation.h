@@ -116,7 +116,7 @@ class Simulation {
   void checkEnergy();
   // Clump bodies (clump_dynamics.cpp).
   double driftBodies(std::int32_t& bad);  // returns the largest squared member displacement
-  void kickBodies();
+  void kickBody(std::int32_t k);  // final half kick of body k (from the gather pass)
   void gatherBodyForces();
   void rebuildMemberLists();
   static Quaternion randomOrientation(Random& random);
