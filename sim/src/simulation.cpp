@@ -51,8 +51,8 @@ Simulation::Simulation(SimulationDef def) : def_(std::move(def)) {
   if (advice_.unsafe && !def_.allow_unsafe_dt) {
     std::ostringstream s;
     s << "time step " << def_.dt << " s is unsafe: Rayleigh time " << advice_.rayleigh_time
-      << " s, Hertz collision time " << advice_.collision_time << " s; use dt <= "
-      << advice_.suggested_dt << " s (or set allow_unsafe_dt = true)";
+      << " s, Hertz collision time " << advice_.collision_time
+      << " s; use dt <= " << advice_.suggested_dt << " s (or set allow_unsafe_dt = true)";
     GT_INPUT_ERROR((InputLocation{"", 0, 0, "simulation.dt_s"}), s.str());
   }
   placeParticles();
@@ -97,17 +97,21 @@ void Simulation::particlesChanged() {
 
 void Simulation::rebuildLists() {
   neighbors_.build(particles_, walls_, skin_ + interaction_range_, layout_, true, threads_);
-  if (!meshes_.empty()) neighbors_.buildMeshRows(particles_, meshes_, skin_ + interaction_range_, layout_);
+  if (!meshes_.empty())
+    neighbors_.buildMeshRows(particles_, meshes_, skin_ + interaction_range_, layout_);
 }
 
 namespace {
-void checkSegments(const std::vector<MotionSegmentDef>& motion, double now, const std::string& what) {
+void checkSegments(const std::vector<MotionSegmentDef>& motion, double now,
+                   const std::string& what) {
   for (size_t s = 0; s < motion.size(); ++s) {
     if (!(motion[s].end > motion[s].start))
-      GT_INPUT_ERROR((InputLocation{"", 0, 0, what + ".motion[" + std::to_string(s) + "]"}), "end must be after start");
-    if (motion[s].start < now - 1e-12)
       GT_INPUT_ERROR((InputLocation{"", 0, 0, what + ".motion[" + std::to_string(s) + "]"}),
-                     "a new motion segment cannot start in the past (t = " + std::to_string(now) + " s)");
+                     "end must be after start");
+    if (motion[s].start < now - 1e-12)
+      GT_INPUT_ERROR(
+          (InputLocation{"", 0, 0, what + ".motion[" + std::to_string(s) + "]"}),
+          "a new motion segment cannot start in the past (t = " + std::to_string(now) + " s)");
   }
 }
 }  // namespace
@@ -156,9 +160,10 @@ void Simulation::placeParticles() {
     for (size_t k = 0; k < def_.shapes.size(); ++k)
       if (def_.shapes[k].name == fill.shape) shape = static_cast<std::int32_t>(k);
     // The lattice pitch leaves room for the largest particle in any orientation.
-    const double largest = shape < 0 ? maxRadius(fill.size)
-                                     : maxRadius(fill.size) / shape_properties_[shape].equivalent_radius *
-                                           shape_properties_[shape].bounding_radius;
+    const double largest = shape < 0
+                               ? maxRadius(fill.size)
+                               : maxRadius(fill.size) / shape_properties_[shape].equivalent_radius *
+                                     shape_properties_[shape].bounding_radius;
     const double pitch = fill.spacing_factor * 2 * largest;
     const Vec3 extent = fill.region_max - fill.region_min;
     const long nx = static_cast<long>(std::floor(extent.x / pitch));
@@ -168,8 +173,8 @@ void Simulation::placeParticles() {
     if (sites < static_cast<long>(fill.count))
       GT_INPUT_ERROR((InputLocation{"", 0, 0, "fill[" + std::to_string(f) + "].count"}),
                      "the fill region holds " + std::to_string(sites) + " lattice sites at pitch " +
-                         std::to_string(pitch) + " m, fewer than count = " + std::to_string(fill.count) +
-                         "; enlarge the region");
+                         std::to_string(pitch) + " m, fewer than count = " +
+                         std::to_string(fill.count) + "; enlarge the region");
     for (size_t k = 0; k < fill.count; ++k) {
       const long ix = static_cast<long>(k) % nx, iy = (static_cast<long>(k) / nx) % ny,
                  iz = static_cast<long>(k) / (nx * ny);
@@ -178,9 +183,11 @@ void Simulation::placeParticles() {
                                        shape_properties_[shape].bounding_radius;
       const double play = 0.5 * (pitch - 2 * r);  // room to jitter without overlap
       Vec3 x = fill.region_min + Vec3{(ix + 0.5) * pitch, (iy + 0.5) * pitch, (iz + 0.5) * pitch};
-      x += Vec3{random.uniform(-play, play), random.uniform(-play, play), random.uniform(-play, play)};
+      x += Vec3{random.uniform(-play, play), random.uniform(-play, play),
+                random.uniform(-play, play)};
       const double j = fill.velocity_jitter;
-      const Vec3 v = fill.velocity + Vec3{random.uniform(-j, j), random.uniform(-j, j), random.uniform(-j, j)};
+      const Vec3 v =
+          fill.velocity + Vec3{random.uniform(-j, j), random.uniform(-j, j), random.uniform(-j, j)};
       if (shape < 0) {
         particles_.add(next_id++, x, v, {}, r, def_.materials[m].density, m, false);
       } else {
@@ -202,13 +209,16 @@ void Simulation::resolveCoefficients() {
   const size_t nm = def_.materials.size();
   auto find = [&](const std::string& a, const std::string& b) -> const InteractionDef* {
     for (const auto& i : def_.interactions)
-      if ((i.material_a == a && i.material_b == b) || (i.material_a == b && i.material_b == a)) return &i;
+      if ((i.material_a == a && i.material_b == b) || (i.material_a == b && i.material_b == a))
+        return &i;
     return nullptr;
   };
   auto coefficients = [&](const MaterialDef& a, const MaterialDef& b, const InteractionDef& i) {
     InteractionCoefficients c;
-    c.hertz.E_star = effectiveYoungsModulus(a.youngs_modulus, a.poisson_ratio, b.youngs_modulus, b.poisson_ratio);
-    c.hertz.G_star = effectiveShearModulus(a.youngs_modulus, a.poisson_ratio, b.youngs_modulus, b.poisson_ratio);
+    c.hertz.E_star = effectiveYoungsModulus(a.youngs_modulus, a.poisson_ratio, b.youngs_modulus,
+                                            b.poisson_ratio);
+    c.hertz.G_star =
+        effectiveShearModulus(a.youngs_modulus, a.poisson_ratio, b.youngs_modulus, b.poisson_ratio);
     c.hertz.beta = dampingRatio(i.restitution);
     c.hertz.mu_s = i.static_friction;
     c.mu_r = i.rolling_friction;
@@ -248,8 +258,8 @@ void Simulation::resolveCoefficients() {
       if (!i && !used[a]) continue;
       if (!i)
         GT_INPUT_ERROR((InputLocation{"", 0, 0, "interaction"}),
-                       "no [[interaction]] between '" + def_.materials[a].name + "' and '" + wm->name +
-                           "' (" + label + ")");
+                       "no [[interaction]] between '" + def_.materials[a].name + "' and '" +
+                           wm->name + "' (" + label + ")");
       row[a] = coefficients(def_.materials[a], *wm, *i);
     }
   };
@@ -270,7 +280,8 @@ void Simulation::resolveCoefficients() {
       for (const auto& c : *table) {
         const double volume = c.bridge_volume > 0 ? c.bridge_volume : v_max * c.bridge_liquid_ratio;
         if (volume > 0 && c.surface_tension > 0)
-          interaction_range_ = std::max(interaction_range_, capillaryRuptureDistance(c.contact_angle, volume));
+          interaction_range_ =
+              std::max(interaction_range_, capillaryRuptureDistance(c.contact_angle, volume));
       }
   }
 }
@@ -304,11 +315,13 @@ void Simulation::meshRowContacts(std::int32_t r, std::int32_t i, Vec3& f, Vec3& 
   const double ri = p.radius[i];
   MeshContact found[K];
   const std::int32_t c0 = nl.mesh_cand_offsets[r];
-  const int count = sphereMeshContacts(*mesh.def.mesh, nl.mesh_candidates.data() + c0,
-                                       nl.mesh_cand_offsets[r + 1] - c0, mesh.toMesh(xi), ri, found, K);
+  const int count =
+      sphereMeshContacts(*mesh.def.mesh, nl.mesh_candidates.data() + c0,
+                         nl.mesh_cand_offsets[r + 1] - c0, mesh.toMesh(xi), ri, found, K);
   bool taken[K] = {};
   Vec3 on_mesh, torque_on_mesh;
-  const InteractionCoefficients& coef = mesh_coefficients_[m * def_.materials.size() + p.material[i]];
+  const InteractionCoefficients& coef =
+      mesh_coefficients_[m * def_.materials.size() + p.material[i]];
   Vec3 unused_rolling;
   for (int c = 0; c < count; ++c) {
     const Vec3 normal = mesh.orientation.rotate(found[c].normal);
@@ -375,7 +388,8 @@ void Simulation::computeForcesWith() {
   constexpr bool capillary = Evaluator::capillary;
   Vec3 unused_rolling;
 
-#pragma omp parallel for num_threads(threads_) schedule(static, kBalanceChunk) if (n >= kMinParallel)
+#pragma omp parallel for num_threads(threads_) \
+    schedule(static, kBalanceChunk) if (n >= kMinParallel)
   for (std::int32_t i = 0; i < n; ++i) {
     const Vec3 xi = p.position[i], vi = p.velocity[i], wi = p.omega[i];
     const double ri = p.radius[i], inv_mi = p.inv_mass[i];
@@ -513,7 +527,8 @@ void Simulation::computeForcesWith() {
   }
 
   // Reactions on the second particle of each pair, always in slot order.
-#pragma omp parallel for num_threads(threads_) schedule(static, kBalanceChunk) if (n >= kMinParallel)
+#pragma omp parallel for num_threads(threads_) \
+    schedule(static, kBalanceChunk) if (n >= kMinParallel)
   for (std::int32_t j = 0; j < n; ++j) {
     Vec3 f = p.force[j], t = p.torque[j];
     double spin = resist ? p.spin_resistance[j] : 0.0;
@@ -551,8 +566,10 @@ void Simulation::drift() {
   const double vmax2 = def_.max_speed * def_.max_speed;
   double max_disp2 = 0;
   std::int32_t bad = std::numeric_limits<std::int32_t>::max();
-#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max : max_disp2) \
-    reduction(min : bad) if (n >= kMinParallel)
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max          \
+                                                                          : max_disp2) \
+    reduction(min                                                                      \
+              : bad) if (n >= kMinParallel)
   for (std::int32_t i = 0; i < n; ++i) {
     const double inv_m = p.inv_mass[i];
     if (inv_m == 0 || p.body[i] >= 0) continue;  // frozen, or moved by its clump
@@ -580,7 +597,11 @@ void Simulation::drift() {
     const Vec3& x = p.position[bad];
     const Vec3& v = p.velocity_half[bad];
     const bool finite = std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z);
-    checkBlowUp(bad, !finite ? kNotFinite : !inside(x, lo, hi) ? kOutsideDomain : kTooFast, step_ + 1);
+    checkBlowUp(bad,
+                !finite              ? kNotFinite
+                : !inside(x, lo, hi) ? kOutsideDomain
+                                     : kTooFast,
+                step_ + 1);
   }
 }
 
@@ -592,20 +613,24 @@ void Simulation::checkBlowUp(std::int32_t i, int reason, std::int64_t step) cons
     << p.id[i] << " at " << vecText(p.position[i]) << " m, velocity " << vecText(p.velocity_half[i])
     << " m/s ";
   switch (reason) {
-    case kNotFinite: s << "is not finite (NaN or inf)"; break;
+    case kNotFinite:
+      s << "is not finite (NaN or inf)";
+      break;
     case kOutsideDomain:
-      s << "left the domain " << vecText(def_.domain_min) << " - " << vecText(def_.domain_max) << " m";
+      s << "left the domain " << vecText(def_.domain_min) << " - " << vecText(def_.domain_max)
+        << " m";
       break;
     case kEnergyJump:
       s << "carries the most energy after the kinetic energy jumped from " << last_kinetic_energy_
         << " J to " << kineticEnergy() << " J within " << kEnergyCheckEvery << " steps";
       break;
-    default: s << "exceeds max_speed " << def_.max_speed << " m/s"; break;
+    default:
+      s << "exceeds max_speed " << def_.max_speed << " m/s";
+      break;
   }
   s << "; reduce dt (suggested " << advice_.suggested_dt << " s) or check the walls and overlaps";
   throw SimulationError(s.str(), GT_CODE_LOCATION);
 }
-
 
 void Simulation::rebuildIfNeeded() {
   if (2 * max_displacement_ < skin_ && max_displacement_ + wall_displacement_ < skin_) return;
@@ -625,7 +650,8 @@ void Simulation::step() {
   ++step_;
   time_ = static_cast<double>(step_) * def_.dt;
   if (particles_.size() > 0) rebuildIfNeeded();
-  kick_in_gather_ = true;  // the final half kick of every sphere and body happens in the gather passes
+  kick_in_gather_ =
+      true;  // the final half kick of every sphere and body happens in the gather passes
   computeForces();
   kick_in_gather_ = false;
   recordWalls();
@@ -639,16 +665,19 @@ void Simulation::checkEnergy() {
   double total_mass = 0, wall_speed = 0;
   for (size_t i = 0; i < particles_.size(); ++i)
     if (particles_.inv_mass[i] > 0) total_mass += particles_.mass[i];
-  for (const auto& w : walls_) wall_speed = std::max(wall_speed, norm(w.velocity) + norm(w.angular_velocity) * wall_reach_);
+  for (const auto& w : walls_)
+    wall_speed = std::max(wall_speed, norm(w.velocity) + norm(w.angular_velocity) * wall_reach_);
   // Floor: every particle at 0.1 m/s, so that a bed at rest with numerical jitter never trips it.
   const double supply = total_mass * (norm(def_.gravity) * (def_.domain_max.z - def_.domain_min.z) +
                                       wall_speed * wall_speed + 0.5 * 0.1 * 0.1);
-  const bool jumped = last_kinetic_energy_ >= 0 && e > kEnergyJumpFactor * (last_kinetic_energy_ + supply);
+  const bool jumped =
+      last_kinetic_energy_ >= 0 && e > kEnergyJumpFactor * (last_kinetic_energy_ + supply);
   if (jumped) {
     std::int32_t worst = 0;
     double worst_e = -1;
     for (size_t i = 0; i < particles_.size(); ++i) {
-      const double ei = particles_.inv_mass[i] > 0 ? particles_.mass[i] * norm2(particles_.velocity[i]) : 0;
+      const double ei =
+          particles_.inv_mass[i] > 0 ? particles_.mass[i] * norm2(particles_.velocity[i]) : 0;
       if (ei > worst_e) {
         worst_e = ei;
         worst = static_cast<std::int32_t>(i);
