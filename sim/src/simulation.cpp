@@ -386,165 +386,169 @@ void Simulation::computeForcesWith() {
   constexpr bool epsd = Evaluator::rolling_history;
   constexpr bool resist = Evaluator::resists_spin;
   constexpr bool capillary = Evaluator::capillary;
-  Vec3 unused_rolling;
 
-#pragma omp parallel for num_threads(threads_) \
-    schedule(static, kBalanceChunk) if (n >= kMinParallel)
-  for (std::int32_t i = 0; i < n; ++i) {
-    const Vec3 xi = p.position[i], vi = p.velocity[i], wi = p.omega[i];
-    const double ri = p.radius[i], inv_mi = p.inv_mass[i];
-    const std::int32_t mi = p.material[i];
-    Vec3 f = p.body[i] < 0 ? p.mass[i] * g : Vec3{};  // a clump's weight acts at its COM
-    Vec3 t;
-    double spin = 0;
-    for (std::int32_t s = nl.offsets[i], end = nl.offsets[i + 1]; s < end; ++s) {
-      const std::int32_t j = nl.neighbor[s];
-      const Vec3 d = xi - p.position[j];
-      const double rsum = ri + p.radius[j];
-      const double d2 = norm2(d);
-      const InteractionCoefficients& coef = pair_c[mi * nm + p.material[j]];
-      if (d2 >= rsum * rsum) {
-        if constexpr (capillary) {
-          if (nl.bridge[s]) {
-            const double dist = std::sqrt(d2);
-            ContactInput in;
-            in.gap = dist - rsum;
-            in.bridge_volume = bridgeVolume(coef, ri, p.radius[j]);
-            if (in.gap < capillaryRuptureDistance(coef.contact_angle, in.bridge_volume)) {
-              in.n = d * (1.0 / dist);
-              in.radius_i = ri;
-              in.radius_j = p.radius[j];
-              in.R_star = ri * in.radius_j / rsum;
-              const ContactOutput out = Evaluator::evaluateBridge(coef, in);
-              f += out.force_i;
-              nl.shear[s] = {};
-              nl.reaction_force[s] = -out.force_i;
-              nl.reaction_torque[s] = {};
-              if constexpr (resist) nl.reaction_spin_resistance[s] = 0;
-              continue;
-            }
-            nl.bridge[s] = 0;  // ruptured
-          }
-        }
-        nl.shear[s] = {};
-        if constexpr (epsd) nl.rolling[s] = {};
-        nl.reaction_force[s] = {};
-        nl.reaction_torque[s] = {};
-        if constexpr (resist) nl.reaction_spin_resistance[s] = 0;
-        continue;
-      }
-      const double dist = std::sqrt(d2);
-      ContactInput in;
-      in.n = d * (1.0 / dist);
-      in.delta = rsum - dist;
-      in.radius_i = ri;
-      in.radius_j = p.radius[j];
-      in.R_star = ri * in.radius_j / rsum;
-      in.m_star = 1.0 / (inv_mi + p.inv_mass[j]);
-      if constexpr (epsd) in.I_r = 1.0 / (p.inv_rolling_inertia[i] + p.inv_rolling_inertia[j]);
-      in.v_rel = vi - p.velocity[j];
-      in.omega_i = wi;
-      in.omega_j = p.omega[j];
-      if constexpr (capillary) {
-        nl.bridge[s] = 1;
-        in.bridge_volume = bridgeVolume(coef, ri, in.radius_j);
-      }
-      const ContactHistory history{&nl.shear[s], epsd ? &nl.rolling[s] : &unused_rolling};
-      const ContactOutput out = Evaluator::evaluate(coef, in, dt, history);
-      f += out.force_i;
-      t += out.torque_i;
-      nl.reaction_force[s] = -out.force_i;
-      nl.reaction_torque[s] = out.torque_j;
-      if constexpr (resist) {
-        spin += out.rolling_i;
-        nl.reaction_spin_resistance[s] = out.rolling_j;
-      }
-    }
-    for (std::int32_t s = nl.wall_offsets[i], end = nl.wall_offsets[i + 1]; s < end; ++s) {
-      const std::int32_t w = nl.wall_index[s];
-      const WallState& wall = walls_[w];
-      Vec3 normal;
-      double dist;
-      const InteractionCoefficients& coef = wall_c[w * nm + mi];
-      const bool near = wallDistance(wall.def, xi, ri + interaction_range_, normal, dist);
-      if (!near || dist >= ri) {
-        if constexpr (capillary) {
-          if (near && nl.wall_bridge[s]) {
-            ContactInput in;
-            in.gap = dist - ri;
-            in.bridge_volume = bridgeVolume(coef, ri, 0.0);
-            if (in.gap < capillaryRuptureDistance(coef.contact_angle, in.bridge_volume)) {
-              in.n = normal;
-              in.radius_i = ri;
-              in.R_star = ri;
-              const ContactOutput out = Evaluator::evaluateBridge(coef, in);
-              f += out.force_i;
-              nl.wall_shear[s] = {};
-              nl.wall_force[s] = -out.force_i;
-              nl.wall_torque[s] = cross(xi - dist * normal - wall.def.point, -out.force_i);
-              continue;
+  // One parallel region for both passes: the threads meet at the barrier between them instead
+  // of being released and gathered again.
+#pragma omp parallel num_threads(threads_) if (n >= kMinParallel)
+  {
+    Vec3 unused_rolling;  // the history slot of models that keep no rolling history
+#pragma omp for schedule(static, kBalanceChunk)
+    for (std::int32_t i = 0; i < n; ++i) {
+      const Vec3 xi = p.position[i], vi = p.velocity[i], wi = p.omega[i];
+      const double ri = p.radius[i], inv_mi = p.inv_mass[i];
+      const std::int32_t mi = p.material[i];
+      Vec3 f = p.body[i] < 0 ? p.mass[i] * g : Vec3{};  // a clump's weight acts at its COM
+      Vec3 t;
+      double spin = 0;
+      for (std::int32_t s = nl.offsets[i], end = nl.offsets[i + 1]; s < end; ++s) {
+        const std::int32_t j = nl.neighbor[s];
+        const Vec3 d = xi - p.position[j];
+        const double rsum = ri + p.radius[j];
+        const double d2 = norm2(d);
+        const InteractionCoefficients& coef = pair_c[mi * nm + p.material[j]];
+        if (d2 >= rsum * rsum) {
+          if constexpr (capillary) {
+            if (nl.bridge[s]) {
+              const double dist = std::sqrt(d2);
+              ContactInput in;
+              in.gap = dist - rsum;
+              in.bridge_volume = bridgeVolume(coef, ri, p.radius[j]);
+              if (in.gap < capillaryRuptureDistance(coef.contact_angle, in.bridge_volume)) {
+                in.n = d * (1.0 / dist);
+                in.radius_i = ri;
+                in.radius_j = p.radius[j];
+                in.R_star = ri * in.radius_j / rsum;
+                const ContactOutput out = Evaluator::evaluateBridge(coef, in);
+                f += out.force_i;
+                nl.shear[s] = {};
+                nl.reaction_force[s] = -out.force_i;
+                nl.reaction_torque[s] = {};
+                if constexpr (resist) nl.reaction_spin_resistance[s] = 0;
+                continue;
+              }
+              nl.bridge[s] = 0;  // ruptured
             }
           }
-          nl.wall_bridge[s] = 0;
+          nl.shear[s] = {};
+          if constexpr (epsd) nl.rolling[s] = {};
+          nl.reaction_force[s] = {};
+          nl.reaction_torque[s] = {};
+          if constexpr (resist) nl.reaction_spin_resistance[s] = 0;
+          continue;
         }
-        nl.wall_shear[s] = {};
-        if constexpr (epsd) nl.wall_rolling[s] = {};
-        nl.wall_force[s] = {};
-        nl.wall_torque[s] = {};
-        continue;
+        const double dist = std::sqrt(d2);
+        ContactInput in;
+        in.n = d * (1.0 / dist);
+        in.delta = rsum - dist;
+        in.radius_i = ri;
+        in.radius_j = p.radius[j];
+        in.R_star = ri * in.radius_j / rsum;
+        in.m_star = 1.0 / (inv_mi + p.inv_mass[j]);
+        if constexpr (epsd) in.I_r = 1.0 / (p.inv_rolling_inertia[i] + p.inv_rolling_inertia[j]);
+        in.v_rel = vi - p.velocity[j];
+        in.omega_i = wi;
+        in.omega_j = p.omega[j];
+        if constexpr (capillary) {
+          nl.bridge[s] = 1;
+          in.bridge_volume = bridgeVolume(coef, ri, in.radius_j);
+        }
+        const ContactHistory history{&nl.shear[s], epsd ? &nl.rolling[s] : &unused_rolling};
+        const ContactOutput out = Evaluator::evaluate(coef, in, dt, history);
+        f += out.force_i;
+        t += out.torque_i;
+        nl.reaction_force[s] = -out.force_i;
+        nl.reaction_torque[s] = out.torque_j;
+        if constexpr (resist) {
+          spin += out.rolling_i;
+          nl.reaction_spin_resistance[s] = out.rolling_j;
+        }
       }
-      ContactInput in;
-      in.n = normal;
-      in.delta = ri - dist;
-      in.radius_i = ri;
-      in.radius_j = 0;
-      in.R_star = ri;
-      in.m_star = p.mass[i];
-      if constexpr (epsd) in.I_r = 1.0 / p.inv_rolling_inertia[i];
-      const Vec3 contact = xi - (ri - 0.5 * in.delta) * normal;
-      in.v_rel = vi - wallVelocityAt(wall, contact);
-      in.omega_i = wi;
-      in.omega_j = wall.angular_velocity;
-      if constexpr (capillary) {
-        nl.wall_bridge[s] = 1;
-        in.bridge_volume = bridgeVolume(coef, ri, 0.0);
+      for (std::int32_t s = nl.wall_offsets[i], end = nl.wall_offsets[i + 1]; s < end; ++s) {
+        const std::int32_t w = nl.wall_index[s];
+        const WallState& wall = walls_[w];
+        Vec3 normal;
+        double dist;
+        const InteractionCoefficients& coef = wall_c[w * nm + mi];
+        const bool near = wallDistance(wall.def, xi, ri + interaction_range_, normal, dist);
+        if (!near || dist >= ri) {
+          if constexpr (capillary) {
+            if (near && nl.wall_bridge[s]) {
+              ContactInput in;
+              in.gap = dist - ri;
+              in.bridge_volume = bridgeVolume(coef, ri, 0.0);
+              if (in.gap < capillaryRuptureDistance(coef.contact_angle, in.bridge_volume)) {
+                in.n = normal;
+                in.radius_i = ri;
+                in.R_star = ri;
+                const ContactOutput out = Evaluator::evaluateBridge(coef, in);
+                f += out.force_i;
+                nl.wall_shear[s] = {};
+                nl.wall_force[s] = -out.force_i;
+                nl.wall_torque[s] = cross(xi - dist * normal - wall.def.point, -out.force_i);
+                continue;
+              }
+            }
+            nl.wall_bridge[s] = 0;
+          }
+          nl.wall_shear[s] = {};
+          if constexpr (epsd) nl.wall_rolling[s] = {};
+          nl.wall_force[s] = {};
+          nl.wall_torque[s] = {};
+          continue;
+        }
+        ContactInput in;
+        in.n = normal;
+        in.delta = ri - dist;
+        in.radius_i = ri;
+        in.radius_j = 0;
+        in.R_star = ri;
+        in.m_star = p.mass[i];
+        if constexpr (epsd) in.I_r = 1.0 / p.inv_rolling_inertia[i];
+        const Vec3 contact = xi - (ri - 0.5 * in.delta) * normal;
+        in.v_rel = vi - wallVelocityAt(wall, contact);
+        in.omega_i = wi;
+        in.omega_j = wall.angular_velocity;
+        if constexpr (capillary) {
+          nl.wall_bridge[s] = 1;
+          in.bridge_volume = bridgeVolume(coef, ri, 0.0);
+        }
+        const ContactHistory history{&nl.wall_shear[s],
+                                     epsd ? &nl.wall_rolling[s] : &unused_rolling};
+        const ContactOutput out = Evaluator::evaluate(coef, in, dt, history);
+        f += out.force_i;
+        t += out.torque_i;
+        nl.wall_force[s] = -out.force_i;
+        nl.wall_torque[s] = cross(contact - wall.def.point, -out.force_i);
+        if constexpr (resist) spin += out.rolling_i;
       }
-      const ContactHistory history{&nl.wall_shear[s], epsd ? &nl.wall_rolling[s] : &unused_rolling};
-      const ContactOutput out = Evaluator::evaluate(coef, in, dt, history);
-      f += out.force_i;
-      t += out.torque_i;
-      nl.wall_force[s] = -out.force_i;
-      nl.wall_torque[s] = cross(contact - wall.def.point, -out.force_i);
-      if constexpr (resist) spin += out.rolling_i;
+      for (std::int32_t r = nl.mesh_row_offsets.empty() ? 0 : nl.mesh_row_offsets[i],
+                        end = nl.mesh_row_offsets.empty() ? 0 : nl.mesh_row_offsets[i + 1];
+           r < end; ++r)
+        meshRowContacts<Evaluator>(r, i, f, t, spin);
+      p.force[i] = f;
+      p.torque[i] = t;
+      if constexpr (resist) p.spin_resistance[i] = spin;
     }
-    for (std::int32_t r = nl.mesh_row_offsets.empty() ? 0 : nl.mesh_row_offsets[i],
-                      end = nl.mesh_row_offsets.empty() ? 0 : nl.mesh_row_offsets[i + 1];
-         r < end; ++r)
-      meshRowContacts<Evaluator>(r, i, f, t, spin);
-    p.force[i] = f;
-    p.torque[i] = t;
-    if constexpr (resist) p.spin_resistance[i] = spin;
-  }
 
-  // Reactions on the second particle of each pair, always in slot order.
-#pragma omp parallel for num_threads(threads_) \
-    schedule(static, kBalanceChunk) if (n >= kMinParallel)
-  for (std::int32_t j = 0; j < n; ++j) {
-    Vec3 f = p.force[j], t = p.torque[j];
-    double spin = resist ? p.spin_resistance[j] : 0.0;
-    for (std::int32_t k = nl.reverse_offsets[j], end = nl.reverse_offsets[j + 1]; k < end; ++k) {
-      const std::int32_t s = nl.reverse_slots[k];
-      f += nl.reaction_force[s];
-      t += nl.reaction_torque[s];
-      if constexpr (resist) spin += nl.reaction_spin_resistance[s];
+    // Reactions on the second particle of each pair, always in slot order.
+#pragma omp for schedule(static, kBalanceChunk)
+    for (std::int32_t j = 0; j < n; ++j) {
+      Vec3 f = p.force[j], t = p.torque[j];
+      double spin = resist ? p.spin_resistance[j] : 0.0;
+      for (std::int32_t k = nl.reverse_offsets[j], end = nl.reverse_offsets[j + 1]; k < end; ++k) {
+        const std::int32_t s = nl.reverse_slots[k];
+        f += nl.reaction_force[s];
+        t += nl.reaction_torque[s];
+        if constexpr (resist) spin += nl.reaction_spin_resistance[s];
+      }
+      p.force[j] = f;
+      p.torque[j] = t;
+      if constexpr (resist) p.spin_resistance[j] = spin;
+      // The particle's forces are complete: its final half kick needs nothing else, so it runs
+      // here rather than in a loop (and a barrier) of its own.
+      if (kick_in_gather_) kickParticle(j, f, t, resist ? spin : 0.0);
     }
-    p.force[j] = f;
-    p.torque[j] = t;
-    if constexpr (resist) p.spin_resistance[j] = spin;
-    // The particle's forces are complete: its final half kick needs nothing else, so it runs
-    // here rather than in a loop (and a barrier) of its own.
-    if (kick_in_gather_) kickParticle(j, f, t, resist ? spin : 0.0);
-  }
+  }  // omp parallel
 }
 
 void Simulation::kickParticle(std::int32_t i, const Vec3& force, const Vec3& torque, double spin) {
