@@ -3,6 +3,7 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <filesystem>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -38,6 +39,30 @@ std::vector<std::string> benchCaseNames() {
 
 namespace {
 
+// Settles the bed, or loads it from the cache directory where an earlier run left it: the
+// checkpoint's fingerprint is the case name and the engine's state hash before settling, so a
+// changed scene or engine build that starts differently settles afresh.
+void settleOrLoad(Simulation& s, const std::string& name, const BenchOptions& o) {
+  const std::string fingerprint = "bench " + name + " " + s.stateHash().hex();
+  const std::filesystem::path file =
+      o.settled_cache.empty() ? std::filesystem::path{} : std::filesystem::path(o.settled_cache) / (name + ".ckpt");
+  if (!file.empty() && std::filesystem::exists(file)) {
+    try {
+      s.loadCheckpoint(file.string(), fingerprint);
+      if (o.verbose) std::cerr << name << ": settled bed loaded from " << file << "\n";
+      return;
+    } catch (const std::exception& e) {
+      if (o.verbose) std::cerr << name << ": cache not used (" << e.what() << "), settling\n";
+    }
+  }
+  if (o.verbose) std::cerr << name << ": settling " << s.particles().size() << " spheres\n";
+  settle(s, o.verbose);
+  if (!file.empty()) {
+    std::filesystem::create_directories(file.parent_path());
+    s.saveCheckpoint(file.string(), fingerprint);
+  }
+}
+
 BenchResult timeInPlace(const std::string& name, Simulation& s, int threads, std::int64_t steps);
 
 // Times a copy, so that every thread count starts from the same settled state.
@@ -67,8 +92,7 @@ void runSettle(const std::string& name, size_t particles, double side, const Ben
   SimulationDef def = clumps ? clumpBedDef(particles, side) : settleBedDef(particles, side);
   def.threads = 0;
   Simulation s(def);
-  if (o.verbose) std::cerr << name << ": settling " << particles << " spheres\n";
-  settle(s, o.verbose);
+  settleOrLoad(s, name, o);
   if (o.verbose)
     std::cerr << name << ": settled at t = " << s.time() << " s, " << s.contactCount() << " contacts, "
               << s.neighbors().pairSlots() << " pair slots, " << s.neighbors().builds << " list builds\n";

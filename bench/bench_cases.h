@@ -27,6 +27,7 @@ struct BenchOptions {
   std::vector<int> threads{1, 2};               // thread counts to time
   std::int64_t steps = 20000;                   // timed steps per run
   bool verbose = true;                          // progress lines on stderr
+  std::string settled_cache;  // directory for settled-bed checkpoints (empty: settle every run)
 };
 
 // The case names that exist.
