@@ -1,5 +1,6 @@
 add_executable(graintwin
   main.cpp
+  openmp_wait_policy.cpp
   cmd_sim.cpp
   cmd_rig.cpp
   cmd_rig_small.cpp

@@ -4,8 +4,10 @@
 
 #include "commands.h"
 #include "graintwin/core/error.h"
+#include "openmp_wait_policy.h"
 
 int main(int argc, char** argv) {
+  graintwin::app::applyOpenMpWaitPolicy(argv);
   CLI::App app{"graintwin: a digital twin of granular-material bench tests (DEM + vision)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("graintwin ") + GRAINTWIN_VERSION);

@@ -9,10 +9,13 @@ function(graintwin_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE graintwin_test_main ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE GRAINTWIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # A short OpenMP spin (app/openmp_wait_policy.h): ctest -j runs several multi-threaded cases
+  # on the same cores, where libgomp's default spinning makes them many times slower.
+  set(env ENVIRONMENT "GOMP_SPINCOUNT=1000")
   if(ARG_SERIAL)
-    catch_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES RUN_SERIAL TRUE)
+    catch_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES RUN_SERIAL TRUE ${env})
   else()
-    catch_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    catch_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES ${env})
   endif()
 endfunction()
 
