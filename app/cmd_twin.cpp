@@ -13,6 +13,7 @@
 #include "commands.h"
 #include "graintwin/compare/report_html.h"
 #include "graintwin/core/error.h"
+#include "graintwin/sim/rigs/rig_file.h"
 #include "graintwin/twin/experiment_source.h"
 #include "graintwin/twin/rig_selection.h"
 #include "graintwin/twin/synthetic.h"
@@ -143,8 +144,9 @@ void addTwinCommands(CLI::App& app) {
   auto s = std::make_shared<twin::SyntheticOptions>();
   auto* m = app.add_subcommand(
       "make-synthetic",
-      "A synthetic slump recording: run a rig, render its frames through a side camera, write an "
-      "experiment folder (manifest, frames, rig and material as run, truth.json, README)");
+      "A synthetic recording: run a slump rig and render its frames through a side camera, or run "
+      "a hopper rig and log its platform force as a load cell (tare, noise); writes an experiment "
+      "folder (manifest, frames or loadcell.csv, rig and material as run, truth.json, README)");
   m->add_option("RIG", s->rig, "rig description (datasets/rigs/*.toml)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -184,6 +186,12 @@ void addTwinCommands(CLI::App& app) {
         << " --width " << c.width << " --height " << c.height << " --focal-px " << c.focal_px
         << " --noise " << c.noise_sigma << " -o " << opts.output;
     opts.command_line += cmd.str();
+    if (sim::rigs::rigType(opts.rig) == "hopper") {
+      const twin::SyntheticResult r = twin::makeSyntheticHopper(opts);
+      std::cout << "wrote " << opts.output << ": loadcell.csv with " << r.load_cell_rows
+                << " rows, simulated " << r.simulated_time << " s in " << r.wall_time << " s\n";
+      return;
+    }
     const twin::SyntheticResult r = twin::makeSyntheticSlump(opts);
     std::cout << "wrote " << opts.output << ": " << r.frames << " frames (release frame "
               << r.release_frame << "), " << r.png_bytes / 1024 << " KiB of PNG, simulated "

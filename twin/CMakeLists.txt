@@ -13,6 +13,8 @@ add_library(graintwin_twin
   src/side_observables.cpp
   src/twin_run.cpp
   src/synthetic.cpp
+  src/hopper_twin.cpp
+  src/synthetic_hopper.cpp
 )
 add_library(graintwin::twin ALIAS graintwin_twin)
 target_include_directories(graintwin_twin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -150,11 +150,48 @@ TEST_CASE("twin refuses bad input with its location", "[twin]") {
   // Refused before any simulation runs, at the manifest key.
   t.material = kSource + "/datasets/materials/washed-coal-dry.toml";
   t.rigs_dir = kSource + "/datasets/rigs";
-  t.experiment = kSource + "/datasets/examples/hopper-synthetic";
+  {
+    std::ofstream m(bad / "manifest.toml");
+    m << "schema_version = 1\n[experiment]\nid = \"d\"\ndate = \"2026-12-14\"\n[rig]\n"
+         "type = \"rotating_drum\"\n[rig.drum]\ndiameter_mm = 84\ndepth_mm = 30\n"
+         "rotation_rpm = 10\nfill_fraction = 0.4\n[material]\nname = \"coal\"\n";
+  }
+  t.experiment = bad.string();
   CHECK_THROWS_WITH(twin::runTwin(t), Catch::Contains("'rig.type'"));
   t.experiment = kSource + "/datasets/examples/slump-synthetic";  // no camera.origin_px
   CHECK_THROWS_WITH(twin::runTwin(t), Catch::Contains("'camera.origin_px'"));
   t.experiment = recording().string();
   t.overrides = {"no_such_key=1"};
   CHECK_THROWS_WITH(twin::runTwin(t), Catch::Contains("no_such_key"));
+}
+
+TEST_CASE("twin of a synthetic hopper recording with the parameters that made it agrees",
+          "[twin][slow][hopper]") {
+  const fs::path dir = scratch() / "hopper-recording";
+  fs::remove_all(dir);
+  twin::SyntheticOptions o;
+  o.rig = kSource + "/datasets/rigs/hopper-small.toml";
+  o.material = kSource + "/datasets/materials/washed-coal-dry.toml";
+  o.overrides = {"fill.height_mm=30"};  // ~900 spheres
+  o.seed = 2;
+  o.threads = 1;
+  o.output = dir.string();
+  o.command_line = "test_twin";
+  twin::makeSyntheticHopper(o);
+  twin::TwinOptions t;
+  t.experiment = dir.string();
+  t.output = (scratch() / "hopper-out").string();
+  t.threads = 1;
+  t.rigs_dir = kSource + "/datasets/rigs";
+  const auto r = twin::runTwin(t);
+  for (const auto& m : r.comparison.metrics)
+    std::printf("  hopper %-28s %9.4f %s\n", m.key.c_str(), m.value * m.scale, m.unit.c_str());
+  const auto& ms = r.comparison.metrics;
+  // The same run on both sides: only the load cell's tare and noise (5 mN) and the lab analysis
+  // of the logged signal stand between them.
+  CHECK(metric(ms, "force_time_nrmse").value < 0.05);
+  CHECK(std::abs(metric(ms, "discharged_mass_error_rel").value) < 0.02);
+  CHECK(std::abs(metric(ms, "mass_flow_rate_error_rel").value) < 0.10);
+  CHECK(fs::is_regular_file(r.report_html));
+  CHECK(fs::is_regular_file(r.metrics_json));
 }

@@ -70,11 +70,12 @@ ExperimentSource openExperiment(const std::string& path) {
                    "expected an experiment folder holding manifest.toml or an .h5 record "
                    "written by graintwin ingest");
   }
-  const bool slump = e.record.manifest.rig.type == ingest::RigType::slump;
-  if (!slump)
+  const auto type = e.record.manifest.rig.type;
+  if (type != ingest::RigType::slump && type != ingest::RigType::hopper)
     GT_INPUT_ERROR((InputLocation{e.record.manifest.source, 0, 0, "rig.type"}),
-                   "the twin runs slump recordings (rig type '" +
-                       ingest::rigTypeName(e.record.manifest.rig.type) + "' is not supported yet)");
+                   "the twin runs slump and hopper recordings (rig type '" +
+                       ingest::rigTypeName(type) + "' is not supported yet)");
+  if (type == ingest::RigType::hopper && !e.record.frames.present) return e;  // load cell only
   if (!e.record.frames.present)
     GT_INPUT_ERROR((InputLocation{e.record.manifest.source, 0, 0, "files.frames"}),
                    "the twin needs camera frames (files.frames)");

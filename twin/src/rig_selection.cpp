@@ -36,7 +36,17 @@ std::string bundledRigsDir() {
 
 std::vector<std::string> manifestRigOverrides(const ingest::ExperimentManifest& m) {
   std::vector<std::string> out;
-  for (const auto& p : m.rig.parameters) out.push_back(p.key + "=" + numberText(p.value));
+  for (const auto& p : m.rig.parameters) {
+    if (p.key == "fill.mass_kg") continue;   // what the lab weighed in, not a rig setting
+    if (p.key == "hopper.inner_width_mm") {  // a square hopper: the rig's rectangular shape
+      out.push_back("hopper.shape=\"rectangular\"");
+      out.push_back("hopper.width_mm=" + numberText(p.value));
+      out.push_back("hopper.depth_mm=" + numberText(p.value));
+      continue;
+    }
+    if (p.key == "hopper.inner_diameter_mm") out.push_back("hopper.shape=\"cylindrical\"");
+    out.push_back(p.key + "=" + numberText(p.value));
+  }
   if (m.rig.type == ingest::RigType::slump) {
     if (!m.rig.release.empty()) out.push_back("release.type=\"" + m.rig.release + "\"");
     if (!m.rig.base.empty()) out.push_back("base.type=\"" + m.rig.base + "\"");

@@ -21,22 +21,15 @@ compare::Quantity quantity(double value, double uncertainty) {
   return {value, uncertainty > 0 ? std::optional<double>(uncertainty) : std::nullopt};
 }
 
-// Rig file, material file, overrides: what made the simulation.
+// Rig file, material file, overrides: what made the simulation, and the run's facts.
 void addSimulationProvenance(compare::Provenance& p, const sim::rigs::SlumpInputs& in,
                              const sim::rigs::SlumpOutcome& o) {
-  p.source = in.rig_path + " + " + in.material_path;
-  p.version = GRAINTWIN_VERSION;
-  p.parameters.push_back({"rig", in.rig_path});
-  p.parameters.push_back({"material", in.material_path});
-  for (const auto& ov : in.overrides) p.parameters.push_back({"override", ov});
+  addRunInputs(p, in.rig_path, in.material_path, in.overrides, in.material);
   p.parameters.push_back({"particles", std::to_string(o.particles)});
   p.parameters.push_back({"release_time_s", numberText(o.release_time, 6)});
   p.parameters.push_back({"end_time_s", numberText(o.end_time, 6)});
   p.parameters.push_back({"fill_at_rest", o.fill_at_rest ? "yes" : "no"});
   p.parameters.push_back({"slump_at_rest", o.slump_at_rest ? "yes" : "no"});
-  p.parameters.push_back({"mu_s", numberText(in.material.particle_particle.static_friction, 6)});
-  p.parameters.push_back({"mu_r", numberText(in.material.particle_particle.rolling_friction, 6)});
-  p.parameters.push_back({"restitution", numberText(in.material.particle_particle.restitution, 6)});
 }
 
 // A recording made by graintwin make-synthetic says so in experiment.operator.
@@ -50,6 +43,19 @@ void addRigFacts(compare::PileData& d, const sim::rigs::SlumpOutcome& o) {
 }
 
 }  // namespace
+
+void addRunInputs(compare::Provenance& p, const std::string& rig_path,
+                  const std::string& material_path, const std::vector<std::string>& overrides,
+                  const sim::rigs::MaterialSet& material) {
+  p.source = rig_path + " + " + material_path;
+  p.version = GRAINTWIN_VERSION;
+  p.parameters.push_back({"rig", rig_path});
+  p.parameters.push_back({"material", material_path});
+  for (const auto& ov : overrides) p.parameters.push_back({"override", ov});
+  p.parameters.push_back({"mu_s", numberText(material.particle_particle.static_friction, 6)});
+  p.parameters.push_back({"mu_r", numberText(material.particle_particle.rolling_friction, 6)});
+  p.parameters.push_back({"restitution", numberText(material.particle_particle.restitution, 6)});
+}
 
 std::string encodePng(const cv::Mat& image) {
   std::vector<unsigned char> buf;
@@ -67,24 +73,30 @@ compare::PileData visionPileData(const vision::PileImageResult& r, double px_per
   return d;
 }
 
+compare::Provenance experimentProvenance(const ExperimentSource& e) {
+  compare::Provenance p;
+  const ingest::ExperimentManifest& m = e.record.manifest;
+  p.source = e.path;
+  p.kind = isSynthetic(m) ? "synthetic recording (simulator + renderer)" : "lab recording";
+  p.version = e.record.graintwin_version;
+  for (const auto& in_file : e.record.inputs)
+    p.hashes.push_back({in_file.role + ": " + in_file.path, in_file.sha256});
+  p.parameters.push_back({"experiment id", m.id});
+  p.parameters.push_back({"date", m.date});
+  p.parameters.push_back({"rig", ingest::rigTypeName(m.rig.type) + " " + m.rig.name});
+  for (const auto& rp : m.rig.parameters)
+    p.parameters.push_back({"rig." + rp.key, numberText(rp.value, 6) + " " + rp.unit});
+  p.parameters.push_back({"material", m.material.name});
+  return p;
+}
+
 compare::Observables experimentObservables(const ExperimentSource& e,
                                            const vision::PileImageResult& last,
                                            const sim::rigs::SlumpInputs& in) {
   compare::Observables obs;
   obs.label = "experiment";
   const ingest::ExperimentManifest& m = e.record.manifest;
-  obs.provenance.source = e.path;
-  obs.provenance.kind =
-      isSynthetic(m) ? "synthetic recording (simulator + renderer)" : "lab recording";
-  obs.provenance.version = e.record.graintwin_version;
-  for (const auto& in_file : e.record.inputs)
-    obs.provenance.hashes.push_back({in_file.role + ": " + in_file.path, in_file.sha256});
-  obs.provenance.parameters.push_back({"experiment id", m.id});
-  obs.provenance.parameters.push_back({"date", m.date});
-  obs.provenance.parameters.push_back({"rig", ingest::rigTypeName(m.rig.type) + " " + m.rig.name});
-  for (const auto& p : m.rig.parameters)
-    obs.provenance.parameters.push_back({"rig." + p.key, numberText(p.value, 6) + " " + p.unit});
-  obs.provenance.parameters.push_back({"material", m.material.name});
+  obs.provenance = experimentProvenance(e);
   const double px_per_m = e.camera.mapping.pxPerMetreAt({0, 0});
   compare::PileData d = visionPileData(last, px_per_m, in.rig.window);
   // A lab does not weigh a slump fill in the manifest: the material file's measured loose

@@ -15,6 +15,7 @@
 #include "graintwin/vision/image_io.h"
 
 #include "number_text.h"
+#include "synthetic_files.h"
 
 #ifndef GRAINTWIN_VERSION
 #define GRAINTWIN_VERSION "unknown"
@@ -25,15 +26,6 @@ namespace graintwin::twin {
 namespace fs = std::filesystem;
 
 namespace {
-
-// The rig or material file as run: the file with its routed overrides applied.
-std::string resolvedToml(const std::string& path, const std::vector<std::string>& routed,
-                         const std::string& prefix) {
-  std::vector<std::string> mine;
-  for (const auto& r : routed)
-    if (r.rfind(prefix, 0) == 0) mine.push_back(r.substr(prefix.size()));
-  return ConfigTable::fromFile(path, mine).toToml() + "\n";
-}
 
 std::string manifestText(const SyntheticOptions& o, const sim::rigs::SlumpInputs& in,
                          const SyntheticCamera& c, int release_frame) {
@@ -124,6 +116,14 @@ std::string readme(const SyntheticOptions& o, const sim::rigs::SlumpInputs& in,
 }
 
 }  // namespace
+
+std::string resolvedToml(const std::string& path, const std::vector<std::string>& routed,
+                         const std::string& prefix) {
+  std::vector<std::string> mine;
+  for (const auto& r : routed)
+    if (r.rfind(prefix, 0) == 0) mine.push_back(r.substr(prefix.size()));
+  return ConfigTable::fromFile(path, mine).toToml() + "\n";
+}
 
 SyntheticResult makeSyntheticSlump(const SyntheticOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();

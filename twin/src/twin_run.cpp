@@ -9,6 +9,7 @@
 #include "graintwin/compare/report_html.h"
 #include "graintwin/compare/tolerances.h"
 #include "graintwin/core/error.h"
+#include "graintwin/twin/hopper_twin.h"
 #include "graintwin/twin/pile_vision.h"
 #include "graintwin/twin/render_view.h"
 #include "graintwin/twin/rig_selection.h"
@@ -40,16 +41,54 @@ std::vector<int> figureFrames(int release, int last, size_t n) {
   return out;
 }
 
-sim::rigs::SlumpInputs simulationInputs(const TwinOptions& o, const ExperimentSource& e,
-                                        RigSelection& rig) {
-  const ingest::ExperimentManifest& m = e.record.manifest;
-  rig = selectRig(m, e.folder, o.rig, o.rigs_dir.empty() ? bundledRigsDir() : o.rigs_dir);
-  std::vector<std::string> overrides = rig.overrides;  // the manifest's, then the user's
+// The rig description for the recording and the overrides: the manifest's, then the user's.
+std::vector<std::string> rigOverrides(const TwinOptions& o, const ExperimentSource& e,
+                                      RigSelection& rig) {
+  rig = selectRig(e.record.manifest, e.folder, o.rig,
+                  o.rigs_dir.empty() ? bundledRigsDir() : o.rigs_dir);
+  std::vector<std::string> overrides = rig.overrides;
   overrides.insert(overrides.end(), o.overrides.begin(), o.overrides.end());
-  sim::rigs::SlumpInputs in =
-      sim::rigs::loadSlumpInputs(rig.rig_file, materialFor(o.material, m, e.folder), overrides);
+  return overrides;
+}
+
+compare::CompareSettings compareSettings(const TwinOptions& o, const ExperimentSource& e) {
+  compare::CompareSettings settings;
+  if (!o.tolerances.empty()) settings.tolerances = compare::readTolerancesFile(o.tolerances);
+  settings.title = e.record.manifest.id + ": " + ingest::rigTypeName(e.record.manifest.rig.type) +
+                   " recording vs simulation";
+  return settings;
+}
+
+void writeOutputs(const std::string& output, TwinResult& result) {
+  fs::create_directories(output);
+  result.metrics_json = (fs::path(output) / "metrics.json").string();
+  result.report_html = (fs::path(output) / "report.html").string();
+  compare::writeMetricsJson(result.comparison, result.metrics_json);
+  compare::writeReport(result.comparison, result.report_html);
+}
+
+// A hopper recording: the load cell's discharge observables against the simulated platform's.
+TwinResult runHopperTwin(const TwinOptions& o, const ExperimentSource& e) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RigSelection rig;
+  const std::vector<std::string> overrides = rigOverrides(o, e, rig);
+  HopperInputs in = sim::rigs::loadRigInputs<sim::rigs::HopperRigDef>(
+      rig.rig_file, materialFor(o.material, e.record.manifest, e.folder), overrides,
+      sim::rigs::readHopperRig);
   if (o.threads >= 0) in.rig.threads = o.threads;
-  return in;
+  const compare::CompareSettings settings = compareSettings(o, e);
+  compare::Observables exp = experimentHopperObservables(e);
+  TwinResult result;
+  const auto t_sim = std::chrono::steady_clock::now();
+  const HopperRun run = runHopperRig(in, o.progress);
+  result.simulation_wall_time = secondsSince(t_sim);
+  compare::Observables sim = simulationHopperObservables(run, in, rig.reason);
+  result.comparison = compare::compareObservables(exp, sim, settings);
+  result.comparison.warnings.insert(result.comparison.warnings.end(), run.outcome.warnings.begin(),
+                                    run.outcome.warnings.end());
+  writeOutputs(o.output, result);
+  result.wall_time = secondsSince(t0);
+  return result;
 }
 
 struct Figure {
@@ -92,10 +131,13 @@ TwinResult runTwin(const TwinOptions& o) {
   TwinResult result;
   // Everything that can be refused is read before the simulation starts.
   const ExperimentSource e = openExperiment(o.experiment);
+  if (e.record.manifest.rig.type == ingest::RigType::hopper) return runHopperTwin(o, e);
   RigSelection rig;
-  const sim::rigs::SlumpInputs in = simulationInputs(o, e, rig);
-  compare::CompareSettings settings;
-  if (!o.tolerances.empty()) settings.tolerances = compare::readTolerancesFile(o.tolerances);
+  const std::vector<std::string> overrides = rigOverrides(o, e, rig);
+  sim::rigs::SlumpInputs in = sim::rigs::loadSlumpInputs(
+      rig.rig_file, materialFor(o.material, e.record.manifest, e.folder), overrides);
+  if (o.threads >= 0) in.rig.threads = o.threads;
+  compare::CompareSettings settings = compareSettings(o, e);
   const vision::RenderCamera camera =
       renderCameraFor(e.camera, e.record.manifest.camera, e.record.manifest.source);
 
@@ -148,8 +190,6 @@ TwinResult runTwin(const TwinOptions& o) {
         {f.tau, encodePng(f.rendering), "", "rendered, t = " + numberText(f.tau, 4) + " s"});
     settings.image_times.push_back(f.tau);
   }
-  settings.title = e.record.manifest.id + ": " + ingest::rigTypeName(e.record.manifest.rig.type) +
-                   " recording vs simulation";
   result.comparison = compare::compareObservables(exp, sim, settings);
   // rendered + vision (sim) against the particles: compare's metrics of that pair.
   result.comparison.vision_error = compare::compareObservables(particles, sim, settings).metrics;
@@ -163,10 +203,7 @@ TwinResult runTwin(const TwinOptions& o) {
     vision::writeImageAtomically(path, sideBySide(figs[k].photo, figs[k].rendering));
     result.figures.push_back(path);
   }
-  result.metrics_json = (fs::path(o.output) / "metrics.json").string();
-  result.report_html = (fs::path(o.output) / "report.html").string();
-  compare::writeMetricsJson(result.comparison, result.metrics_json);
-  compare::writeReport(result.comparison, result.report_html);
+  writeOutputs(o.output, result);
   result.wall_time = secondsSince(t0);
   return result;
 }

@@ -27,8 +27,9 @@ RigSelection selectRig(const ingest::ExperimentManifest& manifest, const std::st
                        const std::string& explicit_rig, const std::string& rigs_dir);
 
 // The manifest's rig values as overrides of a rig description: every numeric dimension as given
-// (ingest's RigDescription::parameters, in the unit of its key) and the slump's release and base
-// types.
+// (ingest's RigDescription::parameters, in the unit of its key), the slump's release and base
+// types; a hopper's inner_diameter_mm sets shape cylindrical, inner_width_mm shape rectangular
+// with width_mm = depth_mm; fill.mass_kg (what the lab weighed) is not a rig setting.
 std::vector<std::string> manifestRigOverrides(const ingest::ExperimentManifest& manifest);
 
 // The bundled rig descriptions (this source tree's datasets/rigs), for the default --rigs-dir.

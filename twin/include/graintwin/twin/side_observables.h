@@ -16,6 +16,15 @@
 
 namespace graintwin::twin {
 
+// The recording's provenance: source, synthetic or lab, inputs with their SHA-256, the
+// manifest's experiment and rig facts.
+compare::Provenance experimentProvenance(const ExperimentSource& experiment);
+
+// What made a simulation: rig and material files, the overrides, the main coefficients.
+void addRunInputs(compare::Provenance& provenance, const std::string& rig_path,
+                  const std::string& material_path, const std::vector<std::string>& overrides,
+                  const sim::rigs::MaterialSet& material);
+
 // PNG bytes of an 8-bit BGR image (Error when encoding fails).
 std::string encodePng(const cv::Mat& image);
 

@@ -38,6 +38,14 @@ struct SyntheticCamera {
   int rest_frames = 2;            // frames of the pile at rest after it stopped
 };
 
+// The load cell of a synthetic hopper recording.
+struct HopperLog {
+  double tare = 3.2;           // N, reading of the empty platform (ingest tares it off)
+  double noise_sigma = 0.005;  // N, Gaussian noise of each reading
+  double pre_gate = 0.5;       // s of empty-platform readings before the gate opens
+  double clock_offset = 2.0;   // s, the logger's clock at the gate opening
+};
+
 struct SyntheticOptions {
   std::string rig;                     // rig description (datasets/rigs/*.toml)
   std::string material;                // material description
@@ -47,7 +55,8 @@ struct SyntheticOptions {
   std::string output;                  // experiment folder to write
   std::string id;                      // experiment id ("" = "<rig name>-synthetic-<seed>")
   std::string command_line;            // for the README
-  SyntheticCamera camera;
+  SyntheticCamera camera;              // slump
+  HopperLog load_cell;                 // hopper
   RunProgress progress;
 };
 
@@ -55,10 +64,18 @@ struct SyntheticResult {
   int frames = 0;                // frames written (background not counted)
   int release_frame = 0;         // index of the release frame
   std::uintmax_t png_bytes = 0;  // bytes of all PNGs
+  size_t load_cell_rows = 0;     // hopper: rows of loadcell.csv
   double simulated_time = 0;     // s
   double wall_time = 0;          // s
 };
 
 SyntheticResult makeSyntheticSlump(const SyntheticOptions& options);
+
+// A hopper rig (`[rig] type = "hopper"`): a load-cell recording, no frames. The folder holds
+// manifest.toml ([rig.hopper], [rig.platform], [rig.fill] with the filled mass, [load_cell],
+// events.gate_open_time_s, [analysis] as the rig's measurement), loadcell.csv (the platform's
+// normal force at the rig's sampling rate with `load_cell`'s tare and noise, the platform empty
+// for pre_gate before the gate opens), rig.toml, material.toml, truth.json, README.md.
+SyntheticResult makeSyntheticHopper(const SyntheticOptions& options);
 
 }  // namespace graintwin::twin
