@@ -34,7 +34,7 @@ double peakRssMb() {
 }
 
 std::vector<std::string> benchCaseNames() {
-  return {"settle10k", "settle100k", "clumps10k", "mesh5k", "memory", "slump60", "hopper20k"};
+  return {"settle10k", "settle100k", "clumps10k", "mesh5k", "memory", "slump60", "slump60clumps", "hopper20k"};
 }
 
 namespace {
@@ -150,6 +150,8 @@ void runBench(const BenchOptions& o, std::ostream& out) {
       runMemory(o, out);
     } else if (c == "slump60") {
       runSlumpBench(o, out);
+    } else if (c == "slump60clumps") {
+      runSlumpClumpBench(o, out);
     } else if (c == "hopper20k") {
       runHopperBench(o, out);
     } else if (c == "settle100k") {
