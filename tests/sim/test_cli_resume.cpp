@@ -213,9 +213,10 @@ TEST_CASE("a run stopped by SIGINT checkpoints and resumes bit-identical",
   // No periodic checkpoint: the one on SIGINT is what it resumes from.
   const pid_t pid = startSim(dir + "/run.toml", out, dir + "/log.txt", {});
   REQUIRE(pid > 0);
+  // Interrupted once it has made progress (its second snapshot, step 5,000 of 200,000), not
+  // after a fixed sleep: on a quiet machine the whole run takes about 0.5 s.
   const bool started =
-      waitFor([&] { return std::filesystem::exists(out + "/vtk/particles.pvd"); }, 30);
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+      waitFor([&] { return std::filesystem::exists(out + "/vtk/particles_000005000.vtp"); }, 30);
   kill(pid, SIGINT);
   int status = 0;
   waitpid(pid, &status, 0);
@@ -240,8 +241,7 @@ TEST_CASE("resume (--resume) refuses a checkpoint of another config and starts a
   const pid_t pid = startSim(dir + "/run.toml", out, dir + "/log.txt", {});
   REQUIRE(pid > 0);
   const bool started =
-      waitFor([&] { return std::filesystem::exists(out + "/vtk/particles.pvd"); }, 30);
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      waitFor([&] { return std::filesystem::exists(out + "/vtk/particles_000005000.vtp"); }, 30);
   kill(pid, SIGINT);
   int status = 0;
   waitpid(pid, &status, 0);
