@@ -5,6 +5,8 @@
 #include <numbers>
 
 #include "graintwin/sim/rigs/half_tube_mesh.h"
+#include "graintwin/sim/rigs/rig_scene_parts.h"
+#include "graintwin/sim/rigs/rig_setup.h"
 #include "graintwin/sim/simulation.h"
 
 namespace graintwin::sim::rigs {
@@ -12,20 +14,6 @@ namespace graintwin::sim::rigs {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-WallDef wall(const std::string& name, const std::string& material, WallType type, Vec3 point,
-             Vec3 normal, double radius = 0, double length = 0, bool inside = true) {
-  WallDef w;
-  w.name = name;
-  w.material = material;
-  w.type = type;
-  w.point = point;
-  w.normal = normal;
-  w.radius = radius;
-  w.length = length;
-  w.inside = inside;
-  return w;
-}
 
 // Frozen spheres of radius r on a hexagonal lattice within the base disk, tops at z = 0.
 void addGranularBase(SimulationDef& def, const SlumpRigDef& rig, const std::string& material,
@@ -48,8 +36,8 @@ void addGranularBase(SimulationDef& def, const SlumpRigDef& rig, const std::stri
       def.spheres.push_back(s);
     }
   }
-  def.walls.push_back(wall("base_support", material, WallType::disk, {0, 0, -2 * r}, {0, 0, 1},
-                           0.5 * rig.base_diameter));
+  def.walls.push_back(rigWall("base_support", material, WallType::disk, {0, 0, -2 * r}, {0, 0, 1},
+                              0.5 * rig.base_diameter));
 }
 
 void addBaseAndCatch(SimulationDef& def, const SlumpRigDef& rig, const MaterialSet& m) {
@@ -58,18 +46,18 @@ void addBaseAndCatch(SimulationDef& def, const SlumpRigDef& rig, const MaterialS
   if (rig.base == BaseKind::granular) {
     addGranularBase(def, rig, grain, meanRadius(m.size));
   } else {
-    def.walls.push_back(
-        wall("base_plate", grain, WallType::disk, {0, 0, 0}, {0, 0, 1}, 0.5 * rig.base_diameter));
+    def.walls.push_back(rigWall("base_plate", grain, WallType::disk, {0, 0, 0}, {0, 0, 1},
+                                0.5 * rig.base_diameter));
   }
   const double floor = -rig.catch_depth;
   // The pipe's top ends below the base layer: a grain rolling over the base's edge meets the
   // pipe's rim, never its thin lateral surface from inside.
   const double pipe_top = rig.base == BaseKind::granular ? -2 * meanRadius(m.size) : 0.0;
-  def.walls.push_back(wall("base_pipe", boundary, WallType::cylinder, {0, 0, floor}, {0, 0, 1},
-                           0.5 * rig.base_diameter, pipe_top - floor, false));
-  def.walls.push_back(wall("catch_floor", boundary, WallType::plane, {0, 0, floor}, {0, 0, 1}));
-  def.walls.push_back(wall("catch_rim", boundary, WallType::cylinder, {0, 0, floor}, {0, 0, 1},
-                           0.5 * rig.catch_diameter, rig.catch_depth + rig.tube_length, true));
+  def.walls.push_back(rigWall("base_pipe", boundary, WallType::cylinder, {0, 0, floor}, {0, 0, 1},
+                              0.5 * rig.base_diameter, pipe_top - floor, false));
+  def.walls.push_back(rigWall("catch_floor", boundary, WallType::plane, {0, 0, floor}, {0, 0, 1}));
+  def.walls.push_back(rigWall("catch_rim", boundary, WallType::cylinder, {0, 0, floor}, {0, 0, 1},
+                              0.5 * rig.catch_diameter, rig.catch_depth + rig.tube_length, true));
 }
 
 void addTube(SimulationDef& def, const SlumpRigDef& rig, const MaterialSet& m) {
@@ -89,56 +77,17 @@ void addTube(SimulationDef& def, const SlumpRigDef& rig, const MaterialSet& m) {
   }
 }
 
+// The pour into the tube's top: a cylinder inside the tube, below its rim.
 std::vector<PourDef> pours(const SlumpRigDef& rig, const MaterialSet& m, size_t count,
                            double rmax) {
   PourDef p;
-  p.material = m.particle.name;
-  p.size = m.size;
   p.region = PourRegion::cylinder;
   p.radius = 0.5 * rig.tube_inner_diameter - 1.05 * rmax;
   p.center = {0, 0, rig.tube_length - rig.pour_region_height};
   p.height = std::max(0.0, rig.pour_region_height - rmax);
   p.velocity = {0, 0, -rig.pour_speed};
   p.interval = 0.002;
-  if (m.shapes.empty()) {
-    p.count = count;
-    p.rate = rig.pour_rate;
-    return {p};
-  }
-  double total = 0;
-  for (const auto& s : m.shapes) total += s.fraction;
-  std::vector<PourDef> out;
-  for (const auto& s : m.shapes) {
-    PourDef q = p;
-    q.shape = s.shape.name;
-    q.count = std::max<size_t>(1, static_cast<size_t>(std::llround(count * s.fraction / total)));
-    q.rate = rig.pour_rate * s.fraction / total;
-    out.push_back(q);
-  }
-  return out;
-}
-
-// Largest radius a particle can reach from its centre [m] (clumps: the bounding radius).
-double reachRadius(const MaterialSet& m) {
-  double rmax = maxRadius(m.size);
-  double factor = 1;
-  for (const auto& s : m.shapes) {
-    const ClumpShapeProperties p = computeShapeProperties(s.shape, 40);
-    factor = std::max(factor, p.bounding_radius / p.equivalent_radius);
-  }
-  return rmax * factor;
-}
-
-void addMaterials(SimulationDef& def, const MaterialSet& m, SlumpScene& scene) {
-  def.materials = {m.particle, m.boundary};
-  InteractionDef pp = m.particle_particle, pb = m.particle_boundary;
-  scene.cohesion_pp = effectiveCohesion(pp.cohesion_energy_density, m);
-  pp.cohesion_energy_density = scene.cohesion_pp;
-  pb.cohesion_energy_density = effectiveCohesion(pb.cohesion_energy_density, m);
-  def.interactions = {pp, pb};
-  def.rolling_model = m.rolling_model;
-  def.cohesion_model = m.cohesion_model;
-  for (const auto& s : m.shapes) def.shapes.push_back(s.shape);
+  return rigPours(m, p, count, rig.pour_rate);
 }
 
 }  // namespace
@@ -149,7 +98,7 @@ SlumpScene buildSlumpScene(const SlumpRigDef& rig, const MaterialSet& m) {
   def.seed = rig.seed;
   def.threads = rig.threads;
   def.expected_impact_speed = rig.expected_impact_speed;
-  addMaterials(def, m, scene);
+  scene.cohesion_pp = addRigMaterials(def, m);
   const double r_tube = 0.5 * rig.tube_inner_diameter;
   const double packing =
       rig.packing_fraction > 0 ? rig.packing_fraction : m.fill_bulk_density / m.particle.density;
@@ -168,11 +117,7 @@ SlumpScene buildSlumpScene(const SlumpRigDef& rig, const MaterialSet& m) {
   def.domain_max = {side, side, rig.tube_length + rig.tube_gap + 0.05};
   def.end_time = rig.fill_time_limit;
   def.snapshot_interval = rig.snapshot_interval;
-  def.dt = 1e-5;  // placeholder for the advice below
-  const TimeStepAdvice advice = adviseTimeStep(def);
-  def.dt = rig.dt > 0 ? rig.dt
-                      : std::min(rig.rayleigh_fraction * advice.rayleigh_time,
-                                 advice.collision_time / rig.collision_steps);
+  setRigTimeStep(def, rig.dt, rig.rayleigh_fraction, rig.collision_steps);
   def.rest_kinetic_energy = restEnergy(scene, rig);
   def.rest_min_time = scene.pour_end + 0.1;
   return scene;
