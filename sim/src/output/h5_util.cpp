@@ -99,6 +99,22 @@ Handle createGroup(hid_t parent, const std::string& name, const std::string& whe
                 H5Gclose);
 }
 
+Handle openOrCreateGroup(hid_t parent, const std::string& name, const std::string& where) {
+  if (H5Lexists(parent, name.c_str(), H5P_DEFAULT) > 0)
+    return Handle(check(H5Gopen2(parent, name.c_str(), H5P_DEFAULT), "open group " + where),
+                  H5Gclose);
+  return createGroup(parent, name, where);
+}
+
+ObservablesFile openObservables(const std::string& path) {
+  silenceErrors();
+  ObservablesFile f{Handle(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose), {}};
+  if (f.file.get() < 0)
+    throw Error("cannot open " + path + " to add the observables", GT_CODE_LOCATION);
+  f.group = openOrCreateGroup(f.file, "observables", "/observables");
+  return f;
+}
+
 void writeAttr(hid_t object, const std::string& name, const std::string& value) {
   Handle type = stringType(H5T_VARIABLE);  // variable length: h5py reads it as str
   Handle attr = scalarAttribute(object, name, type);

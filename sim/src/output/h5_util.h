@@ -37,6 +37,14 @@ void silenceErrors();  // HDF5 prints nothing; failures come back as exceptions
 // A new file (truncating), in the 1.8+ format so that attributes may exceed 64 kB.
 Handle createFile(const std::string& path);
 Handle createGroup(hid_t parent, const std::string& name, const std::string& where);
+// The group `name` under `parent`, opened when it exists, created (as createGroup) otherwise.
+Handle openOrCreateGroup(hid_t parent, const std::string& name, const std::string& where);
+// An existing, closed file opened for writing, its /observables group opened or created: where
+// the rig reports add their observables to a result.h5 (Error naming the file otherwise).
+struct ObservablesFile {
+  Handle file, group;
+};
+ObservablesFile openObservables(const std::string& path);
 
 void writeAttr(hid_t object, const std::string& name, const std::string& value);
 void writeAttr(hid_t object, const std::string& name, double value);

@@ -161,13 +161,8 @@ nlohmann::json hopperObservablesJson(const HopperOutcome& o, const HopperScene& 
 }
 
 void writeHopperObservablesH5(const std::string& path, const HopperOutcome& o) {
-  h5::silenceErrors();
-  h5::Handle file(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose);
-  if (file.get() < 0)
-    throw Error("cannot open " + path + " to add the observables", GT_CODE_LOCATION);
-  const htri_t exists = H5Lexists(file, "observables", H5P_DEFAULT);
-  h5::Handle obs = exists > 0 ? h5::Handle(H5Gopen2(file, "observables", H5P_DEFAULT), H5Gclose)
-                              : h5::createGroup(file, "observables", "/observables");
+  const h5::ObservablesFile out = h5::openObservables(path);
+  const h5::Handle& obs = out.group;
   for (const Scalar& s : scalars(o)) {
     if (!s.value) continue;
     h5::writeScalar(obs, s.key, *s.value, s.unit);

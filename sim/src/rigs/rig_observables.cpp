@@ -18,12 +18,6 @@ std::vector<double> inMm(const std::vector<double>& v) {
   return out;
 }
 
-h5::Handle observablesGroup(hid_t file) {
-  const htri_t exists = H5Lexists(file, "observables", H5P_DEFAULT);
-  return exists > 0 ? h5::Handle(H5Gopen2(file, "observables", H5P_DEFAULT), H5Gclose)
-                    : h5::createGroup(file, "observables", "/observables");
-}
-
 }  // namespace
 
 nlohmann::json observablesJson(const RigObservables& o) {
@@ -41,11 +35,8 @@ nlohmann::json observablesJson(const RigObservables& o) {
 }
 
 void writeObservablesH5(const std::string& path, const RigObservables& o) {
-  h5::silenceErrors();
-  h5::Handle file(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose);
-  if (file.get() < 0)
-    throw Error("cannot open " + path + " to add the observables", GT_CODE_LOCATION);
-  h5::Handle obs = observablesGroup(file);
+  const h5::ObservablesFile out = h5::openObservables(path);
+  const h5::Handle& obs = out.group;
   for (const RigScalar& s : o.scalars) h5::writeScalar(obs, s.key, s.value, s.unit);
   for (const TimeSeries& t : o.series) {
     h5::Handle g = h5::createGroup(obs, t.name, "/observables/" + t.name);

@@ -76,13 +76,8 @@ nlohmann::json slumpObservablesJson(const SlumpOutcome& o, const SlumpScene& sce
 }
 
 void writeSlumpObservablesH5(const std::string& path, const SlumpOutcome& o) {
-  h5::silenceErrors();
-  h5::Handle file(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose);
-  if (file.get() < 0)
-    throw Error("cannot open " + path + " to add the observables", GT_CODE_LOCATION);
-  const htri_t exists = H5Lexists(file, "observables", H5P_DEFAULT);
-  h5::Handle obs = exists > 0 ? h5::Handle(H5Gopen2(file, "observables", H5P_DEFAULT), H5Gclose)
-                              : h5::createGroup(file, "observables", "/observables");
+  const h5::ObservablesFile out = h5::openObservables(path);
+  const h5::Handle& obs = out.group;
   for (const Scalar& s : scalars(o)) h5::writeScalar(obs, s.key, s.value, s.unit);
   h5::Handle angle(H5Dopen2(obs, "angle_of_repose_deg", H5P_DEFAULT), H5Dclose);
   h5::writeAttr(angle, "stderr", o.pile.side.angle_fit_stderr * kToDeg);
