@@ -6,9 +6,14 @@
 
 #include <catch2/catch.hpp>
 #include <fstream>
+#include <functional>
 #include <regex>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <vector>
+
+#include "graintwin/core/error.h"
 
 namespace graintwin::test {
 
@@ -54,6 +59,46 @@ inline int lineOf(const std::string& text, const std::string& prefix) {
     if (first != std::string::npos && line.substr(first).rfind(prefix, 0) == 0) return n;
   }
   return -1;
+}
+
+// One edit of a bundled file and where the error it causes must point.
+struct FieldErrorCase {
+  const char* line_pattern;  // regex of the line to replace
+  const char* replacement;   // "" removes it
+  const char* key;           // the dotted key the error must name
+  const char* line_prefix;   // the line it must point at (its start); "": the `table` line
+  const char* table = "";    // the table header, for a missing key
+};
+
+// The InputError `f` throws (a test failure when it throws none).
+inline InputError inputErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e;
+  }
+  FAIL("expected an InputError");
+  throw std::logic_error("unreachable");
+}
+
+// For each case: the bundled file edited, written to `temp_name`, loaded by `load(path)`; the
+// error must name that file, the key and the line, and the message start with "path:line".
+inline void checkFieldErrors(const std::string& bundled, const std::string& temp_name,
+                             const std::function<void(const std::string&)>& load,
+                             const std::vector<FieldErrorCase>& cases) {
+  for (const FieldErrorCase& c : cases) {
+    const std::string text = edited(bundled, c.line_pattern, c.replacement);
+    const std::string path = writeTemp(temp_name, text);
+    INFO(c.key);
+    const InputError e = inputErrorOf([&] { load(path); });
+    const std::string message = e.what();
+    INFO(c.key << ": " << message);
+    CHECK(e.location().file == path);
+    CHECK(e.location().key == c.key);
+    const int line = lineOf(text, std::string(c.line_prefix).empty() ? c.table : c.line_prefix);
+    CHECK(e.location().line == line);
+    CHECK(message.find(path + ":" + std::to_string(line)) == 0);
+  }
 }
 
 }  // namespace graintwin::test

@@ -82,47 +82,32 @@ TEST_CASE("set (--set) overrides go to the file holding the key", "[rigs][config
 
 TEST_CASE("a rig with a missing or impossible field fails with file, line and key",
           "[rigs][config]") {
-  struct Case {
-    const char* line_pattern;  // the line to change
-    const char* replacement;   // "" removes it
-    const char* key;           // the dotted key the error must name
-    const char* line_prefix;   // the line the error must point at ("" : the table's line)
-    const char* table;         // the table header when the key is missing
-  };
-  const Case cases[] = {
-      {"^inner_diameter_mm", "", "tube.inner_diameter_mm", "", "[tube]"},
-      {"^inner_diameter_mm", "inner_diameter_mm = -60", "tube.inner_diameter_mm",
-       "inner_diameter_mm", ""},
-      {"^height_mm", "", "fill.height_mm", "", "[fill]"},
-      {"^height_mm", "height_mm = 250", "fill.height_mm", "height_mm", ""},
-      {"^facets", "facets = 30", "tube.facets", "facets", ""},
-      {"^diameter_mm", "diameter_mm = 50", "base.diameter_mm", "diameter_mm", ""},
-      {"^diameter_mm", "", "base.diameter_mm", "", "[base]"},
-      {"^pivot_height_mm", "pivot_height_mm = 100", "release.pivot_height_mm", "pivot_height_mm",
-       ""},
-      {"^swing_angle_deg", "swing_angle_deg = 120", "release.swing_angle_deg", "swing_angle_deg",
-       ""},
-      {"^swing_speed_deg_s", "swing_speed_deg_s = 0", "release.swing_speed_deg_s",
-       "swing_speed_deg_s", ""},
-      {"^type = \"swing_arm\"", "type = \"swing\"", "release.type", "type = \"swing\"", ""},
-      {"^time_limit_s = 3.0", "time_limit_s = 0.1", "run.min_time_s", "min_time_s", ""},
-      {"^rest_speed_mm_s", "rest_speed_mm_s = -5", "run.rest_speed_mm_s", "rest_speed_mm_s", ""},
-      {"^flank_high_fraction", "flank_high_fraction = 0.1", "measure.flank_high_fraction",
-       "flank_high_fraction", ""},
-      {"^catch_depth_mm", "catch_depth_mm = 50\ncatch_dept_mm = 5", "base.catch_dept_mm",
-       "catch_dept_mm", ""},
-  };
-  for (const Case& c : cases) {
-    const std::string text = edited(kRig60, c.line_pattern, c.replacement);
-    const std::string path = writeTemp("rig.toml", text);
-    const Failure f = failureOf(path, kDry);
-    INFO(c.key << ": " << f.message);
-    CHECK(f.where.file == path);
-    CHECK(f.where.key == c.key);
-    const int expected = lineOf(text, std::string(c.line_prefix).empty() ? c.table : c.line_prefix);
-    CHECK(f.where.line == expected);
-    CHECK(f.message.find(path + ":" + std::to_string(expected)) == 0);
-  }
+  checkFieldErrors(
+      kRig60, "rig.toml", [](const std::string& path) { loadSlumpInputs(path, kDry); },
+      {
+          {"^inner_diameter_mm", "", "tube.inner_diameter_mm", "", "[tube]"},
+          {"^inner_diameter_mm", "inner_diameter_mm = -60", "tube.inner_diameter_mm",
+           "inner_diameter_mm", ""},
+          {"^height_mm", "", "fill.height_mm", "", "[fill]"},
+          {"^height_mm", "height_mm = 250", "fill.height_mm", "height_mm", ""},
+          {"^facets", "facets = 30", "tube.facets", "facets", ""},
+          {"^diameter_mm", "diameter_mm = 50", "base.diameter_mm", "diameter_mm", ""},
+          {"^diameter_mm", "", "base.diameter_mm", "", "[base]"},
+          {"^pivot_height_mm", "pivot_height_mm = 100", "release.pivot_height_mm",
+           "pivot_height_mm", ""},
+          {"^swing_angle_deg", "swing_angle_deg = 120", "release.swing_angle_deg",
+           "swing_angle_deg", ""},
+          {"^swing_speed_deg_s", "swing_speed_deg_s = 0", "release.swing_speed_deg_s",
+           "swing_speed_deg_s", ""},
+          {"^type = \"swing_arm\"", "type = \"swing\"", "release.type", "type = \"swing\"", ""},
+          {"^time_limit_s = 3.0", "time_limit_s = 0.1", "run.min_time_s", "min_time_s", ""},
+          {"^rest_speed_mm_s", "rest_speed_mm_s = -5", "run.rest_speed_mm_s", "rest_speed_mm_s",
+           ""},
+          {"^flank_high_fraction", "flank_high_fraction = 0.1", "measure.flank_high_fraction",
+           "flank_high_fraction", ""},
+          {"^catch_depth_mm", "catch_depth_mm = 50\ncatch_dept_mm = 5", "base.catch_dept_mm",
+           "catch_dept_mm", ""},
+      });
 }
 
 TEST_CASE("a material with a missing or impossible field fails with file, line and key",

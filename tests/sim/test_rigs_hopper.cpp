@@ -258,63 +258,44 @@ TEST_CASE("hopper: the bundled description loads and sizes a ~20,000-sphere fill
 
 TEST_CASE("a hopper description with a missing or impossible field fails with file, line and key",
           "[rigs][hopper][config]") {
-  struct Case {
-    const char* line_pattern;  // the line to change
-    const char* replacement;   // "" removes it
-    const char* key;           // the dotted key the error must name
-    const char* line_prefix;   // the line the error must point at ("" : the table's line)
-    const char* table;         // the table header when the key is missing
-  };
-  const Case cases[] = {
-      {"^inner_diameter_mm", "", "hopper.inner_diameter_mm", "", "[hopper]"},
-      {"^inner_diameter_mm", "inner_diameter_mm = 30", "hopper.inner_diameter_mm",
-       "inner_diameter_mm", ""},
-      {"^shape", "shape = \"conical\"", "hopper.shape", "shape", ""},
-      {"^shape", "shape = \"rectangular\"", "hopper.width_mm", "", "[hopper]"},
-      {"^opening_diameter_mm", "", "hopper.opening_diameter_mm", "", "[hopper]"},
-      {"^opening_diameter_mm", "opening_diameter_mm = -40", "hopper.opening_diameter_mm",
-       "opening_diameter_mm", ""},
-      {"^wall_height_mm", "wall_height_mm = 150", "fill.pour_region_height_mm",
-       "pour_region_height_mm", ""},
-      {"^height_mm", "height_mm = 250", "fill.height_mm", "height_mm", ""},
-      {"^height_mm", "", "fill.height_mm", "", "[fill]"},
-      {"^type = \"slide\"", "type = \"trapdoor\"", "gate.type", "type = \"trapdoor\"", ""},
-      {"^type = \"slide\"", "", "gate.type", "", "[gate]"},
-      {"^slide_speed_m_s", "slide_speed_m_s = 0", "gate.slide_speed_m_s", "slide_speed_m_s", ""},
-      {"^slide_travel_mm", "slide_travel_mm = 10", "gate.slide_travel_mm", "slide_travel_mm", ""},
-      {"^swing_angle_deg", "swing_angle_deg = 200", "gate.swing_angle_deg", "swing_angle_deg", ""},
-      {"^drop_height_mm", "", "platform.drop_height_mm", "", "[platform]"},
-      {"^drop_height_mm", "drop_height_mm = 0", "platform.drop_height_mm", "drop_height_mm", ""},
-      {"^diameter_mm", "diameter_mm = 30", "platform.diameter_mm", "diameter_mm", ""},
-      {"^sampling_rate_hz", "sampling_rate_hz = 1", "platform.sampling_rate_hz", "sampling_rate_hz",
-       ""},
-      {"^catch_diameter_mm", "catch_diameter_mm = 300", "platform.catch_diameter_mm",
-       "catch_diameter_mm", ""},
-      {"^flow_stop_time_s", "flow_stop_time_s = 30", "run.flow_stop_time_s", "flow_stop_time_s",
-       ""},
-      {"^flow_fit_high_fraction", "flow_fit_high_fraction = 0.1", "measure.flow_fit_high_fraction",
-       "flow_fit_high_fraction", ""},
-      {"^median_window", "median_window = 20", "measure.median_window", "median_window", ""},
-      {"^catch_depth_mm", "catch_depth_mm = 50\ncatch_dept_mm = 5", "platform.catch_dept_mm",
-       "catch_dept_mm", ""},
-  };
-  for (const Case& c : cases) {
-    const std::string text = edited(kHopper, c.line_pattern, c.replacement);
-    const std::string path = writeTemp("hopper.toml", text);
-    InputLocation where;
-    std::string message;
-    try {
-      loadRigInputs(path, kDry, {}, readHopperRig);
-      FAIL("expected an InputError for " << c.key);
-    } catch (const InputError& e) {
-      where = e.location();
-      message = e.what();
-    }
-    INFO(c.key << ": " << message);
-    CHECK(where.file == path);
-    CHECK(where.key == c.key);
-    const int expected = lineOf(text, std::string(c.line_prefix).empty() ? c.table : c.line_prefix);
-    CHECK(where.line == expected);
-    CHECK(message.find(path + ":" + std::to_string(expected)) == 0);
-  }
+  checkFieldErrors(
+      kHopper, "hopper.toml",
+      [](const std::string& path) { loadRigInputs(path, kDry, {}, readHopperRig); },
+      {
+          {"^inner_diameter_mm", "", "hopper.inner_diameter_mm", "", "[hopper]"},
+          {"^inner_diameter_mm", "inner_diameter_mm = 30", "hopper.inner_diameter_mm",
+           "inner_diameter_mm", ""},
+          {"^shape", "shape = \"conical\"", "hopper.shape", "shape", ""},
+          {"^shape", "shape = \"rectangular\"", "hopper.width_mm", "", "[hopper]"},
+          {"^opening_diameter_mm", "", "hopper.opening_diameter_mm", "", "[hopper]"},
+          {"^opening_diameter_mm", "opening_diameter_mm = -40", "hopper.opening_diameter_mm",
+           "opening_diameter_mm", ""},
+          {"^wall_height_mm", "wall_height_mm = 150", "fill.pour_region_height_mm",
+           "pour_region_height_mm", ""},
+          {"^height_mm", "height_mm = 250", "fill.height_mm", "height_mm", ""},
+          {"^height_mm", "", "fill.height_mm", "", "[fill]"},
+          {"^type = \"slide\"", "type = \"trapdoor\"", "gate.type", "type = \"trapdoor\"", ""},
+          {"^type = \"slide\"", "", "gate.type", "", "[gate]"},
+          {"^slide_speed_m_s", "slide_speed_m_s = 0", "gate.slide_speed_m_s", "slide_speed_m_s",
+           ""},
+          {"^slide_travel_mm", "slide_travel_mm = 10", "gate.slide_travel_mm", "slide_travel_mm",
+           ""},
+          {"^swing_angle_deg", "swing_angle_deg = 200", "gate.swing_angle_deg", "swing_angle_deg",
+           ""},
+          {"^drop_height_mm", "", "platform.drop_height_mm", "", "[platform]"},
+          {"^drop_height_mm", "drop_height_mm = 0", "platform.drop_height_mm", "drop_height_mm",
+           ""},
+          {"^diameter_mm", "diameter_mm = 30", "platform.diameter_mm", "diameter_mm", ""},
+          {"^sampling_rate_hz", "sampling_rate_hz = 1", "platform.sampling_rate_hz",
+           "sampling_rate_hz", ""},
+          {"^catch_diameter_mm", "catch_diameter_mm = 300", "platform.catch_diameter_mm",
+           "catch_diameter_mm", ""},
+          {"^flow_stop_time_s", "flow_stop_time_s = 30", "run.flow_stop_time_s", "flow_stop_time_s",
+           ""},
+          {"^flow_fit_high_fraction", "flow_fit_high_fraction = 0.1",
+           "measure.flow_fit_high_fraction", "flow_fit_high_fraction", ""},
+          {"^median_window", "median_window = 20", "measure.median_window", "median_window", ""},
+          {"^catch_depth_mm", "catch_depth_mm = 50\ncatch_dept_mm = 5", "platform.catch_dept_mm",
+           "catch_dept_mm", ""},
+      });
 }

@@ -36,39 +36,9 @@ void loadDrum(const std::string& rig) {
   buildDrumScene(in.rig, in.material);
 }
 
-struct Case {
-  const char* line_pattern;  // the line of the bundled file to replace
-  const char* replacement;   // "" removes it
-  const char* key;           // the key the error must name
-  const char* line_prefix;   // the line it must point at (its start)
-};
-
-// The InputError `f` throws (a test failure when it throws none).
-InputError errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  }
-  FAIL("expected an InputError");
-  throw std::logic_error("unreachable");
-}
-
-void checkCases(const std::string& bundled, const Loader& load, const std::vector<Case>& cases) {
-  for (const Case& c : cases) {
-    const std::string text = edited(bundled, c.line_pattern, c.replacement);
-    const std::string path = writeTemp("small-rig.toml", text);
-    INFO(c.key);
-    const InputError e = errorOf([&] { load(path); });
-    const InputLocation where = e.location();
-    const std::string message = e.what();
-    INFO(c.key << ": " << message);
-    CHECK(where.file == path);
-    CHECK(where.key == c.key);
-    const int line = lineOf(text, c.line_prefix);
-    CHECK(where.line == line);
-    CHECK(message.find(path + ":" + std::to_string(line)) == 0);
-  }
+void checkCases(const std::string& bundled, const Loader& load,
+                const std::vector<FieldErrorCase>& cases) {
+  checkFieldErrors(bundled, "small-rig.toml", load, cases);
 }
 
 }  // namespace
@@ -117,7 +87,7 @@ TEST_CASE("a drop test with a missing or impossible field fails with file, line 
   const std::string text = edited(kDrop, "^shape = ", "shape = \"cube\"");
   const std::string path = writeTemp("drop-shape.toml", text);
   const auto in = loadRigInputs(path, kDry, {}, readDropRig);
-  const InputError e = errorOf([&] { runDrops(in.rig, in.material, 0.5); });
+  const InputError e = inputErrorOf([&] { runDrops(in.rig, in.material, 0.5); });
   CHECK(e.location().key == "particle.shape");
   CHECK(e.location().line == lineOf(text, "shape"));
   CHECK(std::string(e.what()).find("pair, triangle") != std::string::npos);
@@ -128,7 +98,7 @@ TEST_CASE("orientations with a missing or impossible field fail with file, line 
   const std::string text = edited(kDrop, "^euler_zyx_deg", "euler_zyx_deg = [30, 60]");
   const std::string path = writeTemp("drop-euler.toml", text);
   {
-    const InputError e = errorOf([&] { loadDrop(path); });
+    const InputError e = inputErrorOf([&] { loadDrop(path); });
     CHECK(e.location().file == path);
     CHECK(e.location().key.find("euler_zyx_deg") != std::string::npos);
     CHECK(e.location().line == lineOf(text, "euler_zyx_deg"));
@@ -175,14 +145,14 @@ TEST_CASE("a drum with a missing or impossible field fails with file, line and k
   const std::string text = edited(mesh, "^mesh_file", "mesh_file = \"none.stl\"");
   const std::string path = writeTemp("drum-none.toml", text);
   {
-    const InputError e = errorOf([&] { loadDrum(path); });
+    const InputError e = inputErrorOf([&] { loadDrum(path); });
     CHECK(e.location().key == "drum.mesh_file");
     CHECK(e.location().line == lineOf(text, "mesh_file"));
   }
   // The STL is not a drum of these dimensions: found when the scene is built, named at the key.
   const auto in = loadRigInputs(kDrum, kDry, {"drum.wall=mesh", "drum.depth_mm=60"}, readDrumRig);
   {
-    const InputError e = errorOf([&] { buildDrumScene(in.rig, in.material); });
+    const InputError e = inputErrorOf([&] { buildDrumScene(in.rig, in.material); });
     CHECK(e.location().key == "drum.mesh_file");
   }
 }
