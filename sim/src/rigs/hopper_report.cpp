@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "../output/h5_util.h"
+#include "profile_output.h"
 
 namespace graintwin::sim::rigs {
 
@@ -44,15 +45,6 @@ std::vector<Scalar> scalars(const HopperOutcome& o) {
   };
 }
 
-nlohmann::json profileJson(const PileProfile& p, const char* x_key) {
-  std::vector<double> x, h;
-  for (size_t i = 0; i < p.size(); ++i) {
-    x.push_back(std::round(p.x[i] * kToMm * 1e3) / 1e3);
-    h.push_back(std::round(p.h[i] * kToMm * 1e3) / 1e3);
-  }
-  return {{x_key, x}, {"h_mm", h}};
-}
-
 nlohmann::json angleOrNull(const FlankFit& f) {
   return f.valid ? nlohmann::json(f.angle * kToDeg) : nlohmann::json(nullptr);
 }
@@ -86,17 +78,6 @@ nlohmann::json massJson(const MassAccount& a) {
           {"on_platform_kg", a.on_platform_kg},
           {"lost_kg", a.lost_kg},
           {"in_flight_kg", a.in_flight_kg}};
-}
-
-void writeProfile(hid_t parent, const std::string& where, const std::string& name,
-                  const PileProfile& p) {
-  h5::Handle g = h5::createGroup(parent, name, where + "/" + name);
-  h5::writeAttr(g, "kind", std::string("profile"));
-  std::vector<double> x(p.x), h(p.h);
-  for (double& v : x) v *= kToMm;
-  for (double& v : h) v *= kToMm;
-  h5::writeDoubles(g, "x", x, "mm");
-  h5::writeDoubles(g, "h", h, "mm");
 }
 
 void writeForceTime(hid_t obs, const HopperOutcome& o) {

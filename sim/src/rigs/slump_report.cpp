@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "../output/h5_util.h"
+#include "profile_output.h"
 
 namespace graintwin::sim::rigs {
 
@@ -32,25 +33,6 @@ std::vector<Scalar> scalars(const SlumpOutcome& o) {
       {"column_failed", o.column_failed ? 1.0 : 0.0, "-"},
       {"fill_height_mm", o.fill.fill_height * kToMm, "mm"},
   };
-}
-
-nlohmann::json profileJson(const PileProfile& p, const char* x_key) {
-  std::vector<double> x, h;
-  for (size_t i = 0; i < p.size(); ++i) {
-    x.push_back(std::round(p.x[i] * kToMm * 1e3) / 1e3);
-    h.push_back(std::round(p.h[i] * kToMm * 1e3) / 1e3);
-  }
-  return {{x_key, x}, {"h_mm", h}};
-}
-
-void writeProfile(hid_t parent, const std::string& name, const PileProfile& p) {
-  h5::Handle g = h5::createGroup(parent, name, "/observables/" + name);
-  h5::writeAttr(g, "kind", std::string("profile"));
-  std::vector<double> x(p.x), h(p.h);
-  for (double& v : x) v *= kToMm;
-  for (double& v : h) v *= kToMm;
-  h5::writeDoubles(g, "x", x, "mm");
-  h5::writeDoubles(g, "h", h, "mm");
 }
 
 }  // namespace
@@ -81,8 +63,8 @@ void writeSlumpObservablesH5(const std::string& path, const SlumpOutcome& o) {
   for (const Scalar& s : scalars(o)) h5::writeScalar(obs, s.key, s.value, s.unit);
   h5::Handle angle(H5Dopen2(obs, "angle_of_repose_deg", H5P_DEFAULT), H5Dclose);
   h5::writeAttr(angle, "stderr", o.pile.side.angle_fit_stderr * kToDeg);
-  writeProfile(obs, "profile", o.pile.profile);
-  writeProfile(obs, "profile_radial", o.pile.radial);
+  writeProfile(obs, "/observables", "profile", o.pile.profile);
+  writeProfile(obs, "/observables", "profile_radial", o.pile.radial);
 }
 
 std::string slumpReportText(const SlumpOutcome& o) {
