@@ -105,6 +105,10 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
     members = order_;
   }
 
+  // Candidates j > i of particle i within the cutoff. Reordered, a particle's index follows
+  // its cell's, so j > i holds for all of a cell after i's (in linear index) and for the later
+  // members of its own: only the 13 forward neighbour cells and the rest of its own cell are
+  // visited, half the distance checks of the full 27-cell stencil.
   auto forEachCandidate = [&](std::int32_t i, auto&& visit) {
     const Vec3& xi = p.position[i];
     const int cx = grid.coord(xi.x, grid.origin.x, grid.nx);
@@ -112,23 +116,28 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
     const int cz = grid.coord(xi.z, grid.origin.z, grid.nz);
     const bool frozen_i = p.inv_mass[i] == 0;
     const std::int32_t body_i = p.body[i];
-    for (int dz = -1; dz <= 1; ++dz) {
+    const double ri = p.radius[i];
+    auto scan = [&](std::int32_t first, std::int32_t last) {
+      for (std::int32_t m = first; m < last; ++m) {
+        const std::int32_t j = members[m];
+        if (j <= i || (frozen_i && p.inv_mass[j] == 0)) continue;
+        if (body_i >= 0 && p.body[j] == body_i) continue;  // members of one clump
+        const double cut = ri + p.radius[j] + skin;
+        if (norm2(p.position[j] - xi) < cut * cut) visit(j);
+      }
+    };
+    const int own = grid.index(cx, cy, cz);
+    for (int dz = reorder ? 0 : -1; dz <= 1; ++dz) {
       const int z = cz + dz;
       if (z < 0 || z >= grid.nz) continue;
-      for (int dy = -1; dy <= 1; ++dy) {
+      for (int dy = reorder && dz == 0 ? 0 : -1; dy <= 1; ++dy) {
         const int y = cy + dy;
         if (y < 0 || y >= grid.ny) continue;
-        for (int dx = -1; dx <= 1; ++dx) {
+        for (int dx = reorder && dz == 0 && dy == 0 ? 0 : -1; dx <= 1; ++dx) {
           const int x = cx + dx;
           if (x < 0 || x >= grid.nx) continue;
           const int c = grid.index(x, y, z);
-          for (std::int32_t m = cell_start_[c]; m < cell_start_[c + 1]; ++m) {
-            const std::int32_t j = members[m];
-            if (j <= i || (frozen_i && p.inv_mass[j] == 0)) continue;
-            if (body_i >= 0 && p.body[j] == body_i) continue;  // members of one clump
-            const double cut = p.radius[i] + p.radius[j] + skin;
-            if (norm2(p.position[j] - xi) < cut * cut) visit(j);
-          }
+          scan(reorder && c == own ? i + 1 : cell_start_[c], cell_start_[c + 1]);
         }
       }
     }
@@ -147,9 +156,10 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
   neighbor.resize(slots);
   shear.assign(slots, Vec3{});
   rolling.assign(rolling_history ? slots : 0, Vec3{});
-  reaction_force.assign(slots, Vec3{});
-  reaction_torque.assign(slots, Vec3{});
-  reaction_spin_resistance.assign(layout.spin_resistance ? slots : 0, 0.0);
+  // Every pair pass writes each slot's reaction before the gather reads it: no zeroing needed.
+  reaction_force.resize(slots);
+  reaction_torque.resize(slots);
+  reaction_spin_resistance.resize(layout.spin_resistance ? slots : 0);
   bridge.assign(layout.bridges ? slots : 0, 0);
 #pragma omp parallel for num_threads(threads) schedule(static) if (n >= 512)
   for (std::int32_t i = 0; i < n; ++i) {
