@@ -38,6 +38,12 @@ constexpr std::int32_t kMinParallel = 512;
 // balances beds whose lower layers carry more contacts than their surface. The assignment is
 // fixed, and every particle's sums are computed alone, so results do not depend on it.
 constexpr std::int32_t kBalanceChunk = 256;
+// Default Verlet skin as a fraction of the largest radius (25 % of the largest diameter). The
+// list is rebuilt when a particle has moved half the skin: in a settled bed the extra pairs of
+// a wider skin cost nothing measurable (settle10k 10.27 vs 10.25 M particle-steps/s at 0.5 and
+// 0.2; at 1.0 it falls to 8.2), while in flows (a pour, a slump) the fastest grains set the
+// rebuild rate: bench slump60 68 s instead of 78 s (one thread, quiet machine).
+constexpr double kDefaultSkinFraction = 0.5;
 
 }  // namespace
 
@@ -72,7 +78,7 @@ Simulation::Simulation(SimulationDef def) : def_(std::move(def)) {
   wall_torque_accum_.assign(wall_history_.size(), Vec3{});
   double max_radius = 0;
   for (double r : particles_.radius) max_radius = std::max(max_radius, r);
-  skin_ = def_.skin > 0 ? def_.skin : 0.2 * max_radius;
+  skin_ = def_.skin > 0 ? def_.skin : kDefaultSkinFraction * max_radius;
   wall_reach_ = norm(def_.domain_max - def_.domain_min);
   if (particles_.size() > 0) {
     rebuildLists();
@@ -86,7 +92,7 @@ void Simulation::particlesChanged() {
   rebuildMemberLists();
   double max_radius = 0;
   for (double r : particles_.radius) max_radius = std::max(max_radius, r);
-  if (def_.skin <= 0) skin_ = std::max(skin_, 0.2 * max_radius);
+  if (def_.skin <= 0) skin_ = std::max(skin_, kDefaultSkinFraction * max_radius);
   if (particles_.size() > 0) {
     rebuildLists();
     rebuildMemberLists();

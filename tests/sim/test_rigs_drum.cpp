@@ -37,14 +37,19 @@ SphereSet segmentBelowLine(double R, double r, double angle, double c) {
   return s;
 }
 
+// A coarse drum (about 210 spheres) in the rolling regime: 10 rpm, a quarter turn to settle and
+// a quarter turn averaged. Its mantle is of the particle material, rough as GranuDrum's: on
+// smooth perspex a bed of high rolling friction slides round as a block and its angle is the
+// wall's (seen at 30 rpm: mu_r 0.3 flatter than 0.02).
 DrumMeasurement smallDrum(const std::vector<std::string>& overrides) {
   std::vector<std::string> o = {"particles.size_scale=6",
+                                "drum.material=particle",
                                 "fill.fraction=0.4",
-                                "rpm=30",
+                                "rpm=10",
                                 "fill.settle_time_s=0.15",
-                                "measure.settle_time_s=0.6",
-                                "measure.window_s=0.6",
-                                "measure.sample_interval_s=0.05",
+                                "measure.settle_time_s=1.5",
+                                "measure.window_s=1.5",
+                                "measure.sample_interval_s=0.1",
                                 "run.threads=1"};
   o.insert(o.end(), overrides.begin(), overrides.end());
   const RigInputs<DrumRigDef> in = loadRigInputs(kDrum, kDry, o, readDrumRig);
@@ -114,6 +119,7 @@ TEST_CASE("drum: a small run's dynamic angle is positive and rises with mu_r", "
   CHECK(low.particles < 600);
   CHECK(low.samples >= 10);
   CHECK(low.dynamic_angle > 5 * kDeg);
+  // Seen over seven realisations (Verlet skins 0.2-0.8 r_max reorder the sums): 4.5-13 deg.
   CHECK(high.dynamic_angle > low.dynamic_angle + 3 * kDeg);
   // The drum turns about +y: the material is carried up on the -x side.
   CHECK_FALSE(high.rises_to_right);

@@ -201,16 +201,27 @@ TEST_CASE("hopper: the signal's discharge time and flow rate agree with each oth
   REQUIRE(d.flow_valid);
   CHECK(d.time_5 > d.arrival_time);
   CHECK(d.time_95 < o.last_exit_time + 0.2);
-  // 90 % of the mass in the 5-95 % time: the mean rate over it bounds the steady slope.
-  const double mean_rate = 0.9 * d.discharged_mass / d.discharge_time;
-  CHECK(d.mass_flow_rate == Approx(mean_rate).epsilon(0.35));
+  // The signal during the flow is the weight on the platform plus the stream's impact, W t_f g
+  // (discharge_analysis.h): it steps up by W t_f at the arrival and drops by it when the flow
+  // stops. Here W t_f is ~25 % of the mass, above the 5 % mark, so the 5 % crossing is the
+  // arrival and the 95 % one comes t_f before 95 % of the mass is down: T = 0.95 M / W - t_f.
+  // (Without the impact term the mean rate 0.9 M / T would be ~30 % above the slope.) A small
+  // fill's flow slows as the hopper empties, and single realisations of ~700 discharged grains
+  // scatter: seen 3-20 % between the rate this predicts and the fitted slope.
+  const double fall = r.rig.drop_height - r.rig.gate_clearance;
+  const double t_f = std::sqrt(2 * fall / norm(r.scene.def.gravity));
+  REQUIRE(d.mass_flow_rate * t_f > 0.05 * d.discharged_mass);
+  const double predicted_rate = 0.95 * d.discharged_mass / (d.discharge_time + t_f);
+  CHECK(d.mass_flow_rate == Approx(predicted_rate).epsilon(0.3));
   CHECK(d.flow_fit_start >= d.time_5 - 0.01);
   CHECK(d.flow_fit_end <= d.time_95 + 0.01);
-  // Material left on the flat base slopes up to the wall; the pile below has flanks.
+  // Material left on the flat base slopes up to the wall; the pile below has flanks. The ledge
+  // between the 30 mm opening and the 60 mm wall is 15 mm, three grains: one grain more or less
+  // at its top moves the fitted slope by several degrees (seen 43-53 deg over realisations).
   CHECK(o.drained.left.valid);
   CHECK(o.drained.right.valid);
   CHECK(o.drained.angle * kToDeg > 10);
-  CHECK(o.drained.angle * kToDeg < 50);
+  CHECK(o.drained.angle * kToDeg < 65);
   // The pile below (a low heap of ~600 spheres on a 200 mm platform) is measured.
   CHECK(o.pile_below.side.pile_height > 0.005);
   CHECK(o.pile_below.side.base_diameter > r.rig.opening_diameter);

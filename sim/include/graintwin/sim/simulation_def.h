@@ -46,7 +46,7 @@ struct SimulationDef {
   Vec3 gravity{0, 0, -9.81};        // m/s^2
   Vec3 domain_min{-1, -1, -1};      // m, a particle leaving the domain stops the run
   Vec3 domain_max{1, 1, 1};         // m
-  double skin = 0;                  // m, Verlet skin; 0: 10 % of the largest diameter
+  double skin = 0;                  // m, Verlet skin; 0: 25 % of the largest diameter
   int threads = 0;                  // OpenMP threads; 0: all available
   std::uint64_t seed = 1;           // random seed (sizes, placement, jitter)
   RollingModelKind rolling_model = RollingModelKind::edem;  // one for all interactions

@@ -58,7 +58,7 @@ struct HopperRigDef {
   double collision_steps = 16;         // -, steps per Hertz collision at the expected speed
   double expected_impact_speed = 2.0;  // m/s, for the Hertz collision-time check
   double neighbor_skin = 0;            // m, Verlet skin of the neighbour list; 0: the engine's
-                                       //    (10 % of the largest diameter)
+                                       //    (25 % of the largest diameter)
   double rest_speed = 0.005;           // m/s, at rest when the kinetic energy < 1/2 M v^2
   double flow_stop_time = 0.3;         // s, discharge ended: no particle left the hopper for
                                        //    this long (and at rest)
