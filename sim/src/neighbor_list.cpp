@@ -1,5 +1,7 @@
 #include "graintwin/sim/neighbor_list.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -143,42 +145,57 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
     }
   };
 
-  // Pass 1: counts. Pass 2: fill (each row sorted so the order never depends on cell layout).
+  // One search: each thread keeps the sorted rows of its particles (each row sorted so the
+  // order never depends on the cell layout), then, once the offsets are known, copies them into
+  // place and carries the history. Both loops are schedule(static) over the same range in one
+  // region, so a thread meets the same particles, in the same order, in both.
   offsets.assign(n + 1, 0);
-#pragma omp parallel for num_threads(threads) schedule(static) if (n >= 512)
-  for (std::int32_t i = 0; i < n; ++i) {
-    std::int32_t count = 0;
-    forEachCandidate(i, [&](std::int32_t) { ++count; });
-    offsets[i + 1] = count;
-  }
-  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
-  const size_t slots = offsets[n];
-  neighbor.resize(slots);
-  shear.assign(slots, Vec3{});
-  rolling.assign(rolling_history ? slots : 0, Vec3{});
-  // Every pair pass writes each slot's reaction before the gather reads it: no zeroing needed.
-  reaction_force.resize(slots);
-  reaction_torque.resize(slots);
-  reaction_spin_resistance.resize(layout.spin_resistance ? slots : 0);
-  bridge.assign(layout.bridges ? slots : 0, 0);
-#pragma omp parallel for num_threads(threads) schedule(static) if (n >= 512)
-  for (std::int32_t i = 0; i < n; ++i) {
-    std::int32_t s = offsets[i];
-    forEachCandidate(i, [&](std::int32_t j) { neighbor[s++] = j; });
-    std::sort(neighbor.begin() + offsets[i], neighbor.begin() + offsets[i + 1]);
-    if (!have_old) continue;
-    for (std::int32_t t = offsets[i]; t < offsets[i + 1]; ++t) {
-      const std::int32_t oi = old_of[i], oj = old_of[neighbor[t]];
-      if (oi >= n_old || oj >= n_old) continue;
-      const std::int32_t a = std::min(oi, oj), b = std::max(oi, oj);
-      const std::int32_t old = findSlot(old_offsets, old_neighbor, a, b);
-      if (old < 0) continue;
-      const double sign = oi < oj ? 1.0 : -1.0;  // history is kept from the first particle's side
-      shear[t] = old_shear[old] * sign;
-      if (rolling_history && !old_rolling.empty()) rolling[t] = old_rolling[old] * sign;
-      if (layout.bridges && !old_bridge.empty()) bridge[t] = old_bridge[old];
+  thread_rows_.resize(std::max(threads, 1));
+#pragma omp parallel num_threads(threads) if (n >= 512)
+  {
+    std::vector<std::int32_t>& rows = thread_rows_[omp_get_thread_num()];
+    rows.clear();
+#pragma omp for schedule(static)
+    for (std::int32_t i = 0; i < n; ++i) {
+      const size_t first = rows.size();
+      forEachCandidate(i, [&](std::int32_t j) { rows.push_back(j); });
+      std::sort(rows.begin() + static_cast<std::ptrdiff_t>(first), rows.end());
+      offsets[i + 1] = static_cast<std::int32_t>(rows.size() - first);
+    }
+#pragma omp single
+    {
+      std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+      const size_t slots = offsets[n];
+      neighbor.resize(slots);
+      shear.assign(slots, Vec3{});
+      rolling.assign(rolling_history ? slots : 0, Vec3{});
+      // Every pair pass writes each slot's reaction before the gather reads it: no zeroing.
+      reaction_force.resize(slots);
+      reaction_torque.resize(slots);
+      reaction_spin_resistance.resize(layout.spin_resistance ? slots : 0);
+      bridge.assign(layout.bridges ? slots : 0, 0);
+    }
+    size_t cursor = 0;
+#pragma omp for schedule(static)
+    for (std::int32_t i = 0; i < n; ++i) {
+      std::copy_n(rows.begin() + static_cast<std::ptrdiff_t>(cursor), offsets[i + 1] - offsets[i],
+                  neighbor.begin() + offsets[i]);
+      cursor += offsets[i + 1] - offsets[i];
+      if (!have_old) continue;
+      for (std::int32_t t = offsets[i]; t < offsets[i + 1]; ++t) {
+        const std::int32_t oi = old_of[i], oj = old_of[neighbor[t]];
+        if (oi >= n_old || oj >= n_old) continue;
+        const std::int32_t a = std::min(oi, oj), b = std::max(oi, oj);
+        const std::int32_t old = findSlot(old_offsets, old_neighbor, a, b);
+        if (old < 0) continue;
+        const double sign = oi < oj ? 1.0 : -1.0;  // history is kept from the first particle's side
+        shear[t] = old_shear[old] * sign;
+        if (rolling_history && !old_rolling.empty()) rolling[t] = old_rolling[old] * sign;
+        if (layout.bridges && !old_bridge.empty()) bridge[t] = old_bridge[old];
+      }
     }
   }
+  const size_t slots = offsets[n];
 
   // Reverse rows: slots where j is second, ascending.
   reverse_offsets.assign(n + 1, 0);
@@ -297,7 +314,9 @@ size_t NeighborList::bytes() const {
          b(reverse_offsets) + b(reverse_slots) + b(wall_offsets) + b(wall_index) + b(wall_shear) +
          b(wall_rolling) + b(bridge) + b(wall_bridge) + b(wall_force) + b(wall_torque) + b(mesh_row_offsets) + b(mesh_row_mesh) + b(mesh_cand_offsets) +
          b(mesh_candidates) + b(mesh_shear) + b(mesh_rolling) + b(mesh_normal) + b(mesh_active) +
-         b(mesh_force) + b(mesh_torque) + b(cell_of_) + b(cell_start_) + b(order_);
+         b(mesh_force) + b(mesh_torque) + b(cell_of_) + b(cell_start_) + b(order_) +
+         std::accumulate(thread_rows_.begin(), thread_rows_.end(), size_t{0},
+                         [&](size_t sum, const auto& rows) { return sum + b(rows); });
 }
 
 }  // namespace graintwin::sim
