@@ -58,7 +58,7 @@ std::int32_t findSlot(const std::vector<std::int32_t>& offsets, const std::vecto
 }  // namespace
 
 void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls, double skin,
-                         const HistoryLayout& layout, bool reorder, int threads) {
+                         const HistoryLayout& layout, int threads) {
   const bool rolling_history = layout.rolling;
   const auto n = static_cast<std::int32_t>(p.size());
   double max_radius = 0;
@@ -90,27 +90,15 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
   const auto n_old = static_cast<std::int32_t>(old_offsets.empty() ? 0 : old_offsets.size() - 1);
   const bool have_old = n_old > 0;
 
-  std::vector<std::int32_t> old_of(n);
-  if (reorder) {
-    old_of = order_;
-    p.permute(order_);
-    for (std::int32_t k = 0; k < n; ++k) cell_of_[k] = grid.cellOf(p.position[k]);
-  } else {
-    std::iota(old_of.begin(), old_of.end(), 0);
-    // Cell membership lists still come from order_.
-  }
-  // Particles of cell c in ascending (new) index: with reordering they are contiguous.
-  std::vector<std::int32_t> members(n);
-  if (reorder) {
-    std::iota(members.begin(), members.end(), 0);
-  } else {
-    members = order_;
-  }
+  // Particles reordered by cell: new index k holds old particle old_of[k], and the members of
+  // cell c are the contiguous indices cell_start_[c] .. cell_start_[c + 1].
+  std::vector<std::int32_t> old_of = order_;
+  p.permute(order_);
 
-  // Candidates j > i of particle i within the cutoff. Reordered, a particle's index follows
-  // its cell's, so j > i holds for all of a cell after i's (in linear index) and for the later
-  // members of its own: only the 13 forward neighbour cells and the rest of its own cell are
-  // visited, half the distance checks of the full 27-cell stencil.
+  // Candidates j > i of particle i within the cutoff. A particle's index follows its cell's, so
+  // j > i holds for all of a cell after i's (in linear index) and for the later members of its
+  // own: only the rest of its own cell and the 13 forward neighbour cells are visited, half the
+  // distance checks of the full 27-cell stencil.
   auto forEachCandidate = [&](std::int32_t i, auto&& visit) {
     const Vec3& xi = p.position[i];
     const int cx = grid.coord(xi.x, grid.origin.x, grid.nx);
@@ -120,26 +108,25 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
     const std::int32_t body_i = p.body[i];
     const double ri = p.radius[i];
     auto scan = [&](std::int32_t first, std::int32_t last) {
-      for (std::int32_t m = first; m < last; ++m) {
-        const std::int32_t j = members[m];
-        if (j <= i || (frozen_i && p.inv_mass[j] == 0)) continue;
+      for (std::int32_t j = first; j < last; ++j) {
+        if (frozen_i && p.inv_mass[j] == 0) continue;
         if (body_i >= 0 && p.body[j] == body_i) continue;  // members of one clump
         const double cut = ri + p.radius[j] + skin;
         if (norm2(p.position[j] - xi) < cut * cut) visit(j);
       }
     };
     const int own = grid.index(cx, cy, cz);
-    for (int dz = reorder ? 0 : -1; dz <= 1; ++dz) {
+    for (int dz = 0; dz <= 1; ++dz) {
       const int z = cz + dz;
-      if (z < 0 || z >= grid.nz) continue;
-      for (int dy = reorder && dz == 0 ? 0 : -1; dy <= 1; ++dy) {
+      if (z >= grid.nz) continue;
+      for (int dy = dz == 0 ? 0 : -1; dy <= 1; ++dy) {
         const int y = cy + dy;
         if (y < 0 || y >= grid.ny) continue;
-        for (int dx = reorder && dz == 0 && dy == 0 ? 0 : -1; dx <= 1; ++dx) {
+        for (int dx = dz == 0 && dy == 0 ? 0 : -1; dx <= 1; ++dx) {
           const int x = cx + dx;
           if (x < 0 || x >= grid.nx) continue;
           const int c = grid.index(x, y, z);
-          scan(reorder && c == own ? i + 1 : cell_start_[c], cell_start_[c + 1]);
+          scan(c == own ? i + 1 : cell_start_[c], cell_start_[c + 1]);
         }
       }
     }

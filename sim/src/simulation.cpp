@@ -102,7 +102,7 @@ void Simulation::particlesChanged() {
 }
 
 void Simulation::rebuildLists() {
-  neighbors_.build(particles_, walls_, skin_ + interaction_range_, layout_, true, threads_);
+  neighbors_.build(particles_, walls_, skin_ + interaction_range_, layout_, threads_);
   if (!meshes_.empty())
     neighbors_.buildMeshRows(particles_, meshes_, skin_ + interaction_range_, layout_);
 }

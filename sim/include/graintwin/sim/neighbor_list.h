@@ -62,11 +62,11 @@ class NeighborList {
 
   int builds = 0;  // number of builds so far
 
-  // Rebuilds the lists for `particles` (reordered by cell when `reorder`), carrying the
-  // history of pairs and wall contacts that persist. Pairs are listed when their surfaces are
-  // closer than `reach` [m]: the Verlet skin plus any range of action across a gap.
+  // Rebuilds the lists for `particles` (reordered by cell, for locality and the half stencil),
+  // carrying the history of pairs and wall contacts that persist. Pairs are listed when their
+  // surfaces are closer than `reach` [m]: the Verlet skin plus any range of action across a gap.
   void build(ParticleArrays& particles, const std::vector<WallState>& walls, double reach,
-             const HistoryLayout& layout, bool reorder, int threads);
+             const HistoryLayout& layout, int threads);
 
   // Rebuilds the mesh rows after build() (same particle order), carrying their history.
   void buildMeshRows(const ParticleArrays& particles, const std::vector<MeshWallState>& meshes,
