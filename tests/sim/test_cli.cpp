@@ -10,21 +10,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_test_util.h"
 #include "output_test_util.h"
 
 using namespace graintwin;
-
-namespace {
-
-// Runs the binary with `args` (output to `log`) and returns its exit code.
-int runGraintwin(const std::string& args, const std::string& log) {
-  const std::string command =
-      std::string("'") + GRAINTWIN_BINARY + "' " + args + " > '" + log + "' 2>&1";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-}  // namespace
+using graintwin::test::runGraintwin;
 
 TEST_CASE("graintwin sim runs a config and exits 0", "[sim][cli]") {
   const std::string dir = test::scratchDir("cli-ok");

@@ -13,9 +13,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_test_util.h"
 #include "output_test_util.h"
 
 using namespace graintwin;
+using graintwin::test::runGraintwin;
 
 namespace {
 
@@ -33,13 +35,6 @@ constexpr double kEndTime = 2.0;  // s: 200,000 steps
 
 std::string quoted(const std::string& s) {
   return "'" + s + "'";
-}
-
-// Runs the binary with `args` (output to `log`) and returns its exit code.
-int runGraintwin(const std::string& args, const std::string& log) {
-  const std::string command = quoted(GRAINTWIN_BINARY) + " " + args + " > " + quoted(log) + " 2>&1";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 // Starts `graintwin sim CONFIG -o OUT --threads 1 extra...` in a child (stderr to `log`).

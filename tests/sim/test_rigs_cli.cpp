@@ -6,27 +6,17 @@
 
 #include <catch2/catch.hpp>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
+
+#include "cli_test_util.h"
+#include "rig_file_edit.h"
+
+using graintwin::test::readText;
+using graintwin::test::runGraintwin;
 
 namespace {
 
 const std::string kRoot = GRAINTWIN_SOURCE_DIR;
-
-int runGraintwin(const std::string& args, const std::string& log) {
-  const std::string command =
-      std::string("'") + GRAINTWIN_BINARY + "' " + args + " > '" + log + "' 2>&1";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string scratch(const std::string& name) {
   const std::string dir = "/tmp/graintwin-test-rigs-cli-" + std::to_string(::getpid()) + "-" + name;
@@ -51,12 +41,12 @@ TEST_CASE("graintwin sim RIG --material runs a slump and reports the observables
                        "/datasets/materials/washed-coal-dry.toml' --set mu_r=0.2" + kSmall +
                        " -o '" + dir + "/out'",
                    dir + "/log.txt");
-  const std::string log = readFile(dir + "/log.txt");
+  const std::string log = readText(dir + "/log.txt");
   INFO(log);
   REQUIRE(rc == 0);
   for (const char* f : {"result.h5", "walls.csv", "summary.json"})
     CHECK(std::filesystem::exists(dir + "/out/" + f));
-  const auto j = nlohmann::json::parse(readFile(dir + "/out/summary.json"));
+  const auto j = nlohmann::json::parse(readText(dir + "/out/summary.json"));
   for (const char* key :
        {"bulk_density_kg_m3", "pile_height_mm", "base_diameter_mm", "angle_left_deg",
         "angle_right_deg", "angle_of_repose_deg", "angle_fit_stderr_deg", "profile",
@@ -83,7 +73,7 @@ TEST_CASE("graintwin sim RIG --material exits 2 on a bad rig value, naming file,
           "/datasets/materials/washed-coal-dry.toml' --set fill_height_mm=500 -o '" + dir + "/out'",
       dir + "/log.txt");
   CHECK(rc == 2);
-  const std::string log = readFile(dir + "/log.txt");
+  const std::string log = readText(dir + "/log.txt");
   CHECK_THAT(log, Catch::Contains("slump-60mm.toml:") && Catch::Contains("fill.height_mm"));
   CHECK_FALSE(std::filesystem::exists(dir + "/out/summary.json"));
 }
@@ -120,21 +110,21 @@ TEST_CASE("graintwin sim runs the drop test, incline and drum rigs; cor-search f
   for (const Run& r : runs) {
     const int rc = runGraintwin(r.args + " --threads 1 --no-vtk -o '" + dir + "/" + r.out + "'",
                                 dir + "/log.txt");
-    const std::string log = readFile(dir + "/log.txt");
+    const std::string log = readText(dir + "/log.txt");
     INFO(r.args << "\n" << log);
     REQUIRE(rc == 0);
     CHECK(std::filesystem::exists(dir + "/" + r.out + "/result.h5"));
-    const auto j = nlohmann::json::parse(readFile(dir + "/" + r.out + "/summary.json"));
+    const auto j = nlohmann::json::parse(readText(dir + "/" + r.out + "/summary.json"));
     for (const char* key : r.keys) CHECK(j.contains(key));
     CHECK(log.find(r.keys[0]) != std::string::npos);  // the printed summary
   }
-  const auto drop = nlohmann::json::parse(readFile(dir + "/drop/summary.json"));
+  const auto drop = nlohmann::json::parse(readText(dir + "/drop/summary.json"));
   CHECK(drop["restitution"].get<double>() == Approx(0.55).epsilon(0.01));  // a sphere: the input
-  const auto cor = nlohmann::json::parse(readFile(dir + "/cor/summary.json"));
+  const auto cor = nlohmann::json::parse(readText(dir + "/cor/summary.json"));
   CHECK(cor["input_restitution"].get<double>() == Approx(0.6).epsilon(0.01));
-  const auto incline = nlohmann::json::parse(readFile(dir + "/incline/summary.json"));
+  const auto incline = nlohmann::json::parse(readText(dir + "/incline/summary.json"));
   CHECK(incline["slip_angle_deg"].get<double>() == Approx(23.27).margin(1.0));  // atan(0.43)
-  const auto drum = nlohmann::json::parse(readFile(dir + "/drum/summary.json"));
+  const auto drum = nlohmann::json::parse(readText(dir + "/drum/summary.json"));
   CHECK(drum["dynamic_angle_deg"].get<double>() > 5);
   CHECK(drum["free_surface"]["x_mm"].size() == drum["free_surface"]["h_mm"].size());
   // A bad value exits 2 naming the file, line and key.
@@ -142,5 +132,5 @@ TEST_CASE("graintwin sim runs the drop test, incline and drum rigs; cor-search f
       "sim" + rig("drum-84mm.toml") + material + " --set fill.fraction=0.9 -o '" + dir + "/bad'",
       dir + "/log.txt");
   CHECK(bad == 2);
-  CHECK(readFile(dir + "/log.txt").find("fill.fraction") != std::string::npos);
+  CHECK(readText(dir + "/log.txt").find("fill.fraction") != std::string::npos);
 }

@@ -9,20 +9,15 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "cli_test_util.h"
 #include "rig_file_edit.h"
 
 using graintwin::test::readText;
+using graintwin::test::runGraintwin;
 
 namespace {
 
 const std::string kRoot = GRAINTWIN_SOURCE_DIR;
-
-int runGraintwin(const std::string& args, const std::string& log) {
-  const std::string command =
-      std::string("'") + GRAINTWIN_BINARY + "' " + args + " > '" + log + "' 2>&1";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 std::string scratch(const std::string& name) {
   const std::string dir =
