@@ -186,7 +186,13 @@ void addTwinCommands(CLI::App& app) {
         << " --width " << c.width << " --height " << c.height << " --focal-px " << c.focal_px
         << " --noise " << c.noise_sigma << " -o " << opts.output;
     opts.command_line += cmd.str();
-    if (sim::rigs::rigType(opts.rig) == "hopper") {
+    const std::string type = sim::rigs::rigType(opts.rig);
+    if (type != "slump" && type != "hopper")
+      GT_INPUT_ERROR((InputLocation{opts.rig, 0, 0, "rig.type"}),
+                     "make-synthetic makes slump or hopper recordings ([rig] type = \"slump\" or "
+                     "\"hopper\"), not '" +
+                         type + "'");
+    if (type == "hopper") {
       const twin::SyntheticResult r = twin::makeSyntheticHopper(opts);
       std::cout << "wrote " << opts.output << ": loadcell.csv with " << r.load_cell_rows
                 << " rows, simulated " << r.simulated_time << " s in " << r.wall_time << " s\n";

@@ -13,4 +13,7 @@ graintwin_add_test(test_twin
 if(TARGET graintwin)
   add_test(NAME twin_cli_folder
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_folder.sh $<TARGET_FILE:graintwin> ${PROJECT_SOURCE_DIR})
+  # make-synthetic refuses a rig it cannot record (under a second).
+  add_test(NAME make_synthetic_cli_errors
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_synthetic_errors.sh $<TARGET_FILE:graintwin> ${PROJECT_SOURCE_DIR})
 endif()
