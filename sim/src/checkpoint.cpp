@@ -93,7 +93,8 @@ template <class IO>
 void transferBodies(IO& io, ClumpBodies& b) {
   io.vec(b.position); io.vec(b.velocity); io.vec(b.velocity_half); io.vec(b.orientation);
   io.vec(b.angular_momentum); io.vec(b.angular_momentum_half); io.vec(b.omega); io.vec(b.force);
-  io.vec(b.torque); io.vec(b.spin_resistance); io.vec(b.inertia); io.vec(b.mass); io.vec(b.shape);
+  io.vec(b.torque); io.vec(b.torque_body); io.vec(b.spin_resistance); io.vec(b.rotation);
+  io.vec(b.inertia); io.vec(b.inv_inertia); io.vec(b.mass); io.vec(b.inv_mass); io.vec(b.shape);
   io.vec(b.id); io.vec(b.member_offsets); io.vec(b.members);
 }
 

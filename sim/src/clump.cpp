@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "free_rotation.h"
+#include "body_lanes.h"
 #include "graintwin/core/error.h"
 
 namespace graintwin::sim {
@@ -87,8 +87,11 @@ ClumpShapeProperties scaled(const ClumpShapeProperties& p, double f) {
 }
 
 void freeRotation(Quaternion& q, const Vec3& L, const Vec3& inertia, double dt) {
-  Vec3 lb = q.rotateInverse(L);
-  freeRotationBodyFrame(q, lb, inertia, dt);
+  const Vec3 l = q.rotateInverse(L);
+  body_lanes::Quat<double> qb{q.w, q.x, q.y, q.z};
+  body_lanes::V3<double> lb{l.x, l.y, l.z};
+  body_lanes::freeRotationBodyFrame(qb, lb, {1 / inertia.x, 1 / inertia.y, 1 / inertia.z}, dt);
+  q = body_lanes::lane(qb, 0);
 }
 
 }  // namespace graintwin::sim

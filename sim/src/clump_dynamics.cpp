@@ -7,7 +7,7 @@
 #include <limits>
 #include <numbers>
 
-#include "free_rotation.h"
+#include "body_lanes.h"
 #include "graintwin/sim/rotation_matrix.h"
 #include "graintwin/sim/simulation.h"
 
@@ -17,29 +17,8 @@ namespace {
 
 constexpr std::int32_t kMinParallelBodies = 256;
 
-// EDEM rolling resistance on a body, in its principal frame (rotations keep the lengths and
-// angles it uses): reduces the angular momentum `lb` along the spin direction by up to
-// dt * torque, never past zero (the same friction-like limiter as for spheres).
-[[gnu::always_inline]] inline void resistSpin(Vec3& lb, double torque, double dt,
-                                              const Vec3& inv_inertia) {
-  if (torque <= 0) return;
-  const Vec3 w{lb.x * inv_inertia.x, lb.y * inv_inertia.y, lb.z * inv_inertia.z};
-  const double w2 = norm2(w), p = dot(lb, w);  // |w|^2, and |w| times the momentum along w
-  if (w2 == 0 || p <= 0) return;
-  const double limit = dt * torque;
-  // limit >= along = p / |w| without the square root: the whole spin component goes.
-  if (limit * limit * w2 >= p * p)
-    lb -= (p / w2) * w;
-  else
-    lb -= (limit / std::sqrt(w2)) * w;
-}
-
 Vec3 inverse(const Vec3& inertia) {
   return {1 / inertia.x, 1 / inertia.y, 1 / inertia.z};
-}
-
-Vec3 scaledBy(const Vec3& a, const Vec3& b) {
-  return {a.x * b.x, a.y * b.y, a.z * b.z};
 }
 
 bool finiteVec(const Vec3& v) {
@@ -66,20 +45,24 @@ void Simulation::addClump(std::int32_t shape, double factor, std::int32_t materi
   const Vec3 inertia = props.principal_inertia * density;
   const auto b = static_cast<std::int32_t>(bodies_.size());
   const Vec3 wb = q.rotateInverse(omega);
-  const Vec3 L = q.rotate({inertia.x * wb.x, inertia.y * wb.y, inertia.z * wb.z});
+  const Vec3 lb{inertia.x * wb.x, inertia.y * wb.y, inertia.z * wb.z};
   ClumpBodies& B = bodies_;
   B.position.push_back(x);
   B.velocity.push_back(v);
   B.velocity_half.push_back(v);
   B.orientation.push_back(q);
-  B.angular_momentum.push_back(L);
-  B.angular_momentum_half.push_back(L);
+  B.angular_momentum.push_back(lb);
+  B.angular_momentum_half.push_back(lb);
   B.omega.push_back(omega);
   B.force.push_back(mass * def_.gravity);  // until the next force pass
   B.torque.push_back({});
+  B.torque_body.push_back({});
   B.spin_resistance.push_back(0);
+  B.rotation.emplace_back(q);
   B.inertia.push_back(inertia);
+  B.inv_inertia.push_back(inverse(inertia));
   B.mass.push_back(mass);
+  B.inv_mass.push_back(1 / mass);
   B.shape.push_back(shape);
   B.id.push_back(b);
   // Each member carries an equal share of the mass in the contact law, so that a clump resting
@@ -112,77 +95,111 @@ void Simulation::rebuildMemberLists() {
     if (p.body[i] >= 0) B.members[fill[p.body[i]]++] = static_cast<std::int32_t>(i);
 }
 
+namespace {
+
+struct DriftLimits {
+  double dt;     // s
+  Vec3 lo, hi;   // m, the domain
+  double vmax2;  // m^2/s^2
+};
+
+// The first half kick and the drift of bodies [k, k + lanes of T) and their members: the body
+// arithmetic in lanes, the members (a few per body, by index) one by one. Updates the largest
+// squared member displacement since the last list build [m^2] and the lowest index of a member
+// that left the domain or belongs to a body gone non-finite or too fast.
+template <class T>
+void driftBodyLanes(ClumpBodies& B, ParticleArrays& p, size_t k, const DriftLimits& lim,
+                    double& max_disp2, std::int32_t& worst) {
+  using namespace body_lanes;
+  const double dt = lim.dt, half = 0.5 * lim.dt;
+  const T half_t = splat<T>(half);
+  const V3<T> a = load<T>(B.inv_mass, k) * load<T>(B.force, k);
+  const V3<T> vh = load<T>(B.velocity, k) + half_t * a;
+  const V3<T> x = load<T>(B.position, k) + splat<T>(dt) * vh;
+  const V3<T> inv_inertia = load<T>(B.inv_inertia, k);
+  const T resist = load<T>(B.spin_resistance, k);
+  // The rotational half kick (with the torque the last force pass left in the body frame), the
+  // free rotation, and the predicted full-step momentum, all in the body frame.
+  V3<T> lb = load<T>(B.angular_momentum, k) + half_t * load<T>(B.torque_body, k);
+  resistSpin(lb, resist, half, inv_inertia);
+  Quat<T> q = load<T>(B.orientation, k);
+  freeRotationBodyFrame(q, lb, inv_inertia, dt);
+  const Rotation<T> R(q);
+  const V3<T> l_half = lb;
+  lb = lb + R.rotateInverse(half_t * load<T>(B.torque, k));
+  resistSpin(lb, resist, half, inv_inertia);
+  const V3<T> w_pred = R.rotate(scaledBy(lb, inv_inertia));
+  const V3<T> v_pred = vh + half_t * a;
+  for (int l = 0; l < laneCount(resist); ++l) {
+    const size_t b = k + l;
+    const Vec3 xb = lane(x, l), vhb = lane(vh, l), lhb = lane(l_half, l);
+    const Vec3 vp = lane(v_pred, l), wp = lane(w_pred, l);
+    const RotationMatrix Rb = R.lane(l);
+    B.position[b] = xb;
+    B.velocity_half[b] = vhb;
+    B.angular_momentum_half[b] = lhb;
+    B.orientation[b] = lane(q, l);
+    B.rotation[b] = Rb;
+    const bool sane = finiteVec(xb) && finiteVec(vhb) && finiteVec(lhb) && norm2(vhb) <= lim.vmax2;
+    for (std::int32_t s = B.member_offsets[b]; s < B.member_offsets[b + 1]; ++s) {
+      const std::int32_t m = B.members[s];
+      const Vec3 arm = Rb.rotate(p.body_offset[m]);
+      const Vec3 xm = xb + arm;
+      p.position[m] = xm;
+      p.velocity[m] = vp + cross(wp, arm);
+      p.omega[m] = wp;
+      max_disp2 = std::max(max_disp2, norm2(xm - p.reference_position[m]));
+      const bool in = xm.x >= lim.lo.x && xm.x <= lim.hi.x && xm.y >= lim.lo.y &&
+                      xm.y <= lim.hi.y && xm.z >= lim.lo.z && xm.z <= lim.hi.z;
+      if (!sane || !in) worst = std::min(worst, m);
+    }
+  }
+}
+
+}  // namespace
+
 double Simulation::driftBodies(std::int32_t& bad) {
+  using body_lanes::kLanes;
   ClumpBodies& B = bodies_;
   ParticleArrays& p = particles_;
   const auto nb = static_cast<std::int32_t>(B.size());
-  const double dt = def_.dt, half = 0.5 * dt;
-  const Vec3 lo = def_.domain_min, hi = def_.domain_max;
-  const double vmax2 = def_.max_speed * def_.max_speed;
+  const DriftLimits lim{def_.dt, def_.domain_min, def_.domain_max, def_.max_speed * def_.max_speed};
+  // Groups of kLanes bodies by index, then the rest one by one: which code moves a body depends
+  // on its index only, never on the thread count.
+  const std::int32_t groups = nb / kLanes, rest = nb - groups * kLanes;
   double max_disp2 = 0;
   std::int32_t worst = bad;
 #pragma omp parallel for num_threads(threads_) schedule(static) reduction(max          \
                                                                           : max_disp2) \
     reduction(min                                                                      \
               : worst) if (nb >= kMinParallelBodies)
-  for (std::int32_t k = 0; k < nb; ++k) {
-    const Vec3 a = B.force[k] / B.mass[k];
-    const Vec3 vh = B.velocity[k] + half * a;
-    const Vec3 x = B.position[k] + dt * vh;
-    const Vec3 inertia = B.inertia[k], inv_inertia = inverse(inertia);
-    const double resist = B.spin_resistance[k];
-    // The rotational half kick, the free rotation and the predicted full-step momentum, all in
-    // the body frame: three rotations of vectors instead of a dozen.
-    const RotationMatrix R0(B.orientation[k]);
-    Vec3 lb = R0.rotateInverse(B.angular_momentum[k] + half * B.torque[k]);
-    resistSpin(lb, resist, half, inv_inertia);
-    const Vec3 Lh = R0.rotate(lb);
-    Quaternion q = B.orientation[k];
-    freeRotationBodyFrame(q, lb, inertia, dt);
-    const RotationMatrix R(q);
-    lb += R.rotateInverse(half * B.torque[k]);
-    resistSpin(lb, resist, half, inv_inertia);
-    const Vec3 w_pred = R.rotate(scaledBy(lb, inv_inertia));
-    const Vec3 v_pred = vh + half * a;
-    B.position[k] = x;
-    B.velocity_half[k] = vh;
-    B.angular_momentum_half[k] = Lh;
-    B.orientation[k] = q;
-    B.velocity[k] = v_pred;
-    B.angular_momentum[k] = R.rotate(lb);
-    B.omega[k] = w_pred;
-    const bool sane = finiteVec(x) && finiteVec(vh) && finiteVec(Lh) && norm2(vh) <= vmax2;
-    for (std::int32_t s = B.member_offsets[k]; s < B.member_offsets[k + 1]; ++s) {
-      const std::int32_t m = B.members[s];
-      const Vec3 arm = R.rotate(p.body_offset[m]);
-      const Vec3 xm = x + arm;
-      p.position[m] = xm;
-      p.velocity[m] = v_pred + cross(w_pred, arm);
-      p.omega[m] = w_pred;
-      max_disp2 = std::max(max_disp2, norm2(xm - p.reference_position[m]));
-      const bool in = xm.x >= lo.x && xm.x <= hi.x && xm.y >= lo.y && xm.y <= hi.y &&
-                      xm.z >= lo.z && xm.z <= hi.z;
-      if (!sane || !in) worst = std::min(worst, m);
-    }
+  for (std::int32_t g = 0; g < groups + rest; ++g) {
+    if (g < groups)
+      driftBodyLanes<body_lanes::Pack>(B, p, static_cast<size_t>(g) * kLanes, lim, max_disp2,
+                                       worst);
+    else
+      driftBodyLanes<double>(B, p, static_cast<size_t>(groups) * kLanes + (g - groups), lim,
+                             max_disp2, worst);
   }
   bad = worst;
   return max_disp2;
 }
 
-// The final half kick of body k once its force and torque are complete; its members take the
-// rigid-body velocities.
+// The final half kick of body k once its force and torque are complete (the torque already in
+// the body frame); its members take the rigid-body velocities.
 void Simulation::kickBody(std::int32_t k) {
+  using namespace body_lanes;
   ClumpBodies& B = bodies_;
   ParticleArrays& p = particles_;
   const double half = 0.5 * def_.dt;
-  const Vec3 v = B.velocity_half[k] + (half / B.mass[k]) * B.force[k];
-  const RotationMatrix R(B.orientation[k]);
-  Vec3 lb = R.rotateInverse(B.angular_momentum_half[k] + half * B.torque[k]);
-  const Vec3 inv_inertia = inverse(B.inertia[k]);
+  const Vec3 v = B.velocity_half[k] + (half * B.inv_mass[k]) * B.force[k];
+  const V3<double> inv_inertia = load<double>(B.inv_inertia, k);
+  V3<double> lb = load<double>(B.angular_momentum_half, k) + half * load<double>(B.torque_body, k);
   resistSpin(lb, B.spin_resistance[k], half, inv_inertia);
-  const Vec3 w = R.rotate(scaledBy(lb, inv_inertia));
+  const Vec3 l = lane(lb, 0);
+  const Vec3 w = B.rotation[k].rotate(lane(scaledBy(lb, inv_inertia), 0));
   B.velocity[k] = v;
-  B.angular_momentum[k] = R.rotate(lb);
+  B.angular_momentum[k] = l;
   B.omega[k] = w;
   for (std::int32_t s = B.member_offsets[k]; s < B.member_offsets[k + 1]; ++s) {
     const std::int32_t m = B.members[s];
@@ -208,6 +225,7 @@ void Simulation::gatherBodyForces() {
     }
     B.force[k] = f;
     B.torque[k] = t;
+    B.torque_body[k] = B.rotation[k].rotateInverse(t);
     B.spin_resistance[k] = spin;
     if (kick_in_gather_) kickBody(k);  // its forces are complete: no loop of its own
   }

@@ -45,6 +45,13 @@ constexpr std::int32_t kBalanceChunk = 256;
 // rebuild rate: bench slump60 68 s instead of 78 s (one thread, quiet machine).
 constexpr double kDefaultSkinFraction = 0.5;
 
+// 1/2 omega . L [J] of a body, from its body-frame angular momentum `lb` [kg m^2/s] and inverse
+// principal moments `inv_inertia` [1/(kg m^2)].
+double kineticEnergyOfSpin(const Vec3& lb, const Vec3& inv_inertia) {
+  return 0.5 * (lb.x * lb.x * inv_inertia.x + lb.y * lb.y * inv_inertia.y +
+                lb.z * lb.z * inv_inertia.z);
+}
+
 }  // namespace
 
 Simulation::Simulation(SimulationDef def) : def_(std::move(def)) {
@@ -761,7 +768,7 @@ double Simulation::kineticEnergy() const {
   }
   const ClumpBodies& b = bodies_;
   for (size_t k = 0; k < b.size(); ++k)
-    e += 0.5 * b.mass[k] * norm2(b.velocity[k]) + 0.5 * dot(b.omega[k], b.angular_momentum[k]);
+    e += 0.5 * b.mass[k] * norm2(b.velocity[k]) + kineticEnergyOfSpin(b.angular_momentum[k], b.inv_inertia[k]);
   return e;
 }
 

@@ -11,6 +11,6 @@
 
 namespace graintwin::sim {
 
-inline constexpr std::uint32_t kCheckpointVersion = 2;  // 2: wall motions, pending pour sizes
+inline constexpr std::uint32_t kCheckpointVersion = 3;  // 2: wall motions, pending pour sizes; 3: body-frame momenta
 
 }  // namespace graintwin::sim

@@ -8,22 +8,30 @@
 
 #include "graintwin/core/vec3.h"
 #include "graintwin/sim/quaternion.h"
+#include "graintwin/sim/rotation_matrix.h"
 
 namespace graintwin::sim {
 
 struct ClumpBodies {
-  std::vector<Vec3> position;               // m, centre of mass
-  std::vector<Vec3> velocity;               // m/s; predicted full-step value in the force pass
-  std::vector<Vec3> velocity_half;          // m/s
-  std::vector<Quaternion> orientation;      // principal frame -> space frame
-  std::vector<Vec3> angular_momentum;       // kg m^2/s, space frame; predicted in the force pass
-  std::vector<Vec3> angular_momentum_half;  // kg m^2/s
-  std::vector<Vec3> omega;                  // rad/s, space frame, from the angular momentum
+  std::vector<Vec3> position;           // m, centre of mass
+  std::vector<Vec3> velocity;           // m/s, at the full step
+  std::vector<Vec3> velocity_half;      // m/s
+  std::vector<Quaternion> orientation;  // principal frame -> space frame
+  // The angular momenta are kept in the principal (body) frame, where the free rotation turns
+  // them and the inertia is diagonal: a step then rotates vectors between frames four times
+  // instead of a dozen.
+  std::vector<Vec3> angular_momentum;       // kg m^2/s, body frame, at the full step
+  std::vector<Vec3> angular_momentum_half;  // kg m^2/s, body frame at the step's new orientation
+  std::vector<Vec3> omega;                  // rad/s, space frame, at the full step
   std::vector<Vec3> force;                  // N, sum over the members (and gravity)
-  std::vector<Vec3> torque;                 // N m, about the centre of mass
+  std::vector<Vec3> torque;                 // N m, about the centre of mass, space frame
+  std::vector<Vec3> torque_body;            // N m, `torque` in the body frame
   std::vector<double> spin_resistance;      // N m, EDEM rolling magnitude opposing the spin
+  std::vector<RotationMatrix> rotation;     // -, of `orientation` (built once per step)
   std::vector<Vec3> inertia;                // kg m^2, principal moments
+  std::vector<Vec3> inv_inertia;            // 1/(kg m^2), their inverses
   std::vector<double> mass;                 // kg
+  std::vector<double> inv_mass;             // 1/kg
   std::vector<std::int32_t> shape;          // index into the simulation's shapes
   std::vector<std::int64_t> id;             // stable body id
   // Members as particle indices, rows by body (rebuilt whenever particles are reordered).

@@ -16,8 +16,8 @@ struct Quaternion {
   }
   Quaternion conjugate() const { return {w, -x, -y, -z}; }
   Quaternion normalized() const {
-    const double n = std::sqrt(w * w + x * x + y * y + z * z);
-    return {w / n, x / n, y / n, z / n};
+    const double inv = 1 / std::sqrt(w * w + x * x + y * y + z * z);
+    return {w * inv, x * inv, y * inv, z * inv};
   }
   // Rotates a body-frame vector into the space frame.
   Vec3 rotate(const Vec3& v) const {

@@ -9,8 +9,9 @@
 namespace graintwin::sim {
 
 struct RotationMatrix {
-  double m[3][3];  // -, row-major; columns are the body axes in the space frame
+  double m[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};  // -, row-major; columns: the body axes
 
+  RotationMatrix() = default;  // the identity
   explicit RotationMatrix(const Quaternion& q) {
     const double xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
     const double xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;

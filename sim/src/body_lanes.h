@@ -1,0 +1,261 @@
+// Private to sim: the rigid-body kernels of the clump integrator, written once for a number type
+// T that is either double (one body) or Pack, several bodies side by side in the lanes of a SIMD
+// register. A body's step is a long chain of dependent scalar operations (five sub-rotations of
+// its angular momentum); in lanes, the same instructions advance kLanes bodies at once. Every
+// operation acts lane by lane and no lane looks at another, so a body's result is the same in
+// any lane: a run stays independent of how the bodies fall into groups and threads.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <type_traits>
+#include <vector>
+
+#include "graintwin/core/vec3.h"
+#include "graintwin/sim/quaternion.h"
+#include "graintwin/sim/rotation_matrix.h"
+
+namespace graintwin::sim::body_lanes {
+
+#if defined(__AVX__)
+inline constexpr int kLanes = 4;
+#else
+inline constexpr int kLanes = 2;  // SSE2, in every x86-64
+#endif
+using Pack = double __attribute__((vector_size(kLanes * sizeof(double))));
+
+// Lane access, so that one template serves both types.
+inline int laneCount(double) {
+  return 1;
+}
+inline int laneCount(const Pack&) {
+  return kLanes;
+}
+inline double lane(double v, int) {
+  return v;
+}
+inline double lane(const Pack& v, int l) {
+  return v[l];
+}
+inline void setLane(double& v, int, double x) {
+  v = x;
+}
+inline void setLane(Pack& v, int l, double x) {
+  v[l] = x;
+}
+
+template <class T>
+T splat(double x) {
+  if constexpr (std::is_same_v<T, double>) {
+    return x;
+  } else {
+    return T{} + x;
+  }
+}
+
+// `cond` ? a : b, lane by lane; `cond` is a bool for double and a lane mask for Pack.
+inline double select(bool cond, double a, double b) {
+  return cond ? a : b;
+}
+template <class Mask>
+Pack select(Mask cond, const Pack& a, const Pack& b) {
+  return cond ? a : b;
+}
+
+template <class T>
+T squareRoot(T x) {
+  for (int l = 0; l < laneCount(x); ++l) setLane(x, l, std::sqrt(lane(x, l)));
+  return x;
+}
+
+template <class T>
+T absolute(T x) {
+  for (int l = 0; l < laneCount(x); ++l) setLane(x, l, std::abs(lane(x, l)));
+  return x;
+}
+
+template <class T>
+struct V3 {
+  T x, y, z;
+};
+template <class T>
+V3<T> operator+(const V3<T>& a, const V3<T>& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class T>
+V3<T> operator-(const V3<T>& a, const V3<T>& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <class T>
+V3<T> operator*(T s, const V3<T>& a) {
+  return {s * a.x, s * a.y, s * a.z};
+}
+template <class T>
+V3<T> scaledBy(const V3<T>& a, const V3<T>& b) {
+  return {a.x * b.x, a.y * b.y, a.z * b.z};
+}
+template <class T>
+T dot(const V3<T>& a, const V3<T>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+
+template <class T>
+struct Quat {
+  T w, x, y, z;
+};
+
+// RotationMatrix of a unit quaternion, the same arithmetic lane by lane.
+template <class T>
+struct Rotation {
+  T m[3][3];
+
+  explicit Rotation(const Quat<T>& q) {
+    const T xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
+    const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
+    const T wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
+    const T one = splat<T>(1), two = splat<T>(2);
+    m[0][0] = one - two * (yy + zz), m[0][1] = two * (xy - wz), m[0][2] = two * (xz + wy);
+    m[1][0] = two * (xy + wz), m[1][1] = one - two * (xx + zz), m[1][2] = two * (yz - wx);
+    m[2][0] = two * (xz - wy), m[2][1] = two * (yz + wx), m[2][2] = one - two * (xx + yy);
+  }
+  V3<T> rotate(const V3<T>& v) const {  // body frame -> space frame
+    return {m[0][0] * v.x + m[0][1] * v.y + m[0][2] * v.z,
+            m[1][0] * v.x + m[1][1] * v.y + m[1][2] * v.z,
+            m[2][0] * v.x + m[2][1] * v.y + m[2][2] * v.z};
+  }
+  V3<T> rotateInverse(const V3<T>& v) const {  // space frame -> body frame
+    return {m[0][0] * v.x + m[1][0] * v.y + m[2][0] * v.z,
+            m[0][1] * v.x + m[1][1] * v.y + m[2][1] * v.z,
+            m[0][2] * v.x + m[1][2] * v.y + m[2][2] * v.z};
+  }
+  RotationMatrix lane(int l) const {
+    RotationMatrix r;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) r.m[a][b] = body_lanes::lane(m[a][b], l);
+    return r;
+  }
+};
+
+// EDEM rolling resistance on a body, in its principal frame (rotations keep the lengths and
+// angles it uses): reduces the angular momentum `lb` along the spin direction by up to
+// dt * torque, never past zero (the friction-like limiter of the spheres). Branch-free: each
+// case is computed and the lane's own case kept.
+template <class T>
+[[gnu::always_inline]] inline void resistSpin(V3<T>& lb, T torque, double dt,
+                                              const V3<T>& inv_inertia) {
+  const V3<T> w = scaledBy(lb, inv_inertia);
+  const T w2 = dot(w, w), p = dot(lb, w);  // |w|^2, and |w| times the momentum along w
+  const T limit = dt * torque;
+  const T zero = splat<T>(0);
+  const auto acts = (torque > zero) & (w2 > zero) & (p > zero);
+  // limit >= along = p / |w| without the square root: the whole spin component goes.
+  const T stop = p / w2, slow = limit / squareRoot(w2);
+  const T factor = select(acts, select(limit * limit * w2 >= p * p, stop, slow), zero);
+  lb = lb - factor * w;
+}
+
+// Angles [rad] below which smallAngleSinCos's series is exact to double precision.
+inline constexpr double kSeriesAngle = 1e-2;
+
+// sin and cos of x. DEM steps turn a body by 1e-7 to 1e-3 rad, where the series below (first
+// omitted terms x^11/11!, x^10/10!) is exact to double precision up to kSeriesAngle and several
+// times cheaper than std::sin and std::cos; a lane beyond takes those.
+template <class T>
+[[gnu::always_inline]] inline void smallAngleSinCos(T x, T& s, T& c) {
+  const T x2 = x * x;
+  const T one = splat<T>(1);
+  s = x * (one - x2 * (1.0 / 6) * (one - x2 * (1.0 / 20) * (one - x2 * (1.0 / 42))));
+  c = one - x2 * 0.5 * (one - x2 * (1.0 / 12) * (one - x2 * (1.0 / 30)));
+  for (int l = 0; l < laneCount(x); ++l) {
+    const double xl = lane(x, l);
+    if (std::abs(xl) >= kSeriesAngle) {
+      setLane(s, l, std::sin(xl));
+      setLane(c, l, std::cos(xl));
+    }
+  }
+}
+
+// Exact rotation of the body about its principal axis A (0, 1, 2) for `dt`: q <- q r with r the
+// rotation by phi = dt l_A / I_A; the body-frame momentum l turns the other way, by r^-1. The
+// half-angle (for r) and the angle (for l) are both taken from phi, not one from the other, so
+// that the five sub-rotations of a step form a short chain of dependent operations.
+template <int A, class T>
+[[gnu::always_inline]] inline void rotateAbout(Quat<T>& q, T (&l)[3], const T (&inv_inertia)[3],
+                                               double dt) {
+  constexpr int U = (A + 1) % 3, V = (A + 2) % 3;  // the plane normal to the axis, cyclic order
+  const T phi = dt * l[A] * inv_inertia[A];
+  T s, c, sin_phi, cos_phi;
+  smallAngleSinCos<T>(0.5 * phi, s, c);
+  smallAngleSinCos<T>(phi, sin_phi, cos_phi);
+  // q * r with r = (c, s e_A): the product written out for one non-zero imaginary part.
+  const T v[3] = {q.x, q.y, q.z};
+  const T w = q.w;
+  T out[3];
+  out[A] = v[A] * c + w * s;
+  out[U] = v[U] * c + v[V] * s;
+  out[V] = v[V] * c - v[U] * s;
+  q = {w * c - v[A] * s, out[0], out[1], out[2]};
+  const T lu = l[U], lv = l[V];
+  l[U] = cos_phi * lu + sin_phi * lv;
+  l[V] = cos_phi * lv - sin_phi * lu;
+}
+
+// The torque-free rotation of clump.h's freeRotation with the angular momentum given in the body
+// frame, `lb` = q^-1 L [kg m^2/s], which it keeps up to date as the frame turns (L itself is
+// constant in space): each sub-rotation turns two components of `lb` instead of rotating L
+// afresh. `inv_inertia` [1/(kg m^2)] are the inverse principal moments.
+template <class T>
+[[gnu::always_inline]] inline void freeRotationBodyFrame(Quat<T>& q, V3<T>& lb,
+                                                         const V3<T>& inv_inertia, double dt) {
+  T l[3] = {lb.x, lb.y, lb.z};
+  const T inv[3] = {inv_inertia.x, inv_inertia.y, inv_inertia.z};
+  rotateAbout<2>(q, l, inv, 0.5 * dt);
+  rotateAbout<1>(q, l, inv, 0.5 * dt);
+  rotateAbout<0>(q, l, inv, dt);
+  rotateAbout<1>(q, l, inv, 0.5 * dt);
+  rotateAbout<2>(q, l, inv, 0.5 * dt);
+  // Each factor is a unit quaternion: renormalise once against rounding.
+  const T norm_inv = splat<T>(1) / squareRoot(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+  q = {q.w * norm_inv, q.x * norm_inv, q.y * norm_inv, q.z * norm_inv};
+  lb = {l[0], l[1], l[2]};
+}
+
+// Loads lanes from consecutive entries [k, k + lanes) of structure-of-arrays fields, and stores
+// them back.
+template <class T>
+T load(const std::vector<double>& a, size_t k) {
+  T v = splat<T>(0);
+  for (int l = 0; l < laneCount(v); ++l) setLane(v, l, a[k + l]);
+  return v;
+}
+template <class T>
+V3<T> load(const std::vector<Vec3>& a, size_t k) {
+  V3<T> v{splat<T>(0), splat<T>(0), splat<T>(0)};
+  for (int l = 0; l < laneCount(v.x); ++l) {
+    setLane(v.x, l, a[k + l].x);
+    setLane(v.y, l, a[k + l].y);
+    setLane(v.z, l, a[k + l].z);
+  }
+  return v;
+}
+template <class T>
+Quat<T> load(const std::vector<Quaternion>& a, size_t k) {
+  Quat<T> q{splat<T>(0), splat<T>(0), splat<T>(0), splat<T>(0)};
+  for (int l = 0; l < laneCount(q.w); ++l) {
+    setLane(q.w, l, a[k + l].w);
+    setLane(q.x, l, a[k + l].x);
+    setLane(q.y, l, a[k + l].y);
+    setLane(q.z, l, a[k + l].z);
+  }
+  return q;
+}
+template <class T>
+Vec3 lane(const V3<T>& v, int l) {
+  return {lane(v.x, l), lane(v.y, l), lane(v.z, l)};
+}
+template <class T>
+Quaternion lane(const Quat<T>& q, int l) {
+  return {lane(q.w, l), lane(q.x, l), lane(q.y, l), lane(q.z, l)};
+}
+
+}  // namespace graintwin::sim::body_lanes
