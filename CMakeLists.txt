@@ -11,13 +11,10 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(GRAINTWIN_NATIVE "Optimise for this machine's CPU (-march=native); binaries stop being portable" OFF)
 option(GRAINTWIN_BUILD_TESTS "Build the Catch2 test executables" ON)
 option(GRAINTWIN_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
-if(GRAINTWIN_NATIVE)
-  add_compile_options(-march=native)
-endif()
+include(cmake/InstructionSet.cmake)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 find_package(OpenMP REQUIRED)

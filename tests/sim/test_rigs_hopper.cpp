@@ -90,6 +90,9 @@ const SmallRun& smallRun(GateKind gate, HopperShape shape = HopperShape::cylindr
       run->rig.shape = shape;
       run->rig.width = 0.056;
       run->rig.depth = 0.05;
+      // Grains of 4.4-5.6 mm with mu_s 0.6 arch over the 30 mm opening (6 diameters) in some
+      // realisations: seen with 72 of 948 grains out. 36 mm (7 diameters) flows.
+      run->rig.opening_diameter = 0.036;
     }
     run->scene = buildHopperScene(run->rig, coarseCoal());
     run->outcome = runHopper(run->scene, run->rig, {}, &run->final_state);
