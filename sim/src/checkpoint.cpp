@@ -69,6 +69,7 @@ class Reader {
                    "corrupt checkpoint: " + what);
   }
   size_t position() const { return at_; }
+  size_t size() const { return data_.size(); }
 
  private:
   void need(size_t n) const {
@@ -108,6 +109,70 @@ void transferNeighbors(IO& io, NeighborList& n) {
   io.vec(n.mesh_row_offsets); io.vec(n.mesh_row_mesh); io.vec(n.mesh_cand_offsets);
   io.vec(n.mesh_candidates); io.vec(n.mesh_shear); io.vec(n.mesh_rolling); io.vec(n.mesh_normal);
   io.vec(n.mesh_active); io.vec(n.mesh_force); io.vec(n.mesh_torque);
+}
+
+// What makes a loaded state unusable (arrays of different lengths, indices out of range), or
+// empty. A file of the right version and checksum but another layout (a development build)
+// reads as such a state; stepping it would run off the arrays.
+std::string inconsistency(const ParticleArrays& p, const ClumpBodies& b, const NeighborList& nl,
+                          size_t walls) {
+  const size_t n = p.size(), nb = b.size();
+  const bool particles_ok =
+      p.velocity.size() == n && p.omega.size() == n && p.velocity_half.size() == n &&
+      p.omega_half.size() == n && p.force.size() == n && p.torque.size() == n &&
+      p.spin_resistance.size() == n && p.radius.size() == n && p.inv_mass.size() == n &&
+      p.inv_inertia.size() == n && p.material.size() == n && p.body.size() == n &&
+      p.body_offset.size() == n && p.mass.size() == n && p.inv_rolling_inertia.size() == n &&
+      p.id.size() == n && p.reference_position.size() == n;
+  if (!particles_ok) return "particle arrays of different lengths";
+  const bool bodies_ok =
+      b.velocity.size() == nb && b.velocity_half.size() == nb && b.orientation.size() == nb &&
+      b.angular_momentum.size() == nb && b.angular_momentum_half.size() == nb &&
+      b.omega.size() == nb && b.force.size() == nb && b.torque.size() == nb &&
+      b.torque_body.size() == nb && b.spin_resistance.size() == nb && b.rotation.size() == nb &&
+      b.inertia.size() == nb && b.inv_inertia.size() == nb && b.mass.size() == nb &&
+      b.inv_mass.size() == nb && b.shape.size() == nb && b.id.size() == nb;
+  if (!bodies_ok) return "clump body arrays of different lengths";
+  for (std::int32_t k : p.body)
+    if (k >= static_cast<std::int64_t>(nb)) return "a particle names a clump body that is not there";
+  if (nb > 0) {
+    if (b.member_offsets.size() != nb + 1 ||
+        b.member_offsets.back() != static_cast<std::int64_t>(b.members.size()))
+      return "clump member rows do not match the members";
+    for (std::int32_t m : b.members)
+      if (m < 0 || static_cast<size_t>(m) >= n) return "a clump member index is out of range";
+  }
+  auto rows_ok = [n](const std::vector<std::int32_t>& offsets, size_t entries) {
+    if (offsets.empty()) return entries == 0;
+    if (offsets.size() != n + 1 || offsets.front() != 0 ||
+        static_cast<size_t>(offsets.back()) != entries)
+      return false;
+    for (size_t i = 0; i < n; ++i)
+      if (offsets[i] > offsets[i + 1]) return false;
+    return true;
+  };
+  const size_t slots = nl.neighbor.size(), wslots = nl.wall_index.size();
+  if (!rows_ok(nl.offsets, slots) || !rows_ok(nl.reverse_offsets, nl.reverse_slots.size()) ||
+      nl.reverse_slots.size() != slots || !rows_ok(nl.wall_offsets, wslots))
+    return "neighbour list rows do not match their entries";
+  for (std::int32_t j : nl.neighbor)
+    if (j < 0 || static_cast<size_t>(j) >= n) return "a neighbour index is out of range";
+  for (std::int32_t s : nl.reverse_slots)
+    if (s < 0 || static_cast<size_t>(s) >= slots) return "a reverse neighbour slot is out of range";
+  const bool per_slot_ok =
+      nl.shear.size() == slots && nl.reaction_force.size() == slots &&
+      nl.reaction_torque.size() == slots && (nl.rolling.empty() || nl.rolling.size() == slots) &&
+      (nl.reaction_spin_resistance.empty() || nl.reaction_spin_resistance.size() == slots) &&
+      (nl.bridge.empty() || nl.bridge.size() == slots);
+  if (!per_slot_ok) return "neighbour slot arrays of different lengths";
+  for (std::int32_t w : nl.wall_index)
+    if (w < 0 || static_cast<size_t>(w) >= walls) return "a wall index is out of range";
+  if (nl.wall_shear.size() != wslots || nl.wall_force.size() != wslots ||
+      nl.wall_torque.size() != wslots)
+    return "wall slot arrays of different lengths";
+  if (!nl.mesh_row_offsets.empty() && nl.mesh_row_offsets.size() != n + 1)
+    return "mesh rows do not match the particles";
+  return {};
 }
 
 }  // namespace
@@ -188,7 +253,15 @@ void Simulation::loadCheckpoint(const std::string& path, const std::string& fing
   r.pod(meshes);
   if (walls != walls_.size() || pours != def_.pours.size() || meshes != meshes_.size())
     r.fail("wall, mesh or pour count differs from the configuration");
-  transferState(r);
+  // Read into a copy and take it only once it has been read whole and found consistent: a file
+  // that fails half-way leaves this simulation as it was, never half loaded.
+  Simulation staged = *this;
+  staged.transferState(r);
+  if (r.position() != r.size()) r.fail("unread bytes after the state");
+  const std::string problem =
+      inconsistency(staged.particles_, staged.bodies_, staged.neighbors_, walls_.size());
+  if (!problem.empty()) r.fail(problem);
+  *this = std::move(staged);
 }
 
 }  // namespace graintwin::sim

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "graintwin/core/state_hash.h"
 #include "graintwin/sim/simulation.h"
 
 using namespace graintwin;
@@ -62,6 +63,22 @@ SimulationDef busyScene(RollingModelKind rolling) {
   return d;
 }
 
+std::string readBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Writes `body` (a checkpoint without its trailing checksum) with a checksum that matches it, so
+// that the loader gets past the checksum and meets what is wrong inside.
+void writeWithChecksum(const std::string& path, const std::string& body) {
+  StateHash h;
+  h.addBytes(body.data(), body.size());
+  const std::uint64_t sum = h.value();
+  std::ofstream out(path, std::ios::binary);
+  out << body;
+  out.write(reinterpret_cast<const char*>(&sum), sizeof sum);
+}
+
 }  // namespace
 
 TEST_CASE("a resumed run ends bit-identical to an uninterrupted one", "[sim][checkpoint]") {
@@ -108,6 +125,38 @@ TEST_CASE("a damaged or foreign checkpoint is refused with a clear error", "[sim
   CHECK_THROWS_WITH(t.loadCheckpoint(path, "config v1"), Catch::Contains("not a graintwin checkpoint"));
   std::filesystem::remove(path);
   CHECK_THROWS_WITH(t.loadCheckpoint(path, "config v1"), Catch::Contains("cannot read"));
+}
+
+TEST_CASE("a checkpoint that reads wrong inside leaves the simulation as it was",
+          "[sim][checkpoint]") {
+  const SimulationDef def = busyScene(RollingModelKind::edem);
+  Simulation s(def);
+  for (int k = 0; k < 300; ++k) s.step();
+  const std::string path = "checkpoint-inside.bin";
+  s.saveCheckpoint(path, "config v1");
+  const std::string good = readBytes(path);
+  const std::string body = good.substr(0, good.size() - sizeof(std::uint64_t));
+
+  Simulation t(def);
+  for (int k = 0; k < 20; ++k) t.step();
+  const std::uint64_t before = t.stateHash().value();
+  // Bytes cut out of the middle of the state, the checksum made to match: the reading runs out
+  // of data part-way through the arrays.
+  writeWithChecksum(path, body.substr(0, body.size() / 2) + body.substr(body.size() / 2 + 4000));
+  CHECK_THROWS_WITH(t.loadCheckpoint(path, "config v1"), Catch::Contains("corrupt checkpoint"));
+  CHECK(t.stateHash().value() == before);
+  CHECK(t.stepCount() == 20);
+  // Bytes after the state: read whole, but it is not the state this build writes.
+  writeWithChecksum(path, body + std::string(16, '\0'));
+  CHECK_THROWS_WITH(t.loadCheckpoint(path, "config v1"), Catch::Contains("unread bytes"));
+  CHECK(t.stateHash().value() == before);
+  // The intact file still loads, and the simulation takes its state.
+  writeWithChecksum(path, body);
+  t.loadCheckpoint(path, "config v1");
+  CHECK(t.stateHash().value() == s.stateHash().value());
+  CHECK(t.stepCount() == 300);
+  t.step();  // and steps on
+  std::filesystem::remove(path);
 }
 
 TEST_CASE("a wall motion set during the run is part of the resumed state", "[sim][checkpoint]") {
