@@ -186,11 +186,10 @@ double Simulation::driftBodies(std::int32_t& bad) {
 }
 
 // The final half kick of body k once its force and torque are complete (the torque already in
-// the body frame); its members take the rigid-body velocities.
+// the body frame).
 void Simulation::kickBody(std::int32_t k) {
   using namespace body_lanes;
   ClumpBodies& B = bodies_;
-  ParticleArrays& p = particles_;
   const double half = 0.5 * def_.dt;
   const Vec3 v = B.velocity_half[k] + (half * B.inv_mass[k]) * B.force[k];
   const V3<double> inv_inertia = load<double>(B.inv_inertia, k);
@@ -201,11 +200,8 @@ void Simulation::kickBody(std::int32_t k) {
   B.velocity[k] = v;
   B.angular_momentum[k] = l;
   B.omega[k] = w;
-  for (std::int32_t s = B.member_offsets[k]; s < B.member_offsets[k + 1]; ++s) {
-    const std::int32_t m = B.members[s];
-    p.velocity[m] = v + cross(w, p.position[m] - B.position[k]);
-    p.omega[m] = w;
-  }
+  // The members keep the predicted velocities of the drift: the next drift overwrites them
+  // before any contact reads them, and snapshot() derives their full-step values from the body.
 }
 
 void Simulation::gatherBodyForces() {

@@ -779,11 +779,18 @@ Snapshot Simulation::snapshot() const {
   std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return p.id[a] < p.id[b]; });
   Snapshot s;
   s.time = time_;
+  const ClumpBodies& B = bodies_;
   for (size_t k : order) {
     s.id.push_back(p.id[k]);
     s.position.push_back(p.position[k]);
-    s.velocity.push_back(p.velocity[k]);
-    s.omega.push_back(p.omega[k]);
+    if (const std::int32_t b = p.body[k]; b >= 0) {
+      // A member moves with its body (between steps it holds the drift's predicted velocity).
+      s.velocity.push_back(B.velocity[b] + cross(B.omega[b], p.position[k] - B.position[b]));
+      s.omega.push_back(B.omega[b]);
+    } else {
+      s.velocity.push_back(p.velocity[k]);
+      s.omega.push_back(p.omega[k]);
+    }
     s.radius.push_back(p.radius[k]);
     s.material.push_back(p.material[k]);
   }

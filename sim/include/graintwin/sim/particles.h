@@ -12,7 +12,9 @@ namespace graintwin::sim {
 struct ParticleArrays {
   // Hot: read or written every step.
   std::vector<Vec3> position;          // m
-  std::vector<Vec3> velocity;          // m/s; during the force pass, the predicted full-step value
+  // m/s; during the force pass, the predicted full-step value. A clump member keeps it between
+  // steps too (its body holds the full-step motion; Simulation::snapshot() reports that).
+  std::vector<Vec3> velocity;
   std::vector<Vec3> omega;             // rad/s, angular velocity (same convention)
   std::vector<Vec3> velocity_half;     // m/s, integrator's half-step velocity
   std::vector<Vec3> omega_half;        // rad/s, integrator's half-step angular velocity
