@@ -90,14 +90,37 @@ void transferParticles(IO& io, ParticleArrays& p) {
   io.vec(p.reference_position);
 }
 
+// The arrays with one entry per body.
 template <class IO>
-void transferBodies(IO& io, ClumpBodies& b) {
+void transferBodyArrays(IO& io, ClumpBodies& b) {
   io.vec(b.position); io.vec(b.velocity); io.vec(b.velocity_half); io.vec(b.orientation);
   io.vec(b.angular_momentum); io.vec(b.angular_momentum_half); io.vec(b.omega); io.vec(b.force);
   io.vec(b.torque); io.vec(b.torque_body); io.vec(b.spin_resistance); io.vec(b.rotation);
-  io.vec(b.inertia); io.vec(b.inv_inertia); io.vec(b.mass); io.vec(b.inv_mass); io.vec(b.shape);
-  io.vec(b.id); io.vec(b.member_offsets); io.vec(b.members);
+  io.vec(b.inv_inertia); io.vec(b.mass); io.vec(b.inv_mass); io.vec(b.shape); io.vec(b.id);
 }
+
+template <class IO>
+void transferBodies(IO& io, ClumpBodies& b) {
+  transferBodyArrays(io, b);
+  io.vec(b.member_offsets); io.vec(b.members);
+}
+
+// Walks a transfer list and finds whether all its arrays have one length, so that the check
+// of a loaded state can never miss an array the list gained.
+class LengthCheck {
+ public:
+  template <class T>
+  void vec(const std::vector<T>& v) {
+    if (!seen_) length_ = v.size();
+    same_ = same_ && v.size() == length_;
+    seen_ = true;
+  }
+  bool all(size_t length) const { return same_ && (!seen_ || length_ == length); }
+
+ private:
+  size_t length_ = 0;
+  bool seen_ = false, same_ = true;
+};
 
 template <class IO>
 void transferNeighbors(IO& io, NeighborList& n) {
@@ -114,27 +137,16 @@ void transferNeighbors(IO& io, NeighborList& n) {
 // What makes a loaded state unusable (arrays of different lengths, indices out of range), or
 // empty. A file of the right version and checksum but another layout (a development build)
 // reads as such a state; stepping it would run off the arrays.
-std::string inconsistency(const ParticleArrays& p, const ClumpBodies& b, const NeighborList& nl,
-                          size_t walls) {
+std::string inconsistency(ParticleArrays& p, ClumpBodies& b, const NeighborList& nl, size_t walls) {
   const size_t n = p.size(), nb = b.size();
-  const bool particles_ok =
-      p.velocity.size() == n && p.omega.size() == n && p.velocity_half.size() == n &&
-      p.omega_half.size() == n && p.force.size() == n && p.torque.size() == n &&
-      p.spin_resistance.size() == n && p.radius.size() == n && p.inv_mass.size() == n &&
-      p.inv_inertia.size() == n && p.material.size() == n && p.body.size() == n &&
-      p.body_offset.size() == n && p.mass.size() == n && p.inv_rolling_inertia.size() == n &&
-      p.id.size() == n && p.reference_position.size() == n;
-  if (!particles_ok) return "particle arrays of different lengths";
-  const bool bodies_ok =
-      b.velocity.size() == nb && b.velocity_half.size() == nb && b.orientation.size() == nb &&
-      b.angular_momentum.size() == nb && b.angular_momentum_half.size() == nb &&
-      b.omega.size() == nb && b.force.size() == nb && b.torque.size() == nb &&
-      b.torque_body.size() == nb && b.spin_resistance.size() == nb && b.rotation.size() == nb &&
-      b.inertia.size() == nb && b.inv_inertia.size() == nb && b.mass.size() == nb &&
-      b.inv_mass.size() == nb && b.shape.size() == nb && b.id.size() == nb;
-  if (!bodies_ok) return "clump body arrays of different lengths";
+  LengthCheck particles, bodies;
+  transferParticles(particles, p);
+  if (!particles.all(n)) return "particle arrays of different lengths";
+  transferBodyArrays(bodies, b);
+  if (!bodies.all(nb)) return "clump body arrays of different lengths";
   for (std::int32_t k : p.body)
-    if (k >= static_cast<std::int64_t>(nb)) return "a particle names a clump body that is not there";
+    if (k >= static_cast<std::int64_t>(nb))
+      return "a particle names a clump body that is not there";
   if (nb > 0) {
     if (b.member_offsets.size() != nb + 1 ||
         b.member_offsets.back() != static_cast<std::int64_t>(b.members.size()))

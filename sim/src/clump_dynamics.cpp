@@ -59,7 +59,6 @@ void Simulation::addClump(std::int32_t shape, double factor, std::int32_t materi
   B.torque_body.push_back({});
   B.spin_resistance.push_back(0);
   B.rotation.emplace_back(q);
-  B.inertia.push_back(inertia);
   B.inv_inertia.push_back(inverse(inertia));
   B.mass.push_back(mass);
   B.inv_mass.push_back(1 / mass);

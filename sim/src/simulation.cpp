@@ -48,8 +48,8 @@ constexpr double kDefaultSkinFraction = 0.5;
 // 1/2 omega . L [J] of a body, from its body-frame angular momentum `lb` [kg m^2/s] and inverse
 // principal moments `inv_inertia` [1/(kg m^2)].
 double kineticEnergyOfSpin(const Vec3& lb, const Vec3& inv_inertia) {
-  return 0.5 * (lb.x * lb.x * inv_inertia.x + lb.y * lb.y * inv_inertia.y +
-                lb.z * lb.z * inv_inertia.z);
+  return 0.5 *
+         (lb.x * lb.x * inv_inertia.x + lb.y * lb.y * inv_inertia.y + lb.z * lb.z * inv_inertia.z);
 }
 
 }  // namespace
@@ -768,7 +768,8 @@ double Simulation::kineticEnergy() const {
   }
   const ClumpBodies& b = bodies_;
   for (size_t k = 0; k < b.size(); ++k)
-    e += 0.5 * b.mass[k] * norm2(b.velocity[k]) + kineticEnergyOfSpin(b.angular_momentum[k], b.inv_inertia[k]);
+    e += 0.5 * b.mass[k] * norm2(b.velocity[k]) +
+         kineticEnergyOfSpin(b.angular_momentum[k], b.inv_inertia[k]);
   return e;
 }
 

@@ -108,7 +108,8 @@ TEST_CASE("scaling a shape scales volume by f^3 and inertia by f^5", "[sim][clum
   CHECK(q.member_radii[0] == Approx(4.0));
 }
 
-TEST_CASE("torque-free rotation of an asymmetric clump conserves momentum and energy", "[sim][clump]") {
+TEST_CASE("torque-free rotation of an asymmetric clump conserves momentum and energy",
+          "[sim][clump]") {
   const Vec3 inertia{1.0, 2.0, 3.5};
   Quaternion q = Quaternion::fromAxisAngle(normalizedOrZero(Vec3{1, 2, 3}), 0.7);
   // Spin near the unstable intermediate axis: the hardest case (tumbling).
@@ -128,7 +129,8 @@ TEST_CASE("torque-free rotation of an asymmetric clump conserves momentum and en
   CHECK(least_on_axis < 0.2);
 }
 
-TEST_CASE("clump dropped flat rebounds with the input CoR, tilted it rebounds lower", "[sim][clump]") {
+TEST_CASE("clump dropped flat rebounds with the input CoR, tilted it rebounds lower",
+          "[sim][clump]") {
   const double e = 0.55;
   // Flat: the dumbbell axis horizontal, both members strike together.
   const double flat = dropRestitution(e, Quaternion{});
@@ -137,4 +139,57 @@ TEST_CASE("clump dropped flat rebounds with the input CoR, tilted it rebounds lo
   const double tilted = dropRestitution(e, Quaternion::fromAxisAngle({0, 1, 0}, kPi / 6));
   CHECK(tilted < 0.9 * e);
   CHECK(tilted > 0);
+}
+
+TEST_CASE("clumps tumbling in the engine agree with the free rotation, in every SIMD lane",
+          "[sim][clump]") {
+  // An L-shaped clump of three spheres (three different principal moments), five copies far
+  // apart in free space with the same orientation and spin near the unstable intermediate axis:
+  // the engine moves the first ones side by side in SIMD lanes and the last one alone.
+  const ClumpShapeDef shape{
+      "ell", {{{0, 0, 0}, 2e-3}, {{4e-3, 0, 0}, 2e-3}, {{0, 6e-3, 0}, 1.5e-3}}, 1.0};
+  SimulationDef def = dropDef(shape, 0.5);
+  def.dt = 1e-5;
+  const int copies = 5;
+  Simulation s(def);
+  const Quaternion q0 = Quaternion::fromAxisAngle(normalizedOrZero(Vec3{1, 2, 3}), 0.7);
+  const ClumpShapeProperties props = computeShapeProperties(shape);
+  const Vec3 inertia = props.principal_inertia * def.materials[0].density;
+  const Vec3 wb{20.0, 300.0, 10.0};  // rad/s in the principal frame, mostly about y
+  const Vec3 omega = q0.rotate(wb);
+  std::int64_t id = 0;
+  for (int c = 0; c < copies; ++c)
+    s.addClump(0, 1.0, 0, {-0.06 + 0.03 * c, 0, 0.05}, q0, {}, omega, id);
+  s.particlesChanged();
+  const double energy0 = s.kineticEnergy();
+
+  Quaternion q = q0;  // the reference: clump.h's freeRotation with the same momentum
+  const Vec3 L = q0.rotate({inertia.x * wb.x, inertia.y * wb.y, inertia.z * wb.z});
+  double worst_energy = 0, least_on_axis = 1;
+  for (int k = 0; k < 20000; ++k) {
+    s.step();
+    freeRotation(q, L, inertia, def.dt);
+    worst_energy = std::max(worst_energy, std::abs(s.kineticEnergy() / energy0 - 1));
+    least_on_axis = std::min(least_on_axis, std::abs(q.rotateInverse(L).y) / norm(L));
+  }
+  CHECK(least_on_axis < 0.2);  // it tumbled (60 rad of turning)
+  CHECK(worst_energy < 1e-4);  // bounded, as the reference
+  const ClumpBodies& B = s.bodies();
+  REQUIRE(B.size() == copies);
+  for (int c = 0; c < copies; ++c) {
+    const Quaternion& qc = B.orientation[c];
+    // Same sense of the quaternion (q and -q are one rotation).
+    const double sign = qc.w * q.w + qc.x * q.x + qc.y * q.y + qc.z * q.z < 0 ? -1 : 1;
+    CHECK(std::abs(sign * qc.w - q.w) < 1e-9);
+    CHECK(std::abs(sign * qc.x - q.x) < 1e-9);
+    CHECK(std::abs(sign * qc.y - q.y) < 1e-9);
+    CHECK(std::abs(sign * qc.z - q.z) < 1e-9);
+    // The same arithmetic in every lane: the copies moved in lanes are equal to the bit.
+    if (c > 0 && c < 4) {
+      CHECK(qc.w == B.orientation[0].w);
+      CHECK(qc.x == B.orientation[0].x);
+      CHECK(B.angular_momentum[c].y == B.angular_momentum[0].y);
+    }
+    CHECK(norm(B.omega[c] - B.omega[0]) <= 1e-12 * norm(B.omega[0]));
+  }
 }

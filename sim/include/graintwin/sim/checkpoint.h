@@ -11,6 +11,7 @@
 
 namespace graintwin::sim {
 
-inline constexpr std::uint32_t kCheckpointVersion = 3;  // 2: wall motions, pending pour sizes; 3: body-frame momenta
+// 2: wall motions, pending pour sizes; 3: body-frame momenta; 4: no stored body inertia
+inline constexpr std::uint32_t kCheckpointVersion = 4;
 
 }  // namespace graintwin::sim

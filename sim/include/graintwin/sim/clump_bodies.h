@@ -28,8 +28,7 @@ struct ClumpBodies {
   std::vector<Vec3> torque_body;            // N m, `torque` in the body frame
   std::vector<double> spin_resistance;      // N m, EDEM rolling magnitude opposing the spin
   std::vector<RotationMatrix> rotation;     // -, of `orientation` (built once per step)
-  std::vector<Vec3> inertia;                // kg m^2, principal moments
-  std::vector<Vec3> inv_inertia;            // 1/(kg m^2), their inverses
+  std::vector<Vec3> inv_inertia;            // 1/(kg m^2), inverse principal moments
   std::vector<double> mass;                 // kg
   std::vector<double> inv_mass;             // 1/kg
   std::vector<std::int32_t> shape;          // index into the simulation's shapes
