@@ -4,6 +4,7 @@ add_library(graintwin_sim
   src/wall.cpp
   src/timestep.cpp
   src/neighbor_list.cpp
+  src/thread_split.cpp
   src/simulation.cpp
   src/validation.cpp
   src/scene_config.cpp

@@ -5,6 +5,7 @@
 #include <iterator>
 #include <type_traits>
 
+#include "body_arrays.h"
 #include "graintwin/core/atomic_file.h"
 #include "graintwin/core/error.h"
 #include "graintwin/core/state_hash.h"
@@ -90,18 +91,9 @@ void transferParticles(IO& io, ParticleArrays& p) {
   io.vec(p.reference_position);
 }
 
-// The arrays with one entry per body.
-template <class IO>
-void transferBodyArrays(IO& io, ClumpBodies& b) {
-  io.vec(b.position); io.vec(b.velocity); io.vec(b.velocity_half); io.vec(b.orientation);
-  io.vec(b.angular_momentum); io.vec(b.angular_momentum_half); io.vec(b.omega); io.vec(b.force);
-  io.vec(b.torque); io.vec(b.torque_body); io.vec(b.spin_resistance); io.vec(b.rotation);
-  io.vec(b.inv_inertia); io.vec(b.mass); io.vec(b.inv_mass); io.vec(b.shape); io.vec(b.id);
-}
-
 template <class IO>
 void transferBodies(IO& io, ClumpBodies& b) {
-  transferBodyArrays(io, b);
+  forEachBodyArray(io, b);
   io.vec(b.member_offsets); io.vec(b.members);
 }
 
@@ -142,7 +134,7 @@ std::string inconsistency(ParticleArrays& p, ClumpBodies& b, const NeighborList&
   LengthCheck particles, bodies;
   transferParticles(particles, p);
   if (!particles.all(n)) return "particle arrays of different lengths";
-  transferBodyArrays(bodies, b);
+  forEachBodyArray(bodies, b);
   if (!bodies.all(nb)) return "clump body arrays of different lengths";
   for (std::int32_t k : p.body)
     if (k >= static_cast<std::int64_t>(nb))
@@ -274,6 +266,7 @@ void Simulation::loadCheckpoint(const std::string& path, const std::string& fing
       inconsistency(staged.particles_, staged.bodies_, staged.neighbors_, walls_.size());
   if (!problem.empty()) r.fail(problem);
   *this = std::move(staged);
+  split_.clear();  // the learnt costs were of the particles before: estimated afresh
 }
 
 }  // namespace graintwin::sim

@@ -3,19 +3,21 @@
 // law; what differs is who moves them.
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <numeric>
 
+#include "body_arrays.h"
 #include "body_lanes.h"
 #include "graintwin/sim/rotation_matrix.h"
 #include "graintwin/sim/simulation.h"
+#include "work_partition.h"
 
 namespace graintwin::sim {
 
 namespace {
-
-constexpr std::int32_t kMinParallelBodies = 256;
 
 Vec3 inverse(const Vec3& inertia) {
   return {1 / inertia.x, 1 / inertia.y, 1 / inertia.z};
@@ -81,7 +83,54 @@ void Simulation::addClump(std::int32_t shape, double factor, std::int32_t materi
   }
 }
 
+namespace {
+
+// Permutes an array per body: new body k is old body new_to_old[k].
+class BodyPermutation {
+ public:
+  explicit BodyPermutation(const std::vector<std::int32_t>& new_to_old) : new_to_old_(new_to_old) {}
+  template <class T>
+  void vec(std::vector<T>& v) const {
+    std::vector<T> out(v.size());
+    for (size_t k = 0; k < new_to_old_.size(); ++k) out[k] = v[new_to_old_[k]];
+    v.swap(out);
+  }
+
+ private:
+  const std::vector<std::int32_t>& new_to_old_;
+};
+
+}  // namespace
+
+// Bodies in the order of their first members. A list build orders the members by cell, so the
+// bodies then follow them through space: the member loops run in memory order, and a thread's
+// range of particles holds the members of one range of bodies (bodyRanges()). A bed in which
+// few bodies are out of order (below 1 in 20) is left as it is: the permutation copies every
+// body array, and the ranges are right in any order.
+void Simulation::sortBodiesByMembers() {
+  ClumpBodies& B = bodies_;
+  ParticleArrays& p = particles_;
+  const auto nb = static_cast<std::int32_t>(B.size());
+  constexpr std::int32_t kNone = std::numeric_limits<std::int32_t>::max();
+  std::vector<std::int32_t> first(nb, kNone);  // a body's first member (none: last of all)
+  for (std::int32_t i = static_cast<std::int32_t>(p.size()) - 1; i >= 0; --i)
+    if (p.body[i] >= 0) first[p.body[i]] = i;
+  std::int32_t descents = 0;
+  for (std::int32_t k = 1; k < nb; ++k) descents += first[k] < first[k - 1] ? 1 : 0;
+  if (descents * 20 <= nb) return;
+  std::vector<std::int32_t> old_of_new(nb), new_of_old(nb);
+  std::iota(old_of_new.begin(), old_of_new.end(), 0);
+  std::stable_sort(old_of_new.begin(), old_of_new.end(),
+                   [&](std::int32_t a, std::int32_t b) { return first[a] < first[b]; });
+  for (std::int32_t k = 0; k < nb; ++k) new_of_old[old_of_new[k]] = k;
+  const BodyPermutation permutation(old_of_new);
+  forEachBodyArray(permutation, B);
+  for (std::int32_t& k : p.body)
+    if (k >= 0) k = new_of_old[k];
+}
+
 void Simulation::rebuildMemberLists() {
+  sortBodiesByMembers();
   ClumpBodies& B = bodies_;
   const ParticleArrays& p = particles_;
   B.member_offsets.assign(B.size() + 1, 0);
@@ -157,31 +206,46 @@ void driftBodyLanes(ClumpBodies& B, ParticleArrays& p, size_t k, const DriftLimi
 
 }  // namespace
 
-double Simulation::driftBodies(std::int32_t& bad) {
+const std::vector<std::int32_t>& Simulation::bodyRanges() {
+  using body_lanes::kLanes;
+  const ClumpBodies& B = bodies_;
+  const std::vector<std::int32_t>& particle_bounds = threadRanges();
+  const auto nb = static_cast<std::int32_t>(B.size());
+  auto first_member = [&](std::int32_t k) { return B.members[B.member_offsets[k]]; };
+  // A part's bodies: those whose first member is among its particles, the bound rounded up to
+  // a whole group of lanes. Kept monotone, so the parts cover every body once even if a loaded
+  // checkpoint left the bodies unsorted (then only the locality suffers, until the next build).
+  body_bounds_.assign(particle_bounds.size(), nb);
+  body_bounds_[0] = 0;
+  for (size_t q = 1; q + 1 < particle_bounds.size(); ++q) {
+    std::int32_t lo = body_bounds_[q - 1], hi = nb;
+    while (lo < hi) {  // first body at or after the part's first particle
+      const std::int32_t mid = lo + (hi - lo) / 2;
+      if (B.member_offsets[mid] < B.member_offsets[mid + 1] &&
+          first_member(mid) < particle_bounds[q])
+        lo = mid + 1;
+      else
+        hi = mid;
+    }
+    body_bounds_[q] = std::min(nb, (lo + kLanes - 1) / kLanes * kLanes);
+  }
+  return body_bounds_;
+}
+
+void Simulation::driftBodyRange(const IndexRange& bodies, double& max_disp2, std::int32_t& bad) {
   using body_lanes::kLanes;
   ClumpBodies& B = bodies_;
   ParticleArrays& p = particles_;
   const auto nb = static_cast<std::int32_t>(B.size());
   const DriftLimits lim{def_.dt, def_.domain_min, def_.domain_max, def_.max_speed * def_.max_speed};
   // Groups of kLanes bodies by index, then the rest one by one: which code moves a body depends
-  // on its index only, never on the thread count.
-  const std::int32_t groups = nb / kLanes, rest = nb - groups * kLanes;
-  double max_disp2 = 0;
-  std::int32_t worst = bad;
-#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max          \
-                                                                          : max_disp2) \
-    reduction(min                                                                      \
-              : worst) if (nb >= kMinParallelBodies)
-  for (std::int32_t g = 0; g < groups + rest; ++g) {
-    if (g < groups)
-      driftBodyLanes<body_lanes::Pack>(B, p, static_cast<size_t>(g) * kLanes, lim, max_disp2,
-                                       worst);
-    else
-      driftBodyLanes<double>(B, p, static_cast<size_t>(groups) * kLanes + (g - groups), lim,
-                             max_disp2, worst);
-  }
-  bad = worst;
-  return max_disp2;
+  // on its index only, never on the thread count (ranges start on a group).
+  const std::int32_t grouped = nb / kLanes * kLanes;
+  std::int32_t k = bodies.first;
+  for (; k + kLanes <= std::min(bodies.last, grouped); k += kLanes)
+    driftBodyLanes<body_lanes::Pack>(B, p, static_cast<size_t>(k), lim, max_disp2, bad);
+  for (; k < bodies.last; ++k)
+    driftBodyLanes<double>(B, p, static_cast<size_t>(k), lim, max_disp2, bad);
 }
 
 // The final half kick of body k once its force and torque are complete (the torque already in
@@ -203,13 +267,11 @@ void Simulation::kickBody(std::int32_t k) {
   // before any contact reads them, and snapshot() derives their full-step values from the body.
 }
 
-void Simulation::gatherBodyForces() {
+void Simulation::gatherBodyRange(const IndexRange& bodies) {
   ClumpBodies& B = bodies_;
   const ParticleArrays& p = particles_;
-  const auto nb = static_cast<std::int32_t>(B.size());
   const Vec3 g = def_.gravity;
-#pragma omp parallel for num_threads(threads_) schedule(static) if (nb >= kMinParallelBodies)
-  for (std::int32_t k = 0; k < nb; ++k) {
+  for (std::int32_t k = bodies.first; k < bodies.last; ++k) {
     Vec3 f = B.mass[k] * g, t;
     double spin = 0;
     for (std::int32_t s = B.member_offsets[k]; s < B.member_offsets[k + 1]; ++s) {

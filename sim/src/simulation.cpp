@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "graintwin/core/error.h"
+#include "work_partition.h"
 
 namespace graintwin::sim {
 
@@ -34,10 +35,10 @@ constexpr std::int64_t kEnergyCheckEvery = 100;
 constexpr double kEnergyJumpFactor = 100;
 // Below this many particles the loops run on one thread: forking costs more than it saves.
 constexpr std::int32_t kMinParallel = 512;
-// Particles are ordered by cell, bottom layers first: handing the threads interleaved chunks
-// balances beds whose lower layers carry more contacts than their surface. The assignment is
-// fixed, and every particle's sums are computed alone, so results do not depend on it.
-constexpr std::int32_t kBalanceChunk = 256;
+// Steps between comparisons of the threads' busy times, and the difference (relative to their
+// mean) that moves the split between them (thread_split.h).
+constexpr std::int64_t kRebalanceEvery = 100;
+constexpr double kRebalanceTolerance = 0.02;
 // Default Verlet skin as a fraction of the largest radius (25 % of the largest diameter). The
 // list is rebuilt when a particle has moved half the skin: in a settled bed the extra pairs of
 // a wider skin cost nothing measurable (settle10k 10.27 vs 10.25 M particle-steps/s at 0.5 and
@@ -112,6 +113,50 @@ void Simulation::rebuildLists() {
   neighbors_.build(particles_, walls_, skin_ + interaction_range_, layout_, threads_);
   if (!meshes_.empty())
     neighbors_.buildMeshRows(particles_, meshes_, skin_ + interaction_range_, layout_);
+  // The build reordered the particles: their learnt costs move with them.
+  if (!split_.bounds().empty()) split_.reorder(neighbors_.lastOrder());
+}
+
+const std::vector<std::int32_t>& Simulation::threadRanges() {
+  const auto n = static_cast<std::int32_t>(particles_.size());
+  if (!split_.fits(n, threads_)) split_.reset(estimatedParticleCosts(), threads_);
+  return split_.bounds();
+}
+
+std::vector<double> Simulation::estimatedParticleCosts() const {
+  const auto n = static_cast<std::int32_t>(particles_.size());
+  const ParticleArrays& p = particles_;
+  const NeighborList& nl = neighbors_;
+  std::vector<double> cost(n, 1.0);
+  const bool listed = nl.offsets.size() == static_cast<size_t>(n) + 1 &&
+                      nl.wall_offsets.size() == nl.offsets.size();
+  if (!listed) return cost;
+  const bool meshed = nl.mesh_row_offsets.size() == nl.offsets.size();
+  // In units of one contact (~50 ns in the pair pass): a listed pair or wall apart costs a tenth
+  // (a distance check), a particle's drift, gather and kick half, a candidate triangle a fifth.
+  // Only a first guess: the threads' timings correct it (ThreadSplit::rebalance).
+#pragma omp parallel for num_threads(threads_) schedule(static) if (n >= kMinParallel)
+  for (std::int32_t i = 0; i < n; ++i) {
+    double c = 0.5;
+    for (std::int32_t s = nl.offsets[i]; s < nl.offsets[i + 1]; ++s) {
+      const std::int32_t j = nl.neighbor[s];
+      const double rsum = p.radius[i] + p.radius[j];
+      c += norm2(p.position[i] - p.position[j]) < rsum * rsum ? 1.0 : 0.1;
+    }
+    for (std::int32_t s = nl.wall_offsets[i]; s < nl.wall_offsets[i + 1]; ++s) {
+      Vec3 normal;
+      double dist;
+      const bool touching =
+          wallDistance(walls_[nl.wall_index[s]].def, p.position[i], p.radius[i], normal, dist) &&
+          dist < p.radius[i];
+      c += touching ? 1.0 : 0.1;
+    }
+    if (meshed)
+      for (std::int32_t r = nl.mesh_row_offsets[i]; r < nl.mesh_row_offsets[i + 1]; ++r)
+        c += 0.2 * (nl.mesh_cand_offsets[r + 1] - nl.mesh_cand_offsets[r]);
+    cost[i] = c;
+  }
+  return cost;
 }
 
 namespace {
@@ -311,7 +356,6 @@ inline double bridgeVolume(const InteractionCoefficients& c, double r_i, double 
 void Simulation::computeForces() {
   withContactModel(def_.rolling_model, def_.cohesion_model,
                    [this]<class Evaluator>() { computeForcesWith<Evaluator>(); });
-  if (bodies_.size() > 0) gatherBodyForces();
 }
 
 // Contacts of particle i with the mesh of row r: each found contact takes the history slot
@@ -400,13 +444,17 @@ void Simulation::computeForcesWith() {
   constexpr bool resist = Evaluator::resists_spin;
   constexpr bool capillary = Evaluator::capillary;
 
-  // One parallel region for both passes: the threads meet at the barrier between them instead
+  const RangeBounds& ranges = threadRanges();
+  const RangeBounds* body_ranges = bodies_.size() > 0 ? &bodyRanges() : nullptr;
+  // One parallel region for all passes: the threads meet at the barriers between them instead
   // of being released and gathered again.
 #pragma omp parallel num_threads(threads_) if (n >= kMinParallel)
   {
     Vec3 unused_rolling;  // the history slot of models that keep no rolling history
-#pragma omp for schedule(static, kBalanceChunk)
-    for (std::int32_t i = 0; i < n; ++i) {
+    const IndexRange mine = threadRange(ranges);
+    const bool timed = omp_get_num_threads() == threads_ && threads_ > 1;
+    double started = timed ? omp_get_wtime() : 0;
+    for (std::int32_t i = mine.first; i < mine.last; ++i) {
       const Vec3 xi = p.position[i], vi = p.velocity[i], wi = p.omega[i];
       const double ri = p.radius[i], inv_mi = p.inv_mass[i];
       const std::int32_t mi = p.material[i];
@@ -544,8 +592,11 @@ void Simulation::computeForcesWith() {
     }
 
     // Reactions on the second particle of each pair, always in slot order.
-#pragma omp for schedule(static, kBalanceChunk)
-    for (std::int32_t j = 0; j < n; ++j) {
+    // The barrier's wait is not the thread's work: timed apart.
+    if (timed) split_.addBusy(omp_get_thread_num(), omp_get_wtime() - started);
+#pragma omp barrier
+    if (timed) started = omp_get_wtime();
+    for (std::int32_t j = mine.first; j < mine.last; ++j) {
       Vec3 f = p.force[j], t = p.torque[j];
       double spin = resist ? p.spin_resistance[j] : 0.0;
       for (std::int32_t k = nl.reverse_offsets[j], end = nl.reverse_offsets[j + 1]; k < end; ++k) {
@@ -560,6 +611,14 @@ void Simulation::computeForcesWith() {
       // The particle's forces are complete: its final half kick needs nothing else, so it runs
       // here rather than in a loop (and a barrier) of its own.
       if (kick_in_gather_) kickParticle(j, f, t, resist ? spin : 0.0);
+    }
+    if (timed) split_.addBusy(omp_get_thread_num(), omp_get_wtime() - started);
+    // Clump bodies, once all their members' forces are complete.
+    if (body_ranges) {
+#pragma omp barrier
+      if (timed) started = omp_get_wtime();
+      gatherBodyRange(threadRange(*body_ranges));
+      if (timed) split_.addBusy(omp_get_thread_num(), omp_get_wtime() - started);
     }
   }  // omp parallel
 }
@@ -583,32 +642,41 @@ void Simulation::drift() {
   const double vmax2 = def_.max_speed * def_.max_speed;
   double max_disp2 = 0;
   std::int32_t bad = std::numeric_limits<std::int32_t>::max();
-#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max          \
-                                                                          : max_disp2) \
-    reduction(min                                                                      \
+  const RangeBounds& ranges = threadRanges();
+  const RangeBounds* body_ranges = bodies_.size() > 0 ? &bodyRanges() : nullptr;
+#pragma omp parallel num_threads(threads_) reduction(max          \
+                                                     : max_disp2) \
+    reduction(min                                                 \
               : bad) if (n >= kMinParallel)
-  for (std::int32_t i = 0; i < n; ++i) {
-    const double inv_m = p.inv_mass[i];
-    if (inv_m == 0 || p.body[i] >= 0) continue;  // frozen, or moved by its clump
-    const Vec3 a = p.force[i] * inv_m;
-    const Vec3 alpha = p.torque[i] * p.inv_inertia[i];
-    const double inv_i = p.inv_inertia[i], spin = p.spin_resistance[i];
-    const Vec3 vh = p.velocity[i] + half * a;
-    Vec3 wh = p.omega[i] + half * alpha;
-    applyRollingResistance(wh, spin, inv_i, half);
-    const Vec3 x = p.position[i] + dt * vh;
-    p.position[i] = x;
-    p.velocity_half[i] = vh;
-    p.omega_half[i] = wh;
-    p.velocity[i] = vh + half * a;  // predicted full-step velocity for the contact law
-    Vec3 w_pred = wh + half * alpha;
-    applyRollingResistance(w_pred, spin, inv_i, half);
-    p.omega[i] = w_pred;
-    max_disp2 = std::max(max_disp2, norm2(x - p.reference_position[i]));
-    const bool finite = std::isfinite(x.x + x.y + x.z + vh.x + vh.y + vh.z + wh.x + wh.y + wh.z);
-    if (!finite || !inside(x, lo, hi) || norm2(vh) > vmax2) bad = std::min(bad, i);
+  {
+    const IndexRange mine = threadRange(ranges);
+    const bool timed = omp_get_num_threads() == threads_ && threads_ > 1;
+    const double started = timed ? omp_get_wtime() : 0;
+    for (std::int32_t i = mine.first; i < mine.last; ++i) {
+      const double inv_m = p.inv_mass[i];
+      if (inv_m == 0 || p.body[i] >= 0) continue;  // frozen, or moved by its clump
+      const Vec3 a = p.force[i] * inv_m;
+      const Vec3 alpha = p.torque[i] * p.inv_inertia[i];
+      const double inv_i = p.inv_inertia[i], spin = p.spin_resistance[i];
+      const Vec3 vh = p.velocity[i] + half * a;
+      Vec3 wh = p.omega[i] + half * alpha;
+      applyRollingResistance(wh, spin, inv_i, half);
+      const Vec3 x = p.position[i] + dt * vh;
+      p.position[i] = x;
+      p.velocity_half[i] = vh;
+      p.omega_half[i] = wh;
+      p.velocity[i] = vh + half * a;  // predicted full-step velocity for the contact law
+      Vec3 w_pred = wh + half * alpha;
+      applyRollingResistance(w_pred, spin, inv_i, half);
+      p.omega[i] = w_pred;
+      max_disp2 = std::max(max_disp2, norm2(x - p.reference_position[i]));
+      const bool finite = std::isfinite(x.x + x.y + x.z + vh.x + vh.y + vh.z + wh.x + wh.y + wh.z);
+      if (!finite || !inside(x, lo, hi) || norm2(vh) > vmax2) bad = std::min(bad, i);
+    }
+    // The thread's bodies move their members, none of which the loop above touched.
+    if (body_ranges) driftBodyRange(threadRange(*body_ranges), max_disp2, bad);
+    if (timed) split_.addBusy(omp_get_thread_num(), omp_get_wtime() - started);
   }
-  if (bodies_.size() > 0) max_disp2 = std::max(max_disp2, driftBodies(bad));
   max_displacement_ = std::sqrt(max_disp2);
   if (bad != std::numeric_limits<std::int32_t>::max()) {
     const Vec3& x = p.position[bad];
@@ -671,6 +739,7 @@ void Simulation::step() {
       true;  // the final half kick of every sphere and body happens in the gather passes
   computeForces();
   kick_in_gather_ = false;
+  if (threads_ > 1 && step_ % kRebalanceEvery == 0) split_.rebalance(kRebalanceTolerance);
   recordWalls();
   if (step_ % kEnergyCheckEvery == 0) checkEnergy();
 }

@@ -70,3 +70,41 @@ TEST_CASE("the same state hash with 1 and 2 threads (EDEM, CDT, EPSD)", "[sim][v
     }
   }
 }
+
+TEST_CASE("the same state hash with 1 and 2 threads for clumps among spheres",
+          "[sim][verify][determinism][slow]") {
+  // 300 dimers and 150 spheres settling together: the bodies are sorted by their members and
+  // split between the threads by the particles' ranges, lanes of bodies included.
+  auto def = [](int threads) {
+    SimulationDef d = settlingBox(RollingModelKind::edem, threads);
+    d.shapes = {ClumpShapeDef{"dimer", {{{-1.2e-3, 0, 0}, 2e-3}, {{1.2e-3, 0, 0}, 2e-3}}, 1.0}};
+    d.fills[0].shape = "dimer";
+    d.fills[0].count = 300;
+    d.fills[0].region_max.z = 0.12;
+    LatticeFillDef spheres = d.fills[0];
+    spheres.shape.clear();
+    spheres.count = 150;
+    spheres.region_min.z = 0.13;
+    spheres.region_max.z = 0.17;
+    d.fills.push_back(spheres);
+    d.domain_max.z = 0.2;
+    return d;
+  };
+  const int steps = 20000;
+  Simulation one(def(1)), two(def(2)), mixed(def(2));
+  REQUIRE(one.bodies().size() == 300);
+  REQUIRE(one.particles().size() == 750);
+  for (int k = 0; k < steps; ++k) {
+    if (k == steps / 2) mixed.setThreads(1);
+    one.step();
+    two.step();
+    mixed.step();
+  }
+  GT_REPORT("determinism clumps: hash " << one.stateHash().hex() << ", contacts "
+                                        << one.contactCount() << ", builds "
+                                        << one.neighbors().builds);
+  CHECK(one.stateHash().value() == two.stateHash().value());
+  CHECK(mixed.stateHash().value() == one.stateHash().value());
+  CHECK(one.contactCount() > 300);
+  CHECK(one.neighbors().builds > 10);
+}

@@ -72,6 +72,9 @@ class NeighborList {
   void buildMeshRows(const ParticleArrays& particles, const std::vector<MeshWallState>& meshes,
                      double reach, const HistoryLayout& layout);
 
+  // The order of the last build: new particle index -> its index before that build.
+  const std::vector<std::int32_t>& lastOrder() const { return last_old_of_; }
+
   size_t pairSlots() const { return neighbor.size(); }
   size_t wallSlots() const { return wall_index.size(); }
   // Bytes held by the lists (for memory figures).

@@ -20,6 +20,7 @@
 #include "graintwin/sim/neighbor_list.h"
 #include "graintwin/sim/particles.h"
 #include "graintwin/sim/simulation_def.h"
+#include "graintwin/sim/thread_split.h"
 #include "graintwin/sim/timestep.h"
 
 namespace graintwin::sim {
@@ -108,6 +109,10 @@ class Simulation {
   template <class Evaluator>
   void meshRowContacts(std::int32_t row, std::int32_t i, Vec3& force, Vec3& torque, double& spin);
   void rebuildLists();
+  // Bounds of the threads' particle ranges (thread_split.h), split afresh when the particle or
+  // thread count changed.
+  const std::vector<std::int32_t>& threadRanges();
+  std::vector<double> estimatedParticleCosts() const;
   void drift();
   void kickParticle(std::int32_t i, const Vec3& force, const Vec3& torque, double spin);
   void rebuildIfNeeded();
@@ -115,9 +120,15 @@ class Simulation {
   [[noreturn]] void checkBlowUp(std::int32_t bad_index, int reason, std::int64_t step) const;
   void checkEnergy();
   // Clump bodies (clump_dynamics.cpp).
-  double driftBodies(std::int32_t& bad);  // returns the largest squared member displacement
+  // The threads' body ranges, by the particle ranges their first members are in.
+  const std::vector<std::int32_t>& bodyRanges();
+  // First half kick and drift of bodies [first, last) and their members; updates the largest
+  // squared member displacement [m^2] and the lowest index of a member gone astray.
+  void driftBodyRange(const IndexRange& bodies, double& max_disp2, std::int32_t& bad);
   void kickBody(std::int32_t k);  // final half kick of body k (from the gather pass)
-  void gatherBodyForces();
+  // Member forces summed per body for bodies [first, last), then their final half kick.
+  void gatherBodyRange(const IndexRange& bodies);
+  void sortBodiesByMembers();
   void rebuildMemberLists();
   static Quaternion randomOrientation(Random& random);
   template <class IO> void transferState(IO& io);
@@ -153,6 +164,8 @@ class Simulation {
   double time_ = 0;
   std::int64_t step_ = 0;
   int threads_ = 1;
+  ThreadSplit split_;                      // the particles' ranges per thread
+  std::vector<std::int32_t> body_bounds_;  // the bodies' ranges per thread (bodyRanges())
   HistoryLayout layout_;           // per-contact state the contact model keeps
   bool kick_in_gather_ = false;    // computeForces() also applies the final half kick
   double interaction_range_ = 0;   // m, largest gap across which a force acts (capillary)

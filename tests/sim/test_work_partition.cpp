@@ -1,0 +1,141 @@
+// The threads' particle ranges (sim/src/work_partition.h): every particle in exactly one range,
+// the ranges of about equal cost, whatever the team size.
+#include <omp.h>
+#include <catch2/catch.hpp>
+
+#include <vector>
+
+#include "graintwin/sim/thread_split.h"
+#include "work_partition.h"
+
+using graintwin::sim::balancedRanges;
+using graintwin::sim::IndexRange;
+using graintwin::sim::RangeBounds;
+using graintwin::sim::threadRange;
+
+namespace {
+
+// Cost of each part, summed independently of the partition code.
+std::vector<double> partCosts(const RangeBounds& b, const std::vector<double>& cost) {
+  std::vector<double> sums;
+  for (size_t q = 0; q + 1 < b.size(); ++q) {
+    double s = 0;
+    for (std::int32_t i = b[q]; i < b[q + 1]; ++i) s += cost[i];
+    sums.push_back(s);
+  }
+  return sums;
+}
+
+}  // namespace
+
+TEST_CASE("balanced ranges split the cost evenly, a heavy bottom layer included",
+          "[sim][partition]") {
+  const std::int32_t n = 10000;
+  // A bed whose first 2,000 particles (the bottom layers) cost ten times the rest.
+  std::vector<double> cost(n, 1.0);
+  for (std::int32_t i = 0; i < 2000; ++i) cost[i] = 10.0;
+  const double total = 2000 * 10.0 + 8000 * 1.0;
+  for (int parts : {1, 2, 3, 7}) {
+    const RangeBounds b = balancedRanges(n, parts, [&](std::int32_t i) { return cost[i]; });
+    REQUIRE(b.size() == static_cast<size_t>(parts) + 1);
+    CHECK(b.front() == 0);
+    CHECK(b.back() == n);
+    for (size_t q = 0; q + 1 < b.size(); ++q) CHECK(b[q] <= b[q + 1]);
+    // Each part within one particle's cost of its share.
+    for (double s : partCosts(b, cost)) CHECK(std::abs(s - total / parts) <= 10.0);
+  }
+  // Two parts of a uniform cost: 5,000 each, not the 5,120 / 4,880 of chunks of 256.
+  const RangeBounds even = balancedRanges(n, 2, [](std::int32_t) { return 1.0; });
+  CHECK(even[1] == 5000);
+}
+
+TEST_CASE("balanced ranges of fewer particles than parts leave parts empty", "[sim][partition]") {
+  const RangeBounds b = balancedRanges(3, 5, [](std::int32_t) { return 1.0; });
+  REQUIRE(b.size() == 6);
+  CHECK(b.front() == 0);
+  CHECK(b.back() == 3);
+  for (size_t q = 0; q + 1 < b.size(); ++q) CHECK(b[q] <= b[q + 1]);
+  const RangeBounds none = balancedRanges(0, 2, [](std::int32_t) { return 1.0; });
+  CHECK(none == RangeBounds{0, 0, 0});
+}
+
+TEST_CASE("every thread of any team takes whole, contiguous parts, each particle once",
+          "[sim][partition]") {
+  const std::int32_t n = 1001;
+  const RangeBounds b = balancedRanges(n, 4, [](std::int32_t i) { return 1.0 + i % 7; });
+  for (int team : {1, 2, 3, 4, 6}) {
+    std::vector<int> visits(n, 0);
+    std::vector<IndexRange> taken(team, IndexRange{0, 0});
+    int granted = 0;  // the team the runtime gave
+#pragma omp parallel num_threads(team)
+    {
+      const IndexRange mine = threadRange(b);
+      taken[omp_get_thread_num()] = mine;
+#pragma omp single
+      granted = omp_get_num_threads();
+      for (std::int32_t i = mine.first; i < mine.last; ++i) {
+#pragma omp atomic
+        ++visits[i];
+      }
+    }
+    for (std::int32_t i = 0; i < n; ++i) CHECK(visits[i] == 1);
+    // Team sizes that divide the parts give each thread the same number of parts.
+    if (granted == team && 4 % team == 0)
+      for (int t = 0; t < team; ++t) {
+        CHECK(taken[t].first == b[t * 4 / team]);
+        CHECK(taken[t].last == b[(t + 1) * 4 / team]);
+      }
+  }
+}
+
+namespace {
+
+// Feeds the split the busy times a work of true cost `work` per particle would take.
+void timeParts(graintwin::sim::ThreadSplit& split, const std::vector<double>& work) {
+  const RangeBounds& b = split.bounds();
+  for (size_t q = 0; q + 1 < b.size(); ++q) {
+    double seconds = 0;
+    for (std::int32_t i = b[q]; i < b[q + 1]; ++i) seconds += work[i] * 1e-6;
+    split.addBusy(static_cast<int>(q), seconds);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("the thread split learns a cost its estimate missed and keeps it through a reorder",
+          "[sim][partition]") {
+  using graintwin::sim::ThreadSplit;
+  const std::int32_t n = 1000;
+  // The estimate says every particle costs the same; in truth the upper 500 cost three times as
+  // much (as the upper half of a settled bed does): equal work splits at 500 + 500 / 3 = 667.
+  std::vector<double> work(n, 1.0);
+  for (std::int32_t i = 500; i < n; ++i) work[i] = 3.0;
+  ThreadSplit split;
+  split.reset(std::vector<double>(n, 1.0), 2);
+  REQUIRE(split.fits(n, 2));
+  CHECK(split.bounds()[1] == 500);
+  int moves = 0;
+  for (int round = 0; round < 40; ++round) {
+    timeParts(split, work);
+    moves += split.rebalance(0.02) ? 1 : 0;
+  }
+  CHECK(moves >= 3);
+  CHECK(std::abs(split.bounds()[1] - 667) <= 15);
+  // Balanced within the tolerance: another interval leaves the bounds where they are.
+  timeParts(split, work);
+  CHECK_FALSE(split.rebalance(0.02));
+  // A list build that reverses the order: the dear particles are now the first 500, and the
+  // split follows them without timing anything (1000 - 667 = 333).
+  std::vector<std::int32_t> reversed(n);
+  for (std::int32_t k = 0; k < n; ++k) reversed[k] = n - 1 - k;
+  const std::int32_t before = split.bounds()[1];
+  split.reorder(reversed);
+  CHECK(std::abs(split.bounds()[1] - (n - before)) <= 2);
+  // Nothing timed (a serial stretch): no change.
+  CHECK_FALSE(split.rebalance(0.02));
+  // 100 particles added since: they take the mean cost.
+  std::vector<std::int32_t> grown(n + 100);
+  for (std::int32_t k = 0; k < n + 100; ++k) grown[k] = k;
+  split.reorder(grown);
+  CHECK(split.fits(n + 100, 2));
+}
