@@ -47,6 +47,9 @@ Grid makeGrid(const ParticleArrays& p, double min_cell) {
   return g;
 }
 
+// Particles per chunk of the build's loops.
+constexpr std::int32_t kBuildChunk = 256;
+
 // Slot of pair (a, b), a < b, in the old list, or -1.
 std::int32_t findSlot(const std::vector<std::int32_t>& offsets, const std::vector<std::int32_t>& neighbor,
                       std::int32_t a, std::int32_t b) {
@@ -93,7 +96,7 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
   // Particles reordered by cell: new index k holds old particle old_of[k], and the members of
   // cell c are the contiguous indices cell_start_[c] .. cell_start_[c + 1].
   std::vector<std::int32_t> old_of = order_;
-  p.permute(order_);
+  p.permute(order_, threads);
 
   // Candidates j > i of particle i within the cutoff. A particle's index follows its cell's, so
   // j > i holds for all of a cell after i's (in linear index) and for the later members of its
@@ -132,22 +135,25 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
     }
   };
 
-  // One search: each thread keeps the sorted rows of its particles (each row sorted so the
-  // order never depends on the cell layout), then, once the offsets are known, copies them into
-  // place and carries the history. Both loops are schedule(static) over the same range in one
-  // region, so a thread meets the same particles, in the same order, in both.
+  // One search: the particles in chunks, handed out dynamically (a hopper's pile and fill cost
+  // many times its falling stream per particle), each chunk keeping the sorted rows of its
+  // particles (each row sorted so the order never depends on the cell layout); once the offsets
+  // are known, the chunks' rows are copied into place and the history carried.
   offsets.assign(n + 1, 0);
-  thread_rows_.resize(std::max(threads, 1));
+  const std::int32_t chunks = (n + kBuildChunk - 1) / kBuildChunk;
+  if (chunk_rows_.size() < static_cast<size_t>(chunks)) chunk_rows_.resize(chunks);
 #pragma omp parallel num_threads(threads) if (n >= 512)
   {
-    std::vector<std::int32_t>& rows = thread_rows_[omp_get_thread_num()];
-    rows.clear();
-#pragma omp for schedule(static)
-    for (std::int32_t i = 0; i < n; ++i) {
-      const size_t first = rows.size();
-      forEachCandidate(i, [&](std::int32_t j) { rows.push_back(j); });
-      std::sort(rows.begin() + static_cast<std::ptrdiff_t>(first), rows.end());
-      offsets[i + 1] = static_cast<std::int32_t>(rows.size() - first);
+#pragma omp for schedule(dynamic)
+    for (std::int32_t c = 0; c < chunks; ++c) {
+      std::vector<std::int32_t>& rows = chunk_rows_[c];
+      rows.clear();
+      for (std::int32_t i = c * kBuildChunk, end = std::min(n, i + kBuildChunk); i < end; ++i) {
+        const size_t first = rows.size();
+        forEachCandidate(i, [&](std::int32_t j) { rows.push_back(j); });
+        std::sort(rows.begin() + static_cast<std::ptrdiff_t>(first), rows.end());
+        offsets[i + 1] = static_cast<std::int32_t>(rows.size() - first);
+      }
     }
 #pragma omp single
     {
@@ -162,24 +168,23 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
       reaction_spin_resistance.resize(layout.spin_resistance ? slots : 0);
       bridge.assign(layout.bridges ? slots : 0, 0);
     }
-    size_t cursor = 0;
-#pragma omp for schedule(static)
-    for (std::int32_t i = 0; i < n; ++i) {
-      std::copy_n(rows.begin() + static_cast<std::ptrdiff_t>(cursor), offsets[i + 1] - offsets[i],
-                  neighbor.begin() + offsets[i]);
-      cursor += offsets[i + 1] - offsets[i];
+#pragma omp for schedule(dynamic)
+    for (std::int32_t c = 0; c < chunks; ++c) {
+      const std::int32_t first = c * kBuildChunk, last = std::min(n, first + kBuildChunk);
+      std::copy(chunk_rows_[c].begin(), chunk_rows_[c].end(), neighbor.begin() + offsets[first]);
       if (!have_old) continue;
-      for (std::int32_t t = offsets[i]; t < offsets[i + 1]; ++t) {
-        const std::int32_t oi = old_of[i], oj = old_of[neighbor[t]];
-        if (oi >= n_old || oj >= n_old) continue;
-        const std::int32_t a = std::min(oi, oj), b = std::max(oi, oj);
-        const std::int32_t old = findSlot(old_offsets, old_neighbor, a, b);
-        if (old < 0) continue;
-        const double sign = oi < oj ? 1.0 : -1.0;  // history is kept from the first particle's side
-        shear[t] = old_shear[old] * sign;
-        if (rolling_history && !old_rolling.empty()) rolling[t] = old_rolling[old] * sign;
-        if (layout.bridges && !old_bridge.empty()) bridge[t] = old_bridge[old];
-      }
+      for (std::int32_t i = first; i < last; ++i)
+        for (std::int32_t t = offsets[i]; t < offsets[i + 1]; ++t) {
+          const std::int32_t oi = old_of[i], oj = old_of[neighbor[t]];
+          if (oi >= n_old || oj >= n_old) continue;
+          const std::int32_t a = std::min(oi, oj), b = std::max(oi, oj);
+          const std::int32_t old = findSlot(old_offsets, old_neighbor, a, b);
+          if (old < 0) continue;
+          const double sign = oi < oj ? 1.0 : -1.0;  // history kept from the first particle's side
+          shear[t] = old_shear[old] * sign;
+          if (rolling_history && !old_rolling.empty()) rolling[t] = old_rolling[old] * sign;
+          if (layout.bridges && !old_bridge.empty()) bridge[t] = old_bridge[old];
+        }
     }
   }
   const size_t slots = offsets[n];
@@ -194,18 +199,24 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
     for (size_t s = 0; s < slots; ++s) reverse_slots[fill[neighbor[s]]++] = static_cast<std::int32_t>(s);
   }
 
-  // Wall candidates per particle: counts, then rows filled in wall order.
+  // Wall candidates per particle, in wall order: found per chunk (the chunks' pair rows are
+  // copied by now: their buffers take the wall indices), then copied into place with history.
   const auto nw = static_cast<std::int32_t>(walls.size());
   wall_offsets.assign(n + 1, 0);
-#pragma omp parallel for num_threads(threads) schedule(static) if (n >= 512)
-  for (std::int32_t i = 0; i < n; ++i) {
-    if (p.inv_mass[i] == 0) continue;
-    Vec3 nrm;
-    double d;
-    std::int32_t count = 0;
-    for (std::int32_t w = 0; w < nw; ++w)
-      if (wallDistance(walls[w].def, p.position[i], p.radius[i] + skin, nrm, d)) ++count;
-    wall_offsets[i + 1] = count;
+#pragma omp parallel for num_threads(threads) schedule(dynamic) if (n >= 512)
+  for (std::int32_t c = 0; c < chunks; ++c) {
+    std::vector<std::int32_t>& found = chunk_rows_[c];
+    found.clear();
+    for (std::int32_t i = c * kBuildChunk, end = std::min(n, i + kBuildChunk); i < end; ++i) {
+      if (p.inv_mass[i] == 0) continue;
+      const size_t first = found.size();
+      Vec3 nrm;
+      double d;
+      for (std::int32_t w = 0; w < nw; ++w)
+        if (wallDistance(walls[w].def, p.position[i], p.radius[i] + skin, nrm, d))
+          found.push_back(w);
+      wall_offsets[i + 1] = static_cast<std::int32_t>(found.size() - first);
+    }
   }
   std::partial_sum(wall_offsets.begin(), wall_offsets.end(), wall_offsets.begin());
   const size_t wslots = wall_offsets[n];
@@ -217,25 +228,21 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
   wall_bridge.assign(layout.bridges ? wslots : 0, 0);
   const auto n_old_walls =
       static_cast<std::int32_t>(old_wall_offsets.empty() ? 0 : old_wall_offsets.size() - 1);
-#pragma omp parallel for num_threads(threads) schedule(static) if (n >= 512)
-  for (std::int32_t i = 0; i < n; ++i) {
-    if (p.inv_mass[i] == 0) continue;
-    std::int32_t s = wall_offsets[i];
-    Vec3 nrm;
-    double d;
-    for (std::int32_t w = 0; w < nw; ++w) {
-      if (!wallDistance(walls[w].def, p.position[i], p.radius[i] + skin, nrm, d)) continue;
-      wall_index[s] = w;
-      if (old_of[i] < n_old_walls) {
-        const std::int32_t oi = old_of[i];
+#pragma omp parallel for num_threads(threads) schedule(dynamic) if (n >= 512)
+  for (std::int32_t c = 0; c < chunks; ++c) {
+    const std::int32_t first = c * kBuildChunk, last = std::min(n, first + kBuildChunk);
+    std::copy(chunk_rows_[c].begin(), chunk_rows_[c].end(),
+              wall_index.begin() + wall_offsets[first]);
+    for (std::int32_t i = first; i < last; ++i) {
+      const std::int32_t oi = old_of[i];
+      if (oi >= n_old_walls) continue;
+      for (std::int32_t s = wall_offsets[i]; s < wall_offsets[i + 1]; ++s)
         for (std::int32_t t = old_wall_offsets[oi]; t < old_wall_offsets[oi + 1]; ++t) {
-          if (old_wall_index[t] != w) continue;
+          if (old_wall_index[t] != wall_index[s]) continue;
           wall_shear[s] = old_wall_shear[t];
           if (rolling_history && !old_wall_rolling.empty()) wall_rolling[s] = old_wall_rolling[t];
           if (layout.bridges && !old_wall_bridge.empty()) wall_bridge[s] = old_wall_bridge[t];
         }
-      }
-      ++s;
     }
   }
 
@@ -297,12 +304,14 @@ void NeighborList::buildMeshRows(const ParticleArrays& p, const std::vector<Mesh
 
 size_t NeighborList::bytes() const {
   auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return b(offsets) + b(neighbor) + b(shear) + b(rolling) + b(reaction_force) + b(reaction_torque) + b(reaction_spin_resistance) +
-         b(reverse_offsets) + b(reverse_slots) + b(wall_offsets) + b(wall_index) + b(wall_shear) +
-         b(wall_rolling) + b(bridge) + b(wall_bridge) + b(wall_force) + b(wall_torque) + b(mesh_row_offsets) + b(mesh_row_mesh) + b(mesh_cand_offsets) +
-         b(mesh_candidates) + b(mesh_shear) + b(mesh_rolling) + b(mesh_normal) + b(mesh_active) +
-         b(mesh_force) + b(mesh_torque) + b(cell_of_) + b(cell_start_) + b(order_) +
-         std::accumulate(thread_rows_.begin(), thread_rows_.end(), size_t{0},
+  return b(offsets) + b(neighbor) + b(shear) + b(rolling) + b(reaction_force) + b(reaction_torque) +
+         b(reaction_spin_resistance) + b(reverse_offsets) + b(reverse_slots) + b(wall_offsets) +
+         b(wall_index) + b(wall_shear) + b(wall_rolling) + b(bridge) + b(wall_bridge) +
+         b(wall_force) + b(wall_torque) + b(mesh_row_offsets) + b(mesh_row_mesh) +
+         b(mesh_cand_offsets) + b(mesh_candidates) + b(mesh_shear) + b(mesh_rolling) +
+         b(mesh_normal) + b(mesh_active) + b(mesh_force) + b(mesh_torque) + b(cell_of_) +
+         b(cell_start_) + b(order_) +
+         std::accumulate(chunk_rows_.begin(), chunk_rows_.end(), size_t{0},
                          [&](size_t sum, const auto& rows) { return sum + b(rows); });
 }
 

@@ -6,15 +6,18 @@ namespace graintwin::sim {
 
 namespace {
 template <class T>
-void permuteArray(std::vector<T>& a, const std::vector<std::int32_t>& new_to_old, std::vector<T>& scratch) {
+void permuteArray(std::vector<T>& a, const std::vector<std::int32_t>& new_to_old, int threads,
+                  std::vector<T>& scratch) {
   scratch.resize(a.size());
-  for (size_t k = 0; k < new_to_old.size(); ++k) scratch[k] = a[new_to_old[k]];
+  const auto n = static_cast<std::int64_t>(new_to_old.size());
+#pragma omp parallel for num_threads(threads) schedule(static) if (n >= 4096)
+  for (std::int64_t k = 0; k < n; ++k) scratch[k] = a[new_to_old[k]];
   a.swap(scratch);
 }
 template <class T>
-void permuteArray(std::vector<T>& a, const std::vector<std::int32_t>& new_to_old) {
+void permuteArray(std::vector<T>& a, const std::vector<std::int32_t>& new_to_old, int threads) {
   std::vector<T> scratch;
-  permuteArray(a, new_to_old, scratch);
+  permuteArray(a, new_to_old, threads, scratch);
 }
 }  // namespace
 
@@ -40,17 +43,17 @@ void ParticleArrays::reserve(size_t n) {
   id.reserve(n);
 }
 
-void ParticleArrays::permute(const std::vector<std::int32_t>& new_to_old) {
+void ParticleArrays::permute(const std::vector<std::int32_t>& new_to_old, int threads) {
   std::vector<Vec3> scratch3;
   for (auto* v : {&position, &velocity, &omega, &velocity_half, &omega_half, &force, &torque,
                   &reference_position, &body_offset})
-    permuteArray(*v, new_to_old, scratch3);
-  permuteArray(body, new_to_old);
+    permuteArray(*v, new_to_old, threads, scratch3);
+  permuteArray(body, new_to_old, threads);
   std::vector<double> scratch1;
   for (auto* v : {&radius, &inv_mass, &inv_inertia, &mass, &inv_rolling_inertia, &spin_resistance})
-    permuteArray(*v, new_to_old, scratch1);
-  permuteArray(material, new_to_old);
-  permuteArray(id, new_to_old);
+    permuteArray(*v, new_to_old, threads, scratch1);
+  permuteArray(material, new_to_old, threads);
+  permuteArray(id, new_to_old, threads);
 }
 
 void ParticleArrays::add(std::int64_t new_id, const Vec3& x, const Vec3& v, const Vec3& w, double r,

@@ -85,7 +85,8 @@ class NeighborList {
   std::vector<std::int32_t> cell_start_;  // per cell + 1, scratch
   std::vector<std::int32_t> order_;      // particles sorted by cell, scratch
   std::vector<std::int32_t> last_old_of_;  // new index -> index before the last build
-  std::vector<std::vector<std::int32_t>> thread_rows_;  // per thread: its particles' rows
+  std::vector<std::vector<std::int32_t>>
+      chunk_rows_;  // per chunk of particles: their rows, scratch
 };
 
 }  // namespace graintwin::sim

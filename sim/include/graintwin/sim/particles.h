@@ -37,8 +37,8 @@ struct ParticleArrays {
   void resize(size_t n);
   // Reserves room for n particles in every array (no growth slack when the count is known).
   void reserve(size_t n);
-  // Reorders every array: new index k holds what index new_to_old[k] held.
-  void permute(const std::vector<std::int32_t>& new_to_old);
+  // Reorders every array: new index k holds what index new_to_old[k] held (on `threads`).
+  void permute(const std::vector<std::int32_t>& new_to_old, int threads = 1);
   // Appends a sphere; frozen spheres never move (inverse mass and inertia 0).
   void add(std::int64_t id, const Vec3& x, const Vec3& v, const Vec3& w, double radius,
            double density, std::int32_t material, bool frozen);
