@@ -726,6 +726,10 @@ void Simulation::rebuildIfNeeded() {
 }
 
 void Simulation::step() {
+  // Particles or clumps added without particlesChanged(): listed now, instead of the passes
+  // reading past the lists.
+  if (particles_.size() > 0 && neighbors_.offsets.size() != particles_.size() + 1)
+    particlesChanged();
   if (!def_.pours.empty()) pourIfDue();
   drift();
   double moved = 0;

@@ -193,3 +193,29 @@ TEST_CASE("clumps tumbling in the engine agree with the free rotation, in every 
     CHECK(norm(B.omega[c] - B.omega[0]) <= 1e-12 * norm(B.omega[0]));
   }
 }
+
+TEST_CASE("clumps added without particlesChanged() are listed by the next step", "[sim][clump]") {
+  // The two-step protocol (add, then particlesChanged()) is easy to forget: the engine must not
+  // read past its lists then, and must end where the careful caller ends.
+  const ClumpShapeDef shape{"pair", {{{-1e-3, 0, 0}, 2e-3}, {{1e-3, 0, 0}, 2e-3}}, 1.0};
+  SimulationDef def = dropDef(shape, 0.5);
+  Simulation careful(def), forgetful(def);
+  std::int64_t id_a = 0, id_b = 0;
+  for (int c = 0; c < 4; ++c) {
+    const Vec3 x{0.008 * c, 0, 2.5e-3 + 1e-3 * c};  // the first 0.5 mm above the plate
+    careful.addClump(0, 1.0, 0, x, Quaternion{}, {0, 0, -0.5}, {}, id_a);
+    forgetful.addClump(0, 1.0, 0, x, Quaternion{}, {0, 0, -0.5}, {}, id_b);
+  }
+  careful.particlesChanged();
+  for (int k = 0; k < 3000; ++k) {
+    careful.step();
+    forgetful.step();
+  }
+  REQUIRE(forgetful.particles().size() == careful.particles().size());
+  CHECK(forgetful.stateHash().value() == careful.stateHash().value());
+  // Not vacuous: the lowest clump has struck the plate (1 ms to fall, 3 ms run) and rebounds.
+  bool rebounding = false;
+  for (size_t k = 0; k < careful.bodies().size(); ++k)
+    rebounding = rebounding || careful.bodies().velocity[k].z > 0;
+  CHECK(rebounding);
+}

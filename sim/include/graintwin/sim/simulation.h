@@ -70,7 +70,7 @@ class Simulation {
   // is kept). New particles keep the force they were given (their weight) until the next step.
   void particlesChanged();
   // Adds a clump of shape `shape` scaled by `factor` with its centre of mass at `x`; call
-  // particlesChanged() once the additions are done.
+  // particlesChanged() once the additions are done (the next step() does it if not).
   void addClump(std::int32_t shape, double factor, std::int32_t material, const Vec3& x,
                 const Quaternion& orientation, const Vec3& velocity, const Vec3& omega,
                 std::int64_t& next_id);
