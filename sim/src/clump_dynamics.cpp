@@ -115,7 +115,7 @@ void Simulation::sortBodiesByMembers() {
   std::vector<std::int32_t> first(nb, kNone);  // a body's first member (none: last of all)
   for (std::int32_t i = static_cast<std::int32_t>(p.size()) - 1; i >= 0; --i)
     if (p.body[i] >= 0) first[p.body[i]] = i;
-  std::int32_t descents = 0;
+  std::int64_t descents = 0;
   for (std::int32_t k = 1; k < nb; ++k) descents += first[k] < first[k - 1] ? 1 : 0;
   if (descents * 20 <= nb) return;
   std::vector<std::int32_t> old_of_new(nb), new_of_old(nb);
@@ -214,7 +214,7 @@ const std::vector<std::int32_t>& Simulation::bodyRanges() {
   auto first_member = [&](std::int32_t k) { return B.members[B.member_offsets[k]]; };
   // A part's bodies: those whose first member is among its particles, the bound rounded up to
   // a whole group of lanes. Kept monotone, so the parts cover every body once even if a loaded
-  // checkpoint left the bodies unsorted (then only the locality suffers, until the next build).
+  // checkpoint left the bodies unsorted (then only the locality suffers, until a build re-sorts).
   body_bounds_.assign(particle_bounds.size(), nb);
   body_bounds_[0] = 0;
   for (size_t q = 1; q + 1 < particle_bounds.size(); ++q) {

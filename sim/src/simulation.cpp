@@ -743,7 +743,10 @@ void Simulation::step() {
       true;  // the final half kick of every sphere and body happens in the gather passes
   computeForces();
   kick_in_gather_ = false;
-  if (threads_ > 1 && step_ % kRebalanceEvery == 0) split_.rebalance(kRebalanceTolerance);
+  if (threads_ > 1) {
+    split_.stepTimed();
+    if (step_ % kRebalanceEvery == 0) split_.rebalance(kRebalanceTolerance, kRebalanceEvery / 2);
+  }
   recordWalls();
   if (step_ % kEnergyCheckEvery == 0) checkEnergy();
 }

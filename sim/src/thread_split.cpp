@@ -11,6 +11,7 @@ namespace graintwin::sim {
 void ThreadSplit::reset(std::vector<double> cost, int parts) {
   cost_ = std::move(cost);
   busy_.assign(static_cast<size_t>(std::max(parts, 1)), Busy{});
+  timed_steps_ = 0;
   split();
 }
 
@@ -18,6 +19,12 @@ void ThreadSplit::clear() {
   cost_.clear();
   bounds_.clear();
   busy_.clear();
+  timed_steps_ = 0;
+}
+
+void ThreadSplit::clearBusy() {
+  for (Busy& b : busy_) b = Busy{};
+  timed_steps_ = 0;
 }
 
 bool ThreadSplit::fits(std::int32_t n, int parts) const {
@@ -35,7 +42,7 @@ void ThreadSplit::reorder(const std::vector<std::int32_t>& old_of) {
     cost[k] = old < known ? cost_[old] : mean;
   }
   cost_ = std::move(cost);
-  for (Busy& b : busy_) b = Busy{};  // the times were of the old ranges
+  clearBusy();  // the times were of the old ranges
   split();
 }
 
@@ -44,9 +51,11 @@ void ThreadSplit::split() {
                            [&](std::int32_t i) { return cost_[i]; });
 }
 
-bool ThreadSplit::rebalance(double tolerance) {
+bool ThreadSplit::rebalance(double tolerance, std::int64_t min_steps) {
   const size_t parts = busy_.size();
-  if (parts < 2 || cost_.empty()) return false;
+  // Too few steps since the last list build (a flowing bed rebuilds every ~20): the times of
+  // one or two steps are noise.
+  if (parts < 2 || cost_.empty() || timed_steps_ < min_steps) return false;
   double total_busy = 0, total_cost = 0;
   std::vector<double> part_cost(parts, 0.0);
   for (size_t q = 0; q < parts; ++q) {
@@ -60,7 +69,7 @@ bool ThreadSplit::rebalance(double tolerance) {
     uneven = uneven || std::abs(b.seconds - mean_busy) > tolerance * mean_busy;
   if (!(total_busy > 0)) return false;  // not timed (the loops ran serially)
   if (!uneven) {
-    for (Busy& b : busy_) b = Busy{};
+    clearBusy();
     return false;
   }
   // Time per unit cost in each part against the whole: a part that took longer than its cost
@@ -74,7 +83,12 @@ bool ThreadSplit::rebalance(double tolerance) {
         std::clamp(std::sqrt(busy_[q].seconds / part_cost[q] / mean_rate), 0.7, 1.4);
     for (std::int32_t i = bounds_[q]; i < bounds_[q + 1]; ++i) cost_[i] *= factor;
   }
-  for (Busy& b : busy_) b = Busy{};
+  clearBusy();
+  // Back to mean 1, so that many corrections never drift the costs towards under- or overflow
+  // (and a cost gone non-finite, which would hand one part everything, starts over uniform).
+  const double sum = std::accumulate(cost_.begin(), cost_.end(), 0.0);
+  const double scale = static_cast<double>(cost_.size()) / sum;
+  for (double& c : cost_) c = std::isfinite(scale) && scale > 0 ? c * scale : 1.0;
   const std::vector<std::int32_t> before = bounds_;
   split();
   return bounds_ != before;

@@ -98,6 +98,7 @@ void timeParts(graintwin::sim::ThreadSplit& split, const std::vector<double>& wo
     for (std::int32_t i = b[q]; i < b[q + 1]; ++i) seconds += work[i] * 1e-6;
     split.addBusy(static_cast<int>(q), seconds);
   }
+  split.stepTimed();
 }
 
 }  // namespace
@@ -114,16 +115,19 @@ TEST_CASE("the thread split learns a cost its estimate missed and keeps it throu
   split.reset(std::vector<double>(n, 1.0), 2);
   REQUIRE(split.fits(n, 2));
   CHECK(split.bounds()[1] == 500);
+  // Fewer timed steps than asked for: no move, however uneven.
+  timeParts(split, work);
+  CHECK_FALSE(split.rebalance(0.02, 2));
   int moves = 0;
   for (int round = 0; round < 40; ++round) {
     timeParts(split, work);
-    moves += split.rebalance(0.02) ? 1 : 0;
+    moves += split.rebalance(0.02, 1) ? 1 : 0;
   }
   CHECK(moves >= 3);
   CHECK(std::abs(split.bounds()[1] - 667) <= 15);
   // Balanced within the tolerance: another interval leaves the bounds where they are.
   timeParts(split, work);
-  CHECK_FALSE(split.rebalance(0.02));
+  CHECK_FALSE(split.rebalance(0.02, 1));
   // A list build that reverses the order: the dear particles are now the first 500, and the
   // split follows them without timing anything (1000 - 667 = 333).
   std::vector<std::int32_t> reversed(n);
@@ -132,7 +136,7 @@ TEST_CASE("the thread split learns a cost its estimate missed and keeps it throu
   split.reorder(reversed);
   CHECK(std::abs(split.bounds()[1] - (n - before)) <= 2);
   // Nothing timed (a serial stretch): no change.
-  CHECK_FALSE(split.rebalance(0.02));
+  CHECK_FALSE(split.rebalance(0.02, 1));
   // 100 particles added since: they take the mean cost.
   std::vector<std::int32_t> grown(n + 100);
   for (std::int32_t k = 0; k < n + 100; ++k) grown[k] = k;

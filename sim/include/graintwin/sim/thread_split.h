@@ -36,19 +36,23 @@ class ThreadSplit {
   const std::vector<std::int32_t>& bounds() const { return bounds_; }
   // Busy time of part q [s]; called by the one thread running that part.
   void addBusy(int part, double seconds) { busy_[part].seconds += seconds; }
-  // When the parts' busy times since the last call differ by more than `tolerance` (relative to
-  // their mean), scales each part's costs by its measured time per unit cost and re-splits.
-  // Returns whether the bounds moved.
-  bool rebalance(double tolerance);
+  // One step's busy times are in (called once per step, serially).
+  void stepTimed() { ++timed_steps_; }
+  // When the parts' busy times over at least `min_steps` timed steps differ by more than
+  // `tolerance` (relative to their mean), scales each part's costs by its measured time per unit
+  // cost and re-splits. Returns whether the bounds moved.
+  bool rebalance(double tolerance, std::int64_t min_steps);
 
  private:
   struct alignas(64) Busy {  // one cache line each: the threads write theirs every phase
     double seconds = 0;
   };
   void split();
-  std::vector<double> cost_;          // per particle, relative units
+  void clearBusy();
+  std::vector<double> cost_;          // per particle, relative units (mean 1 after a rebalance)
   std::vector<std::int32_t> bounds_;  // parts + 1
   std::vector<Busy> busy_;            // per part, since the last rebalance
+  std::int64_t timed_steps_ = 0;      // steps in busy_
 };
 
 }  // namespace graintwin::sim
