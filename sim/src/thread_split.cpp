@@ -42,7 +42,8 @@ void ThreadSplit::reorder(const std::vector<std::int32_t>& old_of) {
     cost[k] = old < known ? cost_[old] : mean;
   }
   cost_ = std::move(cost);
-  clearBusy();  // the times were of the old ranges
+  // The busy times so far stay: the carried costs move the bounds by a few particles at most,
+  // and a flowing bed rebuilds every ~20 steps, more often than a rebalance could wait for.
   split();
 }
 
@@ -53,8 +54,7 @@ void ThreadSplit::split() {
 
 bool ThreadSplit::rebalance(double tolerance, std::int64_t min_steps) {
   const size_t parts = busy_.size();
-  // Too few steps since the last list build (a flowing bed rebuilds every ~20): the times of
-  // one or two steps are noise.
+  // Too few steps timed (since the last correction, or the start): a few steps' times are noise.
   if (parts < 2 || cost_.empty() || timed_steps_ < min_steps) return false;
   double total_busy = 0, total_cost = 0;
   std::vector<double> part_cost(parts, 0.0);
