@@ -452,8 +452,7 @@ void Simulation::computeForcesWith() {
   {
     Vec3 unused_rolling;  // the history slot of models that keep no rolling history
     const IndexRange mine = threadRange(ranges);
-    const bool timed = omp_get_num_threads() == threads_ && threads_ > 1;
-    double started = timed ? omp_get_wtime() : 0;
+    BusyTimer busy(split_, threads_);
     for (std::int32_t i = mine.first; i < mine.last; ++i) {
       const Vec3 xi = p.position[i], vi = p.velocity[i], wi = p.omega[i];
       const double ri = p.radius[i], inv_mi = p.inv_mass[i];
@@ -592,10 +591,9 @@ void Simulation::computeForcesWith() {
     }
 
     // Reactions on the second particle of each pair, always in slot order.
-    // The barrier's wait is not the thread's work: timed apart.
-    if (timed) split_.addBusy(omp_get_thread_num(), omp_get_wtime() - started);
+    busy.stop();
 #pragma omp barrier
-    if (timed) started = omp_get_wtime();
+    busy.restart();
     for (std::int32_t j = mine.first; j < mine.last; ++j) {
       Vec3 f = p.force[j], t = p.torque[j];
       double spin = resist ? p.spin_resistance[j] : 0.0;
@@ -612,13 +610,13 @@ void Simulation::computeForcesWith() {
       // here rather than in a loop (and a barrier) of its own.
       if (kick_in_gather_) kickParticle(j, f, t, resist ? spin : 0.0);
     }
-    if (timed) split_.addBusy(omp_get_thread_num(), omp_get_wtime() - started);
+    busy.stop();
     // Clump bodies, once all their members' forces are complete.
     if (body_ranges) {
 #pragma omp barrier
-      if (timed) started = omp_get_wtime();
+      busy.restart();
       gatherBodyRange(threadRange(*body_ranges));
-      if (timed) split_.addBusy(omp_get_thread_num(), omp_get_wtime() - started);
+      busy.stop();
     }
   }  // omp parallel
 }
@@ -650,8 +648,7 @@ void Simulation::drift() {
               : bad) if (n >= kMinParallel)
   {
     const IndexRange mine = threadRange(ranges);
-    const bool timed = omp_get_num_threads() == threads_ && threads_ > 1;
-    const double started = timed ? omp_get_wtime() : 0;
+    BusyTimer busy(split_, threads_);
     for (std::int32_t i = mine.first; i < mine.last; ++i) {
       const double inv_m = p.inv_mass[i];
       if (inv_m == 0 || p.body[i] >= 0) continue;  // frozen, or moved by its clump
@@ -675,7 +672,7 @@ void Simulation::drift() {
     }
     // The thread's bodies move their members, none of which the loop above touched.
     if (body_ranges) driftBodyRange(threadRange(*body_ranges), max_disp2, bad);
-    if (timed) split_.addBusy(omp_get_thread_num(), omp_get_wtime() - started);
+    busy.stop();
   }
   max_displacement_ = std::sqrt(max_disp2);
   if (bad != std::numeric_limits<std::int32_t>::max()) {

@@ -41,4 +41,26 @@ inline IndexRange threadRange(const RangeBounds& bounds) {
   return {bounds[t * parts / team], bounds[(t + 1) * parts / team]};
 }
 
+// Inside a parallel region: times the calling thread's work for the split, only when the team is
+// the split's (a serial region's times say nothing about the balance). A barrier's wait is not
+// work: stop() before it, restart() after.
+class BusyTimer {
+ public:
+  BusyTimer(ThreadSplit& split, int threads)
+      : split_(split), on_(threads > 1 && omp_get_num_threads() == threads) {
+    restart();
+  }
+  void restart() {
+    if (on_) started_ = omp_get_wtime();
+  }
+  void stop() {
+    if (on_) split_.addBusy(omp_get_thread_num(), omp_get_wtime() - started_);
+  }
+
+ private:
+  ThreadSplit& split_;
+  bool on_;
+  double started_ = 0;
+};
+
 }  // namespace graintwin::sim
