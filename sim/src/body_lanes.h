@@ -109,6 +109,7 @@ template <class T>
 struct Rotation {
   T m[3][3];
 
+  Rotation() = default;
   explicit Rotation(const Quat<T>& q) {
     const T xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
     const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
@@ -127,6 +128,9 @@ struct Rotation {
     return {m[0][0] * v.x + m[1][0] * v.y + m[2][0] * v.z,
             m[0][1] * v.x + m[1][1] * v.y + m[2][1] * v.z,
             m[0][2] * v.x + m[1][2] * v.y + m[2][2] * v.z};
+  }
+  void store(std::vector<RotationMatrix>& a, size_t k) const {
+    for (int l = 0; l < laneCount(m[0][0]); ++l) a[k + l] = lane(l);
   }
   RotationMatrix lane(int l) const {
     RotationMatrix r;
@@ -239,6 +243,16 @@ V3<T> load(const std::vector<Vec3>& a, size_t k) {
   return v;
 }
 template <class T>
+Rotation<T> load(const std::vector<RotationMatrix>& a, size_t k) {
+  Rotation<T> r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      r.m[i][j] = splat<T>(0);
+      for (int l = 0; l < laneCount(r.m[i][j]); ++l) setLane(r.m[i][j], l, a[k + l].m[i][j]);
+    }
+  return r;
+}
+template <class T>
 Quat<T> load(const std::vector<Quaternion>& a, size_t k) {
   Quat<T> q{splat<T>(0), splat<T>(0), splat<T>(0), splat<T>(0)};
   for (int l = 0; l < laneCount(q.w); ++l) {
@@ -248,6 +262,15 @@ Quat<T> load(const std::vector<Quaternion>& a, size_t k) {
     setLane(q.z, l, a[k + l].z);
   }
   return q;
+}
+template <class T>
+void store(std::vector<Vec3>& a, size_t k, const V3<T>& v) {
+  for (int l = 0; l < laneCount(v.x); ++l) a[k + l] = {lane(v.x, l), lane(v.y, l), lane(v.z, l)};
+}
+template <class T>
+void store(std::vector<Quaternion>& a, size_t k, const Quat<T>& q) {
+  for (int l = 0; l < laneCount(q.w); ++l)
+    a[k + l] = {lane(q.w, l), lane(q.x, l), lane(q.y, l), lane(q.z, l)};
 }
 template <class T>
 Vec3 lane(const V3<T>& v, int l) {

@@ -151,15 +151,13 @@ struct DriftLimits {
   double vmax2;  // m^2/s^2
 };
 
-// The first half kick and the drift of bodies [k, k + lanes of T) and their members: the body
-// arithmetic in lanes, the members (a few per body, by index) one by one. Updates the largest
-// squared member displacement since the last list build [m^2] and the lowest index of a member
-// that left the domain or belongs to a body gone non-finite or too fast.
+// The first half kick and the drift of bodies [k, k + lanes of T), in lanes. Leaves in B.velocity
+// and B.omega the predicted full-step velocities the members take for the contact law (the final
+// kick replaces them with the step's own).
 template <class T>
-void driftBodyLanes(ClumpBodies& B, ParticleArrays& p, size_t k, const DriftLimits& lim,
-                    double& max_disp2, std::int32_t& worst) {
+void driftBodyLanes(ClumpBodies& B, size_t k, double dt) {
   using namespace body_lanes;
-  const double dt = lim.dt, half = 0.5 * lim.dt;
+  const double half = 0.5 * dt;
   const T half_t = splat<T>(half);
   const V3<T> a = load<T>(B.inv_mass, k) * load<T>(B.force, k);
   const V3<T> vh = load<T>(B.velocity, k) + half_t * a;
@@ -173,34 +171,37 @@ void driftBodyLanes(ClumpBodies& B, ParticleArrays& p, size_t k, const DriftLimi
   Quat<T> q = load<T>(B.orientation, k);
   freeRotationBodyFrame(q, lb, inv_inertia, dt);
   const Rotation<T> R(q);
-  const V3<T> l_half = lb;
+  store(B.angular_momentum_half, k, lb);
   lb = lb + R.rotateInverse(half_t * load<T>(B.torque, k));
   resistSpin(lb, resist, half, inv_inertia);
-  const V3<T> w_pred = R.rotate(scaledBy(lb, inv_inertia));
-  const V3<T> v_pred = vh + half_t * a;
-  for (int l = 0; l < laneCount(resist); ++l) {
-    const size_t b = k + l;
-    const Vec3 xb = lane(x, l), vhb = lane(vh, l), lhb = lane(l_half, l);
-    const Vec3 vp = lane(v_pred, l), wp = lane(w_pred, l);
-    const RotationMatrix Rb = R.lane(l);
-    B.position[b] = xb;
-    B.velocity_half[b] = vhb;
-    B.angular_momentum_half[b] = lhb;
-    B.orientation[b] = lane(q, l);
-    B.rotation[b] = Rb;
-    const bool sane = finiteVec(xb) && finiteVec(vhb) && finiteVec(lhb) && norm2(vhb) <= lim.vmax2;
-    for (std::int32_t s = B.member_offsets[b]; s < B.member_offsets[b + 1]; ++s) {
-      const std::int32_t m = B.members[s];
-      const Vec3 arm = Rb.rotate(p.body_offset[m]);
-      const Vec3 xm = xb + arm;
-      p.position[m] = xm;
-      p.velocity[m] = vp + cross(wp, arm);
-      p.omega[m] = wp;
-      max_disp2 = std::max(max_disp2, norm2(xm - p.reference_position[m]));
-      const bool in = xm.x >= lim.lo.x && xm.x <= lim.hi.x && xm.y >= lim.lo.y &&
-                      xm.y <= lim.hi.y && xm.z >= lim.lo.z && xm.z <= lim.hi.z;
-      if (!sane || !in) worst = std::min(worst, m);
-    }
+  store(B.position, k, x);
+  store(B.velocity_half, k, vh);
+  store(B.velocity, k, vh + half_t * a);
+  store(B.omega, k, R.rotate(scaledBy(lb, inv_inertia)));
+  store(B.orientation, k, q);
+  R.store(B.rotation, k);
+}
+
+// The members of body b follow it: positions, and the predicted velocities of the contact law.
+// Updates the largest squared member displacement since the last list build [m^2] and the lowest
+// index of a member that left the domain or belongs to a body gone non-finite or too fast.
+void moveMembers(const ClumpBodies& B, ParticleArrays& p, size_t b, const DriftLimits& lim,
+                 double& max_disp2, std::int32_t& worst) {
+  const Vec3 xb = B.position[b], vb = B.velocity[b], wb = B.omega[b];
+  const RotationMatrix& R = B.rotation[b];
+  const bool sane = finiteVec(xb) && finiteVec(B.velocity_half[b]) &&
+                    finiteVec(B.angular_momentum_half[b]) && norm2(B.velocity_half[b]) <= lim.vmax2;
+  for (std::int32_t s = B.member_offsets[b]; s < B.member_offsets[b + 1]; ++s) {
+    const std::int32_t m = B.members[s];
+    const Vec3 arm = R.rotate(p.body_offset[m]);
+    const Vec3 xm = xb + arm;
+    p.position[m] = xm;
+    p.velocity[m] = vb + cross(wb, arm);
+    p.omega[m] = wb;
+    max_disp2 = std::max(max_disp2, norm2(xm - p.reference_position[m]));
+    const bool in = xm.x >= lim.lo.x && xm.x <= lim.hi.x && xm.y >= lim.lo.y && xm.y <= lim.hi.y &&
+                    xm.z >= lim.lo.z && xm.z <= lim.hi.z;
+    if (!sane || !in) worst = std::min(worst, m);
   }
 }
 
@@ -243,31 +244,41 @@ void Simulation::driftBodyRange(const IndexRange& bodies, double& max_disp2, std
   const std::int32_t grouped = nb / kLanes * kLanes;
   std::int32_t k = bodies.first;
   for (; k + kLanes <= std::min(bodies.last, grouped); k += kLanes)
-    driftBodyLanes<body_lanes::Pack>(B, p, static_cast<size_t>(k), lim, max_disp2, bad);
-  for (; k < bodies.last; ++k)
-    driftBodyLanes<double>(B, p, static_cast<size_t>(k), lim, max_disp2, bad);
+    driftBodyLanes<body_lanes::Pack>(B, static_cast<size_t>(k), lim.dt);
+  for (; k < bodies.last; ++k) driftBodyLanes<double>(B, static_cast<size_t>(k), lim.dt);
+  for (k = bodies.first; k < bodies.last; ++k)
+    moveMembers(B, p, static_cast<size_t>(k), lim, max_disp2, bad);
 }
 
-// The final half kick of body k once its force and torque are complete (the torque already in
-// the body frame).
-void Simulation::kickBody(std::int32_t k) {
+namespace {
+
+// For bodies [k, k + lanes of T) whose force and torque are complete: the torque in the body frame
+// (the next drift's half kick takes it), and with `kick` the final half kick of velocity and
+// angular momentum, with the full-step angular velocity.
+template <class T>
+void finishBodyLanes(ClumpBodies& B, size_t k, double dt, bool kick) {
   using namespace body_lanes;
-  ClumpBodies& B = bodies_;
-  const double half = 0.5 * def_.dt;
-  const Vec3 v = B.velocity_half[k] + (half * B.inv_mass[k]) * B.force[k];
-  const V3<double> inv_inertia = load<double>(B.inv_inertia, k);
-  V3<double> lb = load<double>(B.angular_momentum_half, k) + half * load<double>(B.torque_body, k);
-  resistSpin(lb, B.spin_resistance[k], half, inv_inertia);
-  const Vec3 l = lane(lb, 0);
-  const Vec3 w = B.rotation[k].rotate(lane(scaledBy(lb, inv_inertia), 0));
-  B.velocity[k] = v;
-  B.angular_momentum[k] = l;
-  B.omega[k] = w;
+  const Rotation<T> R(load<T>(B.rotation, k));
+  const V3<T> torque_body = R.rotateInverse(load<T>(B.torque, k));
+  store(B.torque_body, k, torque_body);
+  if (!kick) return;
+  const double half = 0.5 * dt;
+  const T half_t = splat<T>(half);
+  const V3<T> inv_inertia = load<T>(B.inv_inertia, k);
+  store(B.velocity, k,
+        load<T>(B.velocity_half, k) + (half_t * load<T>(B.inv_mass, k)) * load<T>(B.force, k));
+  V3<T> lb = load<T>(B.angular_momentum_half, k) + half_t * torque_body;
+  resistSpin(lb, load<T>(B.spin_resistance, k), half, inv_inertia);
+  store(B.angular_momentum, k, lb);
+  store(B.omega, k, R.rotate(scaledBy(lb, inv_inertia)));
   // The members keep the predicted velocities of the drift: the next drift overwrites them
   // before any contact reads them, and snapshot() derives their full-step values from the body.
 }
 
+}  // namespace
+
 void Simulation::gatherBodyRange(const IndexRange& bodies) {
+  using body_lanes::kLanes;
   ClumpBodies& B = bodies_;
   const ParticleArrays& p = particles_;
   const Vec3 g = def_.gravity;
@@ -282,10 +293,16 @@ void Simulation::gatherBodyRange(const IndexRange& bodies) {
     }
     B.force[k] = f;
     B.torque[k] = t;
-    B.torque_body[k] = B.rotation[k].rotateInverse(t);
     B.spin_resistance[k] = spin;
-    if (kick_in_gather_) kickBody(k);  // its forces are complete: no loop of its own
   }
+  // As in the drift: groups of lanes by index, then the rest one by one.
+  const auto nb = static_cast<std::int32_t>(B.size());
+  const std::int32_t grouped = nb / kLanes * kLanes;
+  std::int32_t k = bodies.first;
+  for (; k + kLanes <= std::min(bodies.last, grouped); k += kLanes)
+    finishBodyLanes<body_lanes::Pack>(B, static_cast<size_t>(k), def_.dt, kick_in_gather_);
+  for (; k < bodies.last; ++k)
+    finishBodyLanes<double>(B, static_cast<size_t>(k), def_.dt, kick_in_gather_);
 }
 
 }  // namespace graintwin::sim

@@ -125,8 +125,8 @@ class Simulation {
   // First half kick and drift of bodies [first, last) and their members; updates the largest
   // squared member displacement [m^2] and the lowest index of a member gone astray.
   void driftBodyRange(const IndexRange& bodies, double& max_disp2, std::int32_t& bad);
-  void kickBody(std::int32_t k);  // final half kick of body k (from the gather pass)
-  // Member forces summed per body for bodies [first, last), then their final half kick.
+  // Member forces summed per body for bodies [first, last), then (in a step) their final half
+  // kick.
   void gatherBodyRange(const IndexRange& bodies);
   void sortBodiesByMembers();
   void rebuildMemberLists();
