@@ -145,6 +145,9 @@ void Simulation::rebuildMemberLists() {
 
 namespace {
 
+// Bodies per block of the drift (a multiple of every lane count).
+constexpr std::int32_t kBodyBlock = 32;
+
 struct DriftLimits {
   double dt;     // s
   Vec3 lo, hi;   // m, the domain
@@ -241,13 +244,17 @@ void Simulation::driftBodyRange(const IndexRange& bodies, double& max_disp2, std
   const DriftLimits lim{def_.dt, def_.domain_min, def_.domain_max, def_.max_speed * def_.max_speed};
   // Groups of kLanes bodies by index, then the rest one by one: which code moves a body depends
   // on its index only, never on the thread count (ranges start on a group).
+  // In blocks of kBodyBlock bodies, the bodies first and then their members: a block's body
+  // data is still in the first-level cache when the members read it.
   const std::int32_t grouped = nb / kLanes * kLanes;
-  std::int32_t k = bodies.first;
-  for (; k + kLanes <= std::min(bodies.last, grouped); k += kLanes)
-    driftBodyLanes<body_lanes::Pack>(B, static_cast<size_t>(k), lim.dt);
-  for (; k < bodies.last; ++k) driftBodyLanes<double>(B, static_cast<size_t>(k), lim.dt);
-  for (k = bodies.first; k < bodies.last; ++k)
-    moveMembers(B, p, static_cast<size_t>(k), lim, max_disp2, bad);
+  for (std::int32_t block = bodies.first; block < bodies.last; block += kBodyBlock) {
+    const std::int32_t end = std::min(bodies.last, block + kBodyBlock);
+    std::int32_t k = block;
+    for (; k + kLanes <= std::min(end, grouped); k += kLanes)
+      driftBodyLanes<body_lanes::Pack>(B, static_cast<size_t>(k), lim.dt);
+    for (; k < end; ++k) driftBodyLanes<double>(B, static_cast<size_t>(k), lim.dt);
+    for (k = block; k < end; ++k) moveMembers(B, p, static_cast<size_t>(k), lim, max_disp2, bad);
+  }
 }
 
 namespace {
@@ -295,7 +302,8 @@ void Simulation::gatherBodyRange(const IndexRange& bodies) {
     B.torque[k] = t;
     B.spin_resistance[k] = spin;
   }
-  // As in the drift: groups of lanes by index, then the rest one by one.
+  // As in the drift: groups of lanes by index, then the rest one by one. (Blocks as in the drift
+  // gave nothing measurable here.)
   const auto nb = static_cast<std::int32_t>(B.size());
   const std::int32_t grouped = nb / kLanes * kLanes;
   std::int32_t k = bodies.first;
