@@ -213,6 +213,7 @@ void Simulation::transferState(IO& io) {
 }
 
 void Simulation::saveCheckpoint(const std::string& path, const std::string& fingerprint) {
+  if (listsStale()) particlesChanged();  // as step() does: a file whose lists match its particles
   Writer w;
   w.buffer().append(kMagic, sizeof kMagic);
   w.pod(kCheckpointVersion);

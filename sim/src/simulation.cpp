@@ -8,6 +8,7 @@
 #include <map>
 #include <numeric>
 #include <sstream>
+#include <stdexcept>
 
 #include "graintwin/core/error.h"
 #include "work_partition.h"
@@ -722,11 +723,14 @@ void Simulation::rebuildIfNeeded() {
   wall_displacement_ = 0;
 }
 
+bool Simulation::listsStale() const {
+  return particles_.size() > 0 && neighbors_.offsets.size() != particles_.size() + 1;
+}
+
 void Simulation::step() {
   // Particles or clumps added without particlesChanged(): listed now, instead of the passes
   // reading past the lists.
-  if (particles_.size() > 0 && neighbors_.offsets.size() != particles_.size() + 1)
-    particlesChanged();
+  if (listsStale()) particlesChanged();
   if (!def_.pours.empty()) pourIfDue();
   drift();
   double moved = 0;
@@ -883,6 +887,10 @@ StateHash Simulation::stateHash() const {
 }
 
 size_t Simulation::contactCount() const {
+  if (listsStale())
+    throw std::logic_error(
+        "contactCount(): particles or clumps were added without particlesChanged() since the last "
+        "step; call it first");
   const ParticleArrays& p = particles_;
   const NeighborList& nl = neighbors_;
   size_t count = 0;

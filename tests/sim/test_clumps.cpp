@@ -2,7 +2,9 @@
 // integration, torque-free rotation, and drop tests against the input restitution.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
+#include <stdexcept>
 
 #include "graintwin/sim/clump.h"
 #include "graintwin/sim/simulation.h"
@@ -207,15 +209,49 @@ TEST_CASE("clumps added without particlesChanged() are listed by the next step",
     forgetful.addClump(0, 1.0, 0, x, Quaternion{}, {0, 0, -0.5}, {}, id_b);
   }
   careful.particlesChanged();
+  // Before its first step the forgetful one's lists do not cover the clumps: counting contacts
+  // says so rather than reading past them.
+  CHECK_THROWS_AS(forgetful.contactCount(), std::logic_error);
+  CHECK(careful.contactCount() == 0);
   for (int k = 0; k < 3000; ++k) {
     careful.step();
     forgetful.step();
   }
   REQUIRE(forgetful.particles().size() == careful.particles().size());
+  CHECK(forgetful.contactCount() == careful.contactCount());
   CHECK(forgetful.stateHash().value() == careful.stateHash().value());
   // Not vacuous: the lowest clump has struck the plate (1 ms to fall, 3 ms run) and rebounds.
   bool rebounding = false;
   for (size_t k = 0; k < careful.bodies().size(); ++k)
     rebounding = rebounding || careful.bodies().velocity[k].z > 0;
+  CHECK(rebounding);
+}
+
+TEST_CASE("a checkpoint of clumps added without particlesChanged() loads and runs on",
+          "[sim][clump]") {
+  // saveCheckpoint() lists the clumps as step() would: the file's lists cover its particles, and
+  // the loaded run ends where the original does.
+  const ClumpShapeDef shape{"pair", {{{-1e-3, 0, 0}, 2e-3}, {{1e-3, 0, 0}, 2e-3}}, 1.0};
+  const SimulationDef def = dropDef(shape, 0.5);
+  Simulation original(def), restored(def);
+  std::int64_t id = 0;
+  for (int c = 0; c < 4; ++c)
+    original.addClump(0, 1.0, 0, {0.008 * c, 0, 2.5e-3 + 1e-3 * c}, Quaternion{}, {0, 0, -0.5}, {},
+                      id);
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "graintwin-test-clumps-unlisted.ckpt").string();
+  original.saveCheckpoint(path, "drop");
+  restored.loadCheckpoint(path, "drop");
+  std::filesystem::remove(path);
+  REQUIRE(restored.bodies().size() == 4);
+  CHECK(restored.contactCount() == original.contactCount());
+  for (int k = 0; k < 3000; ++k) {
+    original.step();
+    restored.step();
+  }
+  CHECK(restored.stateHash().value() == original.stateHash().value());
+  bool rebounding = false;  // not vacuous: the lowest clump has struck the plate
+  for (size_t k = 0; k < original.bodies().size(); ++k)
+    rebounding = rebounding || original.bodies().velocity[k].z > 0;
   CHECK(rebounding);
 }

@@ -98,7 +98,8 @@ class Simulation {
   Snapshot snapshot() const;     // state in id order
   // Hash of positions, velocities and angular velocities in id order (determinism tests).
   StateHash stateHash() const;
-  // Live contacts (overlapping pairs) and mean coordination number.
+  // Live contacts (overlapping pairs). std::logic_error if particles were added without
+  // particlesChanged() since the last step (the lists do not cover them yet).
   size_t contactCount() const;
 
  private:
@@ -109,6 +110,8 @@ class Simulation {
   template <class Evaluator>
   void meshRowContacts(std::int32_t row, std::int32_t i, Vec3& force, Vec3& torque, double& spin);
   void rebuildLists();
+  // Whether particles were added since the lists were built (addClump without particlesChanged).
+  bool listsStale() const;
   // Bounds of the threads' particle ranges (thread_split.h), split afresh when the particle or
   // thread count changed.
   const std::vector<std::int32_t>& threadRanges();
