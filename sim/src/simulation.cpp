@@ -678,7 +678,7 @@ void Simulation::drift() {
   max_displacement_ = std::sqrt(max_disp2);
   if (bad != std::numeric_limits<std::int32_t>::max()) {
     const Vec3& x = p.position[bad];
-    const Vec3& v = p.velocity_half[bad];
+    const Vec3 v = halfStepVelocity(bad);
     const bool finite = std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z);
     checkBlowUp(bad,
                 !finite              ? kNotFinite
@@ -688,13 +688,18 @@ void Simulation::drift() {
   }
 }
 
+Vec3 Simulation::halfStepVelocity(std::int32_t i) const {
+  const std::int32_t b = particles_.body[i];
+  return b >= 0 ? bodies_.velocity_half[b] : particles_.velocity_half[i];
+}
+
 void Simulation::checkBlowUp(std::int32_t i, int reason, std::int64_t step) const {
   const ParticleArrays& p = particles_;
   std::ostringstream s;
   s.precision(6);
   s << "simulation blew up at step " << step << " (t = " << step * def_.dt << " s): particle "
-    << p.id[i] << " at " << vecText(p.position[i]) << " m, velocity " << vecText(p.velocity_half[i])
-    << " m/s ";
+    << p.id[i] << " at " << vecText(p.position[i]) << " m, velocity "
+    << vecText(halfStepVelocity(i)) << " m/s ";
   switch (reason) {
     case kNotFinite:
       s << "is not finite (NaN or inf)";

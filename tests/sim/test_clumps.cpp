@@ -4,8 +4,11 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 
+#include "graintwin/core/error.h"
 #include "graintwin/sim/clump.h"
 #include "graintwin/sim/simulation.h"
 
@@ -254,4 +257,33 @@ TEST_CASE("a checkpoint of clumps added without particlesChanged() loads and run
   for (size_t k = 0; k < original.bodies().size(); ++k)
     rebounding = rebounding || original.bodies().velocity[k].z > 0;
   CHECK(rebounding);
+}
+
+TEST_CASE("a clump too fast stops the run with its body's velocity in the message",
+          "[sim][clump]") {
+  // A member's own half-step velocity is never integrated (its body moves it): the message must
+  // give the body's, not the value the member was created with.
+  const ClumpShapeDef shape{"pair", {{{-1e-3, 0, 0}, 2e-3}, {{1e-3, 0, 0}, 2e-3}}, 1.0};
+  SimulationDef def = dropDef(shape, 0.5);
+  def.max_speed = 2;
+  def.gravity = {0, 0, -9.81};
+  Simulation s(def);
+  std::int64_t id = 0;
+  s.addClump(0, 1.0, 0, {0, 0, 0.05}, Quaternion{}, {0, 0, -1.9}, {}, id);
+  s.particlesChanged();
+  std::string message;
+  try {
+    for (int k = 0; k < 20000; ++k) s.step();  // 2 m/s after 10 ms (2 cm) of falling
+  } catch (const SimulationError& e) {
+    message = e.what();
+  }
+  REQUIRE(message.find("exceeds max_speed 2") != std::string::npos);
+  // The body's speed, just over 2 m/s (the member was created at 1.9 m/s).
+  const double vz = s.bodies().velocity_half[0].z;
+  CHECK(vz < -2.0);
+  CHECK(vz > -2.01);
+  std::ostringstream expected;
+  expected.precision(6);
+  expected << vz;
+  CHECK(message.find(expected.str()) != std::string::npos);
 }

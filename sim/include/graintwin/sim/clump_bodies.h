@@ -14,6 +14,9 @@ namespace graintwin::sim {
 
 struct ClumpBodies {
   std::vector<Vec3> position;           // m, centre of mass
+  // `velocity` and `omega` are the full step's between steps; between a step's drift and its
+  // kick (and after a blow-up thrown by the drift) they hold the predicted full-step values the
+  // members take in the contact law.
   std::vector<Vec3> velocity;           // m/s, at the full step
   std::vector<Vec3> velocity_half;      // m/s
   std::vector<Quaternion> orientation;  // principal frame -> space frame

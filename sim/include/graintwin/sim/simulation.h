@@ -81,7 +81,9 @@ class Simulation {
   const std::vector<WallForceHistory>& wallForces() const { return wall_history_; }
   const std::vector<PourState>& pourStates() const { return pour_states_; }
   // Checkpoints (checkpoint.cpp): the whole evolving state, written atomically. `fingerprint`
-  // identifies the configuration (e.g. its text); loading refuses a different one.
+  // identifies the configuration (e.g. its text); loading refuses a different one. Saving after
+  // additions without particlesChanged() calls it first (which reorders particles and bodies:
+  // indices held by the caller go stale, as after a step).
   void saveCheckpoint(const std::string& path, const std::string& fingerprint);
   void loadCheckpoint(const std::string& path, const std::string& fingerprint);
 
@@ -98,8 +100,8 @@ class Simulation {
   Snapshot snapshot() const;     // state in id order
   // Hash of positions, velocities and angular velocities in id order (determinism tests).
   StateHash stateHash() const;
-  // Live contacts (overlapping pairs). std::logic_error if particles were added without
-  // particlesChanged() since the last step (the lists do not cover them yet).
+  // Live contacts (overlapping pairs). std::logic_error if particles were added since the lists
+  // were last built (by particlesChanged(), step() or saveCheckpoint()).
   size_t contactCount() const;
 
  private:
@@ -121,6 +123,8 @@ class Simulation {
   void rebuildIfNeeded();
   void recordWalls();
   [[noreturn]] void checkBlowUp(std::int32_t bad_index, int reason, std::int64_t step) const;
+  // m/s, particle i's half-step velocity (a clump member's: its body's, at the centre of mass).
+  Vec3 halfStepVelocity(std::int32_t i) const;
   void checkEnergy();
   // Clump bodies (clump_dynamics.cpp).
   // The threads' body ranges, by the particle ranges their first members are in.
