@@ -1,6 +1,8 @@
 // Clumped-sphere particles: mass properties of the union against analytic values and a finer
 // integration, torque-free rotation, and drop tests against the input restitution.
+#include <unistd.h>
 #include <catch2/catch.hpp>
+
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -241,11 +243,14 @@ TEST_CASE("a checkpoint of clumps added without particlesChanged() loads and run
   for (int c = 0; c < 4; ++c)
     original.addClump(0, 1.0, 0, {0.008 * c, 0, 2.5e-3 + 1e-3 * c}, Quaternion{}, {0, 0, -0.5}, {},
                       id);
-  const std::string path =
-      (std::filesystem::temp_directory_path() / "graintwin-test-clumps-unlisted.ckpt").string();
-  original.saveCheckpoint(path, "drop");
-  restored.loadCheckpoint(path, "drop");
-  std::filesystem::remove(path);
+  struct RemovedAtExit {  // also when a check throws
+    std::string path;
+    ~RemovedAtExit() { std::filesystem::remove(path); }
+  } file{(std::filesystem::temp_directory_path() /
+          ("graintwin-test-clumps-unlisted-" + std::to_string(::getpid()) + ".ckpt"))
+             .string()};
+  original.saveCheckpoint(file.path, "drop");
+  restored.loadCheckpoint(file.path, "drop");
   REQUIRE(restored.bodies().size() == 4);
   CHECK(restored.contactCount() == original.contactCount());
   for (int k = 0; k < 3000; ++k) {
