@@ -13,6 +13,7 @@
 #include "body_lanes.h"
 #include "graintwin/sim/rotation_matrix.h"
 #include "graintwin/sim/simulation.h"
+#include "permute_array.h"
 #include "work_partition.h"
 
 namespace graintwin::sim {
@@ -85,19 +86,19 @@ void Simulation::addClump(std::int32_t shape, double factor, std::int32_t materi
 
 namespace {
 
-// Permutes an array per body: new body k is old body new_to_old[k].
+// Permutes an array per body (forEachBodyArray's visitor): new body k is old body new_to_old[k].
 class BodyPermutation {
  public:
-  explicit BodyPermutation(const std::vector<std::int32_t>& new_to_old) : new_to_old_(new_to_old) {}
+  BodyPermutation(const std::vector<std::int32_t>& new_to_old, int threads)
+      : new_to_old_(new_to_old), threads_(threads) {}
   template <class T>
   void vec(std::vector<T>& v) const {
-    std::vector<T> out(v.size());
-    for (size_t k = 0; k < new_to_old_.size(); ++k) out[k] = v[new_to_old_[k]];
-    v.swap(out);
+    permuteArray(v, new_to_old_, threads_);
   }
 
  private:
   const std::vector<std::int32_t>& new_to_old_;
+  int threads_;
 };
 
 }  // namespace
@@ -123,7 +124,7 @@ void Simulation::sortBodiesByMembers() {
   std::stable_sort(old_of_new.begin(), old_of_new.end(),
                    [&](std::int32_t a, std::int32_t b) { return first[a] < first[b]; });
   for (std::int32_t k = 0; k < nb; ++k) new_of_old[old_of_new[k]] = k;
-  const BodyPermutation permutation(old_of_new);
+  const BodyPermutation permutation(old_of_new, threads_);
   forEachBodyArray(permutation, B);
   for (std::int32_t& k : p.body)
     if (k >= 0) k = new_of_old[k];

@@ -2,24 +2,9 @@
 
 #include <numbers>
 
-namespace graintwin::sim {
+#include "permute_array.h"
 
-namespace {
-template <class T>
-void permuteArray(std::vector<T>& a, const std::vector<std::int32_t>& new_to_old, int threads,
-                  std::vector<T>& scratch) {
-  scratch.resize(a.size());
-  const auto n = static_cast<std::int64_t>(new_to_old.size());
-#pragma omp parallel for num_threads(threads) schedule(static) if (n >= 4096)
-  for (std::int64_t k = 0; k < n; ++k) scratch[k] = a[new_to_old[k]];
-  a.swap(scratch);
-}
-template <class T>
-void permuteArray(std::vector<T>& a, const std::vector<std::int32_t>& new_to_old, int threads) {
-  std::vector<T> scratch;
-  permuteArray(a, new_to_old, threads, scratch);
-}
-}  // namespace
+namespace graintwin::sim {
 
 void ParticleArrays::resize(size_t n) {
   for (auto* v : {&position, &velocity, &omega, &velocity_half, &omega_half, &force, &torque,

@@ -894,8 +894,8 @@ StateHash Simulation::stateHash() const {
 size_t Simulation::contactCount() const {
   if (listsStale())
     throw std::logic_error(
-        "contactCount(): particles or clumps were added without particlesChanged() since the last "
-        "step; call it first");
+        "contactCount(): particles or clumps were added since the lists were last built; call "
+        "particlesChanged() first");
   const ParticleArrays& p = particles_;
   const NeighborList& nl = neighbors_;
   size_t count = 0;

@@ -76,6 +76,25 @@ double dropRestitution(double restitution, const Quaternion& q) {
   return t.bodies().velocity[0].z / 1.0;
 }
 
+// Two overlapping spheres of 2 mm, 2 mm apart: the clump of the list-protocol tests.
+ClumpShapeDef pairShape() {
+  return {"pair", {{{-1e-3, 0, 0}, 2e-3}, {{1e-3, 0, 0}, 2e-3}}, 1.0};
+}
+
+// Four such clumps falling at 0.5 m/s towards the plate of dropDef, the first 0.5 mm above it,
+// added without particlesChanged().
+void addFallingPairs(Simulation& s, std::int64_t& id) {
+  for (int c = 0; c < 4; ++c)
+    s.addClump(0, 1.0, 0, {0.008 * c, 0, 2.5e-3 + 1e-3 * c}, Quaternion{}, {0, 0, -0.5}, {}, id);
+}
+
+// Whether a clump moves upwards: the lowest of addFallingPairs' has struck the plate (1 ms to
+// fall) and rebounds.
+bool anyRebounding(const Simulation& s) {
+  for (size_t k = 0; k < s.bodies().size(); ++k)
+    if (s.bodies().velocity[k].z > 0) return true;
+  return false;
+}
 }  // namespace
 
 TEST_CASE("non-overlapping dumbbell: mass and inertia match the analytic values", "[sim][clump]") {
@@ -204,15 +223,11 @@ TEST_CASE("clumps tumbling in the engine agree with the free rotation, in every 
 TEST_CASE("clumps added without particlesChanged() are listed by the next step", "[sim][clump]") {
   // The two-step protocol (add, then particlesChanged()) is easy to forget: the engine must not
   // read past its lists then, and must end where the careful caller ends.
-  const ClumpShapeDef shape{"pair", {{{-1e-3, 0, 0}, 2e-3}, {{1e-3, 0, 0}, 2e-3}}, 1.0};
-  SimulationDef def = dropDef(shape, 0.5);
+  const SimulationDef def = dropDef(pairShape(), 0.5);
   Simulation careful(def), forgetful(def);
   std::int64_t id_a = 0, id_b = 0;
-  for (int c = 0; c < 4; ++c) {
-    const Vec3 x{0.008 * c, 0, 2.5e-3 + 1e-3 * c};  // the first 0.5 mm above the plate
-    careful.addClump(0, 1.0, 0, x, Quaternion{}, {0, 0, -0.5}, {}, id_a);
-    forgetful.addClump(0, 1.0, 0, x, Quaternion{}, {0, 0, -0.5}, {}, id_b);
-  }
+  addFallingPairs(careful, id_a);
+  addFallingPairs(forgetful, id_b);
   careful.particlesChanged();
   // Before its first step the forgetful one's lists do not cover the clumps: counting contacts
   // says so rather than reading past them.
@@ -225,24 +240,17 @@ TEST_CASE("clumps added without particlesChanged() are listed by the next step",
   REQUIRE(forgetful.particles().size() == careful.particles().size());
   CHECK(forgetful.contactCount() == careful.contactCount());
   CHECK(forgetful.stateHash().value() == careful.stateHash().value());
-  // Not vacuous: the lowest clump has struck the plate (1 ms to fall, 3 ms run) and rebounds.
-  bool rebounding = false;
-  for (size_t k = 0; k < careful.bodies().size(); ++k)
-    rebounding = rebounding || careful.bodies().velocity[k].z > 0;
-  CHECK(rebounding);
+  CHECK(anyRebounding(careful));  // not vacuous: the run (3 ms) saw a collision
 }
 
 TEST_CASE("a checkpoint of clumps added without particlesChanged() loads and runs on",
           "[sim][clump]") {
   // saveCheckpoint() lists the clumps as step() would: the file's lists cover its particles, and
   // the loaded run ends where the original does.
-  const ClumpShapeDef shape{"pair", {{{-1e-3, 0, 0}, 2e-3}, {{1e-3, 0, 0}, 2e-3}}, 1.0};
-  const SimulationDef def = dropDef(shape, 0.5);
+  const SimulationDef def = dropDef(pairShape(), 0.5);
   Simulation original(def), restored(def);
   std::int64_t id = 0;
-  for (int c = 0; c < 4; ++c)
-    original.addClump(0, 1.0, 0, {0.008 * c, 0, 2.5e-3 + 1e-3 * c}, Quaternion{}, {0, 0, -0.5}, {},
-                      id);
+  addFallingPairs(original, id);
   struct RemovedAtExit {  // also when a check throws
     std::string path;
     ~RemovedAtExit() { std::filesystem::remove(path); }
@@ -258,18 +266,14 @@ TEST_CASE("a checkpoint of clumps added without particlesChanged() loads and run
     restored.step();
   }
   CHECK(restored.stateHash().value() == original.stateHash().value());
-  bool rebounding = false;  // not vacuous: the lowest clump has struck the plate
-  for (size_t k = 0; k < original.bodies().size(); ++k)
-    rebounding = rebounding || original.bodies().velocity[k].z > 0;
-  CHECK(rebounding);
+  CHECK(anyRebounding(original));  // not vacuous: the run saw a collision
 }
 
 TEST_CASE("a clump too fast stops the run with its body's velocity in the message",
           "[sim][clump]") {
   // A member's own half-step velocity is never integrated (its body moves it): the message must
   // give the body's, not the value the member was created with.
-  const ClumpShapeDef shape{"pair", {{{-1e-3, 0, 0}, 2e-3}, {{1e-3, 0, 0}, 2e-3}}, 1.0};
-  SimulationDef def = dropDef(shape, 0.5);
+  SimulationDef def = dropDef(pairShape(), 0.5);
   def.max_speed = 2;
   def.gravity = {0, 0, -9.81};
   Simulation s(def);
