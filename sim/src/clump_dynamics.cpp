@@ -28,6 +28,15 @@ bool finiteVec(const Vec3& v) {
   return std::isfinite(v.x + v.y + v.z);
 }
 
+// to = v, one component at a time. (A Vec3 assigned whole went through the stack as 16 + 8 bytes
+// and was read back as one 16-byte load, which the store buffer cannot forward: the stall took a
+// fifth of the members' drift in clumps10k.)
+[[gnu::always_inline]] inline void storeComponents(Vec3& to, const Vec3& v) {
+  to.x = v.x;
+  to.y = v.y;
+  to.z = v.z;
+}
+
 }  // namespace
 
 Quaternion Simulation::randomOrientation(Random& random) {
@@ -202,9 +211,9 @@ void moveMembers(const ClumpBodies& B, ParticleArrays& p, size_t b, const DriftL
     const std::int32_t m = B.members[s];
     const Vec3 arm = R.rotate(p.body_offset[m]);
     const Vec3 xm = xb + arm;
-    p.position[m] = xm;
-    p.velocity[m] = vb + cross(wb, arm);
-    p.omega[m] = wb;
+    storeComponents(p.position[m], xm);
+    storeComponents(p.velocity[m], vb + cross(wb, arm));
+    storeComponents(p.omega[m], wb);
     max_disp2 = std::max(max_disp2, norm2(xm - p.reference_position[m]));
     const bool in = xm.x >= lim.lo.x && xm.x <= lim.hi.x && xm.y >= lim.lo.y && xm.y <= lim.hi.y &&
                     xm.z >= lim.lo.z && xm.z <= lim.hi.z;
