@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <type_traits>
 #include <vector>
 
@@ -23,6 +24,10 @@ inline constexpr int kLanes = 4;
 inline constexpr int kLanes = 2;  // SSE2, in every x86-64
 #endif
 using Pack = double __attribute__((vector_size(kLanes * sizeof(double))));
+// Bodies per chunk of the threads' work (work_partition.h): a multiple of the lane count, so that
+// a chunk starts on a group of lanes and the path that moves a body depends on its index only.
+inline constexpr std::int32_t kBodyChunk = 64;
+static_assert(kBodyChunk % kLanes == 0);
 
 // Lane access, so that one template serves both types.
 inline int laneCount(double) {

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "body_lanes.h"
 #include "graintwin/core/error.h"
 #include "work_partition.h"
 
@@ -36,6 +37,10 @@ constexpr std::int64_t kEnergyCheckEvery = 100;
 constexpr double kEnergyJumpFactor = 100;
 // Below this many particles the loops run on one thread: forking costs more than it saves.
 constexpr std::int32_t kMinParallel = 512;
+// Particles per chunk of the threads' work (work_partition.h): a few microseconds of the pair
+// pass, so that a thread the machine holds up leaves little for the others to wait for, and
+// ~40 chunks per thread in settle10k, whose hand-out costs nothing measurable.
+constexpr std::int32_t kParticleChunk = 128;
 // Steps between comparisons of the threads' busy times, and the difference (relative to their
 // mean) that moves the split between them (thread_split.h).
 constexpr std::int64_t kRebalanceEvery = 100;
@@ -432,10 +437,9 @@ void Simulation::meshRowContacts(std::int32_t r, std::int32_t i, Vec3& f, Vec3& 
 }
 
 template <class Evaluator>
-void Simulation::computeForcesWith() {
+void Simulation::pairPass(const IndexRange& particles) {
   ParticleArrays& p = particles_;
   NeighborList& nl = neighbors_;
-  const auto n = static_cast<std::int32_t>(p.size());
   const size_t nm = def_.materials.size();
   const double dt = def_.dt;
   const Vec3 g = def_.gravity;
@@ -444,180 +448,191 @@ void Simulation::computeForcesWith() {
   constexpr bool epsd = Evaluator::rolling_history;
   constexpr bool resist = Evaluator::resists_spin;
   constexpr bool capillary = Evaluator::capillary;
+  Vec3 unused_rolling;  // the history slot of models that keep no rolling history
+  for (std::int32_t i = particles.first, last = particles.last; i < last; ++i) {
+    const Vec3 xi = p.position[i], vi = p.velocity[i], wi = p.omega[i];
+    const double ri = p.radius[i], inv_mi = p.inv_mass[i];
+    const std::int32_t mi = p.material[i];
+    Vec3 f = p.body[i] < 0 ? p.mass[i] * g : Vec3{};  // a clump's weight acts at its COM
+    Vec3 t;
+    double spin = 0;
+    for (std::int32_t s = nl.offsets[i], end = nl.offsets[i + 1]; s < end; ++s) {
+      const std::int32_t j = nl.neighbor[s];
+      const Vec3 d = xi - p.position[j];
+      const double rsum = ri + p.radius[j];
+      const double d2 = norm2(d);
+      const InteractionCoefficients& coef = pair_c[mi * nm + p.material[j]];
+      if (d2 >= rsum * rsum) {
+        if constexpr (capillary) {
+          if (nl.bridge[s]) {
+            const double dist = std::sqrt(d2);
+            ContactInput in;
+            in.gap = dist - rsum;
+            in.bridge_volume = bridgeVolume(coef, ri, p.radius[j]);
+            if (in.gap < capillaryRuptureDistance(coef.contact_angle, in.bridge_volume)) {
+              in.n = d * (1.0 / dist);
+              in.radius_i = ri;
+              in.radius_j = p.radius[j];
+              in.R_star = ri * in.radius_j / rsum;
+              const ContactOutput out = Evaluator::evaluateBridge(coef, in);
+              f += out.force_i;
+              nl.shear[s] = {};
+              nl.reaction_force[s] = -out.force_i;
+              nl.reaction_torque[s] = {};
+              if constexpr (resist) nl.reaction_spin_resistance[s] = 0;
+              continue;
+            }
+            nl.bridge[s] = 0;  // ruptured
+          }
+        }
+        nl.shear[s] = {};
+        if constexpr (epsd) nl.rolling[s] = {};
+        nl.reaction_force[s] = {};
+        nl.reaction_torque[s] = {};
+        if constexpr (resist) nl.reaction_spin_resistance[s] = 0;
+        continue;
+      }
+      const double dist = std::sqrt(d2);
+      ContactInput in;
+      in.n = d * (1.0 / dist);
+      in.delta = rsum - dist;
+      in.radius_i = ri;
+      in.radius_j = p.radius[j];
+      in.R_star = ri * in.radius_j / rsum;
+      in.m_star = 1.0 / (inv_mi + p.inv_mass[j]);
+      if constexpr (epsd) in.I_r = 1.0 / (p.inv_rolling_inertia[i] + p.inv_rolling_inertia[j]);
+      in.v_rel = vi - p.velocity[j];
+      in.omega_i = wi;
+      in.omega_j = p.omega[j];
+      if constexpr (capillary) {
+        nl.bridge[s] = 1;
+        in.bridge_volume = bridgeVolume(coef, ri, in.radius_j);
+      }
+      const ContactHistory history{&nl.shear[s], epsd ? &nl.rolling[s] : &unused_rolling};
+      const ContactOutput out = Evaluator::evaluate(coef, in, dt, history);
+      f += out.force_i;
+      t += out.torque_i;
+      nl.reaction_force[s] = -out.force_i;
+      nl.reaction_torque[s] = out.torque_j;
+      if constexpr (resist) {
+        spin += out.rolling_i;
+        nl.reaction_spin_resistance[s] = out.rolling_j;
+      }
+    }
+    for (std::int32_t s = nl.wall_offsets[i], end = nl.wall_offsets[i + 1]; s < end; ++s) {
+      const std::int32_t w = nl.wall_index[s];
+      const WallState& wall = walls_[w];
+      Vec3 normal;
+      double dist;
+      const InteractionCoefficients& coef = wall_c[w * nm + mi];
+      const bool near = wallDistance(wall.def, xi, ri + interaction_range_, normal, dist);
+      if (!near || dist >= ri) {
+        if constexpr (capillary) {
+          if (near && nl.wall_bridge[s]) {
+            ContactInput in;
+            in.gap = dist - ri;
+            in.bridge_volume = bridgeVolume(coef, ri, 0.0);
+            if (in.gap < capillaryRuptureDistance(coef.contact_angle, in.bridge_volume)) {
+              in.n = normal;
+              in.radius_i = ri;
+              in.R_star = ri;
+              const ContactOutput out = Evaluator::evaluateBridge(coef, in);
+              f += out.force_i;
+              nl.wall_shear[s] = {};
+              nl.wall_force[s] = -out.force_i;
+              nl.wall_torque[s] = cross(xi - dist * normal - wall.def.point, -out.force_i);
+              continue;
+            }
+          }
+          nl.wall_bridge[s] = 0;
+        }
+        nl.wall_shear[s] = {};
+        if constexpr (epsd) nl.wall_rolling[s] = {};
+        nl.wall_force[s] = {};
+        nl.wall_torque[s] = {};
+        continue;
+      }
+      ContactInput in;
+      in.n = normal;
+      in.delta = ri - dist;
+      in.radius_i = ri;
+      in.radius_j = 0;
+      in.R_star = ri;
+      in.m_star = p.mass[i];
+      if constexpr (epsd) in.I_r = 1.0 / p.inv_rolling_inertia[i];
+      const Vec3 contact = xi - (ri - 0.5 * in.delta) * normal;
+      in.v_rel = vi - wallVelocityAt(wall, contact);
+      in.omega_i = wi;
+      in.omega_j = wall.angular_velocity;
+      if constexpr (capillary) {
+        nl.wall_bridge[s] = 1;
+        in.bridge_volume = bridgeVolume(coef, ri, 0.0);
+      }
+      const ContactHistory history{&nl.wall_shear[s], epsd ? &nl.wall_rolling[s] : &unused_rolling};
+      const ContactOutput out = Evaluator::evaluate(coef, in, dt, history);
+      f += out.force_i;
+      t += out.torque_i;
+      nl.wall_force[s] = -out.force_i;
+      nl.wall_torque[s] = cross(contact - wall.def.point, -out.force_i);
+      if constexpr (resist) spin += out.rolling_i;
+    }
+    for (std::int32_t r = nl.mesh_row_offsets.empty() ? 0 : nl.mesh_row_offsets[i],
+                      end = nl.mesh_row_offsets.empty() ? 0 : nl.mesh_row_offsets[i + 1];
+         r < end; ++r)
+      meshRowContacts<Evaluator>(r, i, f, t, spin);
+    p.force[i] = f;
+    p.torque[i] = t;
+    if constexpr (resist) p.spin_resistance[i] = spin;
+  }
+}
 
+// Reactions on the second particle of each pair, always in slot order.
+template <bool kResist>
+void Simulation::gatherPass(const IndexRange& particles) {
+  ParticleArrays& p = particles_;
+  const NeighborList& nl = neighbors_;
+  for (std::int32_t j = particles.first, last = particles.last; j < last; ++j) {
+    Vec3 f = p.force[j], t = p.torque[j];
+    double spin = kResist ? p.spin_resistance[j] : 0.0;
+    for (std::int32_t k = nl.reverse_offsets[j], end = nl.reverse_offsets[j + 1]; k < end; ++k) {
+      const std::int32_t s = nl.reverse_slots[k];
+      f += nl.reaction_force[s];
+      t += nl.reaction_torque[s];
+      if constexpr (kResist) spin += nl.reaction_spin_resistance[s];
+    }
+    p.force[j] = f;
+    p.torque[j] = t;
+    if constexpr (kResist) p.spin_resistance[j] = spin;
+    // The particle's forces are complete: its final half kick needs nothing else, so it runs
+    // here rather than in a loop (and a barrier) of its own.
+    if (kick_in_gather_) kickParticle(j, f, t, kResist ? spin : 0.0);
+  }
+}
+
+template <class Evaluator>
+void Simulation::computeForcesWith() {
+  const auto n = static_cast<std::int32_t>(particles_.size());
   const RangeBounds& ranges = threadRanges();
   const RangeBounds* body_ranges = bodies_.size() > 0 ? &bodyRanges() : nullptr;
-  // One parallel region for all passes: the threads meet at the barriers between them instead
-  // of being released and gathered again.
+  ChunkQueue pair_queue, gather_queue, body_queue;
+  pair_queue.reset(ranges, kParticleChunk);
+  gather_queue.reset(ranges, kParticleChunk);
+  if (body_ranges) body_queue.reset(*body_ranges, body_lanes::kBodyChunk);
+    // One parallel region for all passes: the threads meet at the barriers between them instead
+    // of being released and gathered again.
 #pragma omp parallel num_threads(threads_) if (n >= kMinParallel)
   {
-    Vec3 unused_rolling;  // the history slot of models that keep no rolling history
-    const IndexRange mine = threadRange(ranges);
-    BusyTimer busy(split_, threads_);
-    for (std::int32_t i = mine.first; i < mine.last; ++i) {
-      const Vec3 xi = p.position[i], vi = p.velocity[i], wi = p.omega[i];
-      const double ri = p.radius[i], inv_mi = p.inv_mass[i];
-      const std::int32_t mi = p.material[i];
-      Vec3 f = p.body[i] < 0 ? p.mass[i] * g : Vec3{};  // a clump's weight acts at its COM
-      Vec3 t;
-      double spin = 0;
-      for (std::int32_t s = nl.offsets[i], end = nl.offsets[i + 1]; s < end; ++s) {
-        const std::int32_t j = nl.neighbor[s];
-        const Vec3 d = xi - p.position[j];
-        const double rsum = ri + p.radius[j];
-        const double d2 = norm2(d);
-        const InteractionCoefficients& coef = pair_c[mi * nm + p.material[j]];
-        if (d2 >= rsum * rsum) {
-          if constexpr (capillary) {
-            if (nl.bridge[s]) {
-              const double dist = std::sqrt(d2);
-              ContactInput in;
-              in.gap = dist - rsum;
-              in.bridge_volume = bridgeVolume(coef, ri, p.radius[j]);
-              if (in.gap < capillaryRuptureDistance(coef.contact_angle, in.bridge_volume)) {
-                in.n = d * (1.0 / dist);
-                in.radius_i = ri;
-                in.radius_j = p.radius[j];
-                in.R_star = ri * in.radius_j / rsum;
-                const ContactOutput out = Evaluator::evaluateBridge(coef, in);
-                f += out.force_i;
-                nl.shear[s] = {};
-                nl.reaction_force[s] = -out.force_i;
-                nl.reaction_torque[s] = {};
-                if constexpr (resist) nl.reaction_spin_resistance[s] = 0;
-                continue;
-              }
-              nl.bridge[s] = 0;  // ruptured
-            }
-          }
-          nl.shear[s] = {};
-          if constexpr (epsd) nl.rolling[s] = {};
-          nl.reaction_force[s] = {};
-          nl.reaction_torque[s] = {};
-          if constexpr (resist) nl.reaction_spin_resistance[s] = 0;
-          continue;
-        }
-        const double dist = std::sqrt(d2);
-        ContactInput in;
-        in.n = d * (1.0 / dist);
-        in.delta = rsum - dist;
-        in.radius_i = ri;
-        in.radius_j = p.radius[j];
-        in.R_star = ri * in.radius_j / rsum;
-        in.m_star = 1.0 / (inv_mi + p.inv_mass[j]);
-        if constexpr (epsd) in.I_r = 1.0 / (p.inv_rolling_inertia[i] + p.inv_rolling_inertia[j]);
-        in.v_rel = vi - p.velocity[j];
-        in.omega_i = wi;
-        in.omega_j = p.omega[j];
-        if constexpr (capillary) {
-          nl.bridge[s] = 1;
-          in.bridge_volume = bridgeVolume(coef, ri, in.radius_j);
-        }
-        const ContactHistory history{&nl.shear[s], epsd ? &nl.rolling[s] : &unused_rolling};
-        const ContactOutput out = Evaluator::evaluate(coef, in, dt, history);
-        f += out.force_i;
-        t += out.torque_i;
-        nl.reaction_force[s] = -out.force_i;
-        nl.reaction_torque[s] = out.torque_j;
-        if constexpr (resist) {
-          spin += out.rolling_i;
-          nl.reaction_spin_resistance[s] = out.rolling_j;
-        }
-      }
-      for (std::int32_t s = nl.wall_offsets[i], end = nl.wall_offsets[i + 1]; s < end; ++s) {
-        const std::int32_t w = nl.wall_index[s];
-        const WallState& wall = walls_[w];
-        Vec3 normal;
-        double dist;
-        const InteractionCoefficients& coef = wall_c[w * nm + mi];
-        const bool near = wallDistance(wall.def, xi, ri + interaction_range_, normal, dist);
-        if (!near || dist >= ri) {
-          if constexpr (capillary) {
-            if (near && nl.wall_bridge[s]) {
-              ContactInput in;
-              in.gap = dist - ri;
-              in.bridge_volume = bridgeVolume(coef, ri, 0.0);
-              if (in.gap < capillaryRuptureDistance(coef.contact_angle, in.bridge_volume)) {
-                in.n = normal;
-                in.radius_i = ri;
-                in.R_star = ri;
-                const ContactOutput out = Evaluator::evaluateBridge(coef, in);
-                f += out.force_i;
-                nl.wall_shear[s] = {};
-                nl.wall_force[s] = -out.force_i;
-                nl.wall_torque[s] = cross(xi - dist * normal - wall.def.point, -out.force_i);
-                continue;
-              }
-            }
-            nl.wall_bridge[s] = 0;
-          }
-          nl.wall_shear[s] = {};
-          if constexpr (epsd) nl.wall_rolling[s] = {};
-          nl.wall_force[s] = {};
-          nl.wall_torque[s] = {};
-          continue;
-        }
-        ContactInput in;
-        in.n = normal;
-        in.delta = ri - dist;
-        in.radius_i = ri;
-        in.radius_j = 0;
-        in.R_star = ri;
-        in.m_star = p.mass[i];
-        if constexpr (epsd) in.I_r = 1.0 / p.inv_rolling_inertia[i];
-        const Vec3 contact = xi - (ri - 0.5 * in.delta) * normal;
-        in.v_rel = vi - wallVelocityAt(wall, contact);
-        in.omega_i = wi;
-        in.omega_j = wall.angular_velocity;
-        if constexpr (capillary) {
-          nl.wall_bridge[s] = 1;
-          in.bridge_volume = bridgeVolume(coef, ri, 0.0);
-        }
-        const ContactHistory history{&nl.wall_shear[s],
-                                     epsd ? &nl.wall_rolling[s] : &unused_rolling};
-        const ContactOutput out = Evaluator::evaluate(coef, in, dt, history);
-        f += out.force_i;
-        t += out.torque_i;
-        nl.wall_force[s] = -out.force_i;
-        nl.wall_torque[s] = cross(contact - wall.def.point, -out.force_i);
-        if constexpr (resist) spin += out.rolling_i;
-      }
-      for (std::int32_t r = nl.mesh_row_offsets.empty() ? 0 : nl.mesh_row_offsets[i],
-                        end = nl.mesh_row_offsets.empty() ? 0 : nl.mesh_row_offsets[i + 1];
-           r < end; ++r)
-        meshRowContacts<Evaluator>(r, i, f, t, spin);
-      p.force[i] = f;
-      p.torque[i] = t;
-      if constexpr (resist) p.spin_resistance[i] = spin;
-    }
-
-    // Reactions on the second particle of each pair, always in slot order.
-    busy.stop();
+    IndexRange chunk;
+    for (ChunkCursor cursor(pair_queue, &split_, threads_); cursor.next(chunk);)
+      pairPass<Evaluator>(chunk);
 #pragma omp barrier
-    busy.restart();
-    for (std::int32_t j = mine.first; j < mine.last; ++j) {
-      Vec3 f = p.force[j], t = p.torque[j];
-      double spin = resist ? p.spin_resistance[j] : 0.0;
-      for (std::int32_t k = nl.reverse_offsets[j], end = nl.reverse_offsets[j + 1]; k < end; ++k) {
-        const std::int32_t s = nl.reverse_slots[k];
-        f += nl.reaction_force[s];
-        t += nl.reaction_torque[s];
-        if constexpr (resist) spin += nl.reaction_spin_resistance[s];
-      }
-      p.force[j] = f;
-      p.torque[j] = t;
-      if constexpr (resist) p.spin_resistance[j] = spin;
-      // The particle's forces are complete: its final half kick needs nothing else, so it runs
-      // here rather than in a loop (and a barrier) of its own.
-      if (kick_in_gather_) kickParticle(j, f, t, resist ? spin : 0.0);
-    }
-    busy.stop();
+    for (ChunkCursor cursor(gather_queue, &split_, threads_); cursor.next(chunk);)
+      gatherPass<Evaluator::resists_spin>(chunk);
     // Clump bodies, once all their members' forces are complete.
     if (body_ranges) {
 #pragma omp barrier
-      busy.restart();
-      gatherBodyRange(threadRange(*body_ranges));
-      busy.stop();
+      for (ChunkCursor cursor(body_queue, &split_, threads_); cursor.next(chunk);)
+        gatherBodyRange(chunk);
     }
   }  // omp parallel
 }
@@ -643,37 +658,42 @@ void Simulation::drift() {
   std::int32_t bad = std::numeric_limits<std::int32_t>::max();
   const RangeBounds& ranges = threadRanges();
   const RangeBounds* body_ranges = bodies_.size() > 0 ? &bodyRanges() : nullptr;
+  ChunkQueue particle_queue, body_queue;
+  particle_queue.reset(ranges, kParticleChunk);
+  if (body_ranges) body_queue.reset(*body_ranges, body_lanes::kBodyChunk);
 #pragma omp parallel num_threads(threads_) reduction(max          \
                                                      : max_disp2) \
     reduction(min                                                 \
               : bad) if (n >= kMinParallel)
   {
-    const IndexRange mine = threadRange(ranges);
-    BusyTimer busy(split_, threads_);
-    for (std::int32_t i = mine.first; i < mine.last; ++i) {
-      const double inv_m = p.inv_mass[i];
-      if (inv_m == 0 || p.body[i] >= 0) continue;  // frozen, or moved by its clump
-      const Vec3 a = p.force[i] * inv_m;
-      const Vec3 alpha = p.torque[i] * p.inv_inertia[i];
-      const double inv_i = p.inv_inertia[i], spin = p.spin_resistance[i];
-      const Vec3 vh = p.velocity[i] + half * a;
-      Vec3 wh = p.omega[i] + half * alpha;
-      applyRollingResistance(wh, spin, inv_i, half);
-      const Vec3 x = p.position[i] + dt * vh;
-      p.position[i] = x;
-      p.velocity_half[i] = vh;
-      p.omega_half[i] = wh;
-      p.velocity[i] = vh + half * a;  // predicted full-step velocity for the contact law
-      Vec3 w_pred = wh + half * alpha;
-      applyRollingResistance(w_pred, spin, inv_i, half);
-      p.omega[i] = w_pred;
-      max_disp2 = std::max(max_disp2, norm2(x - p.reference_position[i]));
-      const bool finite = std::isfinite(x.x + x.y + x.z + vh.x + vh.y + vh.z + wh.x + wh.y + wh.z);
-      if (!finite || !inside(x, lo, hi) || norm2(vh) > vmax2) bad = std::min(bad, i);
-    }
-    // The thread's bodies move their members, none of which the loop above touched.
-    if (body_ranges) driftBodyRange(threadRange(*body_ranges), max_disp2, bad);
-    busy.stop();
+    IndexRange chunk;
+    for (ChunkCursor cursor(particle_queue, &split_, threads_); cursor.next(chunk);)
+      for (std::int32_t i = chunk.first, last = chunk.last; i < last; ++i) {
+        const double inv_m = p.inv_mass[i];
+        if (inv_m == 0 || p.body[i] >= 0) continue;  // frozen, or moved by its clump
+        const Vec3 a = p.force[i] * inv_m;
+        const Vec3 alpha = p.torque[i] * p.inv_inertia[i];
+        const double inv_i = p.inv_inertia[i], spin = p.spin_resistance[i];
+        const Vec3 vh = p.velocity[i] + half * a;
+        Vec3 wh = p.omega[i] + half * alpha;
+        applyRollingResistance(wh, spin, inv_i, half);
+        const Vec3 x = p.position[i] + dt * vh;
+        p.position[i] = x;
+        p.velocity_half[i] = vh;
+        p.omega_half[i] = wh;
+        p.velocity[i] = vh + half * a;  // predicted full-step velocity for the contact law
+        Vec3 w_pred = wh + half * alpha;
+        applyRollingResistance(w_pred, spin, inv_i, half);
+        p.omega[i] = w_pred;
+        max_disp2 = std::max(max_disp2, norm2(x - p.reference_position[i]));
+        const bool finite =
+            std::isfinite(x.x + x.y + x.z + vh.x + vh.y + vh.z + wh.x + wh.y + wh.z);
+        if (!finite || !inside(x, lo, hi) || norm2(vh) > vmax2) bad = std::min(bad, i);
+      }
+    // The bodies move their members, none of which the loop above touched.
+    if (body_ranges)
+      for (ChunkCursor cursor(body_queue, &split_, threads_); cursor.next(chunk);)
+        driftBodyRange(chunk, max_disp2, bad);
   }
   max_displacement_ = std::sqrt(max_disp2);
   if (bad != std::numeric_limits<std::int32_t>::max()) {

@@ -27,6 +27,11 @@ void ThreadSplit::clearBusy() {
   timed_steps_ = 0;
 }
 
+void ThreadSplit::addBusy(int part, double seconds) {
+#pragma omp atomic
+  busy_[part].seconds += seconds;
+}
+
 bool ThreadSplit::fits(std::int32_t n, int parts) const {
   return !bounds_.empty() && bounds_.back() == n && static_cast<int>(bounds_.size()) == parts + 1;
 }

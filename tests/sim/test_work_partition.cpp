@@ -1,17 +1,19 @@
 // The threads' particle ranges (sim/src/work_partition.h): every particle in exactly one range,
-// the ranges of about equal cost, whatever the team size.
+// the ranges of about equal cost, their chunks handed out once each whatever the team size.
 #include <omp.h>
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <vector>
 
 #include "graintwin/sim/thread_split.h"
 #include "work_partition.h"
 
 using graintwin::sim::balancedRanges;
+using graintwin::sim::ChunkCursor;
+using graintwin::sim::ChunkQueue;
 using graintwin::sim::IndexRange;
 using graintwin::sim::RangeBounds;
-using graintwin::sim::threadRange;
 
 namespace {
 
@@ -59,32 +61,71 @@ TEST_CASE("balanced ranges of fewer particles than parts leave parts empty", "[s
   CHECK(none == RangeBounds{0, 0, 0});
 }
 
-TEST_CASE("every thread of any team takes whole, contiguous parts, each particle once",
-          "[sim][partition]") {
+TEST_CASE("the chunks of a partition reach every index once, for any team", "[sim][partition]") {
   const std::int32_t n = 1001;
   const RangeBounds b = balancedRanges(n, 4, [](std::int32_t i) { return 1.0 + i % 7; });
   for (int team : {1, 2, 3, 4, 6}) {
-    std::vector<int> visits(n, 0);
-    std::vector<IndexRange> taken(team, IndexRange{0, 0});
-    int granted = 0;  // the team the runtime gave
+    for (std::int32_t chunk : {1, 16, 128, 2000}) {
+      std::vector<int> visits(n, 0);
+      std::vector<IndexRange> serial_order;  // a team of one: every chunk in turn
+      ChunkQueue queue;
+      queue.reset(b, chunk);
 #pragma omp parallel num_threads(team)
-    {
-      const IndexRange mine = threadRange(b);
-      taken[omp_get_thread_num()] = mine;
-#pragma omp single
-      granted = omp_get_num_threads();
-      for (std::int32_t i = mine.first; i < mine.last; ++i) {
+      {
+        IndexRange r;
+        for (ChunkCursor cursor(queue); cursor.next(r);) {
+          CHECK(r.first < r.last);
+          CHECK(r.last - r.first <= chunk);
+          if (omp_get_num_threads() == 1) serial_order.push_back(r);
+          for (std::int32_t i = r.first; i < r.last; ++i) {
 #pragma omp atomic
-        ++visits[i];
+            ++visits[i];
+          }
+        }
       }
+      for (std::int32_t i = 0; i < n; ++i) CHECK(visits[i] == 1);
+      // One thread alone walks the parts in order, each chunk where the last one ended.
+      for (size_t k = 1; k < serial_order.size(); ++k)
+        CHECK(serial_order[k].first == serial_order[k - 1].last);
     }
-    for (std::int32_t i = 0; i < n; ++i) CHECK(visits[i] == 1);
-    // Team sizes that divide the parts give each thread the same number of parts.
-    if (granted == team && 4 % team == 0)
-      for (int t = 0; t < team; ++t) {
-        CHECK(taken[t].first == b[t * 4 / team]);
-        CHECK(taken[t].last == b[(t + 1) * 4 / team]);
-      }
+  }
+}
+
+TEST_CASE("a thread held up has its chunks taken by the others, each once", "[sim][partition]") {
+  const std::int32_t n = 4000;
+  const RangeBounds b = balancedRanges(n, 2, [](std::int32_t) { return 1.0; });
+  ChunkQueue queue;
+  queue.reset(b, 100);
+  std::vector<int> taken_by(n, -1);
+  int granted = 0;
+#pragma omp parallel num_threads(2)
+  {
+#pragma omp single
+    granted = omp_get_num_threads();
+    // Thread 1 takes its first chunk and stops until thread 0 has run out of work.
+    IndexRange r;
+    ChunkCursor cursor(queue);
+    const bool held = omp_get_thread_num() == 1;
+    bool got = cursor.next(r);
+    if (held && got) {
+      for (std::int32_t i = r.first; i < r.last; ++i) taken_by[i] = 1;
+      got = false;
+    }
+#pragma omp barrier
+    if (!held)
+      for (; got; got = cursor.next(r))
+        for (std::int32_t i = r.first; i < r.last; ++i) taken_by[i] = 0;
+#pragma omp barrier
+    if (held)
+      while (cursor.next(r))
+        for (std::int32_t i = r.first; i < r.last; ++i) taken_by[i] = 1;
+  }
+  for (std::int32_t i = 0; i < n; ++i) CHECK(taken_by[i] >= 0);
+  if (granted == 2) {
+    // Thread 0 did its own 2,000 and all of thread 1's but the first chunk.
+    CHECK(std::count(taken_by.begin(), taken_by.end(), 1) == 100);
+    CHECK(taken_by[2000] == 1);
+    CHECK(taken_by[2100] == 0);
   }
 }
 

@@ -109,6 +109,12 @@ class Simulation {
   void resolveCoefficients();
   void computeForces();
   template <class Evaluator> void computeForcesWith();
+  // The passes of computeForcesWith over a chunk of particles: each particle's own contacts (with
+  // the reactions left in the pair slots), then the reactions gathered onto the second particles.
+  template <class Evaluator>
+  void pairPass(const IndexRange& particles);
+  template <bool kResist>
+  void gatherPass(const IndexRange& particles);
   template <class Evaluator>
   void meshRowContacts(std::int32_t row, std::int32_t i, Vec3& force, Vec3& torque, double& spin);
   void rebuildLists();

@@ -8,7 +8,10 @@
 // state (in settle10k a contact in the upper half of the bed costs 1.4 times one at the bottom,
 // at equal pair slots), so the threads time their share of each step and the split moves until
 // the times agree. The learnt cost of a particle travels with it through the list rebuilds.
-// Which thread handles a particle never changes what is computed for it.
+// Which thread handles a particle never changes what is computed for it. The ranges are where
+// each thread starts: a thread done with its own takes the chunks left in the other's
+// (ChunkCursor in sim/src/work_partition.h), so a core the machine holds up for a moment is not
+// waited for.
 #pragma once
 
 #include <cstdint>
@@ -34,8 +37,9 @@ class ThreadSplit {
   bool fits(std::int32_t n, int parts) const;
   // parts + 1 bounds: part q is particles [bounds()[q], bounds()[q + 1]).
   const std::vector<std::int32_t>& bounds() const { return bounds_; }
-  // Busy time of part q [s]; called by the one thread running that part.
-  void addBusy(int part, double seconds) { busy_[part].seconds += seconds; }
+  // Busy time spent on part q's particles [s]; any thread may add (the threads share the last
+  // chunks of a part, work_partition.h).
+  void addBusy(int part, double seconds);
   // One step's busy times are in (called once per step, serially).
   void stepTimed() { ++timed_steps_; }
   // When the parts' busy times over at least `min_steps` timed steps differ by more than
