@@ -34,7 +34,8 @@ double peakRssMb() {
 }
 
 std::vector<std::string> benchCaseNames() {
-  return {"settle10k", "settle100k", "clumps10k", "mesh5k", "memory", "slump60", "slump60clumps", "hopper20k"};
+  return {"settle10k", "settle20k", "settle100k",    "clumps10k", "mesh5k",
+          "memory",    "slump60",   "slump60clumps", "hopper20k"};
 }
 
 namespace {
@@ -139,6 +140,10 @@ void runBench(const BenchOptions& o, std::ostream& out) {
   for (const auto& c : o.cases) {
     if (c == "settle10k") {
       runSettle(c, 10000, 0.1, o, out);
+    } else if (c == "settle20k") {
+      // As many spheres as clumps10k has members, in the same box: its rate per sphere-step is
+      // the sphere's cost at the clump bed's size (twice the data of settle10k in the caches).
+      runSettle(c, 20000, 0.1, o, out);
     } else if (c == "clumps10k") {
       // 10,000 two-sphere clumps: the line counts member spheres, so its rate compares with
       // settle10k per member-step.

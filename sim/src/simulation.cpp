@@ -614,12 +614,14 @@ void Simulation::computeForcesWith() {
   const auto n = static_cast<std::int32_t>(particles_.size());
   const RangeBounds& ranges = threadRanges();
   const RangeBounds* body_ranges = bodies_.size() > 0 ? &bodyRanges() : nullptr;
-  ChunkQueue pair_queue, gather_queue, body_queue;
+  ChunkQueue pair_queue, gather_queue, body_queue, wall_queue;
   pair_queue.reset(ranges, kParticleChunk);
   gather_queue.reset(ranges, kParticleChunk);
   if (body_ranges) body_queue.reset(*body_ranges, body_lanes::kBodyChunk);
-    // One parallel region for all passes: the threads meet at the barriers between them instead
-    // of being released and gathered again.
+  prepareWallSums();
+  wall_queue.reset(wall_sum_bounds_, 1);
+  // One parallel region for all passes: the threads meet at the barriers between them instead
+  // of being released and gathered again.
 #pragma omp parallel num_threads(threads_) if (n >= kMinParallel)
   {
     IndexRange chunk;
@@ -628,6 +630,8 @@ void Simulation::computeForcesWith() {
 #pragma omp barrier
     for (ChunkCursor cursor(gather_queue, &split_, threads_); cursor.next(chunk);)
       gatherPass<Evaluator::resists_spin>(chunk);
+    // The walls' totals (the pair pass wrote every wall slot before the barrier).
+    for (ChunkCursor cursor(wall_queue); cursor.next(chunk);) sumWallBlocks(chunk);
     // Clump bodies, once all their members' forces are complete.
     if (body_ranges) {
 #pragma omp barrier
@@ -807,21 +811,65 @@ void Simulation::checkEnergy() {
   last_kinetic_energy_ = e;
 }
 
+// Blocks of kWallSumBlock contact slots (wall slots first, then mesh rows) each summed per wall
+// on the threads, and the blocks' sums added in block order: the same totals for any thread
+// count, and no serial pass over every slot (1.3 % of settle10k's time on two threads).
+constexpr std::int32_t kWallSumBlock = 2048;
+
+void Simulation::prepareWallSums() {
+  const NeighborList& nl = neighbors_;
+  const auto slots = static_cast<std::int32_t>(nl.wall_index.size());
+  const auto rows = static_cast<std::int32_t>(nl.mesh_row_mesh.size());
+  wall_sum_blocks_ = wall_history_.empty() ? 0
+                                           : (slots + kWallSumBlock - 1) / kWallSumBlock +
+                                                 (rows + kWallSumBlock - 1) / kWallSumBlock;
+  wall_sum_bounds_ = {0, wall_sum_blocks_};
+  const size_t entries = static_cast<size_t>(wall_sum_blocks_) * wall_history_.size();
+  wall_block_force_.resize(entries);
+  wall_block_torque_.resize(entries);
+}
+
+void Simulation::sumWallBlocks(const IndexRange& blocks) {
+  const NeighborList& nl = neighbors_;
+  const size_t nw = wall_history_.size();
+  const auto slots = static_cast<std::int32_t>(nl.wall_index.size());
+  const auto rows = static_cast<std::int32_t>(nl.mesh_row_mesh.size());
+  const std::int32_t slot_blocks = (slots + kWallSumBlock - 1) / kWallSumBlock;
+  for (std::int32_t b = blocks.first; b < blocks.last; ++b) {
+    Vec3* force = &wall_block_force_[b * nw];
+    Vec3* torque = &wall_block_torque_[b * nw];
+    std::fill(force, force + nw, Vec3{});
+    std::fill(torque, torque + nw, Vec3{});
+    if (b < slot_blocks) {
+      for (std::int32_t s = b * kWallSumBlock, end = std::min(slots, s + kWallSumBlock); s < end;
+           ++s) {
+        force[nl.wall_index[s]] += nl.wall_force[s];
+        torque[nl.wall_index[s]] += nl.wall_torque[s];
+      }
+    } else {
+      const size_t meshes_first = walls_.size();
+      for (std::int32_t r = (b - slot_blocks) * kWallSumBlock,
+                        end = std::min(rows, r + kWallSumBlock);
+           r < end; ++r) {
+        force[meshes_first + nl.mesh_row_mesh[r]] += nl.mesh_force[r];
+        torque[meshes_first + nl.mesh_row_mesh[r]] += nl.mesh_torque[r];
+      }
+    }
+  }
+}
+
 void Simulation::recordWalls() {
   if (wall_history_.empty()) return;
   std::vector<Vec3>& force = wall_force_step_;
   std::vector<Vec3>& torque = wall_torque_step_;
-  force.assign(wall_history_.size(), Vec3{});
-  torque.assign(wall_history_.size(), Vec3{});
-  const NeighborList& nl = neighbors_;
-  for (size_t s = 0; s < nl.wall_index.size(); ++s) {
-    force[nl.wall_index[s]] += nl.wall_force[s];
-    torque[nl.wall_index[s]] += nl.wall_torque[s];
-  }
-  for (size_t r = 0; r < nl.mesh_row_mesh.size(); ++r) {
-    force[walls_.size() + nl.mesh_row_mesh[r]] += nl.mesh_force[r];
-    torque[walls_.size() + nl.mesh_row_mesh[r]] += nl.mesh_torque[r];
-  }
+  const size_t nw = wall_history_.size();
+  force.assign(nw, Vec3{});
+  torque.assign(nw, Vec3{});
+  for (size_t b = 0; b < static_cast<size_t>(wall_sum_blocks_); ++b)
+    for (size_t w = 0; w < nw; ++w) {
+      force[w] += wall_block_force_[b * nw + w];
+      torque[w] += wall_block_torque_[b * nw + w];
+    }
   const bool mean = def_.wall_force_sampling == WallForceSampling::mean;
   for (size_t w = 0; w < wall_history_.size(); ++w) {
     if (mean) {

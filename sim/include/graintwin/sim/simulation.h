@@ -115,6 +115,10 @@ class Simulation {
   void pairPass(const IndexRange& particles);
   template <bool kResist>
   void gatherPass(const IndexRange& particles);
+  // The walls' force and torque totals of a force pass: sized before it, summed per block on its
+  // threads, the blocks added in order by recordWalls().
+  void prepareWallSums();
+  void sumWallBlocks(const IndexRange& blocks);
   template <class Evaluator>
   void meshRowContacts(std::int32_t row, std::int32_t i, Vec3& force, Vec3& torque, double& spin);
   void rebuildLists();
@@ -167,6 +171,10 @@ class Simulation {
   std::vector<WallForceHistory> wall_history_;
   std::vector<Vec3> wall_force_accum_, wall_torque_accum_;  // over the recording interval
   std::vector<Vec3> wall_force_step_, wall_torque_step_;    // scratch: this step's totals
+  // This force pass's sums per block of wall contacts and wall [N, N m] (sumWallBlocks).
+  std::vector<Vec3> wall_block_force_, wall_block_torque_;
+  std::int32_t wall_sum_blocks_ = 0;
+  std::vector<std::int32_t> wall_sum_bounds_;  // {0, wall_sum_blocks_}: one part for the threads
   int wall_accum_steps_ = 0;
   double next_wall_record_ = 0;
   double skin_ = 0;
