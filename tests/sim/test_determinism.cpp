@@ -1,4 +1,4 @@
-// Determinism: the same state hash after N steps with 1 and with 2 threads, for a few hundred
+// Determinism: the same state hash after N steps with 1 and with 2 threads, for several hundred
 // polydisperse spheres settling in a box with friction and rolling resistance (EDEM, CDT, EPSD).
 #include <catch2/catch.hpp>
 
@@ -18,17 +18,17 @@ SimulationDef settlingBox(RollingModelKind model, int threads) {
   d.interactions = {interaction("soft", "soft", 0.6, 0.1, 0.55), interaction("soft", "steel", 0.4, 0.05, 0.6)};
   LatticeFillDef fill;
   fill.material = "soft";
-  fill.count = 400;
+  fill.count = 640;  // above the count below which the loops run on one thread
   fill.size.kind = SizeDistributionDef::Kind::uniform;
   fill.size.min_radius = 2e-3;
   fill.size.max_radius = 3e-3;
   fill.region_min = {0.003, 0.003, 0.003};
-  fill.region_max = {L - 0.003, L - 0.003, 0.1};
+  fill.region_max = {L - 0.003, L - 0.003, 0.12};
   fill.velocity = {0, 0, -0.5};
   fill.velocity_jitter = 0.3;
   d.fills = {fill};
   d.domain_min = {-0.01, -0.01, -0.01};
-  d.domain_max = {L + 0.01, L + 0.01, 0.15};
+  d.domain_max = {L + 0.01, L + 0.01, 0.17};
   d.walls = {plane("floor", "steel", {0, 0, 0}, {0, 0, 1}), plane("x0", "steel", {0, 0, 0}, {1, 0, 0}),
              plane("x1", "steel", {L, 0, 0}, {-1, 0, 0}), plane("y0", "steel", {0, 0, 0}, {0, 1, 0}),
              plane("y1", "steel", {0, L, 0}, {0, -1, 0})};
@@ -54,6 +54,13 @@ TEST_CASE("the same state hash with 1 and 2 threads (EDEM, CDT, EPSD)", "[sim][v
                              << two.stateHash().hex() << ", contacts " << one.contactCount() << ", builds "
                              << one.neighbors().builds);
     CHECK(one.stateHash().value() == two.stateHash().value());
+    // The walls' force histories too, to the bit (summed in blocks on the threads).
+    REQUIRE(one.wallForces().size() == two.wallForces().size());
+    for (size_t w = 0; w < one.wallForces().size(); ++w) {
+      CHECK(one.wallForces()[w].force == two.wallForces()[w].force);
+      CHECK(one.wallForces()[w].torque == two.wallForces()[w].torque);
+    }
+    CHECK(norm(one.wallForces()[0].force.back()) > 0);  // the floor carries the bed
     // Not vacuous: the bed is in contact and has been rebuilt and reordered many times.
     CHECK(one.contactCount() > 300);
     CHECK(one.neighbors().builds > 10);
