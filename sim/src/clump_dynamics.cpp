@@ -157,8 +157,8 @@ namespace {
 
 // Bodies per block of the drift (a multiple of every lane count).
 constexpr std::int32_t kBodyBlock = 32;
-// A block starting inside a lane group would make the path that moves a body depend on the
-// thread ranges.
+// A block starting inside a lane group would make the path that moves a body depend on where
+// the threads' chunks begin.
 static_assert(kBodyBlock % body_lanes::kLanes == 0);
 
 struct DriftLimits {

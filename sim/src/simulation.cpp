@@ -35,8 +35,7 @@ enum BlowUpReason { kNotFinite = 1, kOutsideDomain = 2, kTooFast = 3, kEnergyJum
 // (beyond what gravity and the walls can supply).
 constexpr std::int64_t kEnergyCheckEvery = 100;
 constexpr double kEnergyJumpFactor = 100;
-// Below this many particles the loops run on one thread: forking costs more than it saves.
-constexpr std::int32_t kMinParallel = 512;
+constexpr std::int32_t kMinParallel = Simulation::kMinParallelParticles;
 // Particles per chunk of the threads' work (work_partition.h): a few microseconds of the pair
 // pass, so that a thread the machine holds up leaves little for the others to wait for, and
 // ~40 chunks per thread in settle10k, whose hand-out costs nothing measurable.
@@ -813,8 +812,9 @@ void Simulation::checkEnergy() {
 
 // Blocks of kWallSumBlock contact slots (wall slots first, then mesh rows) each summed per wall
 // on the threads, and the blocks' sums added in block order: the same totals for any thread
-// count, and no serial pass over every slot (1.3 % of settle10k's time on two threads).
-constexpr std::int32_t kWallSumBlock = 2048;
+// count, and no serial pass over every slot (1.3 % of settle10k's time on two threads). Small
+// enough that the determinism test's box has several blocks.
+constexpr std::int32_t kWallSumBlock = 64;
 
 void Simulation::prepareWallSums() {
   const NeighborList& nl = neighbors_;

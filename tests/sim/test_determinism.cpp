@@ -2,6 +2,8 @@
 // polydisperse spheres settling in a box with friction and rolling resistance (EDEM, CDT, EPSD).
 #include <catch2/catch.hpp>
 
+#include <optional>
+
 #include "sim_test_util.h"
 
 using namespace gt_test;
@@ -46,9 +48,20 @@ TEST_CASE("the same state hash with 1 and 2 threads (EDEM, CDT, EPSD)", "[sim][v
     Simulation two(settlingBox(model, 2));
     REQUIRE(one.threads() == 1);
     REQUIRE(two.threads() == 2);
+    // Enough spheres that the two-thread run takes its parallel paths.
+    REQUIRE(two.particles().size() >= static_cast<size_t>(Simulation::kMinParallelParticles));
+    // Three threads for one model: parts and chunks that fall unevenly on two cores.
+    std::optional<Simulation> three;
+    if (model == RollingModelKind::edem) three.emplace(settlingBox(model, 3));
     for (int k = 0; k < steps; ++k) {
       one.step();
       two.step();
+      if (three) three->step();
+    }
+    if (three) {
+      CHECK(three->stateHash().value() == one.stateHash().value());
+      for (size_t w = 0; w < one.wallForces().size(); ++w)
+        CHECK(three->wallForces()[w].force == one.wallForces()[w].force);
     }
     GT_REPORT("determinism " << rollingModelName(model) << ": hash 1 thread " << one.stateHash().hex() << ", 2 threads "
                              << two.stateHash().hex() << ", contacts " << one.contactCount() << ", builds "
@@ -61,6 +74,22 @@ TEST_CASE("the same state hash with 1 and 2 threads (EDEM, CDT, EPSD)", "[sim][v
       CHECK(one.wallForces()[w].torque == two.wallForces()[w].torque);
     }
     CHECK(norm(one.wallForces()[0].force.back()) > 0);  // the floor carries the bed
+    // Several blocks of wall contacts (sumWallBlocks' 64), so their order is exercised too.
+    CHECK(one.neighbors().wall_index.size() > 3 * 64);
+    if (model == RollingModelKind::edem) {
+      // One more step, recorded as sampled: the totals against a plain sum over the contacts.
+      SimulationDef d = settlingBox(model, 2);
+      d.wall_force_sampling = WallForceSampling::sample;
+      d.wall_record_interval = d.dt;
+      Simulation sampled(d);
+      for (int k = 0; k < 2000; ++k) sampled.step();
+      const NeighborList& nl = sampled.neighbors();
+      std::vector<Vec3> sum(sampled.wallForces().size());
+      for (size_t s = 0; s < nl.wall_index.size(); ++s) sum[nl.wall_index[s]] += nl.wall_force[s];
+      for (size_t w = 0; w < sum.size(); ++w)
+        CHECK(norm(sampled.wallForces()[w].force.back() - sum[w]) <= 1e-12 * (norm(sum[w]) + 1e-9));
+      CHECK(norm(sum[0]) > 0);
+    }
     // Not vacuous: the bed is in contact and has been rebuilt and reordered many times.
     CHECK(one.contactCount() > 300);
     CHECK(one.neighbors().builds > 10);

@@ -68,14 +68,14 @@ TEST_CASE("the chunks of a partition reach every index once, for any team", "[si
     for (std::int32_t chunk : {1, 16, 128, 2000}) {
       std::vector<int> visits(n, 0);
       std::vector<IndexRange> serial_order;  // a team of one: every chunk in turn
+      int bad_chunks = 0;                    // empty or oversized (Catch2 checks only outside)
       ChunkQueue queue;
       queue.reset(b, chunk);
-#pragma omp parallel num_threads(team)
+#pragma omp parallel num_threads(team) reduction(+ : bad_chunks)
       {
         IndexRange r;
         for (ChunkCursor cursor(queue); cursor.next(r);) {
-          CHECK(r.first < r.last);
-          CHECK(r.last - r.first <= chunk);
+          if (r.first >= r.last || r.last - r.first > chunk) ++bad_chunks;
           if (omp_get_num_threads() == 1) serial_order.push_back(r);
           for (std::int32_t i = r.first; i < r.last; ++i) {
 #pragma omp atomic
@@ -83,6 +83,7 @@ TEST_CASE("the chunks of a partition reach every index once, for any team", "[si
           }
         }
       }
+      CHECK(bad_chunks == 0);
       for (std::int32_t i = 0; i < n; ++i) CHECK(visits[i] == 1);
       // One thread alone walks the parts in order, each chunk where the last one ended.
       for (size_t k = 1; k < serial_order.size(); ++k)
@@ -126,6 +127,38 @@ TEST_CASE("a thread held up has its chunks taken by the others, each once", "[si
     CHECK(std::count(taken_by.begin(), taken_by.end(), 1) == 100);
     CHECK(taken_by[2000] == 1);
     CHECK(taken_by[2100] == 0);
+  }
+}
+
+TEST_CASE("time spent on a range's chunks counts for that range, whoever ran them",
+          "[sim][partition]") {
+  using graintwin::sim::ThreadSplit;
+  ThreadSplit split;
+  split.reset(std::vector<double>(4000, 1.0), 2);
+  ChunkQueue queue;
+  queue.reset(split.bounds(), 200);  // 10 chunks per part
+  int granted = 0;
+  auto spin = [](double seconds) {
+    const double until = omp_get_wtime() + seconds;
+    while (omp_get_wtime() < until) {
+    }
+  };
+#pragma omp parallel num_threads(2)
+  {
+#pragma omp single
+    granted = omp_get_num_threads();
+    // Thread 0 runs every chunk, its own part's at 0.4 ms each, then part 1's at 0.8 ms; thread 1
+    // takes none. Charged by thread, part 0 would get everything.
+    if (omp_get_thread_num() == 0) {
+      IndexRange r;
+      for (ChunkCursor cursor(queue, &split, 2); cursor.next(r);)
+        spin(r.first < split.bounds()[1] ? 0.4e-3 : 0.8e-3);
+    }
+  }
+  if (granted == 2) {
+    CHECK(split.busySeconds(0) >= 3.9e-3);
+    CHECK(split.busySeconds(1) >= 7.9e-3);
+    CHECK(split.busySeconds(1) > 1.5 * split.busySeconds(0));
   }
 }
 

@@ -47,6 +47,9 @@ struct Snapshot {
 
 class Simulation {
  public:
+  // Below this many particles the loops of a step run on one thread, whatever the thread count:
+  // forking costs more than it saves.
+  static constexpr std::int32_t kMinParallelParticles = 512;
   // Validates the definition (InputError naming the field) and places the particles.
   explicit Simulation(SimulationDef def);
 

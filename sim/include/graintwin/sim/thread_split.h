@@ -1,7 +1,8 @@
 // The particles' split between the threads: one contiguous range of particle indices per thread
-// (the particles are ordered by cell, so a range is a slab of space), used by every
-// per-particle loop of a step. A particle's data then stays in the cache of the core that moves
-// it and computes its forces; only the pairs across a range's two ends are shared between cores.
+// (the particles are ordered by cell, so a range is a slab of space), the range each thread
+// starts on in every per-particle loop of a step. A particle's data then stays in the cache of
+// the core that moves it and computes its forces; only the pairs across a range's two ends are
+// shared between cores.
 // (Interleaved chunks of 256 particles, the split before, made most pairs cross between cores.)
 //
 // The ranges hold equal work, and work is learnt, not counted: a contact's cost depends on its
@@ -40,6 +41,8 @@ class ThreadSplit {
   // Busy time spent on part q's particles [s]; any thread may add (the threads share the last
   // chunks of a part, work_partition.h).
   void addBusy(int part, double seconds);
+  // Busy time of part q since the last rebalance [s].
+  double busySeconds(int part) const { return busy_[part].seconds; }
   // One step's busy times are in (called once per step, serially).
   void stepTimed() { ++timed_steps_; }
   // When the parts' busy times over at least `min_steps` timed steps differ by more than
