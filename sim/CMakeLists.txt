@@ -18,6 +18,7 @@ add_library(graintwin_sim
   src/mesh/sphere_mesh_contact.cpp
   src/clump.cpp
   src/clump_dynamics.cpp
+  src/body_kernels.cpp
   src/pouring.cpp
   src/bulk_density.cpp
   src/checkpoint.cpp
@@ -52,6 +53,11 @@ add_library(graintwin_sim
   src/rigs/small_rig_observables.cpp
 )
 add_library(graintwin::sim ALIAS graintwin_sim)
+# The clump drift runs at the lane width the processor allows (src/body_kernels.h); without fused
+# multiply-add every width rounds alike, so the results do not depend on the choice (and with
+# errno left alone the lanes' square roots stay in vector registers).
+set_source_files_properties(src/body_kernels.cpp PROPERTIES COMPILE_OPTIONS
+                            "-ffp-contract=off;-fno-math-errno")
 target_include_directories(graintwin_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(graintwin_sim PUBLIC graintwin::core PRIVATE OpenMP::OpenMP_CXX Eigen3::Eigen)
 # Run outputs (result.h5, VTK, CSV, summary.json): sources listed in src/output.

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "graintwin/core/vec3.h"
+
 #include "graintwin/sim/quaternion.h"
 #include "graintwin/sim/rotation_matrix.h"
 
@@ -24,33 +25,36 @@ inline constexpr int kLanes = 4;
 inline constexpr int kLanes = 2;  // SSE2, in every x86-64
 #endif
 using Pack = double __attribute__((vector_size(kLanes * sizeof(double))));
-// Bodies per chunk of the threads' work (work_partition.h): a multiple of the lane count, so that
-// a chunk starts on a group of lanes and the path that moves a body depends on its index only.
+// Bodies per chunk of the threads' work (work_partition.h): a multiple of every lane count, so
+// that a chunk starts on a group of lanes and the path that moves a body depends on its index
+// only.
 inline constexpr std::int32_t kBodyChunk = 64;
-static_assert(kBodyChunk % kLanes == 0);
+static_assert(kBodyChunk % 8 == 0);
 
-// Lane access, so that one template serves both types.
-inline int laneCount(double) {
-  return 1;
+// Lane access, so that one template serves double and every pack.
+template <class T>
+constexpr int laneCount(const T&) {
+  return static_cast<int>(sizeof(T) / sizeof(double));
 }
-inline int laneCount(const Pack&) {
-  return kLanes;
+template <class T>
+[[gnu::always_inline]] inline double lane(const T& v, int l) {
+  if constexpr (std::is_same_v<T, double>) {
+    return v;
+  } else {
+    return v[l];
+  }
 }
-inline double lane(double v, int) {
-  return v;
-}
-inline double lane(const Pack& v, int l) {
-  return v[l];
-}
-inline void setLane(double& v, int, double x) {
-  v = x;
-}
-inline void setLane(Pack& v, int l, double x) {
-  v[l] = x;
+template <class T>
+[[gnu::always_inline]] inline void setLane(T& v, int l, double x) {
+  if constexpr (std::is_same_v<T, double>) {
+    v = x;
+  } else {
+    v[l] = x;
+  }
 }
 
 template <class T>
-T splat(double x) {
+[[gnu::always_inline]] inline T splat(double x) {
   if constexpr (std::is_same_v<T, double>) {
     return x;
   } else {
@@ -58,23 +62,20 @@ T splat(double x) {
   }
 }
 
-// `cond` ? a : b, lane by lane; `cond` is a bool for double and a lane mask for Pack.
-inline double select(bool cond, double a, double b) {
-  return cond ? a : b;
-}
-template <class Mask>
-Pack select(Mask cond, const Pack& a, const Pack& b) {
+// `cond` ? a : b, lane by lane; `cond` is a bool for double and a lane mask for a pack.
+template <class Mask, class T>
+[[gnu::always_inline]] inline T select(Mask cond, const T& a, const T& b) {
   return cond ? a : b;
 }
 
 template <class T>
-T squareRoot(T x) {
+[[gnu::always_inline]] inline T squareRoot(T x) {
   for (int l = 0; l < laneCount(x); ++l) setLane(x, l, std::sqrt(lane(x, l)));
   return x;
 }
 
 template <class T>
-T absolute(T x) {
+[[gnu::always_inline]] inline T absolute(T x) {
   for (int l = 0; l < laneCount(x); ++l) setLane(x, l, std::abs(lane(x, l)));
   return x;
 }
@@ -84,23 +85,23 @@ struct V3 {
   T x, y, z;
 };
 template <class T>
-V3<T> operator+(const V3<T>& a, const V3<T>& b) {
+[[gnu::always_inline]] inline V3<T> operator+(const V3<T>& a, const V3<T>& b) {
   return {a.x + b.x, a.y + b.y, a.z + b.z};
 }
 template <class T>
-V3<T> operator-(const V3<T>& a, const V3<T>& b) {
+[[gnu::always_inline]] inline V3<T> operator-(const V3<T>& a, const V3<T>& b) {
   return {a.x - b.x, a.y - b.y, a.z - b.z};
 }
 template <class T>
-V3<T> operator*(T s, const V3<T>& a) {
+[[gnu::always_inline]] inline V3<T> operator*(T s, const V3<T>& a) {
   return {s * a.x, s * a.y, s * a.z};
 }
 template <class T>
-V3<T> scaledBy(const V3<T>& a, const V3<T>& b) {
+[[gnu::always_inline]] inline V3<T> scaledBy(const V3<T>& a, const V3<T>& b) {
   return {a.x * b.x, a.y * b.y, a.z * b.z};
 }
 template <class T>
-T dot(const V3<T>& a, const V3<T>& b) {
+[[gnu::always_inline]] inline T dot(const V3<T>& a, const V3<T>& b) {
   return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 
@@ -115,7 +116,7 @@ struct Rotation {
   T m[3][3];
 
   Rotation() = default;
-  explicit Rotation(const Quat<T>& q) {
+  [[gnu::always_inline]] explicit Rotation(const Quat<T>& q) {
     const T xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
     const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
     const T wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
@@ -124,20 +125,20 @@ struct Rotation {
     m[1][0] = two * (xy + wz), m[1][1] = one - two * (xx + zz), m[1][2] = two * (yz - wx);
     m[2][0] = two * (xz - wy), m[2][1] = two * (yz + wx), m[2][2] = one - two * (xx + yy);
   }
-  V3<T> rotate(const V3<T>& v) const {  // body frame -> space frame
+  [[gnu::always_inline]] V3<T> rotate(const V3<T>& v) const {  // body frame -> space frame
     return {m[0][0] * v.x + m[0][1] * v.y + m[0][2] * v.z,
             m[1][0] * v.x + m[1][1] * v.y + m[1][2] * v.z,
             m[2][0] * v.x + m[2][1] * v.y + m[2][2] * v.z};
   }
-  V3<T> rotateInverse(const V3<T>& v) const {  // space frame -> body frame
+  [[gnu::always_inline]] V3<T> rotateInverse(const V3<T>& v) const {  // space frame -> body frame
     return {m[0][0] * v.x + m[1][0] * v.y + m[2][0] * v.z,
             m[0][1] * v.x + m[1][1] * v.y + m[2][1] * v.z,
             m[0][2] * v.x + m[1][2] * v.y + m[2][2] * v.z};
   }
-  void store(std::vector<RotationMatrix>& a, size_t k) const {
+  [[gnu::always_inline]] void store(std::vector<RotationMatrix>& a, size_t k) const {
     for (int l = 0; l < laneCount(m[0][0]); ++l) a[k + l] = lane(l);
   }
-  RotationMatrix lane(int l) const {
+  [[gnu::always_inline]] RotationMatrix lane(int l) const {
     RotationMatrix r;
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) r.m[a][b] = body_lanes::lane(m[a][b], l);
@@ -168,18 +169,20 @@ inline constexpr double kSeriesAngle = 1e-2;
 
 // sin and cos of x. DEM steps turn a body by 1e-7 to 1e-3 rad, where the series below (first
 // omitted terms x^11/11!, x^10/10!) is exact to double precision up to kSeriesAngle and several
-// times cheaper than std::sin and std::cos; a lane beyond takes those.
-template <class T>
+// times cheaper than std::sin and std::cos; with `kChecked`, a lane beyond takes those.
+template <bool kChecked, class T>
 [[gnu::always_inline]] inline void smallAngleSinCos(T x, T& s, T& c) {
   const T x2 = x * x;
   const T one = splat<T>(1);
   s = x * (one - x2 * (1.0 / 6) * (one - x2 * (1.0 / 20) * (one - x2 * (1.0 / 42))));
   c = one - x2 * 0.5 * (one - x2 * (1.0 / 12) * (one - x2 * (1.0 / 30)));
-  for (int l = 0; l < laneCount(x); ++l) {
-    const double xl = lane(x, l);
-    if (std::abs(xl) >= kSeriesAngle) {
-      setLane(s, l, std::sin(xl));
-      setLane(c, l, std::cos(xl));
+  if constexpr (kChecked) {
+    for (int l = 0; l < laneCount(x); ++l) {
+      const double xl = lane(x, l);
+      if (std::abs(xl) >= kSeriesAngle) {
+        setLane(s, l, std::sin(xl));
+        setLane(c, l, std::cos(xl));
+      }
     }
   }
 }
@@ -188,14 +191,14 @@ template <class T>
 // rotation by phi = dt l_A / I_A; the body-frame momentum l turns the other way, by r^-1. The
 // half-angle (for r) and the angle (for l) are both taken from phi, not one from the other, so
 // that the five sub-rotations of a step form a short chain of dependent operations.
-template <int A, class T>
+template <int A, bool kChecked, class T>
 [[gnu::always_inline]] inline void rotateAbout(Quat<T>& q, T (&l)[3], const T (&inv_inertia)[3],
                                                double dt) {
   constexpr int U = (A + 1) % 3, V = (A + 2) % 3;  // the plane normal to the axis, cyclic order
   const T phi = dt * l[A] * inv_inertia[A];
   T s, c, sin_phi, cos_phi;
-  smallAngleSinCos<T>(0.5 * phi, s, c);
-  smallAngleSinCos<T>(phi, sin_phi, cos_phi);
+  smallAngleSinCos<kChecked, T>(0.5 * phi, s, c);
+  smallAngleSinCos<kChecked, T>(phi, sin_phi, cos_phi);
   // q * r with r = (c, s e_A): the product written out for one non-zero imaginary part.
   const T v[3] = {q.x, q.y, q.z};
   const T w = q.w;
@@ -209,6 +212,33 @@ template <int A, class T>
   l[V] = cos_phi * lv - sin_phi * lu;
 }
 
+// The five sub-rotations of freeRotationBodyFrame.
+template <bool kChecked, class T>
+[[gnu::always_inline]] inline void splitRotation(Quat<T>& q, T (&l)[3], const T (&inv)[3],
+                                                 double dt) {
+  rotateAbout<2, kChecked>(q, l, inv, 0.5 * dt);
+  rotateAbout<1, kChecked>(q, l, inv, 0.5 * dt);
+  rotateAbout<0, kChecked>(q, l, inv, dt);
+  rotateAbout<1, kChecked>(q, l, inv, 0.5 * dt);
+  rotateAbout<2, kChecked>(q, l, inv, 0.5 * dt);
+}
+
+// Whether every sub-rotation angle of a step is below kSeriesAngle in every lane: each is at most
+// dt |l| max(1 / I) (the sub-rotations keep |l|), here held under half of it against rounding.
+// Then the series alone gives what the checked path would, without looking at each lane ten
+// times (a lane extraction each, which cost the wide packs most of their gain).
+template <class T>
+[[gnu::always_inline]] inline bool seriesSuffices(const T (&l)[3], const T (&inv)[3], double dt) {
+  const T inv_max = select(inv[0] > inv[1], select(inv[0] > inv[2], inv[0], inv[2]),
+                           select(inv[1] > inv[2], inv[1], inv[2]));
+  const T reach = dt * inv_max;
+  const T angle2 = reach * reach * (l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
+  constexpr double kLimit2 = 0.25 * kSeriesAngle * kSeriesAngle;
+  bool small = true;
+  for (int k = 0; k < laneCount(angle2); ++k) small = small && lane(angle2, k) < kLimit2;
+  return small;
+}
+
 // The torque-free rotation of clump.h's freeRotation with the angular momentum given in the body
 // frame, `lb` = q^-1 L [kg m^2/s], which it keeps up to date as the frame turns (L itself is
 // constant in space): each sub-rotation turns two components of `lb` instead of rotating L
@@ -218,11 +248,10 @@ template <class T>
                                                          const V3<T>& inv_inertia, double dt) {
   T l[3] = {lb.x, lb.y, lb.z};
   const T inv[3] = {inv_inertia.x, inv_inertia.y, inv_inertia.z};
-  rotateAbout<2>(q, l, inv, 0.5 * dt);
-  rotateAbout<1>(q, l, inv, 0.5 * dt);
-  rotateAbout<0>(q, l, inv, dt);
-  rotateAbout<1>(q, l, inv, 0.5 * dt);
-  rotateAbout<2>(q, l, inv, 0.5 * dt);
+  if (seriesSuffices(l, inv, dt))
+    splitRotation<false>(q, l, inv, dt);
+  else
+    splitRotation<true>(q, l, inv, dt);
   // Each factor is a unit quaternion: renormalise once against rounding.
   const T norm_inv = splat<T>(1) / squareRoot(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
   q = {q.w * norm_inv, q.x * norm_inv, q.y * norm_inv, q.z * norm_inv};
@@ -232,13 +261,13 @@ template <class T>
 // Loads lanes from consecutive entries [k, k + lanes) of structure-of-arrays fields, and stores
 // them back.
 template <class T>
-T load(const std::vector<double>& a, size_t k) {
+[[gnu::always_inline]] inline T load(const std::vector<double>& a, size_t k) {
   T v = splat<T>(0);
   for (int l = 0; l < laneCount(v); ++l) setLane(v, l, a[k + l]);
   return v;
 }
 template <class T>
-V3<T> load(const std::vector<Vec3>& a, size_t k) {
+[[gnu::always_inline]] inline V3<T> load(const std::vector<Vec3>& a, size_t k) {
   V3<T> v{splat<T>(0), splat<T>(0), splat<T>(0)};
   for (int l = 0; l < laneCount(v.x); ++l) {
     setLane(v.x, l, a[k + l].x);
@@ -248,7 +277,7 @@ V3<T> load(const std::vector<Vec3>& a, size_t k) {
   return v;
 }
 template <class T>
-Rotation<T> load(const std::vector<RotationMatrix>& a, size_t k) {
+[[gnu::always_inline]] inline Rotation<T> load(const std::vector<RotationMatrix>& a, size_t k) {
   Rotation<T> r;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
@@ -258,7 +287,7 @@ Rotation<T> load(const std::vector<RotationMatrix>& a, size_t k) {
   return r;
 }
 template <class T>
-Quat<T> load(const std::vector<Quaternion>& a, size_t k) {
+[[gnu::always_inline]] inline Quat<T> load(const std::vector<Quaternion>& a, size_t k) {
   Quat<T> q{splat<T>(0), splat<T>(0), splat<T>(0), splat<T>(0)};
   for (int l = 0; l < laneCount(q.w); ++l) {
     setLane(q.w, l, a[k + l].w);
@@ -269,20 +298,20 @@ Quat<T> load(const std::vector<Quaternion>& a, size_t k) {
   return q;
 }
 template <class T>
-void store(std::vector<Vec3>& a, size_t k, const V3<T>& v) {
+[[gnu::always_inline]] inline void store(std::vector<Vec3>& a, size_t k, const V3<T>& v) {
   for (int l = 0; l < laneCount(v.x); ++l) a[k + l] = {lane(v.x, l), lane(v.y, l), lane(v.z, l)};
 }
 template <class T>
-void store(std::vector<Quaternion>& a, size_t k, const Quat<T>& q) {
+[[gnu::always_inline]] inline void store(std::vector<Quaternion>& a, size_t k, const Quat<T>& q) {
   for (int l = 0; l < laneCount(q.w); ++l)
     a[k + l] = {lane(q.w, l), lane(q.x, l), lane(q.y, l), lane(q.z, l)};
 }
 template <class T>
-Vec3 lane(const V3<T>& v, int l) {
+[[gnu::always_inline]] inline Vec3 lane(const V3<T>& v, int l) {
   return {lane(v.x, l), lane(v.y, l), lane(v.z, l)};
 }
 template <class T>
-Quaternion lane(const Quat<T>& q, int l) {
+[[gnu::always_inline]] inline Quaternion lane(const Quat<T>& q, int l) {
   return {lane(q.w, l), lane(q.x, l), lane(q.y, l), lane(q.z, l)};
 }
 

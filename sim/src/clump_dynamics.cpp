@@ -10,6 +10,7 @@
 #include <numeric>
 
 #include "body_arrays.h"
+#include "body_kernels.h"
 #include "body_lanes.h"
 #include "graintwin/sim/rotation_matrix.h"
 #include "graintwin/sim/simulation.h"
@@ -167,37 +168,6 @@ struct DriftLimits {
   double vmax2;  // m^2/s^2
 };
 
-// The first half kick and the drift of bodies [k, k + lanes of T), in lanes. Leaves in B.velocity
-// and B.omega the predicted full-step velocities the members take for the contact law (the final
-// kick replaces them with the step's own).
-template <class T>
-void driftBodyLanes(ClumpBodies& B, size_t k, double dt) {
-  using namespace body_lanes;
-  const double half = 0.5 * dt;
-  const T half_t = splat<T>(half);
-  const V3<T> a = load<T>(B.inv_mass, k) * load<T>(B.force, k);
-  const V3<T> vh = load<T>(B.velocity, k) + half_t * a;
-  const V3<T> x = load<T>(B.position, k) + splat<T>(dt) * vh;
-  const V3<T> inv_inertia = load<T>(B.inv_inertia, k);
-  const T resist = load<T>(B.spin_resistance, k);
-  // The rotational half kick (with the torque the last force pass left in the body frame), the
-  // free rotation, and the predicted full-step momentum, all in the body frame.
-  V3<T> lb = load<T>(B.angular_momentum, k) + half_t * load<T>(B.torque_body, k);
-  resistSpin(lb, resist, half, inv_inertia);
-  Quat<T> q = load<T>(B.orientation, k);
-  freeRotationBodyFrame(q, lb, inv_inertia, dt);
-  const Rotation<T> R(q);
-  store(B.angular_momentum_half, k, lb);
-  lb = lb + R.rotateInverse(half_t * load<T>(B.torque, k));
-  resistSpin(lb, resist, half, inv_inertia);
-  store(B.position, k, x);
-  store(B.velocity_half, k, vh);
-  store(B.velocity, k, vh + half_t * a);
-  store(B.omega, k, R.rotate(scaledBy(lb, inv_inertia)));
-  store(B.orientation, k, q);
-  R.store(B.rotation, k);
-}
-
 // The members of body b follow it: positions, and the predicted velocities of the contact law.
 // Updates the largest squared member displacement since the last list build [m^2] and the lowest
 // index of a member that left the domain or belongs to a body gone non-finite or too fast.
@@ -260,13 +230,12 @@ void Simulation::driftBodyRange(const IndexRange& bodies, double& max_disp2, std
   // In blocks of kBodyBlock bodies, the bodies first and then their members: a block's body
   // data is still in the first-level cache when the members read it.
   const std::int32_t grouped = nb / kLanes * kLanes;
+  const int width = bodyLaneWidth();
   for (std::int32_t block = bodies.first; block < bodies.last; block += kBodyBlock) {
     const std::int32_t end = std::min(bodies.last, block + kBodyBlock);
-    std::int32_t k = block;
-    for (; k + kLanes <= std::min(end, grouped); k += kLanes)
-      driftBodyLanes<body_lanes::Pack>(B, static_cast<size_t>(k), lim.dt);
-    for (; k < end; ++k) driftBodyLanes<double>(B, static_cast<size_t>(k), lim.dt);
-    for (k = block; k < end; ++k) moveMembers(B, p, static_cast<size_t>(k), lim, max_disp2, bad);
+    driftBodies(B, block, end, grouped, lim.dt, width);
+    for (std::int32_t k = block; k < end; ++k)
+      moveMembers(B, p, static_cast<size_t>(k), lim, max_disp2, bad);
   }
 }
 

@@ -1,0 +1,29 @@
+// Private to sim/: the clump bodies' drift kernel over a run of bodies, in lanes (body_lanes.h),
+// at a lane width chosen when the program starts: a baseline build, which runs on any x86-64,
+// takes 4 lanes where the processor has AVX2 and 8 where it has AVX-512F (clumps10k: the kernel
+// 17 % of the run on 2 lanes, 12 % on 8). The kernel is compiled without fused multiply-add
+// (sim/CMakeLists.txt), so every width computes the same bits and the choice changes the speed
+// only (test_clumps runs each width against one body at a time).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "graintwin/sim/clump_bodies.h"
+
+namespace graintwin::sim {
+
+// Lane widths this build can run on this processor: 1 (one body at a time), the build's own
+// pack, then the wider ones the processor has.
+std::vector<int> availableBodyLaneWidths();
+// The widest of them: what the simulation uses.
+int bodyLaneWidth();
+
+// Bodies [first, last): the first half kick and the drift, leaving in B.velocity and B.omega the
+// predicted full-step velocities the members take for the contact law. Bodies from `grouped` on
+// go one at a time (a native build, with fused multiply-add, could round a lone body differently
+// from one in lanes: the index alone decides). `width` is one of availableBodyLaneWidths().
+void driftBodies(ClumpBodies& B, std::int32_t first, std::int32_t last, std::int32_t grouped,
+                 double dt, int width);
+
+}  // namespace graintwin::sim

@@ -1,0 +1,91 @@
+// The clump drift at every lane width this build and processor offer (sim/src/body_kernels.h):
+// the same bits as one body at a time, tails, large turns (the exact sine) and unequal moments
+// included, so the width the program picks changes its speed and nothing else.
+#include <catch2/catch.hpp>
+
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "body_kernels.h"
+#include "graintwin/sim/clump_bodies.h"
+
+using graintwin::Vec3;
+using graintwin::sim::ClumpBodies;
+using graintwin::sim::Quaternion;
+
+namespace {
+
+// n bodies of random state; every fifth spins fast enough that a sub-rotation turns it by more
+// than the series' range, every seventh has no spin resistance.
+ClumpBodies randomBodies(int n, double dt) {
+  std::mt19937_64 rng(20261215);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto vec = [&](double scale) { return Vec3{scale * u(rng), scale * u(rng), scale * u(rng)}; };
+  ClumpBodies B;
+  for (int k = 0; k < n; ++k) {
+    const Quaternion q = Quaternion{u(rng), u(rng), u(rng), u(rng)}.normalized();
+    // Principal moments of a few-millimetre clump of 1430 kg/m^3 [kg m^2], all unequal.
+    const Vec3 inertia{1e-10 * (1.5 + u(rng)), 2.5e-10 * (1.5 + u(rng)), 4e-10 * (1.5 + u(rng))};
+    const double spin_rate = k % 5 == 0 ? 0.05 / dt : 50.0;  // rad/s: 0.05 rad per step, or slow
+    const Vec3 lb{inertia.x * spin_rate * u(rng), inertia.y * spin_rate * u(rng),
+                  inertia.z * spin_rate * u(rng)};
+    const double mass = 1e-7 * (1.5 + u(rng));
+    B.position.push_back(vec(0.05));
+    B.velocity.push_back(vec(1.0));
+    B.velocity_half.push_back(vec(1.0));
+    B.orientation.push_back(q);
+    B.angular_momentum.push_back(lb);
+    B.angular_momentum_half.push_back(lb);
+    B.omega.push_back(vec(spin_rate));
+    B.force.push_back(vec(1e-3));
+    B.torque.push_back(vec(1e-6));
+    B.torque_body.push_back(vec(1e-6));
+    B.spin_resistance.push_back(k % 7 == 0 ? 0.0 : 1e-7 * (1 + u(rng)));
+    B.rotation.emplace_back(q);
+    B.inv_inertia.push_back({1 / inertia.x, 1 / inertia.y, 1 / inertia.z});
+    B.mass.push_back(mass);
+    B.inv_mass.push_back(1 / mass);
+    B.shape.push_back(0);
+    B.id.push_back(k);
+  }
+  return B;
+}
+
+template <class T>
+bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+}  // namespace
+
+TEST_CASE("the clump drift gives the same bits at every lane width", "[sim][clump][lanes]") {
+  const double dt = 1e-5;
+  const int n = 45;               // groups of 8, of 2, and a lone body
+  const int grouped = n / 2 * 2;  // the simulation's rule for the build's 2 or 4 lanes
+  const ClumpBodies start = randomBodies(n, dt);
+  ClumpBodies one = start;
+  graintwin::sim::driftBodies(one, 0, n, grouped, dt, 1);
+  const std::vector<int> widths = graintwin::sim::availableBodyLaneWidths();
+  REQUIRE(widths.size() >= 2);
+  CHECK(graintwin::sim::bodyLaneWidth() == widths.back());
+  for (int width : widths) {
+    INFO("lane width " << width);
+    ClumpBodies lanes = start;
+    // In two runs, the second starting mid-way (as a thread's chunk does).
+    graintwin::sim::driftBodies(lanes, 0, 16, grouped, dt, width);
+    graintwin::sim::driftBodies(lanes, 16, n, grouped, dt, width);
+    CHECK(sameBits(lanes.position, one.position));
+    CHECK(sameBits(lanes.velocity, one.velocity));
+    CHECK(sameBits(lanes.velocity_half, one.velocity_half));
+    CHECK(sameBits(lanes.orientation, one.orientation));
+    CHECK(sameBits(lanes.angular_momentum_half, one.angular_momentum_half));
+    CHECK(sameBits(lanes.omega, one.omega));
+    CHECK(sameBits(lanes.rotation, one.rotation));
+  }
+  // Not vacuous: the drift moved and turned every body.
+  for (int k = 0; k < n; ++k) {
+    CHECK(!(one.position[k] == start.position[k]));
+    CHECK(!(one.orientation[k].w == start.orientation[k].w));
+  }
+}
