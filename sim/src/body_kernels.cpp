@@ -57,8 +57,12 @@ template <class T>
   for (; k < last; ++k) driftBodyLanes<double>(B, k, dt);
 }
 
-#if !defined(__AVX__)
+#if defined(__AVX512F__)
+// A native build for AVX-512F: its widest pack at compile time.
+using Pack8 = double __attribute__((vector_size(8 * sizeof(double))));
+#elif !defined(__AVX__)
 // A baseline build's wider packs, each in a function compiled for its instruction set.
+#define GRAINTWIN_BODY_LANES_AT_RUN_TIME 1
 using Pack4 = double __attribute__((vector_size(4 * sizeof(double))));
 using Pack8 = double __attribute__((vector_size(8 * sizeof(double))));
 
@@ -76,7 +80,9 @@ using Pack8 = double __attribute__((vector_size(8 * sizeof(double))));
 
 std::vector<int> availableBodyLaneWidths() {
   std::vector<int> widths{1, body_lanes::kLanes};
-#if !defined(__AVX__)
+#if defined(__AVX512F__)
+  widths.push_back(8);
+#elif defined(GRAINTWIN_BODY_LANES_AT_RUN_TIME)
   if (__builtin_cpu_supports("avx2")) widths.push_back(4);
   if (__builtin_cpu_supports("avx512f")) widths.push_back(8);
 #endif
@@ -96,7 +102,11 @@ void driftBodies(ClumpBodies& B, std::int32_t first, std::int32_t last, std::int
     case 1:
       driftRun<double>(B, k, end, g, dt);
       return;
-#if !defined(__AVX__)
+#if defined(__AVX512F__)
+    case 8:
+      driftRun<Pack8>(B, k, end, g, dt);
+      return;
+#elif defined(GRAINTWIN_BODY_LANES_AT_RUN_TIME)
     case 4:
       driftRunAvx2(B, k, end, g, dt);
       return;

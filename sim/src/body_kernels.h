@@ -3,7 +3,8 @@
 // takes 4 lanes where the processor has AVX2 and 8 where it has AVX-512F (clumps10k: the kernel
 // 17 % of the run on 2 lanes, 12 % on 8). The kernel is compiled without fused multiply-add
 // (sim/CMakeLists.txt), so every width computes the same bits and the choice changes the speed
-// only (test_clumps runs each width against one body at a time).
+// only (tests/sim/test_body_kernels.cpp runs each width against one body at a time). A native
+// build takes its own widths at compile time: 4 lanes with AVX, 8 with AVX-512F.
 #pragma once
 
 #include <cstdint>
@@ -21,8 +22,7 @@ int bodyLaneWidth();
 
 // Bodies [first, last): the first half kick and the drift, leaving in B.velocity and B.omega the
 // predicted full-step velocities the members take for the contact law. Bodies from `grouped` on
-// go one at a time (a native build, with fused multiply-add, could round a lone body differently
-// from one in lanes: the index alone decides). `width` is one of availableBodyLaneWidths().
+// go one at a time, the others in lanes of `width`, one of availableBodyLaneWidths().
 void driftBodies(ClumpBodies& B, std::int32_t first, std::int32_t last, std::int32_t grouped,
                  double dt, int width);
 

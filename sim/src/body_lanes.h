@@ -1,9 +1,10 @@
 // Private to sim: the rigid-body kernels of the clump integrator, written once for a number type
-// T that is either double (one body) or Pack, several bodies side by side in the lanes of a SIMD
-// register. A body's step is a long chain of dependent scalar operations (five sub-rotations of
-// its angular momentum); in lanes, the same instructions advance kLanes bodies at once. Every
-// operation acts lane by lane and no lane looks at another, so a body's result is the same in
-// any lane: a run stays independent of how the bodies fall into groups and threads.
+// T that is either double (one body) or a pack of doubles, several bodies side by side in the
+// lanes of a SIMD register (the build's own Pack of kLanes, or the wider ones body_kernels.cpp
+// picks at run time). A body's step is a long chain of dependent scalar operations (five
+// sub-rotations of its angular momentum); in lanes, the same instructions advance several bodies
+// at once. Every operation acts lane by lane and no lane looks at another, so a body's result is
+// the same in any lane: a run stays independent of how the bodies fall into groups and threads.
 #pragma once
 
 #include <cmath>

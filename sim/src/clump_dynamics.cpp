@@ -156,10 +156,10 @@ void Simulation::rebuildMemberLists() {
 
 namespace {
 
-// Bodies per block of the drift (a multiple of every lane count).
+// Bodies per block of the drift (a multiple of every lane count: body_kernels.h's drift rounds
+// alike at every width, but the final kick's lanes, with fused multiply-add in a native build,
+// need their groups to start where the index says, whatever the threads' chunks).
 constexpr std::int32_t kBodyBlock = 32;
-// A block starting inside a lane group would make the path that moves a body depend on where
-// the threads' chunks begin.
 static_assert(kBodyBlock % body_lanes::kLanes == 0);
 
 struct DriftLimits {
@@ -225,10 +225,9 @@ void Simulation::driftBodyRange(const IndexRange& bodies, double& max_disp2, std
   ParticleArrays& p = particles_;
   const auto nb = static_cast<std::int32_t>(B.size());
   const DriftLimits lim{def_.dt, def_.domain_min, def_.domain_max, def_.max_speed * def_.max_speed};
-  // Groups of kLanes bodies by index, then the rest one by one: which code moves a body depends
-  // on its index only, never on the thread count (ranges start on a group).
-  // In blocks of kBodyBlock bodies, the bodies first and then their members: a block's body
-  // data is still in the first-level cache when the members read it.
+  // In blocks of kBodyBlock bodies, the bodies first (in lanes, body_kernels.h: every width gives
+  // the same bits, so where a block's lane groups fall does not matter) and then their members:
+  // a block's body data is still in the first-level cache when the members read it.
   const std::int32_t grouped = nb / kLanes * kLanes;
   const int width = bodyLaneWidth();
   for (std::int32_t block = bodies.first; block < bodies.last; block += kBodyBlock) {

@@ -16,8 +16,10 @@ using graintwin::sim::Quaternion;
 
 namespace {
 
-// n bodies of random state; every fifth spins fast enough that a sub-rotation turns it by more
-// than the series' range, every seventh has no spin resistance.
+// Bodies of random state. Those in [24, 32) and body 41 spin fast enough that a sub-rotation
+// turns them by more than the series' range (the exact sine, and a lane group checked lane by
+// lane), the others slowly (the series alone); every seventh has no spin resistance, every third
+// one large enough to stop its spin within the step (the limiter's other branch).
 ClumpBodies randomBodies(int n, double dt) {
   std::mt19937_64 rng(20261215);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -27,7 +29,8 @@ ClumpBodies randomBodies(int n, double dt) {
     const Quaternion q = Quaternion{u(rng), u(rng), u(rng), u(rng)}.normalized();
     // Principal moments of a few-millimetre clump of 1430 kg/m^3 [kg m^2], all unequal.
     const Vec3 inertia{1e-10 * (1.5 + u(rng)), 2.5e-10 * (1.5 + u(rng)), 4e-10 * (1.5 + u(rng))};
-    const double spin_rate = k % 5 == 0 ? 0.05 / dt : 50.0;  // rad/s: 0.05 rad per step, or slow
+    const bool fast = (k >= 24 && k < 32) || k == 41;
+    const double spin_rate = fast ? 0.05 / dt : 50.0;  // rad/s: 0.05 rad per step, or slow
     const Vec3 lb{inertia.x * spin_rate * u(rng), inertia.y * spin_rate * u(rng),
                   inertia.z * spin_rate * u(rng)};
     const double mass = 1e-7 * (1.5 + u(rng));
@@ -41,7 +44,7 @@ ClumpBodies randomBodies(int n, double dt) {
     B.force.push_back(vec(1e-3));
     B.torque.push_back(vec(1e-6));
     B.torque_body.push_back(vec(1e-6));
-    B.spin_resistance.push_back(k % 7 == 0 ? 0.0 : 1e-7 * (1 + u(rng)));
+    B.spin_resistance.push_back(k % 7 == 0 ? 0.0 : k % 3 == 1 ? 1e-2 : 1e-7 * (1 + u(rng)));
     B.rotation.emplace_back(q);
     B.inv_inertia.push_back({1 / inertia.x, 1 / inertia.y, 1 / inertia.z});
     B.mass.push_back(mass);
@@ -61,13 +64,14 @@ bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {
 
 TEST_CASE("the clump drift gives the same bits at every lane width", "[sim][clump][lanes]") {
   const double dt = 1e-5;
-  const int n = 45;               // groups of 8, of 2, and a lone body
+  const int n = 47;               // lane groups, the build's pack for the rest, and a lone body
   const int grouped = n / 2 * 2;  // the simulation's rule for the build's 2 or 4 lanes
   const ClumpBodies start = randomBodies(n, dt);
   ClumpBodies one = start;
   graintwin::sim::driftBodies(one, 0, n, grouped, dt, 1);
   const std::vector<int> widths = graintwin::sim::availableBodyLaneWidths();
   REQUIRE(widths.size() >= 2);
+  if (widths.back() < 8) WARN("this processor runs lane widths up to " << widths.back() << " only");
   CHECK(graintwin::sim::bodyLaneWidth() == widths.back());
   for (int width : widths) {
     INFO("lane width " << width);
@@ -83,9 +87,19 @@ TEST_CASE("the clump drift gives the same bits at every lane width", "[sim][clum
     CHECK(sameBits(lanes.omega, one.omega));
     CHECK(sameBits(lanes.rotation, one.rotation));
   }
-  // Not vacuous: the drift moved and turned every body.
+  // Not vacuous: the drift moved every body and turned every one whose spin was not stopped, and
+  // some spins were stopped outright (the limiter's whole-spin branch: the half step's limit
+  // dt/2 * T_r beyond the momentum along the spin, |l.w| / |w| with w = l / I).
+  int stopped = 0;
   for (int k = 0; k < n; ++k) {
     CHECK(!(one.position[k] == start.position[k]));
-    CHECK(!(one.orientation[k].w == start.orientation[k].w));
+    const Vec3 l = start.angular_momentum[k] + 0.5 * dt * start.torque_body[k];
+    const Vec3 inv = start.inv_inertia[k];
+    const Vec3 w{l.x * inv.x, l.y * inv.y, l.z * inv.z};
+    const double limit = 0.5 * dt * start.spin_resistance[k];
+    const bool stops = limit > 0 && limit * limit * dot(w, w) >= dot(l, w) * dot(l, w);
+    stopped += stops ? 1 : 0;
+    if (!stops) CHECK(!(one.orientation[k].w == start.orientation[k].w));
   }
+  CHECK(stopped >= 5);
 }
