@@ -43,17 +43,15 @@ template <class T>
   R.store(B.rotation, k);
 }
 
-// Bodies [k, last) in groups of T's lanes up to `grouped`, then in the build's own pack, and one
-// at a time from there.
+// Bodies [k, last) in groups of T's lanes, the rest in the build's own pack and one at a time
+// (all of them round alike in this file, so where the groups fall does not matter).
 template <class T>
-[[gnu::always_inline]] inline void driftRun(ClumpBodies& B, size_t k, size_t last, size_t grouped,
-                                            double dt) {
+[[gnu::always_inline]] inline void driftRun(ClumpBodies& B, size_t k, size_t last, double dt) {
   using body_lanes::Pack;
   constexpr size_t lanes = body_lanes::laneCount(T{});
   constexpr size_t pack = body_lanes::laneCount(Pack{});
-  const size_t end = std::min(last, grouped);
-  for (; k + lanes <= end; k += lanes) driftBodyLanes<T>(B, k, dt);
-  for (; k + pack <= end; k += pack) driftBodyLanes<Pack>(B, k, dt);
+  for (; k + lanes <= last; k += lanes) driftBodyLanes<T>(B, k, dt);
+  for (; k + pack <= last; k += pack) driftBodyLanes<Pack>(B, k, dt);
   for (; k < last; ++k) driftBodyLanes<double>(B, k, dt);
 }
 
@@ -66,13 +64,11 @@ using Pack8 = double __attribute__((vector_size(8 * sizeof(double))));
 using Pack4 = double __attribute__((vector_size(4 * sizeof(double))));
 using Pack8 = double __attribute__((vector_size(8 * sizeof(double))));
 
-[[gnu::target("avx2")]] void driftRunAvx2(ClumpBodies& B, size_t k, size_t last, size_t grouped,
-                                          double dt) {
-  driftRun<Pack4>(B, k, last, grouped, dt);
+[[gnu::target("avx2")]] void driftRunAvx2(ClumpBodies& B, size_t k, size_t last, double dt) {
+  driftRun<Pack4>(B, k, last, dt);
 }
-[[gnu::target("avx512f")]] void driftRunAvx512(ClumpBodies& B, size_t k, size_t last,
-                                               size_t grouped, double dt) {
-  driftRun<Pack8>(B, k, last, grouped, dt);
+[[gnu::target("avx512f")]] void driftRunAvx512(ClumpBodies& B, size_t k, size_t last, double dt) {
+  driftRun<Pack8>(B, k, last, dt);
 }
 #endif
 
@@ -94,28 +90,26 @@ int bodyLaneWidth() {
   return width;
 }
 
-void driftBodies(ClumpBodies& B, std::int32_t first, std::int32_t last, std::int32_t grouped,
-                 double dt, int width) {
-  const auto k = static_cast<size_t>(first), end = static_cast<size_t>(last),
-             g = static_cast<size_t>(grouped);
+void driftBodies(ClumpBodies& B, std::int32_t first, std::int32_t last, double dt, int width) {
+  const auto k = static_cast<size_t>(first), end = static_cast<size_t>(last);
   switch (width) {
     case 1:
-      driftRun<double>(B, k, end, g, dt);
+      driftRun<double>(B, k, end, dt);
       return;
 #if defined(__AVX512F__)
     case 8:
-      driftRun<Pack8>(B, k, end, g, dt);
+      driftRun<Pack8>(B, k, end, dt);
       return;
 #elif defined(GRAINTWIN_BODY_LANES_AT_RUN_TIME)
     case 4:
-      driftRunAvx2(B, k, end, g, dt);
+      driftRunAvx2(B, k, end, dt);
       return;
     case 8:
-      driftRunAvx512(B, k, end, g, dt);
+      driftRunAvx512(B, k, end, dt);
       return;
 #endif
     default:
-      driftRun<body_lanes::Pack>(B, k, end, g, dt);
+      driftRun<body_lanes::Pack>(B, k, end, dt);
   }
 }
 

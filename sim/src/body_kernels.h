@@ -21,9 +21,8 @@ std::vector<int> availableBodyLaneWidths();
 int bodyLaneWidth();
 
 // Bodies [first, last): the first half kick and the drift, leaving in B.velocity and B.omega the
-// predicted full-step velocities the members take for the contact law. Bodies from `grouped` on
-// go one at a time, the others in lanes of `width`, one of availableBodyLaneWidths().
-void driftBodies(ClumpBodies& B, std::int32_t first, std::int32_t last, std::int32_t grouped,
-                 double dt, int width);
+// predicted full-step velocities the members take for the contact law; in lanes of `width`, one
+// of availableBodyLaneWidths().
+void driftBodies(ClumpBodies& B, std::int32_t first, std::int32_t last, double dt, int width);
 
 }  // namespace graintwin::sim

@@ -156,11 +156,10 @@ void Simulation::rebuildMemberLists() {
 
 namespace {
 
-// Bodies per block of the drift (a multiple of every lane count: body_kernels.h's drift rounds
-// alike at every width, but the final kick's lanes, with fused multiply-add in a native build,
-// need their groups to start where the index says, whatever the threads' chunks).
+// Bodies per block of the drift: whole groups of the widest lanes (body_kernels.h), so that only
+// a run's last block has a tail.
 constexpr std::int32_t kBodyBlock = 32;
-static_assert(kBodyBlock % body_lanes::kLanes == 0);
+static_assert(kBodyBlock % 8 == 0);
 
 struct DriftLimits {
   double dt;     // s
@@ -220,19 +219,16 @@ const std::vector<std::int32_t>& Simulation::bodyRanges() {
 }
 
 void Simulation::driftBodyRange(const IndexRange& bodies, double& max_disp2, std::int32_t& bad) {
-  using body_lanes::kLanes;
   ClumpBodies& B = bodies_;
   ParticleArrays& p = particles_;
-  const auto nb = static_cast<std::int32_t>(B.size());
   const DriftLimits lim{def_.dt, def_.domain_min, def_.domain_max, def_.max_speed * def_.max_speed};
   // In blocks of kBodyBlock bodies, the bodies first (in lanes, body_kernels.h: every width gives
   // the same bits, so where a block's lane groups fall does not matter) and then their members:
   // a block's body data is still in the first-level cache when the members read it.
-  const std::int32_t grouped = nb / kLanes * kLanes;
   const int width = bodyLaneWidth();
   for (std::int32_t block = bodies.first; block < bodies.last; block += kBodyBlock) {
     const std::int32_t end = std::min(bodies.last, block + kBodyBlock);
-    driftBodies(B, block, end, grouped, lim.dt, width);
+    driftBodies(B, block, end, lim.dt, width);
     for (std::int32_t k = block; k < end; ++k)
       moveMembers(B, p, static_cast<size_t>(k), lim, max_disp2, bad);
   }

@@ -35,7 +35,6 @@ enum BlowUpReason { kNotFinite = 1, kOutsideDomain = 2, kTooFast = 3, kEnergyJum
 // (beyond what gravity and the walls can supply).
 constexpr std::int64_t kEnergyCheckEvery = 100;
 constexpr double kEnergyJumpFactor = 100;
-constexpr std::int32_t kMinParallel = Simulation::kMinParallelParticles;
 // Particles per chunk of the threads' work (work_partition.h): a few microseconds of the pair
 // pass, so that a thread the machine holds up leaves little for the others to wait for, and
 // ~40 chunks per thread in settle10k, whose hand-out costs nothing measurable.
@@ -140,7 +139,7 @@ std::vector<double> Simulation::estimatedParticleCosts() const {
   // In units of one contact (~50 ns in the pair pass): a listed pair or wall apart costs a tenth
   // (a distance check), a particle's drift, gather and kick half, a candidate triangle a fifth.
   // Only a first guess: the threads' timings correct it (ThreadSplit::rebalance).
-#pragma omp parallel for num_threads(threads_) schedule(static) if (n >= kMinParallel)
+#pragma omp parallel for num_threads(threads_) schedule(static) if (n >= kMinParallelParticles)
   for (std::int32_t i = 0; i < n; ++i) {
     double c = 0.5;
     for (std::int32_t s = nl.offsets[i]; s < nl.offsets[i + 1]; ++s) {
@@ -621,7 +620,7 @@ void Simulation::computeForcesWith() {
   wall_queue.reset(wall_sum_bounds_, 1);
   // One parallel region for all passes: the threads meet at the barriers between them instead
   // of being released and gathered again.
-#pragma omp parallel num_threads(threads_) if (n >= kMinParallel)
+#pragma omp parallel num_threads(threads_) if (n >= kMinParallelParticles)
   {
     IndexRange chunk;
     for (ChunkCursor cursor(pair_queue, &split_, threads_); cursor.next(chunk);)
@@ -667,7 +666,7 @@ void Simulation::drift() {
 #pragma omp parallel num_threads(threads_) reduction(max          \
                                                      : max_disp2) \
     reduction(min                                                 \
-              : bad) if (n >= kMinParallel)
+              : bad) if (n >= kMinParallelParticles)
   {
     IndexRange chunk;
     for (ChunkCursor cursor(particle_queue, &split_, threads_); cursor.next(chunk);)

@@ -64,11 +64,10 @@ bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {
 
 TEST_CASE("the clump drift gives the same bits at every lane width", "[sim][clump][lanes]") {
   const double dt = 1e-5;
-  const int n = 47;               // lane groups, the build's pack for the rest, and a lone body
-  const int grouped = n / 2 * 2;  // the simulation's rule for the build's 2 or 4 lanes
+  const int n = 47;  // lane groups, the build's pack for the rest, and a lone body
   const ClumpBodies start = randomBodies(n, dt);
   ClumpBodies one = start;
-  graintwin::sim::driftBodies(one, 0, n, grouped, dt, 1);
+  graintwin::sim::driftBodies(one, 0, n, dt, 1);
   const std::vector<int> widths = graintwin::sim::availableBodyLaneWidths();
   REQUIRE(widths.size() >= 2);
   if (widths.back() < 8) WARN("this processor runs lane widths up to " << widths.back() << " only");
@@ -77,8 +76,8 @@ TEST_CASE("the clump drift gives the same bits at every lane width", "[sim][clum
     INFO("lane width " << width);
     ClumpBodies lanes = start;
     // In two runs, the second starting mid-way (as a thread's chunk does).
-    graintwin::sim::driftBodies(lanes, 0, 16, grouped, dt, width);
-    graintwin::sim::driftBodies(lanes, 16, n, grouped, dt, width);
+    graintwin::sim::driftBodies(lanes, 0, 16, dt, width);
+    graintwin::sim::driftBodies(lanes, 16, n, dt, width);
     CHECK(sameBits(lanes.position, one.position));
     CHECK(sameBits(lanes.velocity, one.velocity));
     CHECK(sameBits(lanes.velocity_half, one.velocity_half));
