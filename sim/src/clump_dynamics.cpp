@@ -29,15 +29,6 @@ bool finiteVec(const Vec3& v) {
   return std::isfinite(v.x + v.y + v.z);
 }
 
-// to = v, one component at a time. (A Vec3 assigned whole went through the stack as 16 + 8 bytes
-// and was read back as one 16-byte load, which the store buffer cannot forward: the stall took a
-// fifth of the members' drift in clumps10k.)
-[[gnu::always_inline]] inline void storeComponents(Vec3& to, const Vec3& v) {
-  to.x = v.x;
-  to.y = v.y;
-  to.z = v.z;
-}
-
 }  // namespace
 
 Quaternion Simulation::randomOrientation(Random& random) {

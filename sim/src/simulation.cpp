@@ -475,7 +475,7 @@ void Simulation::pairPass(const IndexRange& particles) {
               const ContactOutput out = Evaluator::evaluateBridge(coef, in);
               f += out.force_i;
               nl.shear[s] = {};
-              nl.reaction_force[s] = -out.force_i;
+              storeComponents(nl.reaction_force[s], -out.force_i);
               nl.reaction_torque[s] = {};
               if constexpr (resist) nl.reaction_spin_resistance[s] = 0;
               continue;
@@ -510,8 +510,8 @@ void Simulation::pairPass(const IndexRange& particles) {
       const ContactOutput out = Evaluator::evaluate(coef, in, dt, history);
       f += out.force_i;
       t += out.torque_i;
-      nl.reaction_force[s] = -out.force_i;
-      nl.reaction_torque[s] = out.torque_j;
+      storeComponents(nl.reaction_force[s], -out.force_i);
+      storeComponents(nl.reaction_torque[s], out.torque_j);
       if constexpr (resist) {
         spin += out.rolling_i;
         nl.reaction_spin_resistance[s] = out.rolling_j;
@@ -570,16 +570,16 @@ void Simulation::pairPass(const IndexRange& particles) {
       const ContactOutput out = Evaluator::evaluate(coef, in, dt, history);
       f += out.force_i;
       t += out.torque_i;
-      nl.wall_force[s] = -out.force_i;
-      nl.wall_torque[s] = cross(contact - wall.def.point, -out.force_i);
+      storeComponents(nl.wall_force[s], -out.force_i);
+      storeComponents(nl.wall_torque[s], cross(contact - wall.def.point, -out.force_i));
       if constexpr (resist) spin += out.rolling_i;
     }
     for (std::int32_t r = nl.mesh_row_offsets.empty() ? 0 : nl.mesh_row_offsets[i],
                       end = nl.mesh_row_offsets.empty() ? 0 : nl.mesh_row_offsets[i + 1];
          r < end; ++r)
       meshRowContacts<Evaluator>(r, i, f, t, spin);
-    p.force[i] = f;
-    p.torque[i] = t;
+    storeComponents(p.force[i], f);
+    storeComponents(p.torque[i], t);
     if constexpr (resist) p.spin_resistance[i] = spin;
   }
 }
@@ -598,8 +598,8 @@ void Simulation::gatherPass(const IndexRange& particles) {
       t += nl.reaction_torque[s];
       if constexpr (kResist) spin += nl.reaction_spin_resistance[s];
     }
-    p.force[j] = f;
-    p.torque[j] = t;
+    storeComponents(p.force[j], f);
+    storeComponents(p.torque[j], t);
     if constexpr (kResist) p.spin_resistance[j] = spin;
     // The particle's forces are complete: its final half kick needs nothing else, so it runs
     // here rather than in a loop (and a barrier) of its own.

@@ -28,6 +28,15 @@ constexpr double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.
 constexpr Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
+// to = v, one component at a time, for results stored in hot loops. A Vec3 assigned whole can be
+// copied through the stack as 8-byte stores that a 16-byte load then reads back, which the store
+// buffer cannot forward: a stall of a dozen cycles per store (a tenth of the pair pass once).
+[[gnu::always_inline]] inline void storeComponents(Vec3& to, const Vec3& v) {
+  to.x = v.x;
+  to.y = v.y;
+  to.z = v.z;
+}
+
 inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
 constexpr double norm2(const Vec3& a) { return dot(a, a); }
 // a / |a|, or zero when |a| is zero.
