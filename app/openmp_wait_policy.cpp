@@ -41,13 +41,11 @@ double busyCores(long cores) {
 
 }  // namespace
 
-void applyOpenMpWaitPolicy(char** argv) {
-  if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT")) return;
+bool applyOpenMpWaitPolicy() {
+  if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT")) return false;
   const long cores = sysconf(_SC_NPROCESSORS_ONLN);
-  if (cores < 2 || busyCores(cores) < kBusyCores) return;  // quiet: libgomp's default
-  if (setenv("GOMP_SPINCOUNT", kBusySpinCount, 1) != 0) return;
-  execv("/proc/self/exe", argv);
-  // Still here: exec failed (no /proc). The variable stays set for child processes.
+  if (cores < 2 || busyCores(cores) < kBusyCores) return false;  // quiet: libgomp's default
+  return setenv("GOMP_SPINCOUNT", kBusySpinCount, 1) == 0;
 }
 
 }  // namespace graintwin::app

@@ -16,8 +16,8 @@ inline constexpr const char* kBusySpinCount = "1000";
 inline constexpr double kBusyCores = 0.5;  // cores used by others that make the machine busy
 inline constexpr int kBusySampleMs = 50;   // ms, length of the /proc/stat sample
 
-// Re-executes the program with GOMP_SPINCOUNT = kBusySpinCount when the machine is busy and
-// neither variable is set; returns otherwise, or if re-executing is not possible.
-void applyOpenMpWaitPolicy(char** argv);
+// Sets GOMP_SPINCOUNT = kBusySpinCount and returns true, for a re-execution, when the machine is
+// busy and neither variable is set; otherwise returns false.
+bool applyOpenMpWaitPolicy();
 
 }  // namespace graintwin::app

@@ -12,3 +12,8 @@ add_test(NAME cli_cohesion_estimate_bad_voidage
   COMMAND graintwin cohesion-estimate --tensile-kpa 1 --voidage 1.5 --diameter-mm 5 --overlap-um 0.1)
 set_tests_properties(cli_cohesion_estimate_bad_voidage PROPERTIES
   PASS_REGULAR_EXPRESSION "'--voidage': must lie in \\(0, 1\\)")
+
+# The program's start-up settings (app/huge_page_heap.h), compiled into a test of their own.
+graintwin_add_test(test_app_startup
+  SOURCES test_huge_page_heap.cpp ${PROJECT_SOURCE_DIR}/app/huge_page_heap.cpp)
+target_include_directories(test_app_startup PRIVATE ${PROJECT_SOURCE_DIR}/app)
