@@ -2,6 +2,7 @@ add_executable(graintwin
   main.cpp
   openmp_wait_policy.cpp
   huge_page_heap.cpp
+  startup_restart.cpp
   cmd_sim.cpp
   cmd_rig.cpp
   cmd_rig_small.cpp

@@ -1,46 +1,50 @@
 #include "huge_page_heap.h"
 
+#ifdef __GLIBC__
 #include <gnu/libc-version.h>
+#endif
 
-#include <cstdio>
+#include <charconv>
 #include <cstdlib>
 #include <fstream>
-#include <string>
 
 namespace graintwin::app {
 
-namespace {
-
-// Whether the kernel's transparent huge pages are on for programs that ask ("[always]" or
-// "[madvise]" selected, not "[never]").
-bool kernelOffersHugePages() {
-  std::ifstream in("/sys/kernel/mm/transparent_hugepage/enabled");
-  std::string modes;
-  if (!std::getline(in, modes)) return false;
-  return modes.find("[always]") != std::string::npos ||
-         modes.find("[madvise]") != std::string::npos;
+bool hugePageModeIsMadvise(std::string_view modes) {
+  return modes.find("[madvise]") != std::string_view::npos;
 }
 
-// Whether this C library reads glibc.malloc.hugetlb (glibc 2.35 and later).
-bool libcReadsHugeTlbTunable() {
+bool libcReadsHugeTlbTunable(std::string_view version) {
   int major = 0, minor = 0;
-  if (std::sscanf(gnu_get_libc_version(), "%d.%d", &major, &minor) != 2) return false;
+  const char* end = version.data() + version.size();
+  const auto [dot, e1] = std::from_chars(version.data(), end, major);
+  if (e1 != std::errc{} || dot == end || *dot != '.') return false;
+  if (std::from_chars(dot + 1, end, minor).ec != std::errc{}) return false;
   return major > 2 || (major == 2 && minor >= 35);
 }
 
-}  // namespace
+std::string withHugeTlbTunable(std::string_view current) {
+  std::string value(current);
+  if (!value.empty()) value += ':';
+  return value + kHugeTlbTunable + "=1";
+}
 
 bool requestHugePageHeap() {
-  constexpr const char* kTunable = "glibc.malloc.hugetlb";
+#ifdef __GLIBC__
   const char* opt_out = std::getenv("GRAINTWIN_HUGE_PAGES");
-  if (opt_out && std::string(opt_out) == "0") return false;
+  if ((opt_out && std::string_view(opt_out) == "0") || std::getenv("LD_PRELOAD")) return false;
   const char* tunables = std::getenv("GLIBC_TUNABLES");
-  const std::string current = tunables ? tunables : "";
-  // Already set (by the user, or by this program before it re-executed itself).
-  if (current.find(kTunable) != std::string::npos) return false;
-  if (!kernelOffersHugePages() || !libcReadsHugeTlbTunable()) return false;
-  const std::string updated = (current.empty() ? "" : current + ":") + kTunable + "=1";
-  return setenv("GLIBC_TUNABLES", updated.c_str(), 1) == 0;
+  const std::string_view current = tunables ? tunables : "";
+  if (current.find(kHugeTlbTunable) != std::string_view::npos) return false;  // the user's
+  std::ifstream in("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string modes;
+  if (!std::getline(in, modes) || !hugePageModeIsMadvise(modes) ||
+      !libcReadsHugeTlbTunable(gnu_get_libc_version()))
+    return false;
+  return setenv("GLIBC_TUNABLES", withHugeTlbTunable(current).c_str(), 1) == 0;
+#else
+  return false;  // another C library: no such tunable
+#endif
 }
 
 }  // namespace graintwin::app

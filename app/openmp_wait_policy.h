@@ -7,7 +7,7 @@
 // at least half a core busy as graintwin starts (sampled from /proc/stat over kBusySampleMs:
 // the load average would count graintwin's own previous run), it asks for the short spin,
 // unless the user set OMP_WAIT_POLICY or GOMP_SPINCOUNT. libgomp reads them once, as it loads
-// before main(), so the program sets the variable and re-executes itself, once.
+// before main(), so the program sets the variable and starts again (startup_restart.h).
 #pragma once
 
 namespace graintwin::app {

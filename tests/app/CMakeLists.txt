@@ -13,7 +13,7 @@ add_test(NAME cli_cohesion_estimate_bad_voidage
 set_tests_properties(cli_cohesion_estimate_bad_voidage PROPERTIES
   PASS_REGULAR_EXPRESSION "'--voidage': must lie in \\(0, 1\\)")
 
-# The program's start-up settings (app/huge_page_heap.h), compiled into a test of their own.
-graintwin_add_test(test_app_startup
+# The huge-page heap request (app/huge_page_heap.h), compiled into a test of its own.
+graintwin_add_test(test_app_huge_page_heap
   SOURCES test_huge_page_heap.cpp ${PROJECT_SOURCE_DIR}/app/huge_page_heap.cpp)
-target_include_directories(test_app_startup PRIVATE ${PROJECT_SOURCE_DIR}/app)
+target_include_directories(test_app_huge_page_heap PRIVATE ${PROJECT_SOURCE_DIR}/app)
