@@ -8,14 +8,23 @@
 
 namespace graintwin::sim {
 
-// Calls io.vec(array) for every array with one entry per body (not the member rows).
+// Calls io.vec(column) for each column of a ColumnArray.
+template <class IO, class Array>
+void vecColumns(IO& io, Array& a) {
+  for (int c = 0; c < Array::kColumns; ++c) io.vec(a.columnVector(c));
+}
+
+// Calls io.vec(array) for every array with one entry per body (not the member rows), column by
+// column for the vectors and rotations.
 template <class IO, class Bodies>
 void forEachBodyArray(IO& io, Bodies& b) {
   // clang-format off
-  io.vec(b.position); io.vec(b.velocity); io.vec(b.velocity_half); io.vec(b.orientation);
-  io.vec(b.angular_momentum); io.vec(b.angular_momentum_half); io.vec(b.omega); io.vec(b.force);
-  io.vec(b.torque); io.vec(b.torque_body); io.vec(b.spin_resistance); io.vec(b.rotation);
-  io.vec(b.inv_inertia); io.vec(b.mass); io.vec(b.inv_mass); io.vec(b.shape); io.vec(b.id);
+  vecColumns(io, b.position); vecColumns(io, b.velocity); vecColumns(io, b.velocity_half);
+  vecColumns(io, b.orientation); vecColumns(io, b.angular_momentum);
+  vecColumns(io, b.angular_momentum_half); vecColumns(io, b.omega); vecColumns(io, b.force);
+  vecColumns(io, b.torque); vecColumns(io, b.torque_body); io.vec(b.spin_resistance);
+  vecColumns(io, b.rotation); vecColumns(io, b.inv_inertia); io.vec(b.mass); io.vec(b.inv_mass);
+  io.vec(b.shape); io.vec(b.id);
   // clang-format on
 }
 

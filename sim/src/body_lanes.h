@@ -15,6 +15,7 @@
 
 #include "graintwin/core/vec3.h"
 
+#include "graintwin/sim/column_array.h"
 #include "graintwin/sim/quaternion.h"
 #include "graintwin/sim/rotation_matrix.h"
 
@@ -81,6 +82,31 @@ template <class T>
   return x;
 }
 
+// T's lanes at consecutive doubles (aligned for a double only). Typed accesses, not memcpy: a
+// byte store may alias anything, so after each one the compiler reloads every column's pointer;
+// a store of doubles cannot change a pointer.
+template <int kBytes>
+struct Unaligned {
+  typedef double Lanes __attribute__((vector_size(kBytes), aligned(alignof(double))));
+};
+template <class T>
+using UnalignedLanes = typename Unaligned<sizeof(T)>::Lanes;
+template <class T>
+[[gnu::always_inline]] inline T loadLanes(const double* a) {
+  if constexpr (std::is_same_v<T, double>) {
+    return *a;
+  } else {
+    return *reinterpret_cast<const UnalignedLanes<T>*>(a);
+  }
+}
+template <class T>
+[[gnu::always_inline]] inline void storeLanes(double* a, const T& v) {
+  if constexpr (std::is_same_v<T, double>) {
+    *a = v;
+  } else {
+    *reinterpret_cast<UnalignedLanes<T>*>(a) = v;
+  }
+}
 template <class T>
 struct V3 {
   T x, y, z;
@@ -136,14 +162,9 @@ struct Rotation {
             m[0][1] * v.x + m[1][1] * v.y + m[2][1] * v.z,
             m[0][2] * v.x + m[1][2] * v.y + m[2][2] * v.z};
   }
-  [[gnu::always_inline]] void store(std::vector<RotationMatrix>& a, size_t k) const {
-    for (int l = 0; l < laneCount(m[0][0]); ++l) a[k + l] = lane(l);
-  }
-  [[gnu::always_inline]] RotationMatrix lane(int l) const {
-    RotationMatrix r;
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) r.m[a][b] = body_lanes::lane(m[a][b], l);
-    return r;
+  [[gnu::always_inline]] void store(ColumnArray<RotationMatrix>& a, size_t k) const {
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) storeLanes(a.column(3 * i + j) + k, m[i][j]);
   }
 };
 
@@ -259,53 +280,41 @@ template <class T>
   lb = {l[0], l[1], l[2]};
 }
 
-// Loads lanes from consecutive entries [k, k + lanes) of structure-of-arrays fields, and stores
-// them back.
+// Loads lanes from consecutive entries [k, k + lanes) of structure-of-arrays fields (one vector
+// load per component), and stores them back.
 template <class T>
 [[gnu::always_inline]] inline T load(const std::vector<double>& a, size_t k) {
-  T v = splat<T>(0);
-  for (int l = 0; l < laneCount(v); ++l) setLane(v, l, a[k + l]);
-  return v;
+  return loadLanes<T>(a.data() + k);
 }
 template <class T>
-[[gnu::always_inline]] inline V3<T> load(const std::vector<Vec3>& a, size_t k) {
-  V3<T> v{splat<T>(0), splat<T>(0), splat<T>(0)};
-  for (int l = 0; l < laneCount(v.x); ++l) {
-    setLane(v.x, l, a[k + l].x);
-    setLane(v.y, l, a[k + l].y);
-    setLane(v.z, l, a[k + l].z);
-  }
-  return v;
+[[gnu::always_inline]] inline V3<T> load(const ColumnArray<Vec3>& a, size_t k) {
+  return {loadLanes<T>(a.column(0) + k), loadLanes<T>(a.column(1) + k),
+          loadLanes<T>(a.column(2) + k)};
 }
 template <class T>
-[[gnu::always_inline]] inline Rotation<T> load(const std::vector<RotationMatrix>& a, size_t k) {
+[[gnu::always_inline]] inline Rotation<T> load(const ColumnArray<RotationMatrix>& a, size_t k) {
   Rotation<T> r;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      r.m[i][j] = splat<T>(0);
-      for (int l = 0; l < laneCount(r.m[i][j]); ++l) setLane(r.m[i][j], l, a[k + l].m[i][j]);
-    }
+    for (int j = 0; j < 3; ++j) r.m[i][j] = loadLanes<T>(a.column(3 * i + j) + k);
   return r;
 }
 template <class T>
-[[gnu::always_inline]] inline Quat<T> load(const std::vector<Quaternion>& a, size_t k) {
-  Quat<T> q{splat<T>(0), splat<T>(0), splat<T>(0), splat<T>(0)};
-  for (int l = 0; l < laneCount(q.w); ++l) {
-    setLane(q.w, l, a[k + l].w);
-    setLane(q.x, l, a[k + l].x);
-    setLane(q.y, l, a[k + l].y);
-    setLane(q.z, l, a[k + l].z);
-  }
-  return q;
+[[gnu::always_inline]] inline Quat<T> load(const ColumnArray<Quaternion>& a, size_t k) {
+  return {loadLanes<T>(a.column(0) + k), loadLanes<T>(a.column(1) + k),
+          loadLanes<T>(a.column(2) + k), loadLanes<T>(a.column(3) + k)};
 }
 template <class T>
-[[gnu::always_inline]] inline void store(std::vector<Vec3>& a, size_t k, const V3<T>& v) {
-  for (int l = 0; l < laneCount(v.x); ++l) a[k + l] = {lane(v.x, l), lane(v.y, l), lane(v.z, l)};
+[[gnu::always_inline]] inline void store(ColumnArray<Vec3>& a, size_t k, const V3<T>& v) {
+  storeLanes(a.column(0) + k, v.x);
+  storeLanes(a.column(1) + k, v.y);
+  storeLanes(a.column(2) + k, v.z);
 }
 template <class T>
-[[gnu::always_inline]] inline void store(std::vector<Quaternion>& a, size_t k, const Quat<T>& q) {
-  for (int l = 0; l < laneCount(q.w); ++l)
-    a[k + l] = {lane(q.w, l), lane(q.x, l), lane(q.y, l), lane(q.z, l)};
+[[gnu::always_inline]] inline void store(ColumnArray<Quaternion>& a, size_t k, const Quat<T>& q) {
+  storeLanes(a.column(0) + k, q.w);
+  storeLanes(a.column(1) + k, q.x);
+  storeLanes(a.column(2) + k, q.y);
+  storeLanes(a.column(3) + k, q.z);
 }
 template <class T>
 [[gnu::always_inline]] inline Vec3 lane(const V3<T>& v, int l) {

@@ -62,7 +62,7 @@ void Simulation::addClump(std::int32_t shape, double factor, std::int32_t materi
   B.torque.push_back({});
   B.torque_body.push_back({});
   B.spin_resistance.push_back(0);
-  B.rotation.emplace_back(q);
+  B.rotation.push_back(RotationMatrix(q));
   B.inv_inertia.push_back(inverse(inertia));
   B.mass.push_back(mass);
   B.inv_mass.push_back(1 / mass);
@@ -164,7 +164,7 @@ struct DriftLimits {
 void moveMembers(const ClumpBodies& B, ParticleArrays& p, size_t b, const DriftLimits& lim,
                  double& max_disp2, std::int32_t& worst) {
   const Vec3 xb = B.position[b], vb = B.velocity[b], wb = B.omega[b];
-  const RotationMatrix& R = B.rotation[b];
+  const RotationMatrix R = B.rotation[b];
   const bool sane = finiteVec(xb) && finiteVec(B.velocity_half[b]) &&
                     finiteVec(B.angular_momentum_half[b]) && norm2(B.velocity_half[b]) <= lim.vmax2;
   for (std::int32_t s = B.member_offsets[b]; s < B.member_offsets[b + 1]; ++s) {
@@ -225,35 +225,7 @@ void Simulation::driftBodyRange(const IndexRange& bodies, double& max_disp2, std
   }
 }
 
-namespace {
-
-// For bodies [k, k + lanes of T) whose force and torque are complete: the torque in the body frame
-// (the next drift's half kick takes it), and with `kick` the final half kick of velocity and
-// angular momentum, with the full-step angular velocity.
-template <class T>
-void finishBodyLanes(ClumpBodies& B, size_t k, double dt, bool kick) {
-  using namespace body_lanes;
-  const Rotation<T> R(load<T>(B.rotation, k));
-  const V3<T> torque_body = R.rotateInverse(load<T>(B.torque, k));
-  store(B.torque_body, k, torque_body);
-  if (!kick) return;
-  const double half = 0.5 * dt;
-  const T half_t = splat<T>(half);
-  const V3<T> inv_inertia = load<T>(B.inv_inertia, k);
-  store(B.velocity, k,
-        load<T>(B.velocity_half, k) + (half_t * load<T>(B.inv_mass, k)) * load<T>(B.force, k));
-  V3<T> lb = load<T>(B.angular_momentum_half, k) + half_t * torque_body;
-  resistSpin(lb, load<T>(B.spin_resistance, k), half, inv_inertia);
-  store(B.angular_momentum, k, lb);
-  store(B.omega, k, R.rotate(scaledBy(lb, inv_inertia)));
-  // The members keep the predicted velocities of the drift: the next drift overwrites them
-  // before any contact reads them, and snapshot() derives their full-step values from the body.
-}
-
-}  // namespace
-
 void Simulation::gatherBodyRange(const IndexRange& bodies) {
-  using body_lanes::kLanes;
   ClumpBodies& B = bodies_;
   const ParticleArrays& p = particles_;
   const Vec3 g = def_.gravity;
@@ -266,19 +238,11 @@ void Simulation::gatherBodyRange(const IndexRange& bodies) {
       t += cross(p.position[m] - B.position[k], p.force[m]) + p.torque[m];
       spin += p.spin_resistance[m];
     }
-    B.force[k] = f;
-    B.torque[k] = t;
+    B.force.set(k, f);
+    B.torque.set(k, t);
     B.spin_resistance[k] = spin;
   }
-  // As in the drift: groups of lanes by index, then the rest one by one. (Blocks as in the drift
-  // gave nothing measurable here.)
-  const auto nb = static_cast<std::int32_t>(B.size());
-  const std::int32_t grouped = nb / kLanes * kLanes;
-  std::int32_t k = bodies.first;
-  for (; k + kLanes <= std::min(bodies.last, grouped); k += kLanes)
-    finishBodyLanes<body_lanes::Pack>(B, static_cast<size_t>(k), def_.dt, kick_in_gather_);
-  for (; k < bodies.last; ++k)
-    finishBodyLanes<double>(B, static_cast<size_t>(k), def_.dt, kick_in_gather_);
+  finishBodies(B, bodies.first, bodies.last, def_.dt, kick_in_gather_, bodyLaneWidth());
 }
 
 }  // namespace graintwin::sim

@@ -953,8 +953,15 @@ StateHash Simulation::stateHash() const {
   h.addBytes(s.position.data(), s.position.size() * sizeof(Vec3));
   h.addBytes(s.velocity.data(), s.velocity.size() * sizeof(Vec3));
   h.addBytes(s.omega.data(), s.omega.size() * sizeof(Vec3));
-  h.addBytes(bodies_.orientation.data(), bodies_.orientation.size() * sizeof(Quaternion));
-  h.addBytes(bodies_.angular_momentum.data(), bodies_.angular_momentum.size() * sizeof(Vec3));
+  // Entry by entry, as when the bodies were stored so: the same state gives the same hash.
+  for (size_t k = 0; k < bodies_.size(); ++k) {
+    const Quaternion q = bodies_.orientation[k];
+    h.addBytes(&q, sizeof q);
+  }
+  for (size_t k = 0; k < bodies_.size(); ++k) {
+    const Vec3 l = bodies_.angular_momentum[k];
+    h.addBytes(&l, sizeof l);
+  }
   return h;
 }
 

@@ -45,7 +45,7 @@ ClumpBodies randomBodies(int n, double dt) {
     B.torque.push_back(vec(1e-6));
     B.torque_body.push_back(vec(1e-6));
     B.spin_resistance.push_back(k % 7 == 0 ? 0.0 : k % 3 == 1 ? 1e-2 : 1e-7 * (1 + u(rng)));
-    B.rotation.emplace_back(q);
+    B.rotation.push_back(graintwin::sim::RotationMatrix(q));
     B.inv_inertia.push_back({1 / inertia.x, 1 / inertia.y, 1 / inertia.z});
     B.mass.push_back(mass);
     B.inv_mass.push_back(1 / mass);
@@ -56,8 +56,11 @@ ClumpBodies randomBodies(int n, double dt) {
 }
 
 template <class T>
-bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+bool sameBits(const graintwin::sim::ColumnArray<T>& a, const graintwin::sim::ColumnArray<T>& b) {
+  if (a.size() != b.size()) return false;
+  for (int c = 0; c < graintwin::sim::ColumnArray<T>::kColumns; ++c)
+    if (std::memcmp(a.column(c), b.column(c), a.size() * sizeof(double)) != 0) return false;
+  return true;
 }
 
 }  // namespace
@@ -101,4 +104,37 @@ TEST_CASE("the clump drift gives the same bits at every lane width", "[sim][clum
     if (!stops) CHECK(!(one.orientation[k].w == start.orientation[k].w));
   }
   CHECK(stopped >= 5);
+}
+
+TEST_CASE("the clump finish gives the same bits at every lane width", "[sim][clump][lanes]") {
+  const double dt = 1e-5;
+  const int n = 47;
+  ClumpBodies start = randomBodies(n, dt);
+  graintwin::sim::driftBodies(start, 0, n, dt, 1);
+  for (int k = 0; k < n; ++k) {  // and the new forces of a force pass
+    start.force.set(k, -2.0 * start.force[k]);
+    start.torque.set(k, -2.0 * start.torque[k]);
+  }
+  for (bool kick : {true, false}) {
+    INFO((kick ? "with" : "without") << " the kick");
+    ClumpBodies one = start;
+    graintwin::sim::finishBodies(one, 0, n, dt, kick, 1);
+    for (int width : graintwin::sim::availableBodyLaneWidths()) {
+      INFO("lane width " << width);
+      ClumpBodies lanes = start;
+      graintwin::sim::finishBodies(lanes, 0, 16, dt, kick, width);
+      graintwin::sim::finishBodies(lanes, 16, n, dt, kick, width);
+      CHECK(sameBits(lanes.torque_body, one.torque_body));
+      CHECK(sameBits(lanes.velocity, one.velocity));
+      CHECK(sameBits(lanes.angular_momentum, one.angular_momentum));
+      CHECK(sameBits(lanes.omega, one.omega));
+    }
+    // Not vacuous: the torque went into the body frame, and only the kick changed the momenta
+    // (by the half-step torque, less what the spin resistance took).
+    for (int k = 0; k < n; ++k) {
+      CHECK(!(one.torque_body[k] == start.torque_body[k]));
+      CHECK((one.velocity[k] == start.velocity[k]) == !kick);
+      CHECK((one.angular_momentum[k] == start.angular_momentum[k]) == !kick);
+    }
+  }
 }

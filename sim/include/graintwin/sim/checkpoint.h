@@ -11,7 +11,8 @@
 
 namespace graintwin::sim {
 
-// 2: wall motions, pending pour sizes; 3: body-frame momenta; 4: no stored body inertia
-inline constexpr std::uint32_t kCheckpointVersion = 4;
+// 2: wall motions, pending pour sizes; 3: body-frame momenta; 4: no stored body inertia;
+// 5: the bodies' vectors and rotations column by column
+inline constexpr std::uint32_t kCheckpointVersion = 5;
 
 }  // namespace graintwin::sim
