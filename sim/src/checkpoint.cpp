@@ -267,6 +267,7 @@ void Simulation::loadCheckpoint(const std::string& path, const std::string& fing
       inconsistency(staged.particles_, staged.bodies_, staged.neighbors_, walls_.size());
   if (!problem.empty()) r.fail(problem);
   *this = std::move(staged);
+  copyMemberRows();  // derived from the particles, not saved
   split_.clear();  // the learnt costs were of the particles before: estimated afresh
 }
 

@@ -143,6 +143,18 @@ void Simulation::rebuildMemberLists() {
   std::vector<std::int32_t> fill(B.member_offsets.begin(), B.member_offsets.end() - 1);
   for (size_t i = 0; i < p.size(); ++i)
     if (p.body[i] >= 0) B.members[fill[p.body[i]]++] = static_cast<std::int32_t>(i);
+  copyMemberRows();
+}
+
+void Simulation::copyMemberRows() {
+  ClumpBodies& B = bodies_;
+  const ParticleArrays& p = particles_;
+  B.member_arm.resize(B.members.size());
+  B.member_reference.resize(B.members.size());
+  for (size_t s = 0; s < B.members.size(); ++s) {
+    B.member_arm[s] = p.body_offset[B.members[s]];
+    B.member_reference[s] = p.reference_position[B.members[s]];
+  }
 }
 
 namespace {
@@ -169,12 +181,12 @@ void moveMembers(const ClumpBodies& B, ParticleArrays& p, size_t b, const DriftL
                     finiteVec(B.angular_momentum_half[b]) && norm2(B.velocity_half[b]) <= lim.vmax2;
   for (std::int32_t s = B.member_offsets[b]; s < B.member_offsets[b + 1]; ++s) {
     const std::int32_t m = B.members[s];
-    const Vec3 arm = R.rotate(p.body_offset[m]);
+    const Vec3 arm = R.rotate(B.member_arm[s]);
     const Vec3 xm = xb + arm;
     storeComponents(p.position[m], xm);
     storeComponents(p.velocity[m], vb + cross(wb, arm));
     storeComponents(p.omega[m], wb);
-    max_disp2 = std::max(max_disp2, norm2(xm - p.reference_position[m]));
+    max_disp2 = std::max(max_disp2, norm2(xm - B.member_reference[s]));
     const bool in = xm.x >= lim.lo.x && xm.x <= lim.hi.x && xm.y >= lim.lo.y && xm.y <= lim.hi.y &&
                     xm.z >= lim.lo.z && xm.z <= lim.hi.z;
     if (!sane || !in) worst = std::min(worst, m);

@@ -150,6 +150,7 @@ class Simulation {
   void gatherBodyRange(const IndexRange& bodies);
   void sortBodiesByMembers();
   void rebuildMemberLists();
+  void copyMemberRows();  // ClumpBodies::member_arm and member_reference from the particles
   static Quaternion randomOrientation(Random& random);
   template <class IO> void transferState(IO& io);
   // Pouring (pouring.cpp).
