@@ -27,11 +27,13 @@ inline constexpr int kLanes = 4;
 inline constexpr int kLanes = 2;  // SSE2, in every x86-64
 #endif
 using Pack = double __attribute__((vector_size(kLanes * sizeof(double))));
+// The widest lane group of any build (AVX-512F, body_kernels.h).
+inline constexpr std::int32_t kWidestLanes = 8;
 // Bodies per chunk of the threads' work (work_partition.h): a multiple of every lane count, so
-// that a chunk starts on a group of lanes and the path that moves a body depends on its index
-// only.
+// that a chunk holds whole groups of lanes (every width rounds alike: where the groups fall
+// changes the speed only).
 inline constexpr std::int32_t kBodyChunk = 64;
-static_assert(kBodyChunk % 8 == 0);
+static_assert(kBodyChunk % kWidestLanes == 0);
 
 // Lane access, so that one template serves double and every pack.
 template <class T>
@@ -84,13 +86,14 @@ template <class T>
 
 // T's lanes at consecutive doubles (aligned for a double only). Typed accesses, not memcpy: a
 // byte store may alias anything, so after each one the compiler reloads every column's pointer;
-// a store of doubles cannot change a pointer.
+// a store of doubles cannot change a pointer (GCC gives a vector type its element's alias set).
 template <int kBytes>
 struct Unaligned {
   typedef double Lanes __attribute__((vector_size(kBytes), aligned(alignof(double))));
 };
 template <class T>
 using UnalignedLanes = typename Unaligned<sizeof(T)>::Lanes;
+static_assert(alignof(UnalignedLanes<Pack>) == alignof(double));
 template <class T>
 [[gnu::always_inline]] inline T loadLanes(const double* a) {
   if constexpr (std::is_same_v<T, double>) {
@@ -315,10 +318,6 @@ template <class T>
   storeLanes(a.column(1) + k, q.x);
   storeLanes(a.column(2) + k, q.y);
   storeLanes(a.column(3) + k, q.z);
-}
-template <class T>
-[[gnu::always_inline]] inline Vec3 lane(const V3<T>& v, int l) {
-  return {lane(v.x, l), lane(v.y, l), lane(v.z, l)};
 }
 template <class T>
 [[gnu::always_inline]] inline Quaternion lane(const Quat<T>& q, int l) {

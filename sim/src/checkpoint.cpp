@@ -143,9 +143,11 @@ std::string inconsistency(ParticleArrays& p, ClumpBodies& b, const NeighborList&
     if (b.member_offsets.size() != nb + 1 ||
         b.member_offsets.back() != static_cast<std::int64_t>(b.members.size()))
       return "clump member rows do not match the members";
-    for (std::int32_t m : b.members)
-      if (m < 0 || static_cast<size_t>(m) >= n) return "a clump member index is out of range";
+  } else if (!b.members.empty() || b.member_offsets.size() > 1) {
+    return "clump member rows without clump bodies";
   }
+  for (std::int32_t m : b.members)
+    if (m < 0 || static_cast<size_t>(m) >= n) return "a clump member index is out of range";
   auto rows_ok = [n](const std::vector<std::int32_t>& offsets, size_t entries) {
     if (offsets.empty()) return entries == 0;
     if (offsets.size() != n + 1 || offsets.front() != 0 ||
@@ -266,8 +268,8 @@ void Simulation::loadCheckpoint(const std::string& path, const std::string& fing
   const std::string problem =
       inconsistency(staged.particles_, staged.bodies_, staged.neighbors_, walls_.size());
   if (!problem.empty()) r.fail(problem);
+  staged.copyMemberRows();  // derived from the particles, not saved
   *this = std::move(staged);
-  copyMemberRows();  // derived from the particles, not saved
   split_.clear();  // the learnt costs were of the particles before: estimated afresh
 }
 

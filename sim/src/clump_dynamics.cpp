@@ -196,14 +196,15 @@ void moveMembers(const ClumpBodies& B, ParticleArrays& p, size_t b, const DriftL
 }  // namespace
 
 const std::vector<std::int32_t>& Simulation::bodyRanges() {
-  using body_lanes::kLanes;
+  using body_lanes::kWidestLanes;
   const ClumpBodies& B = bodies_;
   const std::vector<std::int32_t>& particle_bounds = threadRanges();
   const auto nb = static_cast<std::int32_t>(B.size());
   auto first_member = [&](std::int32_t k) { return B.members[B.member_offsets[k]]; };
   // A part's bodies: those whose first member is among its particles, the bound rounded up to
-  // a whole group of lanes. Kept monotone, so the parts cover every body once even if a loaded
-  // checkpoint left the bodies unsorted (then only the locality suffers, until a build re-sorts).
+  // a whole group of the widest lanes (for speed: every width rounds alike). Kept monotone, so the
+  // parts cover every body once even if a loaded checkpoint left the bodies unsorted (then only the
+  // locality suffers, until a build re-sorts).
   body_bounds_.assign(particle_bounds.size(), nb);
   body_bounds_[0] = 0;
   for (size_t q = 1; q + 1 < particle_bounds.size(); ++q) {
@@ -216,7 +217,7 @@ const std::vector<std::int32_t>& Simulation::bodyRanges() {
       else
         hi = mid;
     }
-    body_bounds_[q] = std::min(nb, (lo + kLanes - 1) / kLanes * kLanes);
+    body_bounds_[q] = std::min(nb, (lo + kWidestLanes - 1) / kWidestLanes * kWidestLanes);
   }
   return body_bounds_;
 }

@@ -1,6 +1,7 @@
-// The clump drift at every lane width this build and processor offer (sim/src/body_kernels.h):
-// the same bits as one body at a time, tails, large turns (the exact sine) and unequal moments
-// included, so the width the program picks changes its speed and nothing else.
+// The clump drift and finish at every lane width this build and processor offer
+// (sim/src/body_kernels.h): the same bits as one body at a time, tails, large turns (the exact
+// sine) and unequal moments included, so the width the program picks changes its speed and
+// nothing else; and the finish against the formulas.
 #include <catch2/catch.hpp>
 
 #include <cstring>
@@ -78,9 +79,10 @@ TEST_CASE("the clump drift gives the same bits at every lane width", "[sim][clum
   for (int width : widths) {
     INFO("lane width " << width);
     ClumpBodies lanes = start;
-    // In two runs, the second starting mid-way (as a thread's chunk does).
-    graintwin::sim::driftBodies(lanes, 0, 16, dt, width);
-    graintwin::sim::driftBodies(lanes, 16, n, dt, width);
+    // In two runs, the second starting mid-way (as a thread's chunk does), at an odd body: its
+    // lane groups start at addresses aligned for one double only.
+    graintwin::sim::driftBodies(lanes, 0, 13, dt, width);
+    graintwin::sim::driftBodies(lanes, 13, n, dt, width);
     CHECK(sameBits(lanes.position, one.position));
     CHECK(sameBits(lanes.velocity, one.velocity));
     CHECK(sameBits(lanes.velocity_half, one.velocity_half));
@@ -122,19 +124,30 @@ TEST_CASE("the clump finish gives the same bits at every lane width", "[sim][clu
     for (int width : graintwin::sim::availableBodyLaneWidths()) {
       INFO("lane width " << width);
       ClumpBodies lanes = start;
-      graintwin::sim::finishBodies(lanes, 0, 16, dt, kick, width);
-      graintwin::sim::finishBodies(lanes, 16, n, dt, kick, width);
+      graintwin::sim::finishBodies(lanes, 0, 13, dt, kick, width);
+      graintwin::sim::finishBodies(lanes, 13, n, dt, kick, width);
       CHECK(sameBits(lanes.torque_body, one.torque_body));
       CHECK(sameBits(lanes.velocity, one.velocity));
       CHECK(sameBits(lanes.angular_momentum, one.angular_momentum));
       CHECK(sameBits(lanes.omega, one.omega));
     }
-    // Not vacuous: the torque went into the body frame, and only the kick changed the momenta
-    // (by the half-step torque, less what the spin resistance took).
+    // Against the formulas: the torque in the body frame, R^T T; with the kick, the velocity
+    // v_half + dt/2 F/m and (where no spin resistance acts) the momentum l_half + dt/2 T_body;
+    // without it, velocity and spin as the drift left them.
+    auto near = [](const Vec3& a, const Vec3& b) { return norm(a - b) <= 1e-12 * norm(b); };
     for (int k = 0; k < n; ++k) {
-      CHECK(!(one.torque_body[k] == start.torque_body[k]));
-      CHECK((one.velocity[k] == start.velocity[k]) == !kick);
-      CHECK((one.angular_momentum[k] == start.angular_momentum[k]) == !kick);
+      const graintwin::sim::RotationMatrix R = start.rotation[k];
+      const Vec3 t_body = R.rotateInverse(start.torque[k]);
+      CHECK(near(one.torque_body[k], t_body));
+      if (!kick) {
+        CHECK(one.velocity[k] == start.velocity[k]);
+        CHECK(one.omega[k] == start.omega[k]);
+        continue;
+      }
+      CHECK(near(one.velocity[k],
+                 start.velocity_half[k] + 0.5 * dt * start.inv_mass[k] * start.force[k]));
+      if (start.spin_resistance[k] == 0)
+        CHECK(near(one.angular_momentum[k], start.angular_momentum_half[k] + 0.5 * dt * t_body));
     }
   }
 }

@@ -41,8 +41,9 @@ struct ClumpBodies {
   // Members as particle indices, rows by body (rebuilt whenever particles are reordered).
   std::vector<std::int32_t> member_offsets;
   std::vector<std::int32_t> members;
-  // Copies of the members' particle data in row order, rebuilt with the rows, so that moving the
-  // members reads in sequence what it would otherwise read at their scattered indices.
+  // Copies of the members' particle data in row order, rebuilt with the rows (and not saved: a
+  // checkpoint load recomputes them), so that moving the members reads in sequence what it would
+  // otherwise read at their scattered indices.
   std::vector<Vec3> member_arm;        // m, the member's body_offset (principal frame)
   std::vector<Vec3> member_reference;  // m, the member's reference_position (last list build)
 
