@@ -4,8 +4,6 @@
 // its instruction set): the warning that their calling convention differs without AVX is moot.
 #pragma GCC diagnostic ignored "-Wpsabi"
 
-#include <algorithm>
-
 #include "body_lanes.h"
 
 namespace graintwin::sim {

@@ -815,6 +815,21 @@ void Simulation::checkEnergy() {
 // enough that the determinism test's box has several blocks.
 constexpr std::int32_t kWallSumBlock = 64;
 
+namespace {
+
+// Adds the forces and torques of contact entries [first, last) to their walls' sums: entry e
+// belongs to wall `first_wall + owner[e]`.
+void addWallEntries(const std::vector<std::int32_t>& owner, const std::vector<Vec3>& force,
+                    const std::vector<Vec3>& torque, size_t first_wall, std::int32_t first,
+                    std::int32_t last, Vec3* force_sum, Vec3* torque_sum) {
+  for (std::int32_t e = first; e < last; ++e) {
+    force_sum[first_wall + owner[e]] += force[e];
+    torque_sum[first_wall + owner[e]] += torque[e];
+  }
+}
+
+}  // namespace
+
 void Simulation::prepareWallSums() {
   const NeighborList& nl = neighbors_;
   const auto slots = static_cast<std::int32_t>(nl.wall_index.size());
@@ -840,19 +855,13 @@ void Simulation::sumWallBlocks(const IndexRange& blocks) {
     std::fill(force, force + nw, Vec3{});
     std::fill(torque, torque + nw, Vec3{});
     if (b < slot_blocks) {
-      for (std::int32_t s = b * kWallSumBlock, end = std::min(slots, s + kWallSumBlock); s < end;
-           ++s) {
-        force[nl.wall_index[s]] += nl.wall_force[s];
-        torque[nl.wall_index[s]] += nl.wall_torque[s];
-      }
-    } else {
-      const size_t meshes_first = walls_.size();
-      for (std::int32_t r = (b - slot_blocks) * kWallSumBlock,
-                        end = std::min(rows, r + kWallSumBlock);
-           r < end; ++r) {
-        force[meshes_first + nl.mesh_row_mesh[r]] += nl.mesh_force[r];
-        torque[meshes_first + nl.mesh_row_mesh[r]] += nl.mesh_torque[r];
-      }
+      const std::int32_t s = b * kWallSumBlock;
+      addWallEntries(nl.wall_index, nl.wall_force, nl.wall_torque, 0, s,
+                     std::min(slots, s + kWallSumBlock), force, torque);
+    } else {  // mesh rows: the meshes follow the walls in the histories
+      const std::int32_t r = (b - slot_blocks) * kWallSumBlock;
+      addWallEntries(nl.mesh_row_mesh, nl.mesh_force, nl.mesh_torque, walls_.size(), r,
+                     std::min(rows, r + kWallSumBlock), force, torque);
     }
   }
 }
@@ -947,21 +956,28 @@ Snapshot Simulation::snapshot() const {
   return s;
 }
 
+namespace {
+
+// The entries of a column array, entry by entry (as when the bodies were stored so: the same
+// state gives the same hash).
+template <class Record>
+void addEntries(StateHash& h, const ColumnArray<Record>& a) {
+  for (size_t k = 0; k < a.size(); ++k) {
+    const Record r = a[k];
+    h.addBytes(&r, sizeof r);
+  }
+}
+
+}  // namespace
+
 StateHash Simulation::stateHash() const {
   const Snapshot s = snapshot();
   StateHash h;
   h.addBytes(s.position.data(), s.position.size() * sizeof(Vec3));
   h.addBytes(s.velocity.data(), s.velocity.size() * sizeof(Vec3));
   h.addBytes(s.omega.data(), s.omega.size() * sizeof(Vec3));
-  // Entry by entry, as when the bodies were stored so: the same state gives the same hash.
-  for (size_t k = 0; k < bodies_.size(); ++k) {
-    const Quaternion q = bodies_.orientation[k];
-    h.addBytes(&q, sizeof q);
-  }
-  for (size_t k = 0; k < bodies_.size(); ++k) {
-    const Vec3 l = bodies_.angular_momentum[k];
-    h.addBytes(&l, sizeof l);
-  }
+  addEntries(h, bodies_.orientation);
+  addEntries(h, bodies_.angular_momentum);
   return h;
 }
 
