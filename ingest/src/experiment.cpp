@@ -1,15 +1,23 @@
 #include "graintwin/ingest/experiment.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
+#include <sstream>
 
+#include "frame_pixels.h"
 #include "graintwin/core/discharge_analysis.h"
 #include "graintwin/core/error.h"
 #include "graintwin/core/sha256.h"
 #include "graintwin/ingest/frames.h"
 #include "graintwin/ingest/iso8601.h"
 #include "graintwin/ingest/load_cell_signal.h"
+#include "path_status.h"
 
 #ifndef GRAINTWIN_VERSION
 #define GRAINTWIN_VERSION "unknown"
@@ -24,16 +32,56 @@ namespace {
 std::string resolveInput(const std::string& dir, const std::string& relative,
                          const ExperimentManifest& m, const char* key) {
   const fs::path path = fs::path(dir) / relative;
-  if (!fs::is_regular_file(path))
-    GT_INPUT_ERROR((InputLocation{m.source, 0, 0, key}), "no such file: " + path.string());
+  const InputLocation at{m.source, 0, 0, key};
+  const fs::file_type type = pathType(path, at);
+  if (type == fs::file_type::not_found) GT_INPUT_ERROR(at, "no such file: " + path.string());
+  if (type != fs::file_type::regular)
+    GT_INPUT_ERROR(at, "expected a regular file, found something else: " + path.string());
   return path.string();
 }
 
 InputFileRecord inputFile(const std::string& role, const std::string& dir,
                           const std::string& relative, bool embedded) {
   const fs::path path = fs::path(dir) / relative;
-  return {role, relative, sha256File(path.string()),
-          static_cast<std::uint64_t>(fs::file_size(path)), embedded};
+  const std::string sha = sha256File(path.string());
+  std::error_code error;
+  const auto size = fs::file_size(path, error);
+  if (error)
+    GT_INPUT_ERROR((InputLocation{path.string(), 0, 0, ""}),
+                   "cannot read the file's size: " + error.message());
+  return {role, relative, sha, static_cast<std::uint64_t>(size), embedded};
+}
+
+// The load-cell time of the gate opening given as events.gate_open_timestamp, in s after the
+// first timestamp; refused, at the key and with the value as written, outside the recording.
+double gateFromTimestamp(const ExperimentManifest& m, const LoadCellTable& table,
+                         const TimeSeries& force) {
+  const InputLocation at{m.source, 0, 0, "events.gate_open_timestamp"};
+  const std::string& text = *m.events.gate_open_timestamp;
+  if (table.time_unit.quantity != Quantity::timestamp)
+    GT_INPUT_ERROR(at,
+                   "the load-cell time column is not a timestamp; give events.gate_open_time_s");
+  std::int64_t since_origin = 0;
+  if (__builtin_sub_overflow(*parseIso8601Ns(text), table.timestamp_origin_ns, &since_origin))
+    GT_INPUT_ERROR(at,
+                   "the gate opening lies more than 292 years from the first load-cell timestamp");
+  const double gate = double(since_origin) * 1e-9;
+  const auto seconds = [](double t) {
+    std::ostringstream s;
+    s.precision(9);
+    s << t << " s";
+    return s.str();
+  };
+  if (gate < force.time.front())
+    GT_INPUT_ERROR(at, "the gate opening '" + text +
+                           "' lies outside the recording: " + seconds(force.time.front() - gate) +
+                           " before the first load-cell timestamp");
+  if (gate > force.time.back())
+    GT_INPUT_ERROR(at, "the gate opening '" + text +
+                           "' lies outside the recording: " + seconds(gate - force.time.back()) +
+                           " after the last load-cell timestamp (the recording spans " +
+                           seconds(force.time.back() - force.time.front()) + ")");
+  return gate;
 }
 
 std::string columnLabel(const LoadCellTable& t, int column, const std::string& header) {
@@ -87,18 +135,7 @@ void ingestLoadCell(ExperimentRecord& r, const std::string& dir) {
   settings.flow_fit_high = m.analysis.flow_fit_high;
   settings.settle_window = m.analysis.settle_window;
   settings.gate_open_time = m.events.gate_open_time;
-  if (m.events.gate_open_timestamp) {
-    if (table.time_unit.quantity != Quantity::timestamp)
-      GT_INPUT_ERROR((InputLocation{m.source, 0, 0, "events.gate_open_timestamp"}),
-                     "the load-cell time column is not a timestamp; give events.gate_open_time_s");
-    std::int64_t since_origin = 0;
-    if (__builtin_sub_overflow(*parseIso8601Ns(*m.events.gate_open_timestamp),
-                               table.timestamp_origin_ns, &since_origin))
-      GT_INPUT_ERROR(
-          (InputLocation{m.source, 0, 0, "events.gate_open_timestamp"}),
-          "the gate opening lies more than 292 years from the first load-cell timestamp");
-    settings.gate_open_time = double(since_origin) * 1e-9;
-  }
+  if (m.events.gate_open_timestamp) settings.gate_open_time = gateFromTimestamp(m, table, lc.force);
   signals::DischargeResult d;
   try {
     d = signals::analyseDischarge(lc.force, settings);
@@ -157,6 +194,21 @@ void ingestLoadCell(ExperimentRecord& r, const std::string& dir) {
         "the discharged mass exceeds the filled mass (rig.fill.mass_kg) by more than 2 %");
 }
 
+// events.release_time_s and events.release_frame given together must name the same moment,
+// to within half a frame period.
+void checkReleaseAgrees(const ExperimentManifest& m, double stated, double frame_time) {
+  const double tolerance = 0.5 / m.camera.fps;
+  if (std::abs(stated - frame_time) <= tolerance) return;
+  std::ostringstream s;
+  s.precision(9);
+  s << "events.release_time_s = " << stated
+    << " s disagrees with events.release_frame = " << *m.events.release_frame << ", which is at "
+    << frame_time << " s at " << m.camera.fps
+    << " fps; give one of them, or both agreeing to within half a frame period (" << tolerance
+    << " s)";
+  GT_INPUT_ERROR((InputLocation{m.source, 0, 0, "events.release_time_s"}), s.str());
+}
+
 void ingestFrames(ExperimentRecord& r, const std::string& dir) {
   const ExperimentManifest& m = r.manifest;
   auto& f = r.frames;
@@ -181,6 +233,9 @@ void ingestFrames(ExperimentRecord& r, const std::string& dir) {
   f.files = listFrames(dir, m.files.frames, m.files.first_frame, m.source);
   for (const auto& file : f.files) f.sha256.push_back(sha256File((fs::path(dir) / file).string()));
   f.pixels_embedded = m.record.embed_frames;
+  // Embedding decodes and checks every frame when the record is written; without it the
+  // record would otherwise vouch for frames nobody has decoded.
+  if (!f.pixels_embedded) checkFramePixels(dir, f.files, m.camera.width_px, m.camera.height_px);
   if (m.events.release_frame) {
     const long long first = m.files.first_frame >= 0
                                 ? m.files.first_frame
@@ -192,7 +247,48 @@ void ingestFrames(ExperimentRecord& r, const std::string& dir) {
                          " is not among the " + std::to_string(f.files.size()) + " frames from " +
                          std::to_string(first));
     r.events["release_frame"] = double(*m.events.release_frame);
-    r.events["release_time_s"] = double(*m.events.release_frame - first) / m.camera.fps;
+    const double frame_time = double(*m.events.release_frame - first) / m.camera.fps;
+    if (m.events.release_time)  // the stated time stands (it is finer than a frame)
+      checkReleaseAgrees(m, *m.events.release_time, frame_time);
+    else
+      r.events["release_time_s"] = frame_time;
+  }
+}
+
+// Refuses an impossible output before reading what may be gigabytes of input: an empty name,
+// a missing folder, a folder, or a place where no file can be created.
+void checkOutput(const std::string& output) {
+  const InputLocation at{output, 0, 0, "-o"};
+  if (output.empty()) GT_INPUT_ERROR(at, "expected an output file name, found an empty string");
+  std::error_code error;
+  const fs::path parent = fs::absolute(fs::path(output), error).parent_path();
+  if (error) GT_INPUT_ERROR(at, "cannot make the output path absolute: " + error.message());
+  if (pathType(parent, at) != fs::file_type::directory)
+    GT_INPUT_ERROR(at, "the output folder " + parent.string() + " does not exist");
+  if (pathType(output, at) == fs::file_type::directory)
+    GT_INPUT_ERROR(at, "the output is a folder; give a file name");
+  // The record is written beside the output and renamed onto it (AtomicFile): try the same.
+  const std::string probe = output + ".probe." + std::to_string(::getpid());
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+  if (fd < 0)
+    GT_INPUT_ERROR(
+        at, "cannot create the output file in " + parent.string() + ": " + std::strerror(errno));
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
+// The output must not be one of the files the record is made from (-o DIR/manifest.toml).
+void refuseOverwritingInput(const ExperimentRecord& r, const std::string& dir,
+                            const std::string& output) {
+  std::vector<std::string> inputs;
+  for (const auto& input : r.inputs) inputs.push_back(input.path);
+  if (!r.frames.video) inputs.insert(inputs.end(), r.frames.files.begin(), r.frames.files.end());
+  for (const auto& input : inputs) {
+    std::error_code error;  // set when the output does not exist: then it overwrites nothing
+    if (fs::equivalent(output, fs::path(dir) / input, error))
+      GT_INPUT_ERROR((InputLocation{output, 0, 0, "-o"}),
+                     "the output is the input file " + (fs::path(dir) / input).string() +
+                         " of the recording; give another file name");
   }
 }
 
@@ -208,12 +304,12 @@ std::string utcNow() {
 }
 
 ExperimentRecord buildRecord(const std::string& dir) {
-  if (!fs::is_directory(dir))
+  if (dir.empty() || pathType(dir, InputLocation{dir, 0, 0, ""}) != fs::file_type::directory)
     GT_INPUT_ERROR((InputLocation{dir, 0, 0, ""}),
                    "not a directory (expected an experiment folder with " +
                        std::string(kManifestFileName) + ")");
   const std::string manifest_path = (fs::path(dir) / kManifestFileName).string();
-  if (!fs::is_regular_file(manifest_path))
+  if (pathType(manifest_path, InputLocation{manifest_path, 0, 0, ""}) != fs::file_type::regular)
     GT_INPUT_ERROR((InputLocation{manifest_path, 0, 0, ""}),
                    "the experiment folder has no manifest");
   ExperimentRecord r;
@@ -229,14 +325,9 @@ ExperimentRecord buildRecord(const std::string& dir) {
 }
 
 ExperimentRecord ingestExperiment(const std::string& dir, const std::string& output) {
-  // Refuse an impossible output before reading what may be gigabytes of input.
-  const fs::path parent = fs::absolute(fs::path(output)).parent_path();
-  if (output.empty() || !fs::is_directory(parent))
-    GT_INPUT_ERROR((InputLocation{output, 0, 0, "-o"}),
-                   "the output folder " + parent.string() + " does not exist");
-  if (fs::is_directory(output))
-    GT_INPUT_ERROR((InputLocation{output, 0, 0, "-o"}), "the output is a folder; give a file name");
+  checkOutput(output);
   ExperimentRecord r = buildRecord(dir);
+  refuseOverwritingInput(r, dir, output);
   writeRecord(r, dir, output);
   return r;
 }

@@ -9,6 +9,46 @@
 
 namespace graintwin::ingest {
 
+namespace {
+
+// The frame at `path`, decoded; InputError when it does not decode or has other than 8- or
+// 16-bit pixels.
+cv::Mat decodeFrame(const std::string& path) {
+  cv::Mat image = cv::imread(path, cv::IMREAD_UNCHANGED);
+  if (image.empty()) GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}), "cannot decode the image");
+  if (image.depth() != CV_8U && image.depth() != CV_16U)
+    GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}), "expected 8- or 16-bit pixels");
+  return image;
+}
+
+// Frame i against the manifest's resolution (the first) or against the first frame.
+void checkFrame(const cv::Mat& image, const cv::Mat& first, size_t i, const std::string& path,
+                const std::vector<std::string>& files, int expected_width, int expected_height) {
+  if (i == 0) {
+    if (expected_width > 0 && (image.cols != expected_width || image.rows != expected_height))
+      GT_INPUT_ERROR((InputLocation{path, 0, 0, "camera.resolution_px"}),
+                     "the frame is " + std::to_string(image.cols) + " x " +
+                         std::to_string(image.rows) + " px but the manifest says " +
+                         std::to_string(expected_width) + " x " + std::to_string(expected_height));
+  } else if (image.type() != first.type() || image.rows != first.rows || image.cols != first.cols) {
+    GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}),
+                   "the frame differs in size or pixel type from the first frame " + files[0]);
+  }
+}
+
+}  // namespace
+
+void checkFramePixels(const std::string& directory, const std::vector<std::string>& files,
+                      int expected_width, int expected_height) {
+  cv::Mat first;
+  for (size_t i = 0; i < files.size(); ++i) {
+    const std::string path = (std::filesystem::path(directory) / files[i]).string();
+    const cv::Mat image = decodeFrame(path);
+    checkFrame(image, first, i, path, files, expected_width, expected_height);
+    if (i == 0) first = image;
+  }
+}
+
 std::vector<std::uint64_t> writeFramePixels(hid_t parent, const std::string& name,
                                             const std::string& directory,
                                             const std::vector<std::string>& files,
@@ -16,21 +56,13 @@ std::vector<std::uint64_t> writeFramePixels(hid_t parent, const std::string& nam
   h5::Id dataset;
   hid_t type = H5T_STD_U8LE, memory_type = H5T_NATIVE_UINT8;
   hsize_t dims[4] = {0, 0, 0, 0};
-  int cv_type = -1;
+  cv::Mat first;
   for (size_t i = 0; i < files.size(); ++i) {
     const std::string path = (std::filesystem::path(directory) / files[i]).string();
-    const cv::Mat image = cv::imread(path, cv::IMREAD_UNCHANGED);
-    if (image.empty()) GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}), "cannot decode the image");
-    if (image.depth() != CV_8U && image.depth() != CV_16U)
-      GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}), "expected 8- or 16-bit pixels");
+    const cv::Mat image = decodeFrame(path);
+    checkFrame(image, first, i, path, files, expected_width, expected_height);
     if (i == 0) {
-      if (expected_width > 0 && (image.cols != expected_width || image.rows != expected_height))
-        GT_INPUT_ERROR((InputLocation{path, 0, 0, "camera.resolution_px"}),
-                       "the frame is " + std::to_string(image.cols) + " x " +
-                           std::to_string(image.rows) + " px but the manifest says " +
-                           std::to_string(expected_width) + " x " +
-                           std::to_string(expected_height));
-      cv_type = image.type();
+      first = image;
       if (image.depth() == CV_16U) {
         type = H5T_STD_U16LE;
         memory_type = H5T_NATIVE_UINT16;
@@ -48,10 +80,6 @@ std::vector<std::uint64_t> writeFramePixels(hid_t parent, const std::string& nam
       dataset = h5::Id(
           H5Dcreate2(parent, name.c_str(), type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose);
       if (dataset.get() < 0) throw Error("HDF5: cannot create " + name, GT_CODE_LOCATION);
-    } else if (image.type() != cv_type || static_cast<hsize_t>(image.rows) != dims[1] ||
-               static_cast<hsize_t>(image.cols) != dims[2]) {
-      GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}),
-                     "the frame differs in size or pixel type from the first frame " + files[0]);
     }
     const cv::Mat pixels = image.isContinuous() ? image : image.clone();
     dims[0] = i + 1;
@@ -75,13 +103,16 @@ std::vector<std::uint64_t> writeFramePixels(hid_t parent, const std::string& nam
 
 std::vector<std::uint8_t> readFramePixels(hid_t parent, const std::string& name, size_t index) {
   h5::Id dataset(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose);
-  if (dataset.get() < 0) throw Error("HDF5: no " + name, GT_CODE_LOCATION);
+  const InputLocation at{"", 0, 0, "/frames/" + name};  // the caller adds the file
+  if (dataset.get() < 0) GT_INPUT_ERROR(at, "expected a dataset (damaged record)");
   h5::Id file_space(H5Dget_space(dataset), H5Sclose);
   hsize_t dims[4];
   if (H5Sget_simple_extent_ndims(file_space) != 4)
-    throw Error("HDF5: " + name + " is not 4-D", GT_CODE_LOCATION);
+    GT_INPUT_ERROR(at, "expected a 4-D dataset [frames, height, width, channels] (damaged record)");
   H5Sget_simple_extent_dims(file_space, dims, nullptr);
-  if (index >= dims[0]) throw Error("frame index out of range", GT_CODE_LOCATION);
+  if (index >= dims[0])
+    GT_INPUT_ERROR(at, "frame " + std::to_string(index) + " is out of range: the record has " +
+                           std::to_string(dims[0]) + " frames");
   h5::Id type(H5Dget_type(dataset), H5Tclose);
   const size_t element = H5Tget_size(type);
   const hsize_t offset[4] = {index, 0, 0, 0};
@@ -91,7 +122,7 @@ std::vector<std::uint8_t> readFramePixels(hid_t parent, const std::string& name,
   std::vector<std::uint8_t> out(dims[1] * dims[2] * dims[3] * element);
   const hid_t memory_type = element == 2 ? H5T_NATIVE_UINT16 : H5T_NATIVE_UINT8;
   if (H5Dread(dataset, memory_type, memory_space, file_space, H5P_DEFAULT, out.data()) < 0)
-    throw Error("HDF5: cannot read frame", GT_CODE_LOCATION);
+    GT_INPUT_ERROR(at, "cannot read frame " + std::to_string(index) + " (damaged record)");
   return out;
 }
 

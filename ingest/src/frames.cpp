@@ -4,6 +4,7 @@
 #include <regex>
 
 #include "graintwin/core/error.h"
+#include "path_status.h"
 
 namespace graintwin::ingest {
 
@@ -44,8 +45,9 @@ std::string framePath(const std::string& pattern, long long index) {
 std::vector<std::string> listFrames(const std::string& directory, const std::string& pattern,
                                     int first, const std::string& manifest_source) {
   namespace fs = std::filesystem;
+  const InputLocation at{manifest_source, 0, 0, "files.frames"};
   const auto present = [&](long long i) {
-    return fs::is_regular_file(fs::path(directory) / framePath(pattern, i));
+    return pathType(fs::path(directory) / framePath(pattern, i), at) == fs::file_type::regular;
   };
   long long start = first;
   if (first < 0) start = present(0) ? 0 : 1;

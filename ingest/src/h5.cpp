@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <initializer_list>
 
 #include "graintwin/core/error.h"
 
@@ -11,6 +12,18 @@ namespace {
 
 [[noreturn]] void fail(const std::string& what) {
   throw Error("HDF5: " + what, GT_CODE_LOCATION);
+}
+
+// A file's content is not what the record layout says: the user's input is damaged (or not a
+// graintwin record), so an InputError naming the object; the caller adds the file name.
+[[noreturn]] void failContent(const std::string& object, const std::string& what) {
+  GT_INPUT_ERROR((InputLocation{"", 0, 0, object}),
+                 what + " (damaged or not written by graintwin)");
+}
+
+// A read that fails on an object that exists: its type or shape does not convert.
+void checkRead(herr_t status, const std::string& object, const std::string& expected) {
+  if (status < 0) failContent(object, "cannot be read as " + expected);
 }
 
 hid_t check(hid_t id, const std::string& what) {
@@ -63,8 +76,9 @@ Id openDataset(hid_t parent, const std::string& name, const std::string& where) 
   if (!exists(parent, name))
     GT_INPUT_ERROR((InputLocation{"", 0, 0, where + "/" + name}),
                    "the record lacks this dataset (damaged or not written by graintwin)");
-  return Id(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "open " + where + "/" + name),
-            H5Dclose);
+  const hid_t id = H5Dopen2(parent, name.c_str(), H5P_DEFAULT);
+  if (id < 0) failContent(where + "/" + name, "expected a dataset");
+  return Id(id, H5Dclose);
 }
 
 template <typename T>
@@ -72,13 +86,17 @@ std::vector<T> readArray(hid_t parent, const std::string& name, hid_t type,
                          const std::string& where) {
   Id set = openDataset(parent, name, where);
   Id space(H5Dget_space(set), H5Sclose);
-  if (H5Sget_simple_extent_ndims(space) != 1) fail(where + "/" + name + " is not 1-D");
+  const std::string object = where + "/" + name;
+  const int rank = H5Sget_simple_extent_ndims(space);
+  if (rank != 1) failContent(object, "expected a 1-D dataset, found rank " + std::to_string(rank));
+  Id stored(H5Dget_type(set), H5Tclose);
+  const H5T_class_t kind = H5Tget_class(stored);
+  if (kind != H5T_INTEGER && kind != H5T_FLOAT) failContent(object, "expected numbers");
   hsize_t n = 0;
   H5Sget_simple_extent_dims(space, &n, nullptr);
   std::vector<T> out(n);
   if (n > 0)
-    check(H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read",
-          where + "/" + name);
+    checkRead(H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), object, "numbers");
   return out;
 }
 
@@ -87,6 +105,22 @@ Id openAttr(hid_t object, const std::string& name, const std::string& where) {
     GT_INPUT_ERROR((InputLocation{"", 0, 0, where}), "the record lacks the attribute '" + name +
                                                          "' (damaged or not written by graintwin)");
   return Id(check(H5Aopen(object, name.c_str(), H5P_DEFAULT), "open attribute " + name), H5Aclose);
+}
+
+// A scalar attribute (or one element) of a class in `classes`; reading more into one value
+// would overrun it. `expected` names the kind with its article ("a number").
+Id openScalarAttr(hid_t object, const std::string& name, const std::string& where,
+                  std::initializer_list<H5T_class_t> classes, const std::string& expected) {
+  Id attr = openAttr(object, name, where);
+  Id space(H5Aget_space(attr), H5Sclose);
+  const hssize_t n = H5Sget_simple_extent_npoints(space);
+  if (n != 1)
+    failContent(where, "attribute '" + name + "': expected " + expected + ", found " +
+                           std::to_string(n) + " elements");
+  Id type(H5Aget_type(attr), H5Tclose);
+  if (std::find(classes.begin(), classes.end(), H5Tget_class(type)) == classes.end())
+    failContent(where, "attribute '" + name + "': expected " + expected + ", found another type");
+  return attr;
 }
 
 }  // namespace
@@ -205,39 +239,34 @@ bool hasAttr(hid_t object, const std::string& name) {
 }
 
 std::string readStringAttr(hid_t object, const std::string& name, const std::string& where) {
-  Id attr = openAttr(object, name, where);
+  Id attr = openScalarAttr(object, name, where, {H5T_STRING}, "a string");
   Id file_type(H5Aget_type(attr), H5Tclose);
-  if (H5Tget_class(file_type) != H5T_STRING)
-    fail("attribute '" + name + "' on " + where + " is not a string");
   if (H5Tis_variable_str(file_type) > 0) {
     Id type = readStringType(file_type);
     char* text = nullptr;
-    check(H5Aread(attr, type, &text), "read attribute", name);
+    checkRead(H5Aread(attr, type, &text), where, "a string (attribute '" + name + "')");
     std::string out = text ? text : "";
     H5free_memory(text);
     return out;
   }
   const size_t size = H5Tget_size(file_type);
   std::string out(size, '\0');
-  check(H5Aread(attr, file_type, out.data()), "read attribute", name);
+  checkRead(H5Aread(attr, file_type, out.data()), where, "a string (attribute '" + name + "')");
   out.resize(std::strlen(out.c_str()));
   return out;
 }
 
 double readDoubleAttr(hid_t object, const std::string& name, const std::string& where) {
-  Id attr = openAttr(object, name, where);
+  Id attr = openScalarAttr(object, name, where, {H5T_FLOAT, H5T_INTEGER}, "a number");
   double v = 0;
-  check(H5Aread(attr, H5T_NATIVE_DOUBLE, &v), "read attribute", name);
+  checkRead(H5Aread(attr, H5T_NATIVE_DOUBLE, &v), where, "a number (attribute '" + name + "')");
   return v;
 }
 
 long long readIntAttr(hid_t object, const std::string& name, const std::string& where) {
-  Id attr = openAttr(object, name, where);
-  Id type(H5Aget_type(attr), H5Tclose);
-  if (H5Tget_class(type) != H5T_INTEGER)
-    fail("attribute '" + name + "' on " + where + " is not an integer");
+  Id attr = openScalarAttr(object, name, where, {H5T_INTEGER}, "an integer");
   long long v = 0;
-  check(H5Aread(attr, H5T_NATIVE_LLONG, &v), "read attribute", name);
+  checkRead(H5Aread(attr, H5T_NATIVE_LLONG, &v), where, "an integer (attribute '" + name + "')");
   return v;
 }
 
@@ -295,20 +324,29 @@ std::vector<std::int64_t> readInt64s(hid_t parent, const std::string& name,
 double readScalar(hid_t parent, const std::string& name, const std::string& where) {
   Id set = openDataset(parent, name, where);
   Id space(H5Dget_space(set), H5Sclose);
-  if (H5Sget_simple_extent_npoints(space) != 1) fail(where + "/" + name + " is not a scalar");
+  const std::string object = where + "/" + name;
+  const hssize_t n = H5Sget_simple_extent_npoints(space);
+  if (n != 1)
+    failContent(object, "expected a scalar dataset, found " + std::to_string(n) + " elements");
+  Id stored(H5Dget_type(set), H5Tclose);
+  const H5T_class_t kind = H5Tget_class(stored);
+  if (kind != H5T_INTEGER && kind != H5T_FLOAT) failContent(object, "expected a number");
   double v = 0;
-  check(H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &v), "read", name);
+  checkRead(H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &v), object, "a number");
   return v;
 }
 
 std::string readString(hid_t parent, const std::string& name, const std::string& where) {
   Id set = openDataset(parent, name, where);
+  const std::string object = where + "/" + name;
+  Id space(H5Dget_space(set), H5Sclose);
   Id stored(H5Dget_type(set), H5Tclose);
-  if (H5Tget_class(stored) != H5T_STRING || H5Tis_variable_str(stored) <= 0)
-    fail(where + "/" + name + " is not a variable-length string");
+  if (H5Sget_simple_extent_npoints(space) != 1 || H5Tget_class(stored) != H5T_STRING ||
+      H5Tis_variable_str(stored) <= 0)
+    failContent(object, "expected one variable-length string");
   Id type = readStringType(stored);
   char* text = nullptr;
-  check(H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, &text), "read", where + "/" + name);
+  checkRead(H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, &text), object, "a string");
   std::string out = text ? text : "";
   H5free_memory(text);
   return out;
@@ -324,10 +362,10 @@ std::vector<std::string> readStrings(hid_t parent, const std::string& name,
   if (n <= 0) return out;
   Id stored(H5Dget_type(set), H5Tclose);
   if (H5Tget_class(stored) != H5T_STRING || H5Tis_variable_str(stored) <= 0)
-    fail(where + "/" + name + " is not a list of variable-length strings");
+    failContent(where + "/" + name, "expected a list of variable-length strings");
   Id type = readStringType(stored);
-  check(H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, texts.data()), "read",
-        where + "/" + name);
+  checkRead(H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, texts.data()), where + "/" + name,
+            "strings");
   for (char* t : texts) {
     out.emplace_back(t ? t : "");
     H5free_memory(t);
@@ -374,7 +412,8 @@ std::string readBytes(hid_t parent, const std::string& name, const std::string& 
   const hssize_t n = H5Sget_simple_extent_npoints(space);
   std::string out(static_cast<size_t>(std::max<hssize_t>(n, 0)), '\0');
   if (n > 0)
-    check(H5Dread(set, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read", name);
+    checkRead(H5Dread(set, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()),
+              where + "/" + name, "bytes");
   return out;
 }
 

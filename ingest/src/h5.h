@@ -1,5 +1,7 @@
-// A thin RAII layer over the HDF5 C API (private to ingest). Every failure becomes a
-// graintwin::Error naming the HDF5 path; reading a file that is not HDF5 is an InputError.
+// A thin RAII layer over the HDF5 C API (private to ingest). A failure to write becomes a
+// graintwin::Error naming the HDF5 path. Reading a file that is not HDF5, or an object that is
+// missing or of the wrong type or shape, is an InputError naming the object (key) but not the
+// file: the callers that know the file add it.
 #pragma once
 
 #include <hdf5.h>

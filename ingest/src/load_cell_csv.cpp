@@ -30,12 +30,26 @@ std::string lower(std::string_view s) {
   return out;
 }
 
+// A cell as a message shows it: at most 40 bytes, non-printable bytes escaped (\x00), so that a
+// NUL neither cuts the message nor a control character garbles the terminal.
 std::string quoteCell(std::string_view cell) {
-  std::string shown(cell.substr(0, 40));
+  std::string shown = printableText(cell.substr(0, 40));
   if (cell.size() > 40) shown += "...";
-  for (char& c : shown)
-    if (static_cast<unsigned char>(c) < 0x20) c = '?';
   return "'" + shown + "'";
+}
+
+// What the reader says about a number it cannot take from a cell.
+std::string numberProblem(CellNumber status, char decimal, const std::string& cell) {
+  if (status == CellNumber::out_of_range)
+    return "the number " + quoteCell(cell) +
+           " is out of range for a double (nonzero magnitudes from about 4.9e-324 to 1.8e308)";
+  return "expected a number (decimal mark '" + std::string(1, decimal) + "'), found " +
+         quoteCell(cell);
+}
+
+// Whether a cell's text must be kept for the error message about its number.
+bool keepsText(CellNumber status) {
+  return status == CellNumber::invalid || status == CellNumber::out_of_range;
 }
 
 std::string formatSeconds(double t) {
@@ -63,6 +77,7 @@ class CsvStream {
 
   // The first block decides the dialect; call before the first feed().
   void start(std::string_view head) {
+    refuseUtf16(head);
     table_.dialect = detectCsvDialect(head, options_.dialect, table_.source);
     csv_set_delim(&parser_, static_cast<unsigned char>(table_.dialect.delimiter));
     if (table_.dialect.delimiter == '\t') csv_set_space_func(&parser_, isSpaceNotTab);
@@ -79,6 +94,7 @@ class CsvStream {
         static_cast<size_t>(1.02 * static_cast<double>(total_bytes) / bytes_per_line) + 16;
     for (auto* v : {&table_.time_raw, &table_.reading_raw, &table_.time, &table_.reading})
       v->reserve(rows);
+    table_.line.reserve(rows);
   }
 
   void feed(const char* data, size_t size) {
@@ -95,7 +111,7 @@ class CsvStream {
   LoadCellTable finish() {
     if (csv_fini(&parser_, onField, onRow, this) != 0) libcsvFailed();
     if (!at_line_start_) ++table_.lines;  // a last line without a newline
-    if (!header_decided_ || table_.time_raw.size() + table_.timestamp_ns.size() == 0)
+    if (!header_decided_ || data_rows_ == 0)
       GT_INPUT_ERROR((InputLocation{table_.source, 0, 0, ""}),
                      table_.has_header ? "the file has a header but no data rows"
                                        : "the file is empty: no data rows");
@@ -109,6 +125,18 @@ class CsvStream {
 
  private:
   static int isSpaceNotTab(unsigned char c) { return c == ' '; }
+
+  // libcsv and the dialect detection read bytes; UTF-16 would come out as "no delimiter" or
+  // cells full of NULs.
+  void refuseUtf16(std::string_view head) const {
+    const std::string_view bom = head.substr(0, 2);
+    if (bom == "\xFF\xFE" || bom == "\xFE\xFF")
+      GT_INPUT_ERROR((InputLocation{table_.source, 1, 1, ""}),
+                     std::string("the file is UTF-16 (byte-order mark ") +
+                         (bom[0] == '\xFF' ? "FF FE" : "FE FF") +
+                         "), which is not supported: expected UTF-8 or ASCII text (convert it, "
+                         "e.g. iconv -f UTF-16 -t UTF-8)");
+  }
 
   static void onField(void* field, size_t size, void* self) {
     static_cast<CsvStream*>(self)->field(static_cast<const char*>(field), size);
@@ -131,6 +159,7 @@ class CsvStream {
       }
     }
     row_is_comment_ = false;
+    spanning_column_ = 0;
     // A line ends at LF, at CR, or at CR LF (counted once).
     if (terminator == '\r' || (terminator == '\n' && !after_cr_)) {
       ++table_.lines;
@@ -147,7 +176,7 @@ class CsvStream {
   InputLocation where(int column) const {
     std::string key;
     if (table_.has_header && column >= 1 && column <= static_cast<int>(table_.header.size()))
-      key = table_.header[column - 1];
+      key = printableText(table_.header[column - 1]);
     return {table_.source, static_cast<int>(std::min<long long>(current_line_, INT_MAX)), column,
             key};
   }
@@ -157,8 +186,18 @@ class CsvStream {
     at_line_start_ = false;
     after_cr_ = false;
     const std::string_view cell(data, size);
-    if (size > 0 && std::memchr(data, '\n', size))
-      table_.lines += std::count(cell.begin(), cell.end(), '\n');  // a quoted newline
+    if (field_count_ == 1) row_line_ = table_.lines + 1;
+    // A quoted line end (two memchr scans: find_first_of tests the set at every byte).
+    if (std::memchr(data, '\n', size) != nullptr || std::memchr(data, '\r', size) != nullptr) {
+      const auto newlines = std::count(cell.begin(), cell.end(), '\n');
+      if (spanning_column_ == 0) {
+        spanning_column_ = field_count_;
+        spanning_line_ = table_.lines + 1;
+        // The last line with some of the field (a quote left open takes the final newline).
+        spanning_end_line_ = spanning_line_ + newlines - (cell.back() == '\n' ? 1 : 0);
+      }
+      table_.lines += newlines;
+    }
     if (field_count_ == 1 && table_.dialect.comment != 0) {
       const std::string_view first = trimBlanks(cell);
       row_is_comment_ = !first.empty() && first.front() == table_.dialect.comment;
@@ -171,11 +210,11 @@ class CsvStream {
           time_cell_.assign(cell);
         } else {
           time_status_ = parseCellNumber(cell, table_.dialect.decimal, time_number_);
-          if (time_status_ == CellNumber::invalid) time_cell_.assign(cell);
+          if (keepsText(time_status_)) time_cell_.assign(cell);
         }
       } else if (field_count_ == table_.reading_column) {
         reading_status_ = parseCellNumber(cell, table_.dialect.decimal, reading_number_);
-        if (reading_status_ == CellNumber::invalid) reading_cell_.assign(cell);
+        if (keepsText(reading_status_)) reading_cell_.assign(cell);
       }
       return;
     }
@@ -195,6 +234,7 @@ class CsvStream {
       reading_cell_ = first_row_[table_.reading_column - 1];
     }
     ++data_rows_;
+    refuseSpanningNumber();
     if (fields != table_.column_count) {
       const int column = fields < table_.column_count ? fields + 1 : table_.column_count + 1;
       malformed(column, "expected " + std::to_string(table_.column_count) +
@@ -204,6 +244,21 @@ class CsvStream {
     }
     if (!units_resolved_) resolveUnits();
     addRow();
+  }
+
+  // A number cell with a line end in it is an unbalanced quote: the field ran on over the
+  // following lines (to the next quote or to the end of the file), so those rows are lost.
+  // Always an error, whatever the malformed-row rule: dropping would drop them silently.
+  void refuseSpanningNumber() const {
+    const int column = spanning_column_;
+    if (column != table_.time_column && column != table_.reading_column) return;
+    InputLocation at = where(column);
+    at.line = static_cast<int>(std::min<long long>(spanning_line_, INT_MAX));
+    GT_INPUT_ERROR(at, "unbalanced quote: the quoted field opened on line " +
+                           std::to_string(spanning_line_) + " runs on to line " +
+                           std::to_string(spanning_end_line_) + "; expected a number in the " +
+                           (column == table_.time_column ? "time" : "reading") +
+                           " column (close the quote or remove it)");
   }
 
   // ---- header, columns and units --------------------------------------------------------
@@ -218,6 +273,7 @@ class CsvStream {
 
   void decideHeader() {
     header_decided_ = true;
+    header_line_ = row_line_;  // comment lines may come first
     table_.column_count = static_cast<int>(first_row_.size());
     switch (table_.dialect.header) {
       case HeaderMode::present:
@@ -260,7 +316,8 @@ class CsvStream {
         return static_cast<int>(i) + 1;
     }
     std::string list;
-    for (const auto& h : table_.header) list += (list.empty() ? "'" : ", '") + h + "'";
+    for (const auto& h : table_.header)
+      list += (list.empty() ? "'" : ", '") + printableText(h) + "'";
     GT_INPUT_ERROR(where(0), std::string("missing column: no ") + what + " column '" +
                                  selector.name + "' in the header; the header has " + list);
   }
@@ -286,8 +343,8 @@ class CsvStream {
     if (!header_unit.empty()) {
       from_header = findReadingUnit(header_unit);
       if (!from_header)
-        GT_INPUT_ERROR(at, "unknown unit '" + header_unit + "' in the header cell '" + header +
-                               "'; known units: " + knownUnitSymbols());
+        GT_INPUT_ERROR(at, "unknown unit '" + printableText(header_unit) + "' in the header cell " +
+                               quoteCell(header) + "; known units: " + knownUnitSymbols());
     }
     if (!manifest_unit.empty()) {
       from_manifest = findReadingUnit(manifest_unit);
@@ -295,8 +352,8 @@ class CsvStream {
         GT_INPUT_ERROR(at, std::string("unknown unit '") + manifest_unit + "' given as " +
                                manifest_key + "; known units: " + knownUnitSymbols());
       if (from_header && from_header->symbol != from_manifest->symbol)
-        GT_INPUT_ERROR(at, "the header says the unit is '" + header_unit + "' but " + manifest_key +
-                               " says '" + manifest_unit + "'");
+        GT_INPUT_ERROR(at, "the header says the unit is '" + printableText(header_unit) + "' but " +
+                               manifest_key + " says '" + manifest_unit + "'");
     }
     std::optional<ReadingUnit> unit = from_manifest ? from_manifest : from_header;
     if (!unit && is_time && looksLikeIso8601(trimBlanks(time_cell_)))
@@ -323,6 +380,8 @@ class CsvStream {
     table_.reading_unit = resolveUnit(table_.reading_column, table_.reading_header,
                                       options_.reading_unit, "load_cell.reading_unit", false);
     timestamps_ = table_.time_unit.quantity == Quantity::timestamp;
+    // Rows dropped before the units were known: now it is known which time array they go to.
+    for (; unplaced_raw_ > 0; --unplaced_raw_) pushRaw(std::nan(""), INT64_MIN, std::nan(""));
   }
 
   // ---- rows ------------------------------------------------------------------------------
@@ -332,6 +391,10 @@ class CsvStream {
       GT_INPUT_ERROR(where(column), "malformed row: " + message);
     table_.repairs.add("malformed_row_dropped", current_line_,
                        "column " + std::to_string(column) + ": " + message + "; row dropped");
+    if (!units_resolved_) {
+      ++unplaced_raw_;  // timestamps or numbers? resolveUnits() files it
+      return;
+    }
     pushRaw(std::nan(""), INT64_MIN, std::nan(""));
   }
 
@@ -370,10 +433,11 @@ class CsvStream {
     bool time_ok = true, reading_ok = true;
     if (timestamps_) {
       const std::string_view cell = trimBlanks(time_cell_);
+      double unused;
       if (auto ns = parseIso8601Ns(cell)) {
         stamp = *ns;
-      } else if (cell.empty() || cell == "NaN" || cell == "nan" || cell == "NA") {
-        time_ok = false;
+      } else if (parseCellNumber(cell, table_.dialect.decimal, unused) == CellNumber::missing) {
+        time_ok = false;  // the same missing-value cells as in number columns
       } else {
         return malformed(table_.time_column,
                          "expected an ISO-8601 date-time (2026-03-01T12:00:00.000Z), found " +
@@ -382,18 +446,15 @@ class CsvStream {
       time_value = std::nan("");
     } else {
       const CellNumber t = time_status_;
-      if (t == CellNumber::invalid)
-        return malformed(table_.time_column, "expected a number (decimal mark '" +
-                                                 std::string(1, table_.dialect.decimal) +
-                                                 "'), found " + quoteCell(time_cell_));
+      if (keepsText(t))
+        return malformed(table_.time_column, numberProblem(t, table_.dialect.decimal, time_cell_));
       time_ok = t == CellNumber::ok;
       if (!time_ok) time_value = std::nan("");
     }
     const CellNumber r = reading_status_;
-    if (r == CellNumber::invalid)
-      return malformed(table_.reading_column, "expected a number (decimal mark '" +
-                                                  std::string(1, table_.dialect.decimal) +
-                                                  "'), found " + quoteCell(reading_cell_));
+    if (keepsText(r))
+      return malformed(table_.reading_column,
+                       numberProblem(r, table_.dialect.decimal, reading_cell_));
     reading_ok = r == CellNumber::ok;
     if (!reading_ok) reading_value = std::nan("");
     std::int64_t since_origin = 0;
@@ -461,6 +522,7 @@ class CsvStream {
     }
     table_.time.push_back(time);
     table_.reading.push_back(reading);
+    table_.line.push_back(current_line_);
     duplicates_ = 1;
     last_line_ = current_line_;
   }
@@ -478,17 +540,20 @@ class CsvStream {
   void sortByTime() {
     auto& t = table_.time;
     auto& v = table_.reading;
+    auto& line = table_.line;
     std::vector<size_t> order(t.size());
     std::iota(order.begin(), order.end(), size_t{0});
     std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return t[a] < t[b]; });
     std::vector<double> ts, vs;
+    std::vector<long long> lines;
     ts.reserve(t.size());
     vs.reserve(t.size());
+    lines.reserve(t.size());
     size_t run = 1;
     for (size_t i : order) {
       if (!ts.empty() && t[i] == ts.back()) {
         if (policy_.duplicate_time == DuplicateTimeRepair::error)
-          GT_INPUT_ERROR((InputLocation{table_.source, 0, 0, table_.time_header}),
+          GT_INPUT_ERROR((InputLocation{table_.source, 0, 0, printableText(table_.time_header)}),
                          "duplicated time " + formatSeconds(t[i]) +
                              " after sorting; time must increase (the manifest may allow "
                              "repair.duplicate_time = 'drop' or 'average')");
@@ -506,10 +571,12 @@ class CsvStream {
       }
       ts.push_back(t[i]);
       vs.push_back(v[i]);
+      lines.push_back(line[i]);
       run = 1;
     }
     t.swap(ts);
     v.swap(vs);
+    line.swap(lines);
   }
 
   // Linear interpolation in time over NaN readings; the ends take the nearest value.
@@ -530,9 +597,9 @@ class CsvStream {
     }
     if (previous == n) {
       if (n > 0)
-        GT_INPUT_ERROR(
-            (InputLocation{table_.source, 0, table_.reading_column, table_.reading_header}),
-            "every reading is missing");
+        GT_INPUT_ERROR((InputLocation{table_.source, 0, table_.reading_column,
+                                      printableText(table_.reading_header)}),
+                       "every reading is missing");
       return;
     }
     for (size_t j = previous + 1; j < n; ++j) v[j] = v[previous];
@@ -549,7 +616,11 @@ class CsvStream {
   bool row_is_comment_ = false;  // the current row's first field starts with the comment char
   bool after_cr_ = false;        // the last thing seen was an unquoted CR (CR LF is one break)
   long long current_line_ = 1;
-  long long header_line_ = 1;
+  long long row_line_ = 1;           // the line the current row starts on
+  long long header_line_ = 1;        // the header's first line
+  int spanning_column_ = 0;          // the first field of this row with a quoted line end, or 0
+  long long spanning_line_ = 0;      // the line where that field's quote opened
+  long long spanning_end_line_ = 0;  // and the last line it reaches
   long long last_line_ = 0;
 
   bool header_decided_ = false;
@@ -559,6 +630,7 @@ class CsvStream {
   std::vector<std::string> first_row_;
   int field_count_ = 0;
   long long data_rows_ = 0;
+  long long unplaced_raw_ = 0;  // rows dropped before the units were known
   size_t duplicates_ = 1;
   std::string time_cell_, reading_cell_;  // cell text (slow path, timestamps, errors)
   bool fast_row_ = false;                 // this row's numbers were parsed as they came

@@ -1,8 +1,12 @@
 #include "graintwin/ingest/load_cell_signal.h"
 
+#include <algorithm>
+#include <climits>
+#include <cmath>
 #include <sstream>
 
 #include "graintwin/core/error.h"
+#include "number_text.h"
 
 namespace graintwin::ingest {
 
@@ -13,6 +17,17 @@ std::string number(double v) {
   s.precision(12);
   s << v;
   return s.str();
+}
+
+[[noreturn]] void refuseNonFinite(const LoadCellTable& table, const ForceConversion& c, size_t i) {
+  const long long line = i < table.line.size() ? table.line[i] : 0;
+  GT_INPUT_ERROR((InputLocation{table.source, static_cast<int>(std::min<long long>(line, INT_MAX)),
+                                table.reading_column, printableText(table.reading_header)}),
+                 "the reading " + number(table.reading[i]) + " " + table.reading_unit.symbol +
+                     " converts to a force of " + number(c.scale * (table.reading[i] - c.offset)) +
+                     " N, which is not a finite double; expected a reading whose force is finite "
+                     "(" +
+                     c.description + ")");
 }
 
 }  // namespace
@@ -54,6 +69,11 @@ ForceConversion forceConversion(const LoadCellTable& table, const LoadCellInfo& 
               number(out->to_si / in->to_si * unit.to_si) + " (" + out->symbol + " SI per " +
               unit.symbol + ")" + (gravity != 1.0 ? " * " + number(gravity) + " m/s^2" : "");
   }
+  if (!std::isfinite(c.scale) || c.scale == 0)
+    GT_INPUT_ERROR(at, "the calibration gives " + number(c.scale) +
+                           " N per reading unit, which is not a finite nonzero double; expected "
+                           "a " +
+                           (c.scale == 0 ? "larger" : "smaller") + " calibration_factor");
   c.description =
       "force_N = " + formula + " * (reading_" + unit.symbol + " - " + number(c.offset) + ")";
   return c;
@@ -61,8 +81,11 @@ ForceConversion forceConversion(const LoadCellTable& table, const LoadCellInfo& 
 
 TimeSeries convertToForce(const LoadCellTable& table, const ForceConversion& c) {
   TimeSeries force{"platform_force", "N", table.time, std::vector<double>(table.reading.size())};
-  for (size_t i = 0; i < table.reading.size(); ++i)
+  for (size_t i = 0; i < table.reading.size(); ++i) {
     force.value[i] = c.scale * (table.reading[i] - c.offset);
+    // A finite reading can still overflow (1e306 kN); inf would turn the tare and noise NaN.
+    if (!std::isfinite(force.value[i])) refuseNonFinite(table, c, i);
+  }
   return force;
 }
 

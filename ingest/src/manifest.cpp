@@ -313,7 +313,9 @@ void checkUnitKey(const ConfigTable& t, const char* key, const std::string& symb
 
 void readCalibration(const ConfigTable& t, LoadCellInfo& lc) {
   lc.has_calibration = t.contains("calibration_factor");
-  lc.calibration_factor = t.number("calibration_factor", 1.0, Range::any());
+  // Negative factors are allowed (a bridge wired the other way round); the bound keeps the
+  // force of any sensible reading a finite double.
+  lc.calibration_factor = t.number("calibration_factor", 1.0, Range::closed(-1e12, 1e12));
   if (lc.calibration_factor == 0)
     t.fail("calibration_factor", "the calibration factor cannot be 0");
   lc.calibration_unit = t.string("calibration_unit", "");

@@ -243,6 +243,12 @@ SeriesObservable readSeries(hid_t parent, const std::string& key, const std::str
   const std::string at = where + "/" + key;
   s.series.time = h5::readDoubles(group, "time", at);
   s.series.value = h5::readDoubles(group, "value", at);
+  // Readers index value by time's indices (describeRecord reads value[0]).
+  if (s.series.value.size() != s.series.time.size())
+    GT_INPUT_ERROR((InputLocation{"", 0, 0, at + "/value"}),
+                   "expected as many values as times (" + std::to_string(s.series.time.size()) +
+                       " in " + at + "/time), found " + std::to_string(s.series.value.size()) +
+                       " (damaged or not written by graintwin)");
   h5::Id value(H5Dopen2(group, "value", H5P_DEFAULT), H5Dclose);
   s.series.unit = h5::readStringAttr(value, "unit", at + "/value");
   return s;
@@ -315,6 +321,12 @@ void readLoadCell(hid_t file, const std::string& path, ExperimentRecord& r) {
   h5::Id reading(H5Dopen2(raw, "reading", H5P_DEFAULT), H5Dclose);
   lc.reading_unit = h5::readStringAttr(reading, "unit", at + "/reading");
   lc.reading_raw = h5::readDoubles(raw, "reading", at);
+  const size_t times = lc.timestamp_ns.size() + lc.time_raw.size();
+  if (times != lc.reading_raw.size())
+    GT_INPUT_ERROR((InputLocation{"", 0, 0, at + "/reading"}),
+                   "expected one reading per time (" + std::to_string(times) + " in " + at +
+                       "/time), found " + std::to_string(lc.reading_raw.size()) +
+                       " (damaged or not written by graintwin)");
   h5::Id signals = h5::openGroup(file, "signals", path);
   lc.force = readSeries(signals, "platform_force", "/signals").series;
   h5::Id force(H5Gopen2(signals, "platform_force", H5P_DEFAULT), H5Gclose);
@@ -413,20 +425,29 @@ ExperimentRecord readRecordUnlocated(const std::string& path) {
   return r;
 }
 
-}  // namespace
-
-ExperimentRecord readRecord(const std::string& path) {
+// Runs `read` on the file `path`, adding `path` to the InputErrors of the HDF5 layer, which
+// knows the object path but not the file.
+template <typename Read>
+auto locatedIn(const std::string& path, Read&& read) {
   try {
-    return readRecordUnlocated(path);
+    return read();
   } catch (const InputError& e) {
     if (!e.location().file.empty()) throw;
     InputLocation at = e.location();
-    at.file = path;  // the HDF5 layer knows the object path, not the file
+    at.file = path;
     throw InputError(at, e.detail(), e.codeLocation());
   }
 }
 
-std::string readEmbeddedLoadCellFile(const std::string& path) {
+}  // namespace
+
+ExperimentRecord readRecord(const std::string& path) {
+  return locatedIn(path, [&] { return readRecordUnlocated(path); });
+}
+
+namespace {
+
+std::string readEmbeddedLoadCellFileUnlocated(const std::string& path) {
   h5::Id file = openRecord(path);
   h5::Id raw = h5::openGroup(file, "raw/load_cell", path);
   if (!h5::exists(raw, "file_bytes"))
@@ -435,12 +456,22 @@ std::string readEmbeddedLoadCellFile(const std::string& path) {
   return h5::readBytes(raw, "file_bytes", "/raw/load_cell");
 }
 
-std::vector<std::uint8_t> readEmbeddedFrame(const std::string& path, size_t index) {
+std::vector<std::uint8_t> readEmbeddedFrameUnlocated(const std::string& path, size_t index) {
   h5::Id file = openRecord(path);
   h5::Id frames = h5::openGroup(file, "frames", path);
   if (!h5::exists(frames, "pixels"))
     GT_INPUT_ERROR((InputLocation{path, 0, 0, "/frames/pixels"}), "the frames are not embedded");
   return readFramePixels(frames, "pixels", index);
+}
+
+}  // namespace
+
+std::string readEmbeddedLoadCellFile(const std::string& path) {
+  return locatedIn(path, [&] { return readEmbeddedLoadCellFileUnlocated(path); });
+}
+
+std::vector<std::uint8_t> readEmbeddedFrame(const std::string& path, size_t index) {
+  return locatedIn(path, [&] { return readEmbeddedFrameUnlocated(path, index); });
 }
 
 std::string describeRecord(const ExperimentRecord& r) {
@@ -591,9 +622,7 @@ void describeObservablesGroup(hid_t file, std::ostringstream& out) {
   }
 }
 
-}  // namespace
-
-std::string inspectFile(const std::string& path) {
+std::string inspectFileUnlocated(const std::string& path) {
   std::optional<FileSchema> schema;
   {
     h5::Id file = h5::openFile(path);
@@ -619,6 +648,12 @@ std::string inspectFile(const std::string& path) {
     }
   }
   return describeRecord(readRecord(path));
+}
+
+}  // namespace
+
+std::string inspectFile(const std::string& path) {
+  return locatedIn(path, [&] { return inspectFileUnlocated(path); });
 }
 
 }  // namespace graintwin::ingest

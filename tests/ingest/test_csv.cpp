@@ -7,27 +7,19 @@
 #include <random>
 #include <string>
 
+#include "../input_error_of.h"
 #include "graintwin/core/error.h"
 #include "graintwin/ingest/iso8601.h"
 #include "graintwin/ingest/load_cell_csv.h"
+#include "graintwin/ingest/load_cell_signal.h"
 #include "graintwin/ingest/reading_unit.h"
 
 using namespace graintwin;
 using namespace graintwin::ingest;
+using graintwin::testing::inputErrorOf;
+using namespace std::string_literals;
 
 namespace {
-
-// Runs `f`, which must throw InputError; returns it.
-template <typename F>
-InputError inputErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  }
-  FAIL("expected an InputError");
-  throw;  // unreachable
-}
 
 LoadCellTable read(const std::string& text, const LoadCellCsvOptions& options = {}) {
   return readLoadCellCsvText(text, "cell.csv", options);
@@ -317,4 +309,112 @@ TEST_CASE("only a limited number of repairs is listed, all are counted", "[csv][
   CHECK(t.repairs.listed().size() == 10);
   const auto lines = t.repairs.describe();
   CHECK_THAT(lines.back(), Catch::Contains("490 more not listed (500 in all)"));
+}
+
+// ---- review of the reader's errors -------------------------------------------------------------
+
+TEST_CASE("rows dropped before the units are known go to the timestamp array", "[csv][repair]") {
+  LoadCellCsvOptions options;
+  options.repair.malformed_row = MalformedRowRepair::drop;
+  const auto t = read(
+      "time,force (N)\n"
+      "2026-03-01T12:00:00.000Z,1,5\n"  // malformed (3 fields) before any unit is resolved
+      "2026-03-01T12:00:00.001Z,2\n"
+      "2026-03-01T12:00:00.002Z,3\n",
+      options);
+  CHECK(t.time_unit.quantity == Quantity::timestamp);
+  CHECK(t.time_raw.empty());
+  REQUIRE(t.timestamp_ns.size() == 3);  // one entry per data row, like reading_raw
+  CHECK(t.reading_raw.size() == 3);
+  CHECK(t.timestamp_ns[0] == INT64_MIN);
+  CHECK(std::isnan(t.reading_raw[0]));
+  CHECK(t.reading_raw[1] == 2);
+  CHECK(t.time.size() == 2);
+}
+
+TEST_CASE("an unbalanced quote in a number column names the line it opens on", "[csv][errors]") {
+  const std::string text = "time (s),force (N)\n0,1\n1,\"2\n2,3\n3,4\n4,5\n";
+  auto e = inputErrorOf([&] { read(text); });
+  CHECK(e.location().line == 3);
+  CHECK(e.location().column == 2);
+  CHECK_THAT(e.detail(), Catch::Contains("unbalanced quote") &&
+                             Catch::Contains("opened on line 3 runs on to line 6"));
+  // Not a droppable malformed row: dropping it would drop the rows it swallowed.
+  LoadCellCsvOptions options;
+  options.repair.malformed_row = MalformedRowRepair::drop;
+  e = inputErrorOf([&] { read(text, options); });
+  CHECK(e.location().line == 3);
+  // A quoted line end in the header stays allowed.
+  CHECK(read("\"time\n(s)\",force (N)\n0,1\n1,2\n").time.size() == 2);
+}
+
+TEST_CASE("non-printable bytes are escaped in messages; UTF-16 is named", "[csv][errors]") {
+  auto e = inputErrorOf([] {
+    read(
+        "time (s),force (N)\n0,1\n1,\0"
+        "3.5\n"s);
+  });
+  CHECK(e.location().line == 3);
+  CHECK_THAT(e.detail(), Catch::Contains("'\\x003.5'"));
+  e = inputErrorOf([] { read("time (s),force (N)\0\n0,1\n"s); });
+  CHECK(e.detail().find('\0') == std::string::npos);  // what() would stop at a raw NUL
+  CHECK_THAT(std::string(e.what()), Catch::Contains("force (N)\\x00"));
+  e = inputErrorOf([] { read("\xFF\xFEt\0i\0m\0e\0,\0f\0\n\0"s); });
+  CHECK(e.location().file == "cell.csv");
+  CHECK_THAT(e.detail(), Catch::Contains("UTF-16 (byte-order mark FF FE)") &&
+                             Catch::Contains("expected UTF-8"));
+  e = inputErrorOf([] { read("\xFE\xFF\0t\0i\0m\0e"s); });
+  CHECK_THAT(e.detail(), Catch::Contains("UTF-16 (byte-order mark FE FF)"));
+}
+
+TEST_CASE("header errors name the header's line after comment lines", "[csv][errors]") {
+  const auto e =
+      inputErrorOf([] { read("# logger v2\n# site A\ntime (s),force (furlong)\n0,1\n"); });
+  CHECK(e.location().line == 3);
+  CHECK(e.location().column == 2);
+  CHECK_THAT(e.detail(), Catch::Contains("unknown unit 'furlong'"));
+}
+
+TEST_CASE("missing-value cells in a timestamp column are missing, not malformed", "[csv][errors]") {
+  const std::string text =
+      "time,force (N)\n2026-03-01T12:00:00.000Z,1\nnull,2\nN/A,3\n-,4\n"
+      "2026-03-01T12:00:00.004Z,5\n";
+  const auto e = inputErrorOf([&] { read(text); });
+  CHECK(e.location().line == 3);
+  CHECK_THAT(e.detail(), Catch::Contains("missing value") && Catch::Contains("time column"));
+  LoadCellCsvOptions options;
+  options.repair.missing_value = MissingValueRepair::drop;
+  const auto t = read(text, options);
+  CHECK(t.time == std::vector<double>{0, 0.004});
+  CHECK(t.repairs.counts().at("missing_value_dropped") == 3);
+  CHECK(t.repairs.counts().count("malformed_row_dropped") == 0);
+}
+
+TEST_CASE("numbers beyond a double's range are called out of range", "[csv][errors]") {
+  for (const std::string cell : {"1e400", "-1e400", "1e-400"}) {
+    const std::string text = "time (s),force (N)\n0,1\n1," + cell + "\n";
+    const std::string expected = "'" + cell + "' is out of range for a double";
+    const auto e = inputErrorOf([&] { read(text); });
+    CHECK(e.location().line == 3);
+    CHECK(e.location().column == 2);
+    CHECK_THAT(e.detail(), Catch::Contains(expected));
+    CHECK_THAT(e.detail(), !Catch::Contains("expected a number"));
+  }
+  const auto e = inputErrorOf([] { read("time (s),force (N)\n0,1\n1e999,1\n"); });
+  CHECK(e.location().column == 1);
+  CHECK_THAT(e.detail(), Catch::Contains("'1e999' is out of range for a double"));
+  CHECK(read("time (s),force (N)\n0,1\n1,1e-310\n").reading[1] == 1e-310);  // subnormal: fine
+}
+
+TEST_CASE("a reading whose force overflows is refused at its line", "[csv][errors]") {
+  LoadCellInfo lc;
+  // Line 4, after a comment: the line of the row, not its index.
+  const auto table = read("time (s),force (kN)\n0,1\n# c\n1,1e306\n2,3\n");
+  const auto conversion = forceConversion(table, lc, "m.toml");
+  const auto e = inputErrorOf([&] { convertToForce(table, conversion); });
+  CHECK(e.location().file == "cell.csv");
+  CHECK(e.location().line == 4);
+  CHECK(e.location().key == "force (kN)");
+  CHECK_THAT(e.detail(), Catch::Contains("not a finite double"));
+  CHECK(convertToForce(read("time (s),force (kN)\n0,1\n1,2\n"), conversion).value[1] == 2000);
 }

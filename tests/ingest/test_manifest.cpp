@@ -175,3 +175,16 @@ TEST_CASE("the camera keys vision reads are accepted and checked", "[manifest]")
       kHopper + "[camera]\nfps = 100\nresolution_px = [200, 100]\npx_per_mm = 4\n", "m.toml");
   CHECK(p.camera.scale.m_per_px == Approx(0.25e-3));
 }
+
+TEST_CASE("a calibration factor whose force overflows is refused with its range",
+          "[manifest][errors]") {
+  const auto e =
+      manifestError(replaced(kHopper, "calibration_factor = 2.5", "calibration_factor = 1e308"));
+  CHECK(e.location().key == "load_cell.calibration_factor");
+  CHECK(e.location().line == 17);
+  CHECK_THAT(e.detail(), Catch::Contains("out of range") && Catch::Contains("1e+12"));
+  // A negative factor (a bridge wired the other way round) stays allowed.
+  CHECK(parseManifest(replaced(kHopper, "calibration_factor = 2.5", "calibration_factor = -2.5"),
+                      "m.toml")
+            .load_cell.calibration_factor == -2.5);
+}

@@ -15,6 +15,7 @@
 #include <random>
 #include <sstream>
 
+#include "../input_error_of.h"
 #include "graintwin/core/error.h"
 #include "graintwin/core/sha256.h"
 #include "graintwin/ingest/experiment.h"
@@ -22,6 +23,7 @@
 
 using namespace graintwin;
 using namespace graintwin::ingest;
+using graintwin::testing::inputErrorOf;
 namespace fs = std::filesystem;
 
 namespace {
@@ -383,8 +385,11 @@ with h5py.File(sys.argv[1], "r") as f:
   fs::remove_all(dir);
 }
 
-TEST_CASE("ISO-8601 timestamps and a mass reading in g ingest end to end", "[record]") {
-  const fs::path dir = freshDir("iso");
+namespace {
+
+// Mass in g at 1 kHz from 09:00:00 UTC for 6 s; 0.3 kg/s from the arrival, 1.2 kg in all. The
+// gate opening is the ISO-8601 `gate_timestamp`. Returns the readings as written.
+std::vector<double> makeIsoExperiment(const fs::path& dir, const std::string& gate_timestamp) {
   std::string manifest = kManifest;
   manifest.replace(manifest.find("reading_unit = \"mV\""),
                    std::string("reading_unit = \"mV\"").size(), "");
@@ -395,9 +400,8 @@ TEST_CASE("ISO-8601 timestamps and a mass reading in g ingest end to end", "[rec
     manifest.replace(manifest.find(key), std::string(key).size(), "");
   manifest.replace(manifest.find("gate_open_time_s = 0.5"),
                    std::string("gate_open_time_s = 0.5").size(),
-                   "gate_open_timestamp = \"2026-03-01T10:00:00.500+01:00\"");
+                   "gate_open_timestamp = \"" + gate_timestamp + "\"");
   writeText(dir / "manifest.toml", manifest);
-  // Mass in g at 1 kHz from 09:00:00 UTC; 0.3 kg/s from the arrival, 1.2 kg in all.
   const double flow = 0.3, mass = 1.2, tf = std::sqrt(2 * 0.2 / g);
   std::string csv = "Timestamp;Masse [g]\n";
   std::vector<double> grams;
@@ -412,6 +416,15 @@ TEST_CASE("ISO-8601 timestamps and a mass reading in g ingest end to end", "[rec
     csv += line;
   }
   writeText(dir / "cell.csv", csv);
+  return grams;
+}
+
+}  // namespace
+
+TEST_CASE("ISO-8601 timestamps and a mass reading in g ingest end to end", "[record]") {
+  const fs::path dir = freshDir("iso");
+  const std::vector<double> grams = makeIsoExperiment(dir, "2026-03-01T10:00:00.500+01:00");
+  const double flow = 0.3, tf = std::sqrt(2 * 0.2 / g);
   const std::string output = (dir / "iso.h5").string();
   ingestExperiment(dir.string(), output);
   const auto r = readRecord(output);
@@ -490,5 +503,243 @@ TEST_CASE("inspect describes records and the observables of other graintwin file
                           Catch::Contains("angle_of_repose_deg = 33.25 deg"));
   writeText(dir / "plain.h5", "");
   CHECK_THROWS_WITH(inspectFile((dir / "plain.h5").string()), Catch::Contains("not an HDF5 file"));
+  fs::remove_all(dir);
+}
+
+// ---- review of the ingest's errors -------------------------------------------------------------
+
+namespace {
+
+// A copy of `record` at `path` changed by `change` (given the file opened read-write).
+template <typename Change>
+void damagedCopy(const std::string& record, const std::string& path, Change&& change) {
+  fs::copy_file(record, path, fs::copy_options::overwrite_existing);
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  REQUIRE(file >= 0);
+  change(file);
+  H5Fclose(file);
+}
+
+// Writes a scalar variable-length string attribute `name` = `value` on `object`.
+void writeTextAttribute(hid_t object, const char* name, const char* value) {
+  const hid_t scalar = H5Screate(H5S_SCALAR);
+  const hid_t text = H5Tcopy(H5T_C_S1);
+  H5Tset_size(text, H5T_VARIABLE);
+  const hid_t a = H5Acreate2(object, name, text, scalar, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, text, &value);
+  H5Aclose(a);
+  H5Tclose(text);
+  H5Sclose(scalar);
+}
+
+// Replaces parent/name by an empty 1-D float64 dataset with a unit.
+void emptyDataset(hid_t file, const char* parent, const char* name) {
+  const hid_t group = H5Gopen2(file, parent, H5P_DEFAULT);
+  REQUIRE(H5Ldelete(group, name, H5P_DEFAULT) >= 0);
+  const hsize_t zero = 0;
+  const hid_t space = H5Screate_simple(1, &zero, nullptr);
+  const hid_t set =
+      H5Dcreate2(group, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  writeTextAttribute(set, "unit", "N");
+  H5Dclose(set);
+  H5Sclose(space);
+  H5Gclose(group);
+}
+
+}  // namespace
+
+TEST_CASE("damaged records are input errors naming the object, never a crash", "[record][errors]") {
+  const fs::path dir = freshDir("damaged");
+  makeExperiment(dir);
+  const std::string record = (dir / "record.h5").string();
+  ingestExperiment(dir.string(), record);
+  const std::string path = (dir / "damaged.h5").string();
+
+  // A series' value shorter than its time (describeRecord would read value[0]).
+  for (const char* parent : {"observables/force_time", "signals/platform_force"}) {
+    damagedCopy(record, path, [&](hid_t file) { emptyDataset(file, parent, "value"); });
+    const auto e = inputErrorOf([&] { inspectFile(path); });
+    CHECK(e.location().file == path);
+    CHECK(e.location().key == "/" + std::string(parent) + "/value");
+    CHECK_THAT(e.detail(),
+               Catch::Contains("expected as many values as times") && Catch::Contains("found 0"));
+  }
+
+  // A 3-element float64 attribute where one number is read.
+  damagedCopy(record, path, [](hid_t file) {
+    const hid_t events = H5Gopen2(file, "events", H5P_DEFAULT);
+    const hsize_t three = 3;
+    const double values[3] = {1, 2, 3};
+    const hid_t space = H5Screate_simple(1, &three, nullptr);
+    const hid_t a = H5Acreate2(events, "zz_array", H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, H5T_NATIVE_DOUBLE, values);
+    H5Aclose(a);
+    H5Sclose(space);
+    H5Gclose(events);
+  });
+  auto e = inputErrorOf([&] { inspectFile(path); });
+  CHECK(e.location().file == path);
+  CHECK(e.location().key == "/events");
+  CHECK_THAT(e.detail(),
+             Catch::Contains("attribute 'zz_array': expected a number, found 3 elements"));
+
+  // schema_version stored as a string, then as two integers.
+  damagedCopy(record, path, [](hid_t file) {
+    H5Adelete(file, "schema_version");
+    writeTextAttribute(file, "schema_version", "1");
+  });
+  e = inputErrorOf([&] { readRecord(path); });
+  CHECK(e.location().file == path);
+  CHECK(e.location().key == "/");
+  CHECK_THAT(e.detail(), Catch::Contains("attribute 'schema_version': expected an integer"));
+  damagedCopy(record, path, [](hid_t file) {
+    H5Adelete(file, "schema_version");
+    const hsize_t two = 2;
+    const long long versions[2] = {1, 1};
+    const hid_t space = H5Screate_simple(1, &two, nullptr);
+    const hid_t a =
+        H5Acreate2(file, "schema_version", H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, H5T_NATIVE_LLONG, versions);
+    H5Aclose(a);
+    H5Sclose(space);
+  });
+  CHECK_THAT(inputErrorOf([&] { inspectFile(path); }).detail(),
+             Catch::Contains("expected an integer, found 2 elements"));
+
+  // A 2 x 2 dataset among the scalar observables.
+  damagedCopy(record, path, [](hid_t file) {
+    const hid_t observables = H5Gopen2(file, "observables", H5P_DEFAULT);
+    const hsize_t dims[2] = {2, 2};
+    const double values[4] = {1, 2, 3, 4};
+    const hid_t space = H5Screate_simple(2, dims, nullptr);
+    const hid_t set = H5Dcreate2(observables, "zzz", H5T_IEEE_F64LE, space, H5P_DEFAULT,
+                                 H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values);
+    H5Dclose(set);
+    H5Sclose(space);
+    H5Gclose(observables);
+  });
+  e = inputErrorOf([&] { readRecord(path); });
+  CHECK(e.location().file == path);
+  CHECK(e.location().key == "/observables/zzz");
+  CHECK_THAT(e.detail(), Catch::Contains("expected a scalar dataset, found 4 elements"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("frames are checked when they are not embedded", "[record][errors]") {
+  const fs::path dir = freshDir("noembed");
+  makeExperiment(dir);
+  writeText(dir / "manifest.toml", std::string(kManifest) + "[record]\nembed_frames = false\n");
+  const std::string output = (dir / "record.h5").string();
+  CHECK_FALSE(ingestExperiment(dir.string(), output).frames.pixels_embedded);
+  fs::remove(output);
+
+  const std::string png = readText(dir / "frames" / "f_001.png");
+  writeText(dir / "frames" / "f_001.png", png.substr(0, png.size() / 2));  // truncated
+  auto e = inputErrorOf([&] { ingestExperiment(dir.string(), output); });
+  CHECK(e.location().file == (dir / "frames" / "f_001.png").string());
+  CHECK_THAT(e.detail(), Catch::Contains("cannot decode the image"));
+  CHECK_FALSE(fs::exists(output));
+
+  for (int k = 0; k < 3; ++k)  // whole frames, but not the manifest's 32 x 24
+    cv::imwrite((dir / "frames" / ("f_00" + std::to_string(k) + ".png")).string(),
+                cv::Mat(12, 16, CV_8UC3, cv::Scalar::all(7)));
+  e = inputErrorOf([&] { ingestExperiment(dir.string(), output); });
+  CHECK(e.location().key == "camera.resolution_px");
+  CHECK_THAT(e.detail(), Catch::Contains("the frame is 16 x 12 px but the manifest says 32 x 24"));
+  CHECK_FALSE(fs::exists(output));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("release_time_s and release_frame must agree", "[record][errors]") {
+  const fs::path dir = freshDir("release");
+  makeExperiment(dir);  // 250 fps, frames 0..2: frame 2 is at 0.008 s
+  const std::string output = (dir / "record.h5").string();
+  writeText(dir / "manifest.toml",
+            std::string(kManifest) + "release_frame = 2\nrelease_time_s = 1.0\n");
+  const auto e = inputErrorOf([&] { buildRecord(dir.string()); });
+  CHECK(e.location().file == (dir / "manifest.toml").string());
+  CHECK(e.location().key == "events.release_time_s");
+  CHECK_THAT(e.detail(), Catch::Contains("events.release_time_s = 1 s") &&
+                             Catch::Contains("events.release_frame = 2") &&
+                             Catch::Contains("0.008 s"));
+  // Within half a frame period (0.002 s): accepted, the stated time kept.
+  writeText(dir / "manifest.toml",
+            std::string(kManifest) + "release_frame = 2\nrelease_time_s = 0.0095\n");
+  const auto r = buildRecord(dir.string());
+  CHECK(r.events.at("release_time_s") == 0.0095);
+  CHECK(r.events.at("release_frame") == 2);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("unusable paths are input errors naming the key or the argument", "[record][errors]") {
+  const fs::path dir = freshDir("paths");
+  makeExperiment(dir);
+  auto e = inputErrorOf([&] { ingestExperiment(dir.string(), ""); });
+  CHECK(e.location().key == "-o");
+  CHECK_THAT(e.detail(), Catch::Contains("expected an output file name"));
+
+  const std::string manifest = kManifest;
+  auto withCsv = [&](const std::string& name) {
+    std::string text = manifest;
+    text.replace(text.find("\"cell.csv\""), 10, "\"" + name + "\"");
+    writeText(dir / "manifest.toml", text);
+  };
+  fs::create_symlink("loop.csv", dir / "loop.csv");  // a link to itself
+  withCsv("loop.csv");
+  e = inputErrorOf([&] { buildRecord(dir.string()); });
+  CHECK(e.location().key == "files.load_cell_csv");
+  CHECK_THAT(e.detail(), Catch::Contains("cannot access") && Catch::Contains("loop.csv"));
+  withCsv(std::string(300, 'a'));
+  e = inputErrorOf([&] { buildRecord(dir.string()); });
+  CHECK(e.location().key == "files.load_cell_csv");
+  CHECK_THAT(e.detail(), Catch::Contains("cannot access"));
+
+  writeText(dir / "manifest.toml", manifest);
+  fs::remove(dir / "frames" / "f_000.png");
+  fs::create_symlink("f_000.png", dir / "frames" / "f_000.png");
+  e = inputErrorOf([&] { buildRecord(dir.string()); });
+  CHECK(e.location().key == "files.frames");
+  CHECK_THAT(e.detail(), Catch::Contains("cannot access") && Catch::Contains("f_000.png"));
+
+  const std::string long_dir = (dir / std::string(300, 'd')).string();
+  e = inputErrorOf([&] { buildRecord(long_dir); });
+  CHECK(e.location().file == long_dir);
+  CHECK_THAT(e.detail(), Catch::Contains("cannot access"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("an output that cannot be created or is an input is refused", "[record][errors]") {
+  const fs::path dir = freshDir("outputs");
+  makeExperiment(dir);
+  if (fs::is_directory("/proc")) {  // no file can be created there, not even by root
+    const auto e = inputErrorOf([&] { ingestExperiment(dir.string(), "/proc/graintwin-x.h5"); });
+    CHECK(e.location().file == "/proc/graintwin-x.h5");
+    CHECK(e.location().key == "-o");
+    CHECK_THAT(e.detail(), Catch::Contains("cannot create the output file in /proc"));
+  }
+  for (const char* input : {"manifest.toml", "cell.csv", "frames/f_001.png"}) {
+    const std::string before = readText(dir / input);
+    const std::string output = (dir / input).string();
+    const auto e = inputErrorOf([&] { ingestExperiment(dir.string(), output); });
+    CHECK(e.location().key == "-o");
+    CHECK_THAT(e.detail(), Catch::Contains("the output is the input file"));
+    CHECK(readText(dir / input) == before);
+  }
+  CHECK(noTemporaryFiles(dir));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a gate timestamp outside the recording is reported as written", "[record][errors]") {
+  const fs::path dir = freshDir("gate-timestamp");
+  makeIsoExperiment(dir, "2026-03-01T10:00:10.000+01:00");  // 4.001 s after the last sample
+  const auto e = inputErrorOf([&] { buildRecord(dir.string()); });
+  CHECK(e.location().file == (dir / "manifest.toml").string());
+  CHECK(e.location().key == "events.gate_open_timestamp");
+  CHECK_THAT(e.detail(), Catch::Contains("'2026-03-01T10:00:10.000+01:00'") &&
+                             Catch::Contains("4.001 s after the last load-cell timestamp"));
+  makeIsoExperiment(dir, "2026-03-01T08:59:59Z");
+  CHECK_THAT(inputErrorOf([&] { buildRecord(dir.string()); }).detail(),
+             Catch::Contains("1 s before the first load-cell timestamp"));
   fs::remove_all(dir);
 }

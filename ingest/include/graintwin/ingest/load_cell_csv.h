@@ -56,6 +56,7 @@ struct LoadCellTable {
   // Clean: after repairs; time strictly increasing, no NaN.
   std::vector<double> time;     // s on the logger's clock (timestamps: s after the first sample)
   std::vector<double> reading;  // in reading_unit
+  std::vector<long long> line;  // line of each clean row in the file (an average: its first)
   std::int64_t timestamp_origin_ns = 0;  // ns since 1970 UTC of time = 0 for timestamp columns
 
   RepairLog repairs;            // every repair made

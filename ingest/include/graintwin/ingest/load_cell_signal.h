@@ -19,11 +19,12 @@ struct ForceConversion {
 
 // The conversion for `table`'s reading unit under the manifest's calibration. Throws
 // InputError at the manifest's keys when a voltage or count reading has no calibration, or the
-// calibration's input unit is not the reading's kind.
+// calibration's input unit is not the reading's kind, or the scale is not a finite double.
 ForceConversion forceConversion(const LoadCellTable& table, const LoadCellInfo& load_cell,
                                 const std::string& manifest_source);
 
-// The clean signal as force (N) on the logger's clock (s).
+// The clean signal as force (N) on the logger's clock (s). Throws InputError naming the CSV
+// line of the first reading whose force is not a finite double.
 TimeSeries convertToForce(const LoadCellTable& table, const ForceConversion& conversion);
 
 }  // namespace graintwin::ingest
