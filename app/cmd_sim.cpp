@@ -135,11 +135,22 @@ void reportOutputs(const sim::RunOutputs& o, const sim::RunSummary& s) {
 }
 
 void runSim(const SimOptions& options) {
-  StopSignal stop;  // from here on, Ctrl-C waits for the loop to stop cleanly
+  // Before the (possibly long) setup: -o must be a directory or creatable as one, and a
+  // checkpoint there a file.
+  sim::checkOutputDirectory(options.output, "-o");
+  const std::string checkpoint = options.output + "/" + sim::kCheckpointFile;
+  {
+    std::error_code ec;
+    if (std::filesystem::exists(checkpoint, ec) &&
+        !std::filesystem::is_regular_file(checkpoint, ec))
+      GT_INPUT_ERROR((InputLocation{checkpoint, 0, 0, options.resume ? "--resume" : "-o"}),
+                     "exists but is not a checkpoint file (a directory?); move it away");
+  }
+  // Until the outputs exist, Ctrl-C ends the program at once (setup can take long and has
+  // nothing to save).
   sim::SimulationConfig config = sim::loadSimulationConfig(options.config, options.overrides);
   if (options.threads >= 0) config.def.threads = options.threads;
   sim::Simulation s = makeSimulation(config);
-  const std::string checkpoint = options.output + "/" + sim::kCheckpointFile;
   const bool resuming = options.resume && std::filesystem::exists(checkpoint);
   if (options.resume && !resuming)
     std::cerr << "sim: --resume: no checkpoint " << checkpoint << "; starting from the beginning\n";
@@ -152,6 +163,7 @@ void runSim(const SimOptions& options) {
     std::filesystem::remove(options.output + "/" + sim::kJournalFile, ec);
   }
   describeStart(s);
+  StopSignal stop;  // from here on, Ctrl-C waits for the loop to stop cleanly
   Checkpoints checkpoints(options.checkpoint_every);
   // A resumed run keeps its journal even without further checkpoints, for the next resume.
   const bool journal = checkpoints.enabled() || resuming;
@@ -167,15 +179,22 @@ void runSim(const SimOptions& options) {
   ProgressLine progress(std::cerr, ::isatty(STDERR_FILENO) == 1, s.def().end_time);
   if (resuming) progress.resumedAt(s.time(), s.stepCount());
   sim::RunStop how = sim::RunStop::end_time;
-  try {
-    how = runLoop(s, outputs, stop, progress, checkpoints);
-  } catch (const SimulationError& e) {
+  auto abandon = [&](const std::string& message) {
     progress.finish(s.time(), s.stepCount());
     sim::RunSummary summary = sim::summarize(s, progress.elapsedSeconds(), sim::RunStop::error, 0);
     summary.config_file = options.config;
-    summary.message = e.what();
+    summary.message = message;
     outputs.abandon(summary);
+  };
+  try {
+    how = runLoop(s, outputs, stop, progress, checkpoints);
+  } catch (const SimulationError& e) {
+    abandon(e.what());
     throw;
+  } catch (const InputError& e) {  // found only at run time (a pour that does not fit)
+    const InputError located = sim::locateInConfig(e, config.root);
+    abandon(located.what());
+    throw located;
   }
   progress.finish(s.time(), s.stepCount());
   // Before the last snapshot, which a resumed run would not have at this step.

@@ -1,6 +1,7 @@
 #include "graintwin/sim/checkpoint.h"
 
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <type_traits>
@@ -231,6 +232,9 @@ void Simulation::saveCheckpoint(const std::string& path, const std::string& fing
 }
 
 void Simulation::loadCheckpoint(const std::string& path, const std::string& fingerprint) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}), "is a directory, not a checkpoint file");
   std::ifstream in(path, std::ios::binary);
   if (!in) GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}), "cannot read the checkpoint");
   std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "body_lanes.h"
 #include "graintwin/core/error.h"
@@ -65,6 +66,38 @@ void symmetricFrame(CenterLayout layout, const Vec3& direction, const Eigen::Mat
 
 }  // namespace
 
+std::string shapeProblem(const ClumpShapeDef& shape) {
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (size_t m = 0; m < shape.members.size(); ++m) {
+    const Vec3 c = shape.members[m].center;
+    const double r = shape.members[m].radius;
+    if (!std::isfinite(c.x + c.y + c.z) || !std::isfinite(r) || !(r > 0))
+      return "sphere[" + std::to_string(m) +
+             "]: the centre and radius must be finite, the radius > 0";
+    lo = {std::min(lo.x, c.x - r), std::min(lo.y, c.y - r), std::min(lo.z, c.z - r)};
+    hi = {std::max(hi.x, c.x + r), std::max(hi.y, c.y + r), std::max(hi.z, c.z + r)};
+  }
+  const Vec3 extent = hi - lo;
+  const double size = std::max({extent.x, extent.y, extent.z});
+  for (size_t m = 0; m < shape.members.size(); ++m) {
+    const ClumpMemberDef& a = shape.members[m];
+    bool covered = false;  // inside a larger member (or an equal one listed before it)
+    for (size_t k = 0; k < shape.members.size() && !covered; ++k) {
+      const ClumpMemberDef& b = shape.members[k];
+      covered = k != m && (b.radius > a.radius || (b.radius == a.radius && k < m)) &&
+                norm(a.center - b.center) + a.radius <= b.radius;
+    }
+    if (covered || 2 * a.radius * 40 >= size) continue;
+    std::ostringstream s;
+    s << "sphere[" << m << "] (radius " << a.radius << ") is too small for the shape's extent of "
+      << size << " (its diameter must be at least 1/40 of it, or it must lie inside another "
+      << "sphere): the spheres are far apart relative to their radii, so the shape's volume and "
+      << "inertia cannot be computed; are center_m and radius_m in the same units (metres)?";
+    return s.str();
+  }
+  return "";
+}
+
 ClumpShapeProperties computeShapeProperties(const ClumpShapeDef& shape, int resolution) {
   GT_ASSERT(!shape.members.empty() && shape.scale > 0 && resolution > 0);
   std::vector<Vec3> c;
@@ -104,6 +137,7 @@ ClumpShapeProperties computeShapeProperties(const ClumpShapeDef& shape, int reso
         sxz += p.x * p.z * dv;
         syz += p.y * p.z * dv;
       }
+  GT_ASSERT(volume > 0);  // shapeProblem refuses the shapes the grid cannot resolve
   ClumpShapeProperties out;
   out.volume = volume;
   // Second moments about the grid's centroid, then the inertia tensor (unit density).

@@ -1,5 +1,6 @@
 #include "graintwin/sim/config_file.h"
 
+#include <charconv>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -15,7 +16,9 @@ struct KeySegment {
   std::optional<size_t> index;  // "fill[2]"
 };
 
-std::vector<KeySegment> splitKey(const std::string& key) {
+// The key's segments, or nullopt when an index is not a number ("a[x]", "a[]", an index
+// beyond size_t: keys from --set are the user's text).
+std::optional<std::vector<KeySegment>> splitKey(const std::string& key) {
   std::vector<KeySegment> segments;
   std::stringstream in(key);
   std::string part;
@@ -24,7 +27,12 @@ std::vector<KeySegment> splitKey(const std::string& key) {
     const size_t open = part.find('[');
     if (open != std::string::npos && part.back() == ']') {
       s.name = part.substr(0, open);
-      s.index = std::stoul(part.substr(open + 1, part.size() - open - 2));
+      const char* first = part.data() + open + 1;
+      const char* last = part.data() + part.size() - 1;
+      size_t index = 0;
+      const auto [end, error] = std::from_chars(first, last, index);
+      if (first == last || error != std::errc() || end != last) return std::nullopt;
+      s.index = index;
     }
     segments.push_back(s);
   }
@@ -33,7 +41,9 @@ std::vector<KeySegment> splitKey(const std::string& key) {
 
 // Where `key` is in `root`, or nullopt when it cannot be found.
 std::optional<InputLocation> findKey(const ConfigTable& root, const std::string& key) {
-  const std::vector<KeySegment> segments = splitKey(key);
+  const std::optional<std::vector<KeySegment>> split = splitKey(key);
+  if (!split) return std::nullopt;
+  const std::vector<KeySegment>& segments = *split;
   if (segments.empty() || segments.back().index) return std::nullopt;
   try {
     ConfigTable table = root;

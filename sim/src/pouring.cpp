@@ -134,10 +134,12 @@ void Simulation::pourIfDue() {
     }
     const size_t placed = insertPour(k, want);
     if (pour.rate > 0) state.carry -= static_cast<double>(placed);
-    if (pour.rate <= 0 && placed < want)
+    if (pour.rate <= 0 && placed < want) {
+      if (added || placed > 0) particlesChanged();  // a consistent state for the run's summary
       GT_INPUT_ERROR((InputLocation{"", 0, 0, "pour[" + std::to_string(k) + "].count"}),
                      "could place only " + std::to_string(placed) + " of " + std::to_string(want) +
                          " particles at once without overlaps; enlarge the region or pour at a rate");
+    }
     state.inserted += placed;
     state.next_time += pour.interval;
     state.done = state.inserted >= pour.count;

@@ -1,6 +1,7 @@
 #include "graintwin/sim/scene_config.h"
 
 #include <filesystem>
+#include <iostream>
 
 #include "graintwin/sim/mesh/stl.h"
 #include "graintwin/sim/simulation.h"
@@ -98,7 +99,11 @@ MeshWallDef readMeshWall(const ConfigTable& t) {
   if (path.is_relative()) path = std::filesystem::path(t.file()).parent_path() / path;
   if (!std::filesystem::exists(path)) t.fail("file", "no such mesh file: " + path.string());
   m.source = path.string();
-  m.mesh = std::make_shared<const TriangleMesh>(readStl(path.string(), units == "mm" ? 1e-3 : 1.0));
+  StlReport report;
+  m.mesh = std::make_shared<const TriangleMesh>(
+      readStl(path.string(), units == "mm" ? 1e-3 : 1.0, &report));
+  for (const auto& w : report.warnings)  // dropped slivers, normals against the winding
+    std::cerr << "warning: " << path.string() << " (mesh '" << m.name << "'): " << w << "\n";
   m.translation = t.vec3("translation_m", Vec3{}, kAnyVector);
   const Vec3 axis = t.vec3("rotation_axis", Vec3{0, 0, 1}, kAnyVector);
   if (norm(axis) == 0) t.fail("rotation_axis", "must not be zero");
@@ -142,6 +147,8 @@ ClumpShapeDef readClumpShape(const ConfigTable& t) {
   for (const auto& m : t.tables("sphere"))
     shape.members.push_back({m.vec3("center_m", kAnyVector), m.number("radius_m", Range::positive())});
   if (shape.members.empty()) t.fail("sphere", "a clump shape needs at least one [[shape.sphere]]");
+  if (const std::string problem = shapeProblem(shape); !problem.empty())
+    t.fail("sphere", "shape '" + shape.name + "': " + problem);
   return shape;
 }
 

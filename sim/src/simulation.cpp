@@ -199,6 +199,47 @@ void Simulation::placeParticles() {
   for (size_t m = 0; m < def_.materials.size(); ++m)
     material_index[def_.materials[m].name] = static_cast<std::int32_t>(m);
   for (const auto& shape : def_.shapes) shape_properties_.push_back(computeShapeProperties(shape));
+  auto shapeOf = [&](const LatticeFillDef& fill) {
+    std::int32_t shape = -1;
+    for (size_t k = 0; k < def_.shapes.size(); ++k)
+      if (def_.shapes[k].name == fill.shape) shape = static_cast<std::int32_t>(k);
+    return shape;
+  };
+  struct Lattice {
+    double pitch;
+    long nx, ny, nz;
+  };
+  auto latticeOf = [&](const LatticeFillDef& fill, std::int32_t shape) {
+    // The lattice pitch leaves room for the largest particle in any orientation.
+    const double largest = shape < 0
+                               ? maxRadius(fill.size)
+                               : maxRadius(fill.size) / shape_properties_[shape].equivalent_radius *
+                                     shape_properties_[shape].bounding_radius;
+    const double pitch = fill.spacing_factor * 2 * largest;
+    const Vec3 extent = fill.region_max - fill.region_min;
+    // At most count sites a row: the same sites for every k < count, and no overflow.
+    const double most = static_cast<double>(fill.count);
+    return Lattice{pitch, static_cast<long>(std::min(std::floor(extent.x / pitch), most)),
+                   static_cast<long>(std::min(std::floor(extent.y / pitch), most)),
+                   static_cast<long>(std::min(std::floor(extent.z / pitch), most))};
+  };
+  // Every fill's lattice must hold its count, checked before anything is allocated or drawn.
+  for (size_t f = 0; f < def_.fills.size(); ++f) {
+    const LatticeFillDef& fill = def_.fills[f];
+    const Vec3 extent = fill.region_max - fill.region_min;
+    const double pitch = latticeOf(fill, shapeOf(fill)).pitch;
+    // In double: a huge region at a small pitch must not overflow the count of sites.
+    double sites = 1;
+    for (const double e : {extent.x, extent.y, extent.z})
+      sites *= std::max(0.0, std::floor(e / pitch));
+    if (!(sites >= static_cast<double>(fill.count))) {
+      std::ostringstream s;
+      s << "the fill region holds " << (std::isfinite(sites) ? sites : 0.0)
+        << " lattice sites at pitch " << pitch << " m, fewer than count = " << fill.count
+        << "; enlarge the region";
+      GT_INPUT_ERROR((InputLocation{"", 0, 0, "fill[" + std::to_string(f) + "].count"}), s.str());
+    }
+  }
   size_t expected = def_.spheres.size();
   for (const auto& fill : def_.fills) {
     size_t members = 1;
@@ -218,25 +259,9 @@ void Simulation::placeParticles() {
     const LatticeFillDef& fill = def_.fills[f];
     const std::int32_t m = material_index.at(fill.material);
     const std::vector<double> radii = sampleRadii(fill.size, fill.count, random);
-    std::int32_t shape = -1;
-    for (size_t k = 0; k < def_.shapes.size(); ++k)
-      if (def_.shapes[k].name == fill.shape) shape = static_cast<std::int32_t>(k);
-    // The lattice pitch leaves room for the largest particle in any orientation.
-    const double largest = shape < 0
-                               ? maxRadius(fill.size)
-                               : maxRadius(fill.size) / shape_properties_[shape].equivalent_radius *
-                                     shape_properties_[shape].bounding_radius;
-    const double pitch = fill.spacing_factor * 2 * largest;
-    const Vec3 extent = fill.region_max - fill.region_min;
-    const long nx = static_cast<long>(std::floor(extent.x / pitch));
-    const long ny = static_cast<long>(std::floor(extent.y / pitch));
-    const long nz = static_cast<long>(std::floor(extent.z / pitch));
-    const long sites = std::max(0L, nx) * std::max(0L, ny) * std::max(0L, nz);
-    if (sites < static_cast<long>(fill.count))
-      GT_INPUT_ERROR((InputLocation{"", 0, 0, "fill[" + std::to_string(f) + "].count"}),
-                     "the fill region holds " + std::to_string(sites) + " lattice sites at pitch " +
-                         std::to_string(pitch) + " m, fewer than count = " +
-                         std::to_string(fill.count) + "; enlarge the region");
+    const std::int32_t shape = shapeOf(fill);
+    const auto [pitch, nx, ny, nz] = latticeOf(fill, shape);  // holds count: checked above
+    GT_ASSERT(nx > 0 && ny > 0 && nz > 0);
     for (size_t k = 0; k < fill.count; ++k) {
       const long ix = static_cast<long>(k) % nx, iy = (static_cast<long>(k) / nx) % ny,
                  iz = static_cast<long>(k) / (nx * ny);
@@ -247,6 +272,18 @@ void Simulation::placeParticles() {
       Vec3 x = fill.region_min + Vec3{(ix + 0.5) * pitch, (iy + 0.5) * pitch, (iz + 0.5) * pitch};
       x += Vec3{random.uniform(-play, play), random.uniform(-play, play),
                 random.uniform(-play, play)};
+      if (!inside(x, def_.domain_min, def_.domain_max)) {  // it would "blow up" at step 1
+        const bool low =
+            x.x < def_.domain_min.x || x.y < def_.domain_min.y || x.z < def_.domain_min.z;
+        GT_INPUT_ERROR((InputLocation{"", 0, 0,
+                                      "fill[" + std::to_string(f) +
+                                          (low ? "].region_min_m" : "].region_max_m")}),
+                       "the lattice puts particle " + std::to_string(k) + " of the fill at " +
+                           vecText(x) + " m, outside the domain " + vecText(def_.domain_min) +
+                           " - " + vecText(def_.domain_max) +
+                           " m: keep the fill region (as far as count fills it) inside "
+                           "simulation.domain_min_m..domain_max_m");
+      }
       const double j = fill.velocity_jitter;
       const Vec3 v =
           fill.velocity + Vec3{random.uniform(-j, j), random.uniform(-j, j), random.uniform(-j, j)};
@@ -296,9 +333,13 @@ void Simulation::resolveCoefficients() {
                                        i.bridges_per_particle);
     return c;
   };
-  // Which particle materials are in use: only their interactions are required.
+  // Which particle materials are in use, now or once poured: only their interactions are
+  // required.
   std::vector<bool> used(nm, false);
   for (std::int32_t m : particles_.material) used[m] = true;
+  for (const auto& pour : def_.pours)
+    for (size_t m = 0; m < nm; ++m)
+      if (def_.materials[m].name == pour.material) used[m] = true;
   pair_coefficients_.assign(nm * nm, InteractionCoefficients{});
   for (size_t a = 0; a < nm; ++a)
     for (size_t b = 0; b < nm; ++b) {

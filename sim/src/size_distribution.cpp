@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <sstream>
 
 #include "graintwin/core/error.h"
 
@@ -38,6 +39,35 @@ void Random::restore(const std::string& state) {
 using Kind = SizeDistributionDef::Kind;
 using Basis = SizeDistributionDef::Basis;
 
+namespace {
+
+// Below this share of the untruncated law's probability in [min_radius, max_radius] the
+// rejection sampling (drawRaw) would need millions of draws per radius, or never end.
+constexpr double kMinWindowProbability = 1e-6;
+
+// P(a <= Z <= b) for a standard normal Z, from the tail nearer the window (no cancellation of
+// two values close to 1). With `spread` = 0 the law is a point at `centre`.
+double windowProbability(double centre, double spread, double lo, double hi) {
+  if (!(spread > 0)) return centre >= lo && centre <= hi ? 1.0 : 0.0;
+  const double a = (lo - centre) / spread, b = (hi - centre) / spread;
+  if (!(a <= b)) return 0.0;  // NaN: an infinite spread or centre
+  const double s = std::numbers::sqrt2;
+  return a > 0 ? 0.5 * (std::erfc(a / s) - std::erfc(b / s))
+               : 0.5 * (std::erfc(-b / s) - std::erfc(-a / s));
+}
+
+std::string emptyWindow(const std::string& law, double p, double lo, double hi) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "the truncation window min_radius_m..max_radius_m = " << lo << ".." << hi << " m holds "
+    << (p > 0 ? "only " : "") << p << " of the " << law
+    << " probability (at least 1e-6 needed): no radius could be drawn; move the window onto the "
+       "distribution or the distribution into the window (are the radii in metres?)";
+  return s.str();
+}
+
+}  // namespace
+
 std::string validate(const SizeDistributionDef& d) {
   switch (d.kind) {
     case Kind::constant:
@@ -61,11 +91,21 @@ std::string validate(const SizeDistributionDef& d) {
       if (!(d.median_radius > 0 && d.sigma >= 0)) return "lognormal needs median_radius > 0, sigma >= 0";
       if (!(d.min_radius > 0 && d.max_radius >= d.min_radius))
         return "lognormal needs truncation 0 < min_radius <= max_radius";
+      if (const double p = d.sigma > 0
+                               ? windowProbability(std::log(d.median_radius), d.sigma,
+                                                   std::log(d.min_radius), std::log(d.max_radius))
+                               : windowProbability(d.median_radius, 0, d.min_radius, d.max_radius);
+          !(p >= kMinWindowProbability))
+        return emptyWindow("lognormal's (median_radius_m, sigma)", p, d.min_radius, d.max_radius);
       break;
     case Kind::normal:
       if (!(d.mean_radius > 0 && d.std_radius >= 0)) return "normal needs mean_radius > 0, std_radius >= 0";
       if (!(d.min_radius > 0 && d.max_radius >= d.min_radius))
         return "normal needs truncation 0 < min_radius <= max_radius";
+      if (const double p =
+              windowProbability(d.mean_radius, d.std_radius, d.min_radius, d.max_radius);
+          !(p >= kMinWindowProbability))
+        return emptyWindow("normal's (mean_radius_m, std_radius_m)", p, d.min_radius, d.max_radius);
       break;
   }
   return "";

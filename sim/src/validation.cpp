@@ -1,6 +1,7 @@
 // Checks of a SimulationDef that do not depend on where it came from, and time-step advice.
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -39,6 +40,23 @@ void requireMaterial(const SimulationDef& def, const std::string& key, const std
 
 void validateMeshes(const SimulationDef& def, std::set<std::string>& names);
 
+std::string vecText(const Vec3& v) {
+  std::ostringstream s;
+  s << "[" << v.x << ", " << v.y << ", " << v.z << "]";
+  return s.str();
+}
+
+// As the engine's blow-up check (a particle centre outside the domain stops the run).
+bool insideDomain(const SimulationDef& def, const Vec3& x) {
+  const Vec3 &lo = def.domain_min, &hi = def.domain_max;
+  return x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z && x.z <= hi.z;
+}
+
+std::string domainText(const SimulationDef& def) {
+  return vecText(def.domain_min) + " - " + vecText(def.domain_max) +
+         " m (simulation.domain_min_m, domain_max_m)";
+}
+
 }  // namespace
 
 void validate(const SimulationDef& def) {
@@ -47,6 +65,13 @@ void validate(const SimulationDef& def) {
   requireRange("simulation.skin_m", def.skin, Range::nonNegative());
   requireRange("simulation.max_speed_m_s", def.max_speed, Range::positive());
   requireRange("simulation.wall_record_interval_s", def.wall_record_interval, Range::positive());
+  requireRange("simulation.snapshot_interval_s", def.snapshot_interval, Range::nonNegative());
+  if (def.snapshot_interval > 0 && def.snapshot_interval < def.dt) {
+    std::ostringstream s;
+    s << "value " << def.snapshot_interval << " s is below the time step dt_s = " << def.dt
+      << " s; a snapshot interval must be 0 (first and last states only) or >= dt_s";
+    refuse("simulation.snapshot_interval_s", s.str());
+  }
   if (!(def.domain_min.x < def.domain_max.x && def.domain_min.y < def.domain_max.y &&
         def.domain_min.z < def.domain_max.z))
     refuse("simulation.domain_max_m", "domain_max must exceed domain_min in every component");
@@ -60,11 +85,17 @@ void validate(const SimulationDef& def) {
     requireRange(key + ".poisson_ratio", mat.poisson_ratio, Range::open(-1, 0.5));
     requireRange(key + ".density_kg_m3", mat.density, Range::positive());
   }
+  std::map<std::pair<std::string, std::string>, size_t> pairs;  // -> the interaction defining it
   for (size_t k = 0; k < def.interactions.size(); ++k) {
     const auto& i = def.interactions[k];
     const std::string key = "interaction[" + std::to_string(k) + "]";
     requireMaterial(def, key + ".materials", i.material_a);
     requireMaterial(def, key + ".materials", i.material_b);
+    const auto pair = std::minmax(i.material_a, i.material_b);
+    if (const auto [at, fresh] = pairs.emplace(pair, k); !fresh)
+      refuse(key + ".materials", "duplicate [[interaction]] for '" + i.material_a + "' and '" +
+                                     i.material_b + "': interaction[" + std::to_string(at->second) +
+                                     "] already defines this pair");
     requireRange(key + ".static_friction", i.static_friction, Range::nonNegative());
     requireRange(key + ".rolling_friction", i.rolling_friction, Range::nonNegative());
     requireRange(key + ".restitution", i.restitution, Range::leftOpen(0, 1));
@@ -91,12 +122,17 @@ void validate(const SimulationDef& def) {
     if (sh.members.empty()) refuse(key + ".sphere", "a clump shape needs at least one [[shape.sphere]]");
     for (size_t m = 0; m < sh.members.size(); ++m)
       requireRange(key + ".sphere[" + std::to_string(m) + "].radius_m", sh.members[m].radius, Range::positive());
+    if (const std::string problem = shapeProblem(sh); !problem.empty())
+      refuse(key + ".sphere", "shape '" + sh.name + "': " + problem);
   }
   for (size_t k = 0; k < def.spheres.size(); ++k) {
     const auto& s = def.spheres[k];
     const std::string key = "sphere[" + std::to_string(k) + "]";
     requireMaterial(def, key + ".material", s.material);
     requireRange(key + ".radius_m", s.radius, Range::positive());
+    if (!s.frozen && !insideDomain(def, s.position))  // it would "blow up" at the first step
+      refuse(key + ".position_m",
+             "the position " + vecText(s.position) + " m is outside the domain " + domainText(def));
   }
   for (size_t k = 0; k < def.fills.size(); ++k) {
     const auto& f = def.fills[k];
@@ -138,9 +174,22 @@ void validate(const SimulationDef& def) {
       if (!(pour.region_min.x < pour.region_max.x && pour.region_min.y < pour.region_max.y &&
             pour.region_min.z <= pour.region_max.z))
         refuse(key + ".region_max_m", "must exceed region_min_m in x and y, and not be below it in z");
+      // Particles are inserted anywhere in the region: all of it must be in the domain.
+      for (const auto& [corner, name] : {std::pair{pour.region_min, ".region_min_m"},
+                                         std::pair{pour.region_max, ".region_max_m"}})
+        if (!insideDomain(def, corner))
+          refuse(key + name, "the pour region " + vecText(pour.region_min) + " - " +
+                                 vecText(pour.region_max) + " m reaches outside the domain " +
+                                 domainText(def));
     } else {
       requireRange(key + ".radius_m", pour.radius, Range::positive());
       requireRange(key + ".height_m", pour.height, Range::nonNegative());
+      const Vec3 lo = pour.center - Vec3{pour.radius, pour.radius, 0};
+      const Vec3 hi = pour.center + Vec3{pour.radius, pour.radius, pour.height};
+      if (!insideDomain(def, lo) || !insideDomain(def, hi))
+        refuse(key + ".center_m", "the pour cylinder (centre " + vecText(pour.center) +
+                                      " m, radius and height) reaches outside the domain " +
+                                      domainText(def));
     }
   }
   names.clear();

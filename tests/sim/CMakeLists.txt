@@ -82,3 +82,19 @@ if(TARGET graintwin)
 else()
   set_source_files_properties(test_rigs_hopper_cli.cpp PROPERTIES HEADER_FILE_ONLY ON)
 endif()
+
+# Inputs that used to hang, crash, run with wrong physics or leave half-written outputs
+# (size windows without probability, pours without interactions, tiny snapshot intervals,
+# particles outside the domain, huge fills, duplicate interactions, unresolvable clumps, bad
+# --set keys), refused with the key; the CLI's exit codes and outputs for them.
+graintwin_add_test(test_sim_guards
+  SOURCES test_input_guards.cpp test_cli_guards.cpp
+  LIBS graintwin::sim ${HDF5_C_LIBRARIES}
+  SERIAL)
+target_include_directories(test_sim_guards PRIVATE ${HDF5_C_INCLUDE_DIRS})
+if(TARGET graintwin)
+  add_dependencies(test_sim_guards graintwin)
+  target_compile_definitions(test_sim_guards PRIVATE GRAINTWIN_BINARY="$<TARGET_FILE:graintwin>")
+else()
+  set_source_files_properties(test_cli_guards.cpp PROPERTIES HEADER_FILE_ONLY ON)
+endif()

@@ -3,6 +3,8 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
+#include <catch2/catch.hpp>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -31,6 +33,20 @@ inline std::string readFile(const std::string& path) {
 
 inline void writeFile(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
+}
+
+// 1-based line of the first occurrence of `needle` in `text` (a test failure when absent).
+inline int lineContaining(const std::string& text, const std::string& needle) {
+  const size_t p = text.find(needle);
+  REQUIRE(p != std::string::npos);
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + p, '\n'));
+}
+
+// `text` with the first occurrence of `from` replaced by `to` (a test failure when absent).
+inline std::string replacedOnce(std::string text, const std::string& from, const std::string& to) {
+  const size_t p = text.find(from);
+  REQUIRE(p != std::string::npos);
+  return text.replace(p, from.size(), to);
 }
 
 // Files in `dir` whose name contains `part`.

@@ -8,19 +8,6 @@ using namespace graintwin;
 
 namespace {
 
-// 1-based line of the first occurrence of `needle` in `text`.
-int lineOf(const std::string& text, const std::string& needle) {
-  const size_t p = text.find(needle);
-  REQUIRE(p != std::string::npos);
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + p, '\n'));
-}
-
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const size_t p = text.find(from);
-  REQUIRE(p != std::string::npos);
-  return text.replace(p, from.size(), to);
-}
-
 struct Failure {
   InputLocation location;
   std::string message;
@@ -51,10 +38,10 @@ TEST_CASE("a valid config loads, with overrides and its text kept verbatim", "[s
 
 TEST_CASE("an unknown key is refused with file and line", "[sim][config]") {
   const std::string text =
-      replaced(test::tinyConfigToml(), "dt_s = 1e-5\n", "dt_s = 1e-5\ndt = 1\n");
+      test::replacedOnce(test::tinyConfigToml(), "dt_s = 1e-5\n", "dt_s = 1e-5\ndt = 1\n");
   const Failure f = loadFailure("unknown.toml", text);
   CHECK(f.location.file.find("unknown.toml") != std::string::npos);
-  CHECK(f.location.line == lineOf(text, "dt = 1"));
+  CHECK(f.location.line == test::lineContaining(text, "dt = 1"));
   CHECK(f.location.key == "simulation.dt");
   CHECK_THAT(f.message, Catch::Contains("unknown.toml:" + std::to_string(f.location.line)) &&
                             Catch::Contains("unknown key"));
@@ -63,9 +50,9 @@ TEST_CASE("an unknown key is refused with file and line", "[sim][config]") {
 TEST_CASE("an out-of-range coefficient of restitution is refused with the valid range",
           "[sim][config]") {
   const std::string text =
-      replaced(test::tinyConfigToml(), "restitution = 0.55", "restitution = 1.5");
+      test::replacedOnce(test::tinyConfigToml(), "restitution = 0.55", "restitution = 1.5");
   const Failure f = loadFailure("cor.toml", text);
-  CHECK(f.location.line == lineOf(text, "restitution = 1.5"));
+  CHECK(f.location.line == test::lineContaining(text, "restitution = 1.5"));
   CHECK(f.location.key == "interaction[0].restitution");
   CHECK_THAT(f.message, Catch::Contains("cor.toml:") && Catch::Contains("(0, 1]"));
 }
@@ -73,27 +60,29 @@ TEST_CASE("an out-of-range coefficient of restitution is refused with the valid 
 TEST_CASE("a missing material is refused where it is referenced or where its key is missing",
           "[sim][config]") {
   SECTION("a fill names a material that is not defined") {
-    const std::string text = replaced(test::tinyConfigToml(), "material = \"coal\"\ncount",
-                                      "material = \"coal2\"\ncount");
+    const std::string text = test::replacedOnce(
+        test::tinyConfigToml(), "material = \"coal\"\ncount", "material = \"coal2\"\ncount");
     const Failure f = loadFailure("undefined.toml", text);
     CHECK(f.location.file.find("undefined.toml") != std::string::npos);
-    CHECK(f.location.line == lineOf(text, "material = \"coal2\""));
+    CHECK(f.location.line == test::lineContaining(text, "material = \"coal2\""));
     CHECK_THAT(f.message,
                Catch::Contains("unknown material 'coal2'") && Catch::Contains("'coal', 'steel'"));
   }
   SECTION("a material table lacks its density") {
-    const std::string text = replaced(test::tinyConfigToml(), "density_kg_m3 = 1430\n", "");
+    const std::string text =
+        test::replacedOnce(test::tinyConfigToml(), "density_kg_m3 = 1430\n", "");
     const Failure f = loadFailure("nodensity.toml", text);
     CHECK(f.location.line > 0);
-    CHECK(f.location.line <= lineOf(text, "name = \"coal\""));
+    CHECK(f.location.line <= test::lineContaining(text, "name = \"coal\""));
     CHECK_THAT(f.message, Catch::Contains("nodensity.toml:") && Catch::Contains("density_kg_m3"));
   }
 }
 
 TEST_CASE("a syntax error names the file and line", "[sim][config]") {
-  const std::string text = replaced(test::tinyConfigToml(), "threads = 1", "threads = = 1");
+  const std::string text =
+      test::replacedOnce(test::tinyConfigToml(), "threads = 1", "threads = = 1");
   const Failure f = loadFailure("syntax.toml", text);
-  CHECK(f.location.line == lineOf(text, "threads = = 1"));
+  CHECK(f.location.line == test::lineContaining(text, "threads = = 1"));
   CHECK_THAT(f.message, Catch::Contains("syntax.toml:"));
 }
 
@@ -105,6 +94,6 @@ TEST_CASE("errors raised later by the engine are located in the config", "[sim][
   const InputError late(InputLocation{"", 0, 0, "fill[0].count"}, "too many");
   const InputError located = sim::locateInConfig(late, config.root);
   CHECK(located.location().file == path);
-  CHECK(located.location().line == lineOf(text, "count = 27"));
+  CHECK(located.location().line == test::lineContaining(text, "count = 27"));
   CHECK(located.detail() == "too many");
 }

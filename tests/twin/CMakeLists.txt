@@ -16,6 +16,9 @@ if(TARGET graintwin)
   # make-synthetic refuses a rig it cannot record (under a second).
   add_test(NAME make_synthetic_cli_errors
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_synthetic_errors.sh $<TARGET_FILE:graintwin> ${PROJECT_SOURCE_DIR})
+  # make-synthetic replaces an earlier recording whole and refuses other folders (~10 s).
+  add_test(NAME make_synthetic_cli_folder
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_synthetic_folder.sh $<TARGET_FILE:graintwin> ${PROJECT_SOURCE_DIR})
   # The bundled synthetic recordings are what this engine makes from their READMEs' commands
   # (~6 s and ~20 s). Other instruction sets round differently (docs/performance.md, Knobs), so
   # only the portable build, which made them, is checked.

@@ -1,8 +1,11 @@
 #include "graintwin/twin/synthetic.h"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "graintwin/core/atomic_file.h"
@@ -117,6 +120,75 @@ std::string readme(const SyntheticOptions& o, const sim::rigs::SlumpInputs& in,
 
 }  // namespace
 
+namespace {
+
+const char* const kSyntheticOperator = "operator = \"graintwin make-synthetic (synthetic)\"";
+
+// Refuses a target that is neither missing, an empty folder, nor an earlier recording.
+void checkRecordingTarget(const fs::path& target) {
+  const InputLocation at{target.string(), 0, 0, "-o"};
+  std::error_code ec;
+  const fs::file_status status = fs::status(target, ec);
+  if (!fs::exists(status)) return;
+  if (!fs::is_directory(status))
+    GT_INPUT_ERROR(at, "exists and is not a folder; make-synthetic writes a recording folder");
+  if (fs::is_empty(target, ec)) return;
+  std::ifstream manifest(target / "manifest.toml");
+  std::stringstream text;
+  text << manifest.rdbuf();
+  if (manifest && text.str().find(kSyntheticOperator) != std::string::npos) return;
+  GT_INPUT_ERROR(at,
+                 "the folder exists, is not empty and is not a recording made by "
+                 "make-synthetic (no manifest.toml saying so): refusing to replace it; remove "
+                 "it or choose another folder");
+}
+
+}  // namespace
+
+RecordingFolder::RecordingFolder(const std::string& target) {
+  std::string t = target;  // "out/" names the folder out, beside which the temporary one goes
+  while (t.size() > 1 && t.back() == '/') t.pop_back();
+  target_ = t;
+  checkRecordingTarget(target_);
+  const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
+  temp_ = parent / ("." + target_.filename().string() + ".tmp." + std::to_string(::getpid()));
+  std::error_code ec;
+  fs::remove_all(temp_, ec);
+  fs::create_directories(temp_, ec);
+  if (ec)
+    GT_INPUT_ERROR((InputLocation{target_.string(), 0, 0, "-o"}),
+                   "cannot create a folder beside it (" + temp_.string() + "): " + ec.message());
+}
+
+RecordingFolder::~RecordingFolder() {
+  if (committed_) return;
+  std::error_code ec;
+  fs::remove_all(temp_, ec);
+}
+
+void RecordingFolder::commit() {
+  GT_ASSERT(!committed_);
+  checkRecordingTarget(target_);  // again: the run took a while
+  std::error_code ec;
+  fs::path old;
+  if (fs::exists(target_, ec)) {  // an earlier recording, or an empty folder: moved aside
+    old = temp_.string() + ".old";
+    fs::remove_all(old, ec);
+    fs::rename(target_, old, ec);
+    if (ec)
+      throw Error("cannot move " + target_.string() + " aside: " + ec.message(), GT_CODE_LOCATION);
+  }
+  fs::rename(temp_, target_, ec);
+  if (ec) {
+    std::error_code back;
+    if (!old.empty()) fs::rename(old, target_, back);
+    throw Error("cannot rename " + temp_.string() + " to " + target_.string() + ": " + ec.message(),
+                GT_CODE_LOCATION);
+  }
+  committed_ = true;
+  if (!old.empty()) fs::remove_all(old, ec);
+}
+
 std::string resolvedToml(const std::string& path, const std::vector<std::string>& routed,
                          const std::string& prefix) {
   std::vector<std::string> mine;
@@ -135,6 +207,7 @@ SyntheticResult makeSyntheticSlump(const SyntheticOptions& o) {
   if (c.still_frames < 3)
     GT_INPUT_ERROR((InputLocation{"", 0, 0, "--still-frames"}),
                    "vision's release detection needs at least 3 still frames");
+  RecordingFolder folder(o.output);  // refuses a target it would not replace, before the run
   SyntheticResult res;
   res.release_frame = c.still_frames - 1;
   const std::string manifest = manifestText(o, in, c, res.release_frame);
@@ -150,7 +223,7 @@ SyntheticResult makeSyntheticSlump(const SyntheticOptions& o) {
   const SlumpCapture cap = runSlumpCapture(in, taus, o.progress);
   const double duration = cap.outcome.end_time - cap.outcome.release_time;
 
-  const fs::path out(o.output), frames = out / "frames";
+  const fs::path out = folder.path(), frames = out / "frames";
   fs::create_directories(frames);
   const vision::Walls walls =
       slumpBaseWalls(in.rig.base_diameter, -sim::rigs::meanRadius(in.material.size));
@@ -183,6 +256,7 @@ SyntheticResult makeSyntheticSlump(const SyntheticOptions& o) {
   res.simulated_time = cap.outcome.end_time;
   res.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   writeFileAtomically((out / "README.md").string(), readme(o, in, res, cap.outcome));
+  folder.commit();
   return res;
 }
 

@@ -113,9 +113,9 @@ SyntheticResult makeSyntheticHopper(const SyntheticOptions& o) {
   HopperInputs in = sim::rigs::loadRigInputs<sim::rigs::HopperRigDef>(o.rig, o.material, overrides,
                                                                       sim::rigs::readHopperRig);
   if (o.threads >= 0) in.rig.threads = o.threads;
+  RecordingFolder folder(o.output);  // refuses a target it would not replace, before the run
   const HopperRun run = runHopperRig(in, o.progress);
-  const fs::path out(o.output);
-  fs::create_directories(out);
+  const fs::path out = folder.path();
   const std::string csv = loadCellCsv(run.outcome.force_time, o.load_cell, o.seed);
   writeFileAtomically((out / "loadcell.csv").string(), csv);
   writeFileAtomically((out / "manifest.toml").string(), hopperManifest(o, in, run, o.load_cell));
@@ -134,6 +134,7 @@ SyntheticResult makeSyntheticHopper(const SyntheticOptions& o) {
   res.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   writeFileAtomically((out / "README.md").string(),
                       hopperReadme(o, in, run, o.load_cell, res.load_cell_rows));
+  folder.commit();
   return res;
 }
 

@@ -157,9 +157,25 @@ class RunOutputs::Journal {
   std::FILE* file_ = nullptr;
 };
 
+void checkOutputDirectory(const std::string& directory, const std::string& option) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (fs::path p(directory); !p.empty(); p = p.parent_path()) {
+    if (fs::exists(p, ec)) {
+      if (!fs::is_directory(p, ec))
+        GT_INPUT_ERROR((InputLocation{"", 0, 0, option}),
+                       "'" + p.string() + "' exists and is not a directory (the output " +
+                           (p == fs::path(directory) ? "folder" : "folder's parent") + ")");
+      return;
+    }
+    if (p == p.parent_path()) return;
+  }
+}
+
 RunOutputs::RunOutputs(std::string directory, const Simulation& sim, const ResultMetadata& metadata,
                        OutputOptions options)
     : directory_(std::move(directory)) {
+  checkOutputDirectory(directory_, "output directory");
   std::error_code ec;
   std::filesystem::create_directories(directory_, ec);
   if (ec) throw Error("cannot create " + directory_ + ": " + ec.message(), GT_CODE_LOCATION);

@@ -34,6 +34,12 @@ struct ClumpShapeProperties {
   double equivalent_radius = 0;         // m, radius of the sphere of the same volume
 };
 
+// What makes `shape` unusable, or "" when it is fine: a centre or radius that is not finite,
+// or a sphere (not inside another) whose diameter is below 1/40 of the shape's extent (the
+// grid of computeShapeProperties cannot resolve it, and its volume can come out as 0: mixed
+// units, mm and m, do that).
+std::string shapeProblem(const ClumpShapeDef& shape);
+
 // Integrates the union of the (scaled) member spheres on a grid of `resolution` cells along
 // the longest side of the bounding box (points counted once however many spheres hold them),
 // then diagonalises the inertia tensor.

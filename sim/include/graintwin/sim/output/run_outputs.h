@@ -26,6 +26,10 @@ struct OutputOptions {
 inline constexpr const char* kCheckpointFile = "checkpoint.bin";
 inline constexpr const char* kJournalFile = "snapshots.journal";
 
+// Refuses (InputError naming `option` and the path) an output directory that exists as
+// something else than a directory, or below a path that does. Cheap: for before a long setup.
+void checkOutputDirectory(const std::string& directory, const std::string& option);
+
 class RunOutputs {
  public:
   // Creates the directory (and vtk/) and opens result.h5's temporary file.
