@@ -13,6 +13,7 @@ add_executable(graintwin
   progress_line.cpp
   stop_signal.cpp
   cmd_bench.cpp
+  output_directory.cpp
   cmd_cohesion.cpp
   cmd_ingest.cpp
   cmd_vision.cpp

@@ -2,13 +2,13 @@
 // of the drop test's plate interaction that reproduces a measured effective CoR (cor_search.h),
 // averaged over the rig's orientations; the search settings are the rig's [search] table.
 #include <chrono>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "commands.h"
 #include "graintwin/sim/rigs/rig_file.h"
 #include "graintwin/sim/rigs/small_rig_observables.h"
+#include "output_directory.h"
 #include "small_rig_outputs.h"
 
 namespace graintwin::app {
@@ -29,7 +29,7 @@ void runCorSearch(const CorSearchOptions& options) {
                    "cor-search needs a drop test rig ([rig] type = \"drop\")");
   auto in = rigs::loadRigInputs(o.rig, o.material, o.overrides, rigs::readDropRig);
   if (o.threads >= 0) in.rig.run.threads = o.threads;
-  std::filesystem::create_directories(o.output);
+  createOutputDirectory(o.output);
   const auto t0 = std::chrono::steady_clock::now();
   const rigs::CorSearchResult r = rigs::searchInputRestitution(in.rig, in.material, options.target);
   for (const rigs::DropSeries& d : r.evaluations)

@@ -4,7 +4,6 @@
 // OUTDIR/summary.json with the observables.md keys at its top level.
 #include <unistd.h>
 
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -17,6 +16,7 @@
 #include "graintwin/sim/rigs/slump_report.h"
 #include "graintwin/sim/rigs/slump_run.h"
 #include "graintwin/sim/simulation.h"
+#include "output_directory.h"
 #include "progress_line.h"
 #include "rig_command.h"
 #include "rig_outputs.h"
@@ -61,7 +61,7 @@ void runRig(const RigRunOptions& options) {
   rigs::SlumpInputs in = rigs::loadSlumpInputs(options.rig, options.material, options.overrides);
   if (options.threads >= 0) in.rig.threads = options.threads;
   const rigs::SlumpScene scene = rigs::buildSlumpScene(in.rig, in.material);
-  std::filesystem::create_directories(options.output);
+  createOutputDirectory(options.output);
   std::cerr << "rig: " << in.rig.name << " with " << in.material.particle.name << ": pouring "
             << scene.fill_count << (in.material.shapes.empty() ? " spheres" : " clumps")
             << ", dt = " << scene.def.dt << " s, C_e used " << scene.cohesion_pp << " J/m^3\n";

@@ -4,7 +4,6 @@
 // keys ("Hopper discharge") at its top level.
 #include <unistd.h>
 
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -14,6 +13,7 @@
 #include "graintwin/sim/rigs/hopper_run.h"
 #include "graintwin/sim/rigs/rig_file.h"
 #include "graintwin/sim/simulation.h"
+#include "output_directory.h"
 #include "progress_line.h"
 #include "rig_command.h"
 #include "rig_outputs.h"
@@ -82,7 +82,7 @@ void runHopperRig(const RigRunOptions& options) {
       rigs::loadRigInputs(options.rig, options.material, options.overrides, rigs::readHopperRig);
   if (options.threads >= 0) in.rig.threads = options.threads;
   const rigs::HopperScene scene = rigs::buildHopperScene(in.rig, in.material);
-  std::filesystem::create_directories(options.output);
+  createOutputDirectory(options.output);
   std::cerr << "rig: " << in.rig.name << " with " << in.material.particle.name << ": pouring "
             << scene.fill_count << (in.material.shapes.empty() ? " spheres" : " clumps")
             << ", dt = " << scene.def.dt << " s, platform sampled at " << in.rig.sampling_rate

@@ -4,13 +4,13 @@
 // OUTDIR/result.h5 (snapshots, wall forces, /observables), OUTDIR/walls.csv and OUTDIR/vtk/, and
 // print the summary.
 #include <chrono>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "graintwin/sim/rigs/rig_file.h"
 #include "graintwin/sim/rigs/small_rig_observables.h"
 #include "graintwin/sim/simulation.h"
+#include "output_directory.h"
 #include "small_rig_outputs.h"
 
 namespace graintwin::app {
@@ -60,7 +60,6 @@ void runDrumRig(const RigRunOptions& o) {
   auto in = rigs::loadRigInputs(o.rig, o.material, o.overrides, rigs::readDrumRig);
   if (o.threads >= 0) in.rig.run.threads = o.threads;
   const rigs::DrumScene scene = rigs::buildDrumScene(in.rig, in.material);
-  std::filesystem::create_directories(o.output);
   std::cerr << in.rig.name << ": pouring " << scene.fill_count
             << (in.material.shapes.empty() ? " spheres" : " clumps") << ", dt = " << scene.def.dt
             << " s, " << in.rig.rpm << " rpm\n";
@@ -79,7 +78,7 @@ void runDrumRig(const RigRunOptions& o) {
 }  // namespace
 
 void runSmallRig(const RigRunOptions& options, const std::string& type) {
-  std::filesystem::create_directories(options.output);
+  createOutputDirectory(options.output);
   if (type == "drop") return runDropRig(options);
   if (type == "incline") return runInclineRig(options);
   runDrumRig(options);

@@ -13,11 +13,13 @@
 #include "commands.h"
 #include "graintwin/compare/report_html.h"
 #include "graintwin/core/error.h"
+#include "graintwin/sim/output/run_outputs.h"
 #include "graintwin/sim/rigs/rig_file.h"
 #include "graintwin/twin/experiment_source.h"
 #include "graintwin/twin/rig_selection.h"
 #include "graintwin/twin/synthetic.h"
 #include "graintwin/twin/twin_run.h"
+#include "output_directory.h"
 #include "progress_line.h"
 
 namespace graintwin::app {
@@ -89,7 +91,7 @@ void runFolder(const twin::TwinOptions& base, const std::vector<std::string>& re
       std::cerr << "error: " << rec << ": " << e.what() << "\n";
     }
   }
-  fs::create_directories(base.output);
+  createOutputDirectory(base.output);
   const std::string index = (fs::path(base.output) / "index.html").string();
   compare::writeIndex(entries, "graintwin twin: " + base.experiment, index);
   std::cout << "index: " << index << " (" << entries.size() << " reports, " << failed
@@ -101,6 +103,7 @@ void runFolder(const twin::TwinOptions& base, const std::vector<std::string>& re
 }
 
 void runTwinCommand(twin::TwinOptions o) {
+  sim::checkOutputDirectory(o.output, "--output");
   o.progress = progressPrinter();
   if (fs::is_directory(o.experiment) && !twin::isExperiment(o.experiment)) {
     const auto recordings = recordingsIn(o.experiment);
@@ -134,7 +137,8 @@ void addTwinCommands(CLI::App& app) {
   o->rigs_dir = twin::bundledRigsDir();
   t->add_option("--rigs-dir", o->rigs_dir, "where rig descriptions are looked up")
       ->capture_default_str();
-  t->add_option("--threads", o->threads, "OpenMP threads (default: the rig's)");
+  t->add_option("--threads", o->threads, "OpenMP threads (0: all; default: the rig's)")
+      ->check(CLI::Range(0, 1024));
   t->add_option("--figures", o->figure_frames, "photo / rendering pairs in the report")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
@@ -155,7 +159,8 @@ void addTwinCommands(CLI::App& app) {
       ->check(CLI::ExistingFile);
   m->add_option("--set", s->overrides, "override a rig or material key (key=value)");
   m->add_option("--seed", s->seed, "run.seed of the rig")->capture_default_str();
-  m->add_option("--threads", s->threads, "OpenMP threads (default: the rig's)");
+  m->add_option("--threads", s->threads, "OpenMP threads (0: all; default: the rig's)")
+      ->check(CLI::Range(0, 1024));
   m->add_option("--id", s->id, "experiment id (default: <rig>-synthetic-<seed>)");
   m->add_option("--fps", s->camera.fps, "frame rate")
       ->capture_default_str()

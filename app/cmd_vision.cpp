@@ -1,6 +1,7 @@
 // graintwin vision profile|video|drum|hopper: observables from lab photos and recordings
 // (docs/vision.md). Each prints its observables as JSON on stdout (keys of observables.md, units
 // in the key names) and writes the table and overlay it is asked for, atomically.
+#include <algorithm>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -21,6 +22,7 @@
 #include "graintwin/vision/scale_targets.h"
 #include "graintwin/vision/undistorter.h"
 #include "graintwin/vision/video_analysis.h"
+#include "number_check.h"
 
 namespace graintwin::app {
 
@@ -30,11 +32,11 @@ using namespace graintwin::vision;
 
 // Options every vision sub-command shares: where the camera model comes from.
 struct CameraOptions {
-  std::string manifest;            // --manifest m.toml ([camera] table)
-  double px_per_mm = 0;            // --scale PX_PER_MM
-  std::vector<int> roi;            // --roi X Y W H (px)
-  std::optional<double> base_row;  // --base-row PX
-  double fps = 0;                  // --fps (video)
+  std::string manifest;             // --manifest m.toml ([camera] table)
+  std::optional<double> px_per_mm;  // --scale PX_PER_MM
+  std::vector<int> roi;             // --roi X Y W H (px)
+  std::optional<double> base_row;   // --base-row PX
+  std::optional<double> fps;        // --fps (video)
 };
 
 struct SegmentOptions {
@@ -55,9 +57,8 @@ struct OutputOptions {
 void addCameraOptions(CLI::App& cmd, CameraOptions& c) {
   auto* m = cmd.add_option("--manifest", c.manifest, "experiment manifest with a [camera] table")
                 ->check(CLI::ExistingFile);
-  auto* s =
-      cmd.add_option("--scale", c.px_per_mm, "pixel scale in px per mm (instead of a manifest)")
-          ->check(CLI::PositiveNumber);
+  auto* s = cmd.add_option("--scale", c.px_per_mm,
+                           "pixel scale in px per mm, 1e-6 to 1e6 (instead of a manifest)");
   m->excludes(s);
   cmd.add_option("--roi", c.roi, "region of interest X Y W H in px")->expected(4);
   cmd.add_option("--base-row", c.base_row,
@@ -77,7 +78,8 @@ void addSegmentOptions(CLI::App& cmd, SegmentOptions& s) {
                "the material is brighter than the backdrop (otsu, adaptive, drum)");
   cmd.add_option("--window", s.window, "flank-fit window LOW HIGH, fractions of the pile height")
       ->expected(2);
-  cmd.add_option("--grid-mm", s.grid_mm, "profile grid step in mm")->check(CLI::PositiveNumber);
+  cmd.add_option("--grid-mm", s.grid_mm,
+                 "profile grid step in mm, from half a pixel to a tenth of the region's width");
 }
 
 void addOutputOptions(CLI::App& cmd, OutputOptions& o, const std::string& table_help) {
@@ -86,33 +88,76 @@ void addOutputOptions(CLI::App& cmd, OutputOptions& o, const std::string& table_
   cmd.add_option("--json", o.json, "also write the JSON printed on stdout to this file");
 }
 
-// Fill height of the column before release (m): --fill-height-mm, else the manifest's
-// rig.fill_height_mm; 0 when unknown.
-double fillHeight(double option_mm, const std::string& manifest) {
-  if (option_mm > 0) return option_mm * units::mm;
+// Fill height of the column before release (m): --fill-height-mm, else the fill of the
+// manifest's slump rig ([rig.fill] height_mm, docs/manifest.md); 0 when unknown. The key is
+// ingest's (ingest/src/manifest.cpp: readSlump), read here with ConfigTable because this file is
+// also compiled into test_vision_cli, which does not link ingest.
+double fillHeight(const std::optional<double>& option_mm, const std::string& manifest) {
+  if (option_mm) {
+    requireNumber(*option_mm, "--fill-height-mm", Range::positive(), "mm");
+    return *option_mm * units::mm;
+  }
   if (manifest.empty()) return 0;
   const ConfigTable root = ConfigTable::fromFile(manifest);
-  if (!root.contains("rig")) return 0;
-  const ConfigTable rig = root.table("rig");
-  return rig.contains("fill_height_mm")
-             ? rig.number("fill_height_mm", Range::positive()) * units::mm
-             : 0;
+  const std::optional<ConfigTable> rig = root.optionalTable("rig");
+  if (!rig || rig->string("type", "") != "slump") return 0;
+  return rig->table("fill").number("height_mm", Range::positive()) * units::mm;
+}
+
+std::string sizeText(cv::Size size) {
+  return std::to_string(size.width) + " x " + std::to_string(size.height) + " px";
+}
+
+// Local scale (px per mm) at the centre of `region`.
+double pxPerMm(const CameraModel& cam, cv::Rect region) {
+  return cam.mapping.pxPerMetreAt({region.x + region.width / 2.0, region.y + region.height / 2.0}) *
+         units::mm;
 }
 
 CameraModel cameraFrom(const CameraOptions& c) {
   CameraModel cam = c.manifest.empty() ? CameraModel{} : cameraFromManifest(c.manifest);
-  if (c.px_per_mm > 0) cam.mapping = PlaneMapping::fromScale(c.px_per_mm / units::mm);
+  if (c.px_per_mm) {
+    // Beyond these the plane mapping degenerates (1 km to 1 nm per pixel).
+    requireNumber(*c.px_per_mm, "--scale", Range::closed(1e-6, 1e6), "px per mm");
+    cam.mapping = PlaneMapping::fromScale(*c.px_per_mm / units::mm);
+  }
   if (!c.roi.empty()) {
     if (c.roi[2] <= 0 || c.roi[3] <= 0)
       GT_INPUT_ERROR((InputLocation{"", 0, 0, "--roi"}), "width and height must be positive");
     cam.roi = cv::Rect(c.roi[0], c.roi[1], c.roi[2], c.roi[3]);
   }
-  if (c.base_row) cam.base_row = *c.base_row;
-  if (c.fps > 0) cam.fps = c.fps;
+  if (c.base_row) cam.base_row = *c.base_row;  // checked against the image by requireInImage
+  if (c.fps) {
+    requireNumber(*c.fps, "--fps", Range::positive(), "frames per second");
+    cam.fps = *c.fps;
+  }
   return cam;
 }
 
-PileImageOptions measurementFrom(const SegmentOptions& s, bool have_background) {
+// The options that refer to the image: --base-row must be one of its rows.
+void requireInImage(const CameraOptions& c, cv::Size size) {
+  if (c.base_row)
+    requireNumber(*c.base_row, "--base-row", Range::closed(0, size.height - 1),
+                  "a row of the " + sizeText(size) + " image");
+}
+
+// --grid-mm: no finer than half a pixel (the top edge has a point per pixel column; below 0.4 px
+// the cells between them stay empty and read as gaps in the material) and no coarser than a
+// tenth of the region measured.
+void requireGridStep(double grid_mm, const CameraModel& cam, cv::Size size) {
+  const cv::Rect region = cam.roi.value_or(cv::Rect({0, 0}, size));
+  const double pixel_mm = 1 / pxPerMm(cam, region);
+  const double coarsest = std::max(pixel_mm, region.width * pixel_mm / 10);
+  const double slack = 1e-9;  // the local scale carries rounding: 2 px/mm is 1.9999999999999982
+  requireNumber(grid_mm, "--grid-mm",
+                Range::closed(pixel_mm / 2 * (1 - slack), coarsest * (1 + slack)),
+                "mm: from half a pixel to a tenth of the " + std::to_string(region.width) +
+                    " px wide region measured");
+}
+
+// The measurement options; `cam` has its scale, `size` is the image's.
+PileImageOptions measurementFrom(const SegmentOptions& s, bool have_background,
+                                 const CameraModel& cam, cv::Size size) {
   PileImageOptions o;
   const std::string method =
       s.method.empty() ? (have_background ? "background" : "otsu") : s.method;
@@ -124,10 +169,12 @@ PileImageOptions measurementFrom(const SegmentOptions& s, bool have_background) 
                    "--method background needs --background IMG");
   o.segmentation.suppress_shadows = !s.no_shadow_suppression;
   o.segmentation.material_darker = !s.material_brighter;
-  if (!(s.window[0] >= 0 && s.window[0] < s.window[1] && s.window[1] <= 1))
-    GT_INPUT_ERROR((InputLocation{"", 0, 0, "--window"}),
-                   "expected 0 <= LOW < HIGH <= 1 (fractions of the pile height)");
+  requireNumber(s.window[0], "--window", Range::rightOpen(0, 1),
+                "LOW, a fraction of the pile height");
+  requireNumber(s.window[1], "--window", Range::leftOpen(s.window[0], 1),
+                "HIGH, a fraction of the pile height above LOW");
   o.window = {s.window[0], s.window[1]};
+  requireGridStep(s.grid_mm, cam, size);
   o.grid_step = s.grid_mm * units::mm;
   return o;
 }
@@ -149,7 +196,7 @@ void emit(const nlohmann::json& j, const OutputOptions& o) {
 
 struct ProfileArgs {
   std::string image;
-  double fill_height_mm = 0;  // --fill-height-mm (column_failed)
+  std::optional<double> fill_height_mm;  // --fill-height-mm (column_failed)
   CameraOptions camera;
   SegmentOptions segment;
   OutputOptions out;
@@ -163,9 +210,10 @@ void runProfile(const ProfileArgs& a) {
   if (!background.empty() && background.size() != image.size())
     GT_INPUT_ERROR((InputLocation{a.segment.background, 0, 0, "--background"}),
                    "background frame and image differ in size");
+  requireInImage(a.camera, image.size());
   resolveScale(cam, image);
-  const PileImageResult r =
-      measurePileImage(image, background, cam, measurementFrom(a.segment, !background.empty()));
+  const PileImageResult r = measurePileImage(
+      image, background, cam, measurementFrom(a.segment, !background.empty(), cam, image.size()));
   if (!a.out.table.empty()) writeFileAtomically(a.out.table, profileCsv(r.profile));
   if (!a.out.overlay.empty())
     writeImageAtomically(a.out.overlay, drawPileOverlay(image, r, cam.mapping));
@@ -174,9 +222,7 @@ void runProfile(const ProfileArgs& a) {
   const double fill = fillHeight(a.fill_height_mm, a.camera.manifest);
   j["column_failed"] =
       fill > 0 ? nlohmann::json(r.observables.pile_height < 0.9 * fill) : nlohmann::json(nullptr);
-  j["source"] = {
-      {"image", a.image},
-      {"px_per_mm", cam.mapping.pxPerMetreAt({image.cols / 2.0, image.rows / 2.0}) * units::mm}};
+  j["source"] = {{"image", a.image}, {"px_per_mm", pxPerMm(cam, cv::Rect({0, 0}, image.size()))}};
   emit(j, a.out);
 }
 
@@ -189,18 +235,22 @@ struct VideoArgs {
   OutputOptions out;
   std::string mode = "pile";
   int every = 1;
-  int first_index = -1;
+  std::optional<int> first_index;  // --first-index (default: found)
 };
 
-// The first frame of the recording (for a scale target measured in the frames).
+// The first frame of the recording (its size, and a scale target measured in the frames).
 cv::Mat firstFrame(const VideoArgs& a) {
-  FrameSource src(a.source, a.first_index >= 0 ? std::optional<int>(a.first_index) : std::nullopt);
-  return *src.next();
+  FrameSource src(a.source, a.first_index);
+  std::optional<cv::Mat> first = src.next();
+  if (!first) GT_INPUT_ERROR((InputLocation{a.source, 0, 0, ""}), "the recording has no frames");
+  return *first;
 }
 
 void runVideo(const VideoArgs& a) {
   CameraModel cam = cameraFrom(a.camera);
-  FrameSource src(a.source, a.first_index >= 0 ? std::optional<int>(a.first_index) : std::nullopt);
+  const cv::Mat first = firstFrame(a);
+  requireInImage(a.camera, first.size());
+  FrameSource src(a.source, a.first_index);
   const cv::Mat background =
       a.segment.background.empty() ? cv::Mat() : loadImage(a.segment.background);
   VideoOptions o;
@@ -209,8 +259,8 @@ void runVideo(const VideoArgs& a) {
                                 : VideoMode::pile;
   o.every = a.every;
   if (o.mode != VideoMode::onset) {
-    o.measurement = measurementFrom(a.segment, !background.empty());
-    if (!cam.mapping.valid()) resolveScale(cam, firstFrame(a));  // a scale target in the frames
+    resolveScale(cam, first);  // a scale target in the frames
+    o.measurement = measurementFrom(a.segment, !background.empty(), cam, first.size());
   }
   const VideoAnalysis v = analyseVideo(src, cam, background, o);
   if (!a.out.table.empty()) writeFileAtomically(a.out.table, videoTimeSeriesCsv(v, o.mode));
@@ -234,8 +284,7 @@ void runVideo(const VideoArgs& a) {
     j["last_frame"] = pileObservablesJson(v.last_pile->observables, v.last_pile->profile);
   if (!a.out.overlay.empty() && v.last_measured_frame >= 0) {
     // The overlay shows the last measured frame.
-    FrameSource again(a.source,
-                      a.first_index >= 0 ? std::optional<int>(a.first_index) : std::nullopt);
+    FrameSource again(a.source, a.first_index);
     cv::Mat last;
     for (int k = 0; k <= v.last_measured_frame; ++k) last = *again.next();
     last = undistortIfNeeded(cam, last);
@@ -254,7 +303,7 @@ struct DrumArgs {
   CameraOptions camera;
   OutputOptions out;
   std::vector<double> centre;        // --centre U V (px)
-  double radius = 0;                 // --radius R (px)
+  std::optional<double> radius;      // --radius R (px), with --centre
   std::vector<double> radius_range;  // --radius-range MIN MAX (px)
   bool material_brighter = false;
 };
@@ -281,6 +330,41 @@ cv::Mat drumImage(const std::string& source, const CameraModel& cam, int& frames
   return avg;
 }
 
+// The smallest drum radius measured (px): its disk must hold enough pixels for the two phases.
+constexpr double kMinDrumRadius = 10;
+
+// The drum circle of --centre and --radius, which must lie inside the image.
+DrumCircle givenCircle(const DrumArgs& a, cv::Size size) {
+  const double u = a.centre[0], v = a.centre[1];
+  const std::string image = "the " + sizeText(size) + " image";
+  requireNumber(u, "--centre", Range::closed(0, size.width - 1), "U: a column of " + image);
+  requireNumber(v, "--centre", Range::closed(0, size.height - 1), "V: a row of " + image);
+  const double room = std::min({u, v, size.width - 1 - u, size.height - 1 - v});
+  requireNumber(*a.radius, "--radius", Range::closed(kMinDrumRadius, room),
+                "px: the circle about --centre must lie inside " + image);
+  return {{u, v}, *a.radius};
+}
+
+// The strongest circle with a radius in --radius-range (default: 20 % to 50 % of the image's
+// smaller side, the largest circle inside it).
+DrumCircle foundCircle(const DrumArgs& a, const cv::Mat& image) {
+  const double largest = 0.5 * std::min(image.cols, image.rows);
+  const std::vector<double> range =
+      a.radius_range.empty() ? std::vector<double>{0.4 * largest, largest} : a.radius_range;
+  const std::string most = " to half the smaller side of the " + sizeText(image.size()) + " image";
+  requireNumber(range[0], "--radius-range", Range::closed(kMinDrumRadius, largest),
+                "MIN, px: " + std::to_string(int(kMinDrumRadius)) + most);
+  requireNumber(range[1], "--radius-range", Range::closed(range[0], largest),
+                "MAX, px: MIN" + most);
+  try {
+    return findDrumCircle(image, range[0], range[1]);
+  } catch (const InputError& e) {
+    if (e.location().key != "--drum-radius") throw;  // vision's name for this option
+    GT_INPUT_ERROR((InputLocation{"", 0, 0, "--radius-range"}),
+                   e.detail() + "; give another --radius-range, or --centre U V and --radius R");
+  }
+}
+
 void runDrum(const DrumArgs& a) {
   CameraModel cam = cameraFrom(a.camera);
   const bool recording =
@@ -289,19 +373,9 @@ void runDrum(const DrumArgs& a) {
         a.source.ends_with(".tif") || a.source.ends_with(".tiff") || a.source.ends_with(".bmp"));
   int frames = 1;
   const cv::Mat image = recording ? drumImage(a.source, cam, frames) : prepareImage(a.source, cam);
+  requireInImage(a.camera, image.size());
   resolveScale(cam, image);
-  DrumCircle circle;
-  if (!a.centre.empty()) {
-    if (a.radius <= 0)
-      GT_INPUT_ERROR((InputLocation{"", 0, 0, "--radius"}), "--centre needs --radius");
-    circle = {{a.centre[0], a.centre[1]}, a.radius};
-  } else {
-    const double lo =
-        a.radius_range.empty() ? 0.2 * std::min(image.cols, image.rows) : a.radius_range[0];
-    const double hi =
-        a.radius_range.empty() ? 0.5 * std::min(image.cols, image.rows) : a.radius_range[1];
-    circle = findDrumCircle(image, lo, hi);
-  }
+  const DrumCircle circle = a.centre.empty() ? foundCircle(a, image) : givenCircle(a, image.size());
   DrumOptions o;
   o.material_darker = !a.material_brighter;
   const double px_per_m = cam.mapping.pxPerMetreAt(circle.centre);
@@ -327,9 +401,10 @@ void runHopper(const ProfileArgs& a) {
   const cv::Mat image = prepareImage(a.image, cam);
   const cv::Mat background =
       a.segment.background.empty() ? cv::Mat() : prepareImage(a.segment.background, cam);
+  requireInImage(a.camera, image.size());
   resolveScale(cam, image);
-  const HopperImageResult r =
-      measureHopperImage(image, background, cam, measurementFrom(a.segment, !background.empty()));
+  const HopperImageResult r = measureHopperImage(
+      image, background, cam, measurementFrom(a.segment, !background.empty(), cam, image.size()));
   if (!a.out.table.empty()) writeFileAtomically(a.out.table, profileCsv(r.surface));
   if (!a.out.overlay.empty())
     writeImageAtomically(a.out.overlay, drawHopperOverlay(image, r, cam.mapping));
@@ -349,10 +424,9 @@ void addVisionCommands(CLI::App& app) {
   addCameraOptions(*p, profile->camera);
   addSegmentOptions(*p, profile->segment);
   addOutputOptions(*p, profile->out, "profile table x_mm,h_mm (CSV)");
-  p->add_option(
-       "--fill-height-mm", profile->fill_height_mm,
-       "fill height of the column (default: the manifest's rig.fill_height_mm), for column_failed")
-      ->check(CLI::PositiveNumber);
+  p->add_option("--fill-height-mm", profile->fill_height_mm,
+                "fill height of the column (default: the manifest's [rig.fill] height_mm of a "
+                "slump rig), for column_failed");
   p->callback([profile] { runProfile(*profile); });
 
   auto video = std::make_shared<VideoArgs>();
@@ -362,8 +436,8 @@ void addVisionCommands(CLI::App& app) {
                 "video file or numbered images (frames/f_%04d.png)")
       ->required();
   addCameraOptions(*v, video->camera);
-  v->add_option("--fps", video->camera.fps, "frame rate (overrides the manifest and the container)")
-      ->check(CLI::PositiveNumber);
+  v->add_option("--fps", video->camera.fps,
+                "frame rate (overrides the manifest and the container)");
   addSegmentOptions(*v, video->segment);
   addOutputOptions(*v, video->out, "time series, one row per frame (CSV)");
   v->add_option("--mode", video->mode, "pile (default), hopper or onset (event only)")
@@ -371,7 +445,8 @@ void addVisionCommands(CLI::App& app) {
   v->add_option("--every", video->every, "measure every N-th frame (the event uses all)")
       ->check(CLI::PositiveNumber);
   v->add_option("--first-index", video->first_index,
-                "first index of an image sequence (default: found)");
+                "first index of an image sequence (default: found)")
+      ->check(CLI::NonNegativeNumber);
   v->callback([video] { runVideo(*video); });
 
   auto drum = std::make_shared<DrumArgs>();
@@ -380,10 +455,16 @@ void addVisionCommands(CLI::App& app) {
       ->required();
   addCameraOptions(*d, drum->camera);
   addOutputOptions(*d, drum->out, "free surface x_mm,h_mm in the drum's frame (CSV)");
-  d->add_option("--centre", drum->centre, "drum centre U V in px (default: found by Hough)")
-      ->expected(2);
-  d->add_option("--radius", drum->radius, "drum inner radius in px (with --centre)");
-  d->add_option("--radius-range", drum->radius_range, "search radii MIN MAX in px")->expected(2);
+  auto* centre =
+      d->add_option("--centre", drum->centre, "drum centre U V in px (default: found by Hough)")
+          ->expected(2);
+  auto* radius = d->add_option("--radius", drum->radius, "drum inner radius in px (with --centre)");
+  centre->needs(radius);
+  radius->needs(centre);
+  d->add_option("--radius-range", drum->radius_range,
+                "search radii MIN MAX in px (default: 20 % to 50 % of the smaller image side)")
+      ->expected(2)
+      ->excludes(centre);
   d->add_flag("--material-brighter", drum->material_brighter,
               "the material is brighter than the empty drum");
   d->callback([drum] { runDrum(*drum); });

@@ -11,7 +11,17 @@ set_tests_properties(cli_cohesion_estimate PROPERTIES
 add_test(NAME cli_cohesion_estimate_bad_voidage
   COMMAND graintwin cohesion-estimate --tensile-kpa 1 --voidage 1.5 --diameter-mm 5 --overlap-um 0.1)
 set_tests_properties(cli_cohesion_estimate_bad_voidage PROPERTIES
-  PASS_REGULAR_EXPRESSION "'--voidage': must lie in \\(0, 1\\)")
+  PASS_REGULAR_EXPRESSION "'--voidage': expected a finite number in \\(0, 1\\), found 1\\.5")
+
+# Bad numbers and paths on the command line exit with code 2 naming the option (scripts sourcing
+# cli_expect.sh; each a few seconds): non-finite cohesion inputs and results; vision's numeric
+# options (finite, in range, inside the image); column_failed from the manifest's
+# [rig.fill] height_mm; a file as a rig run's output folder; --threads of twin / make-synthetic.
+foreach(script cli_cohesion_finite cli_vision_numbers cli_vision_column_failed
+               cli_output_not_directory cli_threads_range)
+  add_test(NAME ${script}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:graintwin> ${PROJECT_SOURCE_DIR})
+endforeach()
 
 # The huge-page heap request (app/huge_page_heap.h), compiled into a test of its own.
 graintwin_add_test(test_app_huge_page_heap
