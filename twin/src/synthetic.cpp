@@ -151,7 +151,11 @@ RecordingFolder::RecordingFolder(const std::string& target) {
   target_ = t;
   checkRecordingTarget(target_);
   const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
-  temp_ = parent / ("." + target_.filename().string() + ".tmp." + std::to_string(::getpid()));
+  // Appended, not "." + string: GCC 12 warns falsely (-Wrestrict) on that operator+.
+  std::string name = ".";
+  name += target_.filename().string();
+  name += ".tmp." + std::to_string(::getpid());
+  temp_ = parent / name;
   std::error_code ec;
   fs::remove_all(temp_, ec);
   fs::create_directories(temp_, ec);
