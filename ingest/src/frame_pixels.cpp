@@ -115,11 +115,16 @@ std::vector<std::uint8_t> readFramePixels(hid_t parent, const std::string& name,
                            std::to_string(dims[0]) + " frames");
   h5::Id type(H5Dget_type(dataset), H5Tclose);
   const size_t element = H5Tget_size(type);
+  if (H5Tget_class(type) != H5T_INTEGER || (element != 1 && element != 2))
+    GT_INPUT_ERROR(at, "expected 8- or 16-bit unsigned pixels (damaged record)");
+  // One frame's bytes, overflow-checked and bounded by what the dataset stores.
+  const size_t bytes =
+      h5::readBytesBound(dataset, {dims[1], dims[2], dims[3]}, element, "/frames/" + name);
   const hsize_t offset[4] = {index, 0, 0, 0};
   const hsize_t count[4] = {1, dims[1], dims[2], dims[3]};
   H5Sselect_hyperslab(file_space, H5S_SELECT_SET, offset, nullptr, count, nullptr);
   h5::Id memory_space(H5Screate_simple(4, count, nullptr), H5Sclose);
-  std::vector<std::uint8_t> out(dims[1] * dims[2] * dims[3] * element);
+  std::vector<std::uint8_t> out(bytes);
   const hid_t memory_type = element == 2 ? H5T_NATIVE_UINT16 : H5T_NATIVE_UINT8;
   if (H5Dread(dataset, memory_type, memory_space, file_space, H5P_DEFAULT, out.data()) < 0)
     GT_INPUT_ERROR(at, "cannot read frame " + std::to_string(index) + " (damaged record)");

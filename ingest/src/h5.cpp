@@ -1,6 +1,8 @@
 #include "h5.h"
 
 #include <algorithm>
+#include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <initializer_list>
 
@@ -72,6 +74,14 @@ void writeArray(hid_t parent, const std::string& name, std::span<const T> values
   if (!unit.empty()) writeAttr(set, "unit", unit);
 }
 
+// The most bytes a dataset that stores `stored` bytes may unpack to: deflate's ratio is at most
+// 1032:1, so twice that, and small datasets (compact, or chunks not yet written, which read as
+// fill values) up to 1 MiB. docs/record-schema.md states the bound.
+constexpr hsize_t kCompressionAllowance = 2048;
+constexpr hsize_t kSmallReadBytes = hsize_t{1} << 20;
+
+}  // namespace
+
 Id openDataset(hid_t parent, const std::string& name, const std::string& where) {
   if (!exists(parent, name))
     GT_INPUT_ERROR((InputLocation{"", 0, 0, where + "/" + name}),
@@ -80,6 +90,36 @@ Id openDataset(hid_t parent, const std::string& name, const std::string& where) 
   if (id < 0) failContent(where + "/" + name, "expected a dataset");
   return Id(id, H5Dclose);
 }
+
+size_t readBytesBound(hid_t dataset, std::initializer_list<hsize_t> counts, size_t element,
+                      const std::string& object) {
+  hsize_t bytes = element;
+  bool overflow = false;
+  for (hsize_t n : counts) overflow = overflow || __builtin_mul_overflow(bytes, n, &bytes);
+  // What the file holds for the dataset: its allocated storage, at most the file's size.
+  hsize_t stored = H5Dget_storage_size(dataset);
+  const hid_t file = H5Iget_file_id(dataset);
+  hsize_t file_size = 0;
+  if (file >= 0 && H5Fget_filesize(file, &file_size) >= 0) stored = std::min(stored, file_size);
+  if (file >= 0) H5Fclose(file);
+  hsize_t limit = 0;
+  if (__builtin_mul_overflow(stored, kCompressionAllowance, &limit)) limit = ~hsize_t{0};
+  limit = std::max(limit, kSmallReadBytes);
+  limit = std::min<hsize_t>(limit, PTRDIFF_MAX);
+  if (overflow || bytes > limit) {
+    std::string claimed = "claims";
+    for (hsize_t n : counts) claimed += (claimed.size() > 6 ? " x " : " ") + std::to_string(n);
+    claimed += " elements of " + std::to_string(element) + " bytes";
+    claimed +=
+        overflow ? " (more bytes than 64 bits count)" : " (" + std::to_string(bytes) + " bytes)";
+    failContent(object, "the dataset " + claimed + " but stores " + std::to_string(stored) +
+                            " bytes; expected at most " + std::to_string(limit) +
+                            " bytes unpacked (2048 times what is stored, or 1 MiB)");
+  }
+  return static_cast<size_t>(bytes);
+}
+
+namespace {
 
 template <typename T>
 std::vector<T> readArray(hid_t parent, const std::string& name, hid_t type,
@@ -94,6 +134,7 @@ std::vector<T> readArray(hid_t parent, const std::string& name, hid_t type,
   if (kind != H5T_INTEGER && kind != H5T_FLOAT) failContent(object, "expected numbers");
   hsize_t n = 0;
   H5Sget_simple_extent_dims(space, &n, nullptr);
+  readBytesBound(set, {n}, sizeof(T), object);
   std::vector<T> out(n);
   if (n > 0)
     checkRead(H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), object, "numbers");
@@ -104,7 +145,9 @@ Id openAttr(hid_t object, const std::string& name, const std::string& where) {
   if (H5Aexists(object, name.c_str()) <= 0)
     GT_INPUT_ERROR((InputLocation{"", 0, 0, where}), "the record lacks the attribute '" + name +
                                                          "' (damaged or not written by graintwin)");
-  return Id(check(H5Aopen(object, name.c_str(), H5P_DEFAULT), "open attribute " + name), H5Aclose);
+  const hid_t id = H5Aopen(object, name.c_str(), H5P_DEFAULT);
+  if (id < 0) failContent(where, "attribute '" + name + "' cannot be opened");
+  return Id(id, H5Aclose);
 }
 
 // A scalar attribute (or one element) of a class in `classes`; reading more into one value
@@ -166,7 +209,27 @@ Id createGroup(hid_t parent, const std::string& name) {
 Id openGroup(hid_t parent, const std::string& name, const std::string& file) {
   if (!exists(parent, name) || !isGroup(parent, name))
     GT_INPUT_ERROR((InputLocation{file, 0, 0, name}), "the record has no group '" + name + "'");
-  return Id(check(H5Gopen2(parent, name.c_str(), H5P_DEFAULT), "open group " + name), H5Gclose);
+  const hid_t id = H5Gopen2(parent, name.c_str(), H5P_DEFAULT);
+  if (id < 0)
+    GT_INPUT_ERROR(
+        (InputLocation{file, 0, 0, name}),
+        "the group '" + name + "' cannot be opened (damaged or not written by graintwin)");
+  return Id(id, H5Gclose);
+}
+
+Id openChildGroup(hid_t parent, const std::string& name, const std::string& where) {
+  const std::string object = where + "/" + name;
+  if (!exists(parent, name) || !isGroup(parent, name)) failContent(object, "expected a group");
+  const hid_t id = H5Gopen2(parent, name.c_str(), H5P_DEFAULT);
+  if (id < 0) failContent(object, "the group cannot be opened");
+  return Id(id, H5Gclose);
+}
+
+Id openAttrByIndex(hid_t object, hsize_t index, const std::string& where) {
+  const hid_t id =
+      H5Aopen_by_idx(object, ".", H5_INDEX_NAME, H5_ITER_INC, index, H5P_DEFAULT, H5P_DEFAULT);
+  if (id < 0) failContent(where, "attribute number " + std::to_string(index) + " cannot be opened");
+  return Id(id, H5Aclose);
 }
 
 bool exists(hid_t parent, const std::string& path) {
@@ -357,12 +420,13 @@ std::vector<std::string> readStrings(hid_t parent, const std::string& name,
   Id set = openDataset(parent, name, where);
   Id space(H5Dget_space(set), H5Sclose);
   const hssize_t n = H5Sget_simple_extent_npoints(space);
-  std::vector<char*> texts(static_cast<size_t>(std::max<hssize_t>(n, 0)), nullptr);
   std::vector<std::string> out;
   if (n <= 0) return out;
   Id stored(H5Dget_type(set), H5Tclose);
   if (H5Tget_class(stored) != H5T_STRING || H5Tis_variable_str(stored) <= 0)
     failContent(where + "/" + name, "expected a list of variable-length strings");
+  readBytesBound(set, {static_cast<hsize_t>(n)}, sizeof(char*), where + "/" + name);
+  std::vector<char*> texts(static_cast<size_t>(n), nullptr);
   Id type = readStringType(stored);
   checkRead(H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, texts.data()), where + "/" + name,
             "strings");
@@ -410,6 +474,7 @@ std::string readBytes(hid_t parent, const std::string& name, const std::string& 
   Id set = openDataset(parent, name, where);
   Id space(H5Dget_space(set), H5Sclose);
   const hssize_t n = H5Sget_simple_extent_npoints(space);
+  readBytesBound(set, {static_cast<hsize_t>(std::max<hssize_t>(n, 0))}, 1, where + "/" + name);
   std::string out(static_cast<size_t>(std::max<hssize_t>(n, 0)), '\0');
   if (n > 0)
     checkRead(H5Dread(set, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()),

@@ -6,7 +6,9 @@
 
 #include <hdf5.h>
 
+#include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 #include <span>
 #include <string>
 #include <vector>
@@ -55,6 +57,18 @@ void closeFile(Id& file, const std::string& path);  // flushes; throws on failur
 
 Id createGroup(hid_t parent, const std::string& name);
 Id openGroup(hid_t parent, const std::string& name, const std::string& file);
+// The group or dataset `name` below `parent`, whose path in the file is `where`; InputError
+// naming where/name when it is missing, of another kind, or cannot be opened.
+Id openChildGroup(hid_t parent, const std::string& name, const std::string& where);
+Id openDataset(hid_t parent, const std::string& name, const std::string& where);
+// The attribute at `index` (by name) of `object` (at `where`); InputError naming where.
+Id openAttrByIndex(hid_t object, hsize_t index, const std::string& where);
+// Bytes that reading counts[0] x counts[1] x ... elements of `element` bytes from `dataset`
+// allocates (overflow-checked); InputError naming `object` when the dataset cannot hold them: more
+// than 2048 times its storage (at most the file's size) and more than 1 MiB. Call before
+// allocating a buffer from a dataspace: a damaged extent would be bad_alloc or length_error.
+size_t readBytesBound(hid_t dataset, std::initializer_list<hsize_t> counts, size_t element,
+                      const std::string& object);
 bool exists(hid_t parent, const std::string& path);  // every link along the path
 std::vector<std::string> children(hid_t group);      // names, in creation/name order
 bool isGroup(hid_t parent, const std::string& name);

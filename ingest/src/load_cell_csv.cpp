@@ -151,6 +151,7 @@ class CsvStream {
     current_line_ = table_.lines + 1;
     if (field_count_ > 0) {
       if (row_is_comment_) {
+        refuseSpanningField();
         ++table_.comment_lines;
         field_count_ = 0;
         if (!header_decided_) first_row_.clear();
@@ -159,7 +160,7 @@ class CsvStream {
       }
     }
     row_is_comment_ = false;
-    spanning_column_ = 0;
+    spans_.clear();
     // A line ends at LF, at CR, or at CR LF (counted once).
     if (terminator == '\r' || (terminator == '\n' && !after_cr_)) {
       ++table_.lines;
@@ -190,12 +191,9 @@ class CsvStream {
     // A quoted line end (two memchr scans: find_first_of tests the set at every byte).
     if (std::memchr(data, '\n', size) != nullptr || std::memchr(data, '\r', size) != nullptr) {
       const auto newlines = std::count(cell.begin(), cell.end(), '\n');
-      if (spanning_column_ == 0) {
-        spanning_column_ = field_count_;
-        spanning_line_ = table_.lines + 1;
-        // The last line with some of the field (a quote left open takes the final newline).
-        spanning_end_line_ = spanning_line_ + newlines - (cell.back() == '\n' ? 1 : 0);
-      }
+      // The last line with some of the field (a quote left open takes the final newline).
+      const long long first = table_.lines + 1;
+      spans_.push_back({field_count_, first, first + newlines - (cell.back() == '\n' ? 1 : 0)});
       table_.lines += newlines;
     }
     if (field_count_ == 1 && table_.dialect.comment != 0) {
@@ -234,7 +232,7 @@ class CsvStream {
       reading_cell_ = first_row_[table_.reading_column - 1];
     }
     ++data_rows_;
-    refuseSpanningNumber();
+    refuseSpanningField();
     if (fields != table_.column_count) {
       const int column = fields < table_.column_count ? fields + 1 : table_.column_count + 1;
       malformed(column, "expected " + std::to_string(table_.column_count) +
@@ -246,19 +244,32 @@ class CsvStream {
     addRow();
   }
 
-  // A number cell with a line end in it is an unbalanced quote: the field ran on over the
-  // following lines (to the next quote or to the end of the file), so those rows are lost.
-  // Always an error, whatever the malformed-row rule: dropping would drop them silently.
-  void refuseSpanningNumber() const {
-    const int column = spanning_column_;
-    if (column != table_.time_column && column != table_.reading_column) return;
-    InputLocation at = where(column);
-    at.line = static_cast<int>(std::min<long long>(spanning_line_, INT_MAX));
+  // A data cell with a line end in it is taken for an unbalanced quote: the field ran on over
+  // the following lines (to the next quote or to the end of the file), so those rows are lost.
+  // Always an error, whatever the malformed-row rule (dropping would drop them silently), and in
+  // any column: a text column's quote left open swallows rows as surely as a number's. Quoted
+  // line ends are allowed in the header only (docs/manifest.md). Of several such cells in a row,
+  // a time or reading cell is named first (a number never spans lines), else the first one.
+  void refuseSpanningField() const {
+    if (spans_.empty()) return;
+    const auto number = std::find_if(spans_.begin(), spans_.end(), [&](const Span& s) {
+      return s.column == table_.time_column || s.column == table_.reading_column;
+    });
+    const Span& span = number != spans_.end() ? *number : spans_.front();
+    InputLocation at = where(span.column);
+    at.line = static_cast<int>(std::min<long long>(span.line, INT_MAX));
+    std::string expected;
+    if (row_is_comment_)
+      expected = "a comment line may not hold a quoted line end";
+    else if (span.column == table_.time_column || span.column == table_.reading_column)
+      expected = std::string("expected a number in the ") +
+                 (span.column == table_.time_column ? "time" : "reading") + " column";
+    else
+      expected = "a data cell may not span lines, even in a column that is not read";
     GT_INPUT_ERROR(at, "unbalanced quote: the quoted field opened on line " +
-                           std::to_string(spanning_line_) + " runs on to line " +
-                           std::to_string(spanning_end_line_) + "; expected a number in the " +
-                           (column == table_.time_column ? "time" : "reading") +
-                           " column (close the quote or remove it)");
+                           std::to_string(span.line) + " runs on to line " +
+                           std::to_string(span.end_line) + "; " + expected +
+                           " (close the quote or remove it, or remove the line end)");
   }
 
   // ---- header, columns and units --------------------------------------------------------
@@ -522,7 +533,7 @@ class CsvStream {
     }
     table_.time.push_back(time);
     table_.reading.push_back(reading);
-    table_.line.push_back(current_line_);
+    table_.line.push_back(static_cast<std::int32_t>(std::min<long long>(current_line_, INT32_MAX)));
     duplicates_ = 1;
     last_line_ = current_line_;
   }
@@ -545,7 +556,7 @@ class CsvStream {
     std::iota(order.begin(), order.end(), size_t{0});
     std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return t[a] < t[b]; });
     std::vector<double> ts, vs;
-    std::vector<long long> lines;
+    std::vector<std::int32_t> lines;
     ts.reserve(t.size());
     vs.reserve(t.size());
     lines.reserve(t.size());
@@ -618,9 +629,12 @@ class CsvStream {
   long long current_line_ = 1;
   long long row_line_ = 1;           // the line the current row starts on
   long long header_line_ = 1;        // the header's first line
-  int spanning_column_ = 0;          // the first field of this row with a quoted line end, or 0
-  long long spanning_line_ = 0;      // the line where that field's quote opened
-  long long spanning_end_line_ = 0;  // and the last line it reaches
+  struct Span {                      // a field of the current row with a quoted line end
+    int column;                      // 1-based
+    long long line;                  // the line where its quote opened
+    long long end_line;              // and the last line it reaches
+  };
+  std::vector<Span> spans_;  // this row's, in column order (usually none)
   long long last_line_ = 0;
 
   bool header_decided_ = false;

@@ -1,7 +1,6 @@
 #include "graintwin/ingest/load_cell_signal.h"
 
 #include <algorithm>
-#include <climits>
 #include <cmath>
 #include <sstream>
 
@@ -20,9 +19,9 @@ std::string number(double v) {
 }
 
 [[noreturn]] void refuseNonFinite(const LoadCellTable& table, const ForceConversion& c, size_t i) {
-  const long long line = i < table.line.size() ? table.line[i] : 0;
-  GT_INPUT_ERROR((InputLocation{table.source, static_cast<int>(std::min<long long>(line, INT_MAX)),
-                                table.reading_column, printableText(table.reading_header)}),
+  const int line = i < table.line.size() ? table.line[i] : 0;
+  GT_INPUT_ERROR((InputLocation{table.source, line, table.reading_column,
+                                printableText(table.reading_header)}),
                  "the reading " + number(table.reading[i]) + " " + table.reading_unit.symbol +
                      " converts to a force of " + number(c.scale * (table.reading[i] - c.offset)) +
                      " N, which is not a finite double; expected a reading whose force is finite "

@@ -236,7 +236,7 @@ void writeRecord(const ExperimentRecord& r, const std::string& dir, const std::s
 namespace {
 
 SeriesObservable readSeries(hid_t parent, const std::string& key, const std::string& where) {
-  h5::Id group(H5Gopen2(parent, key.c_str(), H5P_DEFAULT), H5Gclose);
+  h5::Id group = h5::openChildGroup(parent, key, where);
   SeriesObservable s;
   s.key = key;
   s.series.name = key;
@@ -249,7 +249,7 @@ SeriesObservable readSeries(hid_t parent, const std::string& key, const std::str
                    "expected as many values as times (" + std::to_string(s.series.time.size()) +
                        " in " + at + "/time), found " + std::to_string(s.series.value.size()) +
                        " (damaged or not written by graintwin)");
-  h5::Id value(H5Dopen2(group, "value", H5P_DEFAULT), H5Dclose);
+  h5::Id value = h5::openDataset(group, "value", at);
   s.series.unit = h5::readStringAttr(value, "unit", at + "/value");
   return s;
 }
@@ -259,13 +259,11 @@ ScalarObservable readScalarObservable(hid_t parent, const std::string& key,
   ScalarObservable o;
   o.key = key;
   o.value = h5::readScalar(parent, key, where);
-  h5::Id set(H5Dopen2(parent, key.c_str(), H5P_DEFAULT), H5Dclose);
+  h5::Id set = h5::openDataset(parent, key, where);
   o.unit = h5::readStringAttr(set, "unit", where + "/" + key);
   const int count = H5Aget_num_attrs(set);
   for (int i = 0; i < count; ++i) {
-    h5::Id attr(
-        H5Aopen_by_idx(set, ".", H5_INDEX_NAME, H5_ITER_INC, hsize_t(i), H5P_DEFAULT, H5P_DEFAULT),
-        H5Aclose);
+    h5::Id attr = h5::openAttrByIndex(set, hsize_t(i), where + "/" + key);
     char name[256] = {0};
     H5Aget_name(attr, sizeof name, name);
     h5::Id type(H5Aget_type(attr), H5Tclose);
@@ -310,7 +308,7 @@ void readLoadCell(hid_t file, const std::string& path, ExperimentRecord& r) {
   lc.time_column = h5::readStringAttr(raw, "time_column", at);
   lc.reading_column = h5::readStringAttr(raw, "reading_column", at);
   lc.header = h5::readStrings(raw, "header", at);
-  h5::Id time(H5Dopen2(raw, "time", H5P_DEFAULT), H5Dclose);
+  h5::Id time = h5::openDataset(raw, "time", at);
   lc.time_unit = h5::readStringAttr(time, "unit", at + "/time");
   if (lc.time_unit == kTimestampUnit) {
     lc.time_unit = "iso8601";
@@ -318,7 +316,7 @@ void readLoadCell(hid_t file, const std::string& path, ExperimentRecord& r) {
   } else {
     lc.time_raw = h5::readDoubles(raw, "time", at);
   }
-  h5::Id reading(H5Dopen2(raw, "reading", H5P_DEFAULT), H5Dclose);
+  h5::Id reading = h5::openDataset(raw, "reading", at);
   lc.reading_unit = h5::readStringAttr(reading, "unit", at + "/reading");
   lc.reading_raw = h5::readDoubles(raw, "reading", at);
   const size_t times = lc.timestamp_ns.size() + lc.time_raw.size();
@@ -329,7 +327,7 @@ void readLoadCell(hid_t file, const std::string& path, ExperimentRecord& r) {
                        " (damaged or not written by graintwin)");
   h5::Id signals = h5::openGroup(file, "signals", path);
   lc.force = readSeries(signals, "platform_force", "/signals").series;
-  h5::Id force(H5Gopen2(signals, "platform_force", H5P_DEFAULT), H5Gclose);
+  h5::Id force = h5::openChildGroup(signals, "platform_force", "/signals");
   lc.conversion = h5::readStringAttr(force, "conversion", "/signals/platform_force");
 }
 
@@ -364,9 +362,7 @@ void readEvents(hid_t file, const std::string& path, ExperimentRecord& r) {
   h5::Id events = h5::openGroup(file, "events", path);
   const int count = H5Aget_num_attrs(events);
   for (int i = 0; i < count; ++i) {
-    h5::Id attr(H5Aopen_by_idx(events, ".", H5_INDEX_NAME, H5_ITER_INC, hsize_t(i), H5P_DEFAULT,
-                               H5P_DEFAULT),
-                H5Aclose);
+    h5::Id attr = h5::openAttrByIndex(events, hsize_t(i), "/events");
     char name[256] = {0};
     H5Aget_name(attr, sizeof name, name);
     h5::Id type(H5Aget_type(attr), H5Tclose);
@@ -593,7 +589,7 @@ void describeObservablesGroup(hid_t file, std::ostringstream& out) {
     out << "observables  none\n";
     return;
   }
-  h5::Id group(H5Gopen2(file, "observables", H5P_DEFAULT), H5Gclose);
+  h5::Id group = h5::openChildGroup(file, "observables", "");
   if (h5::children(group).empty()) {
     out << "observables  none\n";
     return;
@@ -607,7 +603,7 @@ void describeObservablesGroup(hid_t file, std::ostringstream& out) {
       out << "\n";
       continue;
     }
-    h5::Id series(H5Gopen2(group, key.c_str(), H5P_DEFAULT), H5Gclose);
+    h5::Id series = h5::openChildGroup(group, key, "/observables");
     out << "  " << key << " (group:";
     for (const auto& name : h5::children(series)) {
       out << " " << name;
@@ -628,7 +624,7 @@ std::string inspectFileUnlocated(const std::string& path) {
     h5::Id file = h5::openFile(path);
     schema = schemaOf(file, "/");
     if (!schema && h5::exists(file, "metadata")) {
-      h5::Id metadata(H5Gopen2(file, "metadata", H5P_DEFAULT), H5Gclose);
+      h5::Id metadata = h5::openChildGroup(file, "metadata", "");
       schema = schemaOf(metadata, "/metadata");
     }
     if (!schema)

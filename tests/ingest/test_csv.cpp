@@ -418,3 +418,93 @@ TEST_CASE("a reading whose force overflows is refused at its line", "[csv][error
   CHECK_THAT(e.detail(), Catch::Contains("not a finite double"));
   CHECK(convertToForce(read("time (s),force (kN)\n0,1\n1,2\n"), conversion).value[1] == 2000);
 }
+
+// ---- second review: quoted line ends in any cell, line numbers after repairs ------------------
+
+// Time in column 1, a note in column 2, the reading in column 3.
+LoadCellCsvOptions readingInColumn3() {
+  LoadCellCsvOptions options;
+  options.reading_column = {"", 3};
+  return options;
+}
+
+TEST_CASE("an unbalanced quote in a column that is not read is an error at its line",
+          "[csv][errors]") {
+  // The note column's quote swallows every following row.
+  const std::string text = "time (s),note,force (N)\n0,a,1\n1,\"b,2\n2,c,3\n3,d,4\n";
+  auto e = inputErrorOf([&] { read(text, readingInColumn3()); });
+  CHECK(e.location().line == 3);
+  CHECK(e.location().column == 2);
+  CHECK(e.location().key == "note");
+  CHECK_THAT(e.detail(), Catch::Contains("unbalanced quote") &&
+                             Catch::Contains("opened on line 3 runs on to line 5") &&
+                             Catch::Contains("may not span lines"));
+  LoadCellCsvOptions options = readingInColumn3();
+  options.repair.malformed_row = MalformedRowRepair::drop;
+  CHECK(inputErrorOf([&] { read(text, options); }).location().line == 3);
+  // A closed quote with a line end in a data cell is refused the same way (a multi-line note
+  // cannot be told from a quote left open that a later quote closes).
+  e = inputErrorOf(
+      [] { read("time (s),note,force (N)\n0,a,1\n1,\"b\nc\",2\n2,d,3\n", readingInColumn3()); });
+  CHECK(e.location().line == 3);
+  CHECK_THAT(e.detail(), Catch::Contains("opened on line 3 runs on to line 4"));
+  // Without a header too (the first row is data, decided when it ends).
+  LoadCellCsvOptions no_header = readingInColumn3();
+  no_header.time_unit = "s";
+  no_header.reading_unit = "N";
+  no_header.dialect.header = HeaderMode::absent;
+  e = inputErrorOf([&] { read("0,\"a\nb\",1\n1,c,2\n", no_header); });
+  CHECK(e.location().line == 1);
+  CHECK(e.location().column == 2);
+}
+
+TEST_CASE("a reading's unbalanced quote after a multi-line cell in the same row is found",
+          "[csv][errors]") {
+  // The note spans lines 2-3 (closed); the reading's quote opens on line 3 and never closes.
+  const auto e = inputErrorOf(
+      [] { read("time (s),note,force (N)\n0,\"x\ny\",\"1\n2,c,3\n3,d,4\n", readingInColumn3()); });
+  CHECK(e.location().line == 3);
+  CHECK(e.location().column == 3);
+  CHECK(e.location().key == "force (N)");
+  CHECK_THAT(e.detail(), Catch::Contains("unbalanced quote") &&
+                             Catch::Contains("opened on line 3 runs on to line 5") &&
+                             Catch::Contains("reading column"));
+}
+
+TEST_CASE("a quoted line end in a comment line is an error, not swallowed rows", "[csv][errors]") {
+  const auto e = inputErrorOf([] { read("time (s),force (N)\n0,1\n# note,\"x\n1,2\n2,3\n3,4\n"); });
+  CHECK(e.location().line == 3);
+  CHECK_THAT(e.detail(), Catch::Contains("unbalanced quote") &&
+                             Catch::Contains("comment line may not hold a quoted line end"));
+}
+
+TEST_CASE("row line numbers stay aligned after the sort and average repairs", "[csv][repair]") {
+  static_assert(sizeof(decltype(LoadCellTable::line)::value_type) == 4, "32-bit line numbers");
+  LoadCellInfo lc;
+  const auto force = [&](const LoadCellTable& t) {
+    return inputErrorOf([&] { convertToForce(t, forceConversion(t, lc, "m.toml")); });
+  };
+  LoadCellCsvOptions sort;
+  sort.repair.backward_time = BackwardTimeRepair::sort;
+  // The overflowing reading (line 4) moves before line 3's row.
+  auto t = read("time (s),force (kN)\n0,1\n2,3\n1,1e306\n3,4\n", sort);
+  CHECK(t.time == std::vector<double>{0, 1, 2, 3});
+  CHECK(t.line == std::vector<std::int32_t>{2, 4, 3, 5});
+  CHECK(force(t).location().line == 4);
+
+  LoadCellCsvOptions average;
+  average.repair.duplicate_time = DuplicateTimeRepair::average;
+  t = read("time (s),force (kN)\n0,1\n1,2\n1,4\n# c\n2,1e306\n", average);
+  CHECK(t.line == std::vector<std::int32_t>{2, 3, 6});
+  CHECK(force(t).location().line == 6);
+
+  // Both: sorted, then the times equal after sorting averaged (the first row's line kept).
+  LoadCellCsvOptions both;
+  both.repair.backward_time = BackwardTimeRepair::sort;
+  both.repair.duplicate_time = DuplicateTimeRepair::average;
+  t = read("time (s),force (kN)\n0,1\n2,3\n1,2\n2,5\n3,4\n1.5,1e306\n", both);
+  CHECK(t.time == std::vector<double>{0, 1, 1.5, 2, 3});
+  CHECK(t.reading[3] == 4);
+  CHECK(t.line == std::vector<std::int32_t>{2, 4, 7, 3, 6});
+  CHECK(force(t).location().line == 7);
+}

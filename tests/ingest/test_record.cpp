@@ -743,3 +743,104 @@ TEST_CASE("a gate timestamp outside the recording is reported as written", "[rec
              Catch::Contains("1 s before the first load-cell timestamp"));
   fs::remove_all(dir);
 }
+
+// ---- second review: extents the file cannot hold, objects that do not open ---------------------
+
+namespace {
+
+// Replaces parent/name by a chunked dataset of `type` (extendible in every dimension) holding
+// `rank` dimensions of 1 element written, then extended to `dims` without writing more.
+void hugeDataset(hid_t file, const char* parent, const char* name, hid_t type, int rank,
+                 const hsize_t* dims) {
+  const hid_t group = H5Gopen2(file, parent, H5P_DEFAULT);
+  REQUIRE(group >= 0);
+  REQUIRE(H5Ldelete(group, name, H5P_DEFAULT) >= 0);
+  std::vector<hsize_t> one(rank, 1), unlimited(rank, H5S_UNLIMITED);
+  const hid_t space = H5Screate_simple(rank, one.data(), unlimited.data());
+  const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_chunk(dcpl, rank, one.data());
+  const hid_t set = H5Dcreate2(group, name, type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+  REQUIRE(set >= 0);
+  REQUIRE(H5Dset_extent(set, dims) >= 0);
+  writeTextAttribute(set, "unit", "s");
+  H5Dclose(set);
+  H5Pclose(dcpl);
+  H5Sclose(space);
+  H5Gclose(group);
+}
+
+}  // namespace
+
+TEST_CASE("a dataset claiming more than the file holds is an input error, not bad_alloc",
+          "[record][errors]") {
+  const fs::path dir = freshDir("huge");
+  makeExperiment(dir);
+  const std::string record = (dir / "record.h5").string();
+  ingestExperiment(dir.string(), record);
+  const std::string path = (dir / "damaged.h5").string();
+  const auto refused = [&](const std::function<void()>& read, const std::string& key) {
+    const auto e = inputErrorOf(read);
+    CHECK(e.location().file == path);
+    CHECK(e.location().key == key);
+    CHECK_THAT(e.detail(), Catch::Contains("claims") && Catch::Contains("but stores"));
+  };
+
+  const hsize_t huge = hsize_t{1} << 40;  // 8 TiB of doubles in a file of a few hundred KiB
+  damagedCopy(record, path, [&](hid_t file) {
+    hugeDataset(file, "signals/platform_force", "time", H5T_IEEE_F64LE, 1, &huge);
+  });
+  refused([&] { readRecord(path); }, "/signals/platform_force/time");
+
+  damagedCopy(record, path, [&](hid_t file) {
+    const hid_t text = H5Tcopy(H5T_C_S1);
+    H5Tset_size(text, H5T_VARIABLE);
+    hugeDataset(file, "quality", "repairs", text, 1, &huge);
+    H5Tclose(text);
+  });
+  refused([&] { readRecord(path); }, "/quality/repairs");
+
+  damagedCopy(record, path, [&](hid_t file) {  // file_bytes is extendible already
+    const hid_t set = H5Dopen2(file, "raw/load_cell/file_bytes", H5P_DEFAULT);
+    REQUIRE(H5Dset_extent(set, &huge) >= 0);
+    H5Dclose(set);
+  });
+  refused([&] { readEmbeddedLoadCellFile(path); }, "/raw/load_cell/file_bytes");
+
+  // A frame of 2^32 x 2^32 x 3 16-bit pixels: the product overflows 64 bits.
+  const hsize_t overflowing[4] = {1, hsize_t{1} << 32, hsize_t{1} << 32, 3};
+  damagedCopy(record, path, [&](hid_t file) {
+    hugeDataset(file, "frames", "pixels", H5T_STD_U16LE, 4, overflowing);
+  });
+  refused([&] { readEmbeddedFrame(path, 0); }, "/frames/pixels");
+  CHECK_THAT(inputErrorOf([&] { readEmbeddedFrame(path, 0); }).detail(),
+             Catch::Contains("more bytes than 64 bits count"));
+  // Large but countable.
+  const hsize_t large[4] = {1, 1 << 20, 1 << 20, 3};
+  damagedCopy(record, path,
+              [&](hid_t file) { hugeDataset(file, "frames", "pixels", H5T_STD_U8LE, 4, large); });
+  refused([&] { readEmbeddedFrame(path, 0); }, "/frames/pixels");
+
+  // The valid record still reads in full.
+  CHECK(readRecord(record).load_cell.force.time.size() == 6000);
+  CHECK(readEmbeddedFrame(record, 2).size() == 24 * 32 * 3);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a group that exists but does not open is an input error naming it", "[record][errors]") {
+  const fs::path dir = freshDir("dangling");
+  makeExperiment(dir);
+  const std::string record = (dir / "record.h5").string();
+  ingestExperiment(dir.string(), record);
+  const std::string path = (dir / "damaged.h5").string();
+  // /signals/platform_force a soft link to nothing: the link exists, the group does not open.
+  damagedCopy(record, path, [](hid_t file) {
+    REQUIRE(H5Ldelete(file, "signals/platform_force", H5P_DEFAULT) >= 0);
+    REQUIRE(H5Lcreate_soft("/nowhere", file, "signals/platform_force", H5P_DEFAULT, H5P_DEFAULT) >=
+            0);
+  });
+  const auto e = inputErrorOf([&] { readRecord(path); });
+  CHECK(e.location().file == path);
+  CHECK(e.location().key == "/signals/platform_force");
+  CHECK_THAT(e.detail(), Catch::Contains("expected a group"));
+  fs::remove_all(dir);
+}

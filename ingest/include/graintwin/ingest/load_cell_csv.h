@@ -56,7 +56,11 @@ struct LoadCellTable {
   // Clean: after repairs; time strictly increasing, no NaN.
   std::vector<double> time;     // s on the logger's clock (timestamps: s after the first sample)
   std::vector<double> reading;  // in reading_unit
-  std::vector<long long> line;  // line of each clean row in the file (an average: its first)
+  // Line of each clean row in the file (an average: its first), for error messages. 32-bit:
+  // the reader has no limit on lines (it streams), but the messages' InputLocation::line is an
+  // int, so a line beyond INT32_MAX is stored as INT32_MAX, as every message of the reader
+  // shows it; 64 bits would cost 4 more bytes a row for nothing.
+  std::vector<std::int32_t> line;
   std::int64_t timestamp_origin_ns = 0;  // ns since 1970 UTC of time = 0 for timestamp columns
 
   RepairLog repairs;            // every repair made
