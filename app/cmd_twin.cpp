@@ -19,6 +19,7 @@
 #include "graintwin/twin/rig_selection.h"
 #include "graintwin/twin/synthetic.h"
 #include "graintwin/twin/twin_run.h"
+#include "number_check.h"
 #include "output_directory.h"
 #include "progress_line.h"
 
@@ -115,6 +116,26 @@ void runTwinCommand(twin::TwinOptions o) {
   printResult(twin::runTwin(o));
 }
 
+// The camera options of make-synthetic (docs/twin.md): finite and in ranges the renderer and
+// the recording's readers can work with. The base is drawn 30 px above the bottom of the frame.
+void checkSyntheticCamera(const twin::SyntheticCamera& c) {
+  requireNumber(c.width, "--width", Range::closed(16, 16384), "px");
+  requireNumber(c.height, "--height", Range::closed(32, 16384),
+                "px; the base is drawn 30 px above the bottom");
+  // The run keeps a state for every frame: at 1000 fps a few thousand over a slump's seconds.
+  requireNumber(c.fps, "--fps", Range::leftOpen(0, 1000), "frames per second");
+  requireNumber(
+      c.mm_per_px, "--mm-per-px", Range::closed(10.0 / c.width, 1e4 / c.width),
+      "mm per px: the " + std::to_string(c.width) + " px wide frame 10 mm to 10 m across");
+  // An angle of view of at most 90 degrees: the camera, at focal x scale from the pile axis,
+  // stands outside the field it sees.
+  requireNumber(c.focal_px, "--focal-px", Range::closed(0.5 * std::max(c.width, c.height), 1e6),
+                "px: from half the larger side of the " + std::to_string(c.width) + " x " +
+                    std::to_string(c.height) + " px frame, a 90 degree view");
+  requireNumber(c.noise_sigma, "--noise", Range::closed(0, 1),
+                "sensor noise sigma, a fraction of full scale: 0.01 is 2.55 grey levels");
+}
+
 }  // namespace
 
 void addTwinCommands(CLI::App& app) {
@@ -162,26 +183,25 @@ void addTwinCommands(CLI::App& app) {
   m->add_option("--threads", s->threads, "OpenMP threads (0: all; default: the rig's)")
       ->check(CLI::Range(0, 1024));
   m->add_option("--id", s->id, "experiment id (default: <rig>-synthetic-<seed>)");
-  m->add_option("--fps", s->camera.fps, "frame rate")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  m->add_option("--mm-per-px", s->camera.mm_per_px, "scale at the pile axis")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  m->add_option("--width", s->camera.width, "frame width in px")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  m->add_option("--height", s->camera.height, "frame height in px")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  m->add_option("--focal-px", s->camera.focal_px, "pinhole focal length (distance = focal x scale)")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  m->add_option("--noise", s->camera.noise_sigma, "sensor noise sigma (fraction of full scale)")
+  m->add_option("--fps", s->camera.fps, "frame rate, in (0, 1000]")->capture_default_str();
+  m->add_option("--mm-per-px", s->camera.mm_per_px,
+                "scale at the pile axis (the frame 10 mm to 10 m across)")
+      ->capture_default_str();
+  m->add_option("--width", s->camera.width, "frame width in px, 16 to 16384")
+      ->capture_default_str();
+  m->add_option("--height", s->camera.height, "frame height in px, 32 to 16384")
+      ->capture_default_str();
+  m->add_option("--focal-px", s->camera.focal_px,
+                "pinhole focal length, half the larger frame side to 1e6 (distance = focal x "
+                "scale)")
+      ->capture_default_str();
+  m->add_option("--noise", s->camera.noise_sigma,
+                "sensor noise sigma (fraction of full scale, 0 to 1)")
       ->capture_default_str();
   m->add_option("-o,--output", s->output, "experiment folder to write")->required();
   m->callback([s] {
     twin::SyntheticOptions opts = *s;
+    checkSyntheticCamera(opts.camera);
     opts.progress = progressPrinter();
     opts.command_line = "graintwin make-synthetic " + opts.rig + " --material " + opts.material;
     for (const auto& ov : opts.overrides) opts.command_line += " --set " + ov;

@@ -134,11 +134,20 @@ CameraModel cameraFrom(const CameraOptions& c) {
   return cam;
 }
 
-// The options that refer to the image: --base-row must be one of its rows.
+// The options that refer to the image: --base-row must be one of its rows, --roi inside it.
 void requireInImage(const CameraOptions& c, cv::Size size) {
   if (c.base_row)
     requireNumber(*c.base_row, "--base-row", Range::closed(0, size.height - 1),
                   "a row of the " + sizeText(size) + " image");
+  if (!c.roi.empty()) {  // four values, width and height positive (cameraFrom)
+    const std::string image = "the " + sizeText(size) + " image";
+    requireNumber(c.roi[0], "--roi", Range::closed(0, size.width - 1), "X: a column of " + image);
+    requireNumber(c.roi[1], "--roi", Range::closed(0, size.height - 1), "Y: a row of " + image);
+    requireNumber(c.roi[2], "--roi", Range::closed(1, size.width - c.roi[0]),
+                  "W, px: the region must end inside " + image);
+    requireNumber(c.roi[3], "--roi", Range::closed(1, size.height - c.roi[1]),
+                  "H, px: the region must end inside " + image);
+  }
 }
 
 // --grid-mm: no finer than half a pixel (the top edge has a point per pixel column; below 0.4 px

@@ -102,8 +102,7 @@ MeshWallDef readMeshWall(const ConfigTable& t) {
   StlReport report;
   m.mesh = std::make_shared<const TriangleMesh>(
       readStl(path.string(), units == "mm" ? 1e-3 : 1.0, &report));
-  for (const auto& w : report.warnings)  // dropped slivers, normals against the winding
-    std::cerr << "warning: " << path.string() << " (mesh '" << m.name << "'): " << w << "\n";
+  printStlWarnings(report, path.string(), m.name);
   m.translation = t.vec3("translation_m", Vec3{}, kAnyVector);
   const Vec3 axis = t.vec3("rotation_axis", Vec3{0, 0, 1}, kAnyVector);
   if (norm(axis) == 0) t.fail("rotation_axis", "must not be zero");
@@ -111,6 +110,12 @@ MeshWallDef readMeshWall(const ConfigTable& t) {
   m.orientation = Quaternion::fromAxisAngle(normalizedOrZero(axis), angle);
   for (const auto& seg : t.tables("motion")) m.motion.push_back(readMotion(seg));
   return m;
+}
+
+void printStlWarnings(const StlReport& report, const std::string& file,
+                      const std::string& mesh_name) {
+  for (const auto& w : report.warnings)  // dropped slivers, normals against the winding
+    std::cerr << "warning: " << file << " (mesh '" << mesh_name << "'): " << w << "\n";
 }
 
 PourDef readPour(const ConfigTable& t) {

@@ -37,6 +37,19 @@ refuses "--centre nan 150" "'--centre': $finite \[0, 399\]" "${drum[@]}" --centr
 refuses "--radius nan" "'--radius': $finite" "${drum[@]}" --centre 200 150 --radius nan
 refuses "--radius 1e6" "'--radius': $finite \[10, 149\] .*inside" \
   "${drum[@]}" --centre 200 150 --radius 1e6
+# --roi inside the image, named as given (it was refused under the manifest's key, camera.roi).
+inside="the region must end inside the 400 x 300 px image"
+refuses "--roi 300 0 200 100" "'--roi': $finite \[1, 100\] \(W, px: $inside\), found 200" \
+  "${profile[@]}" --roi 300 0 200 100
+grep -q "camera.roi" "$work/log" && fail "--roi 300 0 200 100: names camera.roi"
+refuses "--roi 0 250 100 100" "'--roi': $finite \[1, 50\] \(H" "${profile[@]}" --roi 0 250 100 100
+refuses "--roi -5 0 100 100" "'--roi': $finite \[0, 399\] \(X: a column" \
+  "${profile[@]}" --roi -5 0 100 100
+refuses "--roi 0 300 100 100" "'--roi': $finite \[0, 299\] \(Y: a row" \
+  "${profile[@]}" --roi 0 300 100 100
+refuses "hopper --roi" "'--roi': $finite" "$bin" vision hopper "$img" --scale 2 --roi 0 0 500 100
+refuses "video --roi" "'--roi': $finite" "${video[@]}" --roi 0 0 401 300
+refuses "--roi 0 0 0 100" "'--roi': width and height must be positive" "${profile[@]}" --roi 0 0 0 100
 refuses "--radius without --centre" "--radius requires --centre" "${drum[@]}" --radius 50
 # No circle in the range: the option named is the real one.
 refuses "no circle found" "'--radius-range': no drum circle" "${drum[@]}" --radius-range 10 20
@@ -45,5 +58,6 @@ grep -q -- "--drum-radius" "$work/log" && fail "no circle found: names --drum-ra
 accepts "--grid-mm 0.25" "${profile[@]}" --grid-mm 0.25
 accepts "--grid-mm 20" "${profile[@]}" --grid-mm 20
 accepts "--base-row 299" "${profile[@]}" --base-row 299
+accepts "--roi 0 0 400 300" "${profile[@]}" --roi 0 0 400 300
 accepts "--centre 200 150 --radius 149" "${drum[@]}" --centre 200 150 --radius 149
 echo "vision refuses non-finite and out-of-range numbers with exit code 2, naming the option"

@@ -1,12 +1,14 @@
 if(NOT TARGET graintwin_twin)
   return()
 endif()
-# test_twin_slump.cpp runs the small rig three times (about a minute on one core).
+# test_twin_slump.cpp runs the small rig three times (about a minute on one core);
+# test_drum_mesh_warnings.cpp builds the drum rig's scene with an STL wall (no run).
 graintwin_add_test(test_twin
   SOURCES
     test_rig_selection.cpp
     test_render_view.cpp
     test_twin_slump.cpp
+    test_drum_mesh_warnings.cpp
   LIBS graintwin::twin)
 
 # graintwin twin over a folder of recordings (two runs of the bundled example, ~25 s).

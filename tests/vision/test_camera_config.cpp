@@ -100,3 +100,19 @@ TEST_CASE("camera table errors are located and explain themselves", "[vision][co
       Catch::Contains("once"));
   REQUIRE_THROWS_AS(parse("[camera]\n[camera.intrinsics]\nfx = 1\n"), InputError);
 }
+
+TEST_CASE("camera table: base_row_px must be a row of the image when the resolution is known",
+          "[vision][config]") {
+  const std::string camera = "[camera]\nresolution_px = [640, 480]\nmm_per_px = 0.25\n";
+  CHECK(*parse(camera + "base_row_px = 479.5\n").base_row == 479.5);
+  CHECK(*parse(camera + "base_row_px = 0\n").base_row == 0);
+  for (const char* row : {"480", "1e9"})
+    REQUIRE_THROWS_WITH(parse(camera + "base_row_px = " + row + "\n"),
+                        Catch::Contains("camera.base_row_px") &&
+                            Catch::Contains("a row of the 640 x 480 px image") &&
+                            Catch::Contains("[0, 480)") && Catch::Contains("manifest.toml:4"));
+  REQUIRE_THROWS_WITH(parse(camera + "base_row_px = nan\n"), Catch::Contains("camera.base_row_px"));
+  REQUIRE_THROWS_WITH(parse(camera + "base_row_px = -1\n"), Catch::Contains("camera.base_row_px"));
+  // Without a resolution the image decides (vision's --base-row check, the measurement).
+  CHECK(*parse("[camera]\nbase_row_px = 5000\n").base_row == 5000);
+}

@@ -107,6 +107,24 @@ TEST_CASE("vision profile: bad input is an InputError with a clear message", "[v
       Catch::Contains("--background"));
   REQUIRE_THROWS_WITH(run({"profile", (d / "nope.png").string(), "--scale", "4"}),
                       Catch::Contains("does not exist"));
+  // A region outside the 600 x 300 px image is named as given: --roi, or the manifest's key.
+  const std::vector<std::string> pile = {"profile", (d / "pile.png").string(), "--background",
+                                         (d / "bg.png").string()};
+  auto with = [&](std::vector<std::string> more) {
+    std::vector<std::string> args = pile;
+    args.insert(args.end(), more.begin(), more.end());
+    return args;
+  };
+  REQUIRE_THROWS_WITH(run(with({"--scale", "4", "--roi", "100", "0", "600", "300"})),
+                      Catch::Contains("'--roi'") && Catch::Contains("[1, 500]") &&
+                          Catch::Contains("600 x 300 px image") && !Catch::Contains("camera.roi"));
+  {
+    std::ofstream m(d / "roi.toml");
+    m << "[camera]\nmm_per_px = 0.25\nroi_px = [100, 0, 600, 300]\n";
+  }
+  REQUIRE_THROWS_WITH(run(with({"--manifest", (d / "roi.toml").string()})),
+                      Catch::Contains("'camera.roi_px'") && Catch::Contains("600x300 image"));
+  CHECK_NOTHROW(run(with({"--scale", "4", "--roi", "0", "0", "600", "300"})));
 }
 
 TEST_CASE("vision video: release frame and time series from an image sequence", "[vision][cli]") {

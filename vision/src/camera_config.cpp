@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "graintwin/core/units.h"
 
@@ -122,7 +123,17 @@ CameraModel cameraFromConfig(const ConfigTable& t, const std::string& base_dir) 
         (cam.roi->br().x > cam.resolution->width || cam.roi->br().y > cam.resolution->height))
       t.fail("roi_px", "region of interest extends beyond camera.resolution_px");
   }
-  if (t.contains("base_row_px")) cam.base_row = t.number("base_row_px", Range::nonNegative());
+  if (t.contains("base_row_px")) {
+    cam.base_row = t.number("base_row_px", Range::nonNegative());
+    // As ingest's manifest reader: a row of the image, [0, height).
+    if (cam.resolution && *cam.base_row >= cam.resolution->height) {
+      std::ostringstream s;
+      s << "expected a row of the " << cam.resolution->width << " x " << cam.resolution->height
+        << " px image (resolution_px), in [0, " << cam.resolution->height << "), found "
+        << *cam.base_row << ": the base row lies below the image";
+      t.fail("base_row_px", s.str());
+    }
+  }
   if (t.contains("intrinsics")) cam.intrinsics = intrinsicsFrom(t.table("intrinsics"));
   const int given = int(t.contains("px_per_mm")) + int(t.contains("mm_per_px")) +
                     int(t.contains("scale_reference"));

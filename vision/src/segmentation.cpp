@@ -391,9 +391,9 @@ Segmentation segmentMaterial(const cv::Mat& image, const cv::Mat& background,
   const cv::Rect full(0, 0, image.cols, image.rows);
   if (roi.area() == 0) roi = full;
   if ((roi & full) != roi)
-    GT_INPUT_ERROR(atKey("camera.roi"), "region of interest lies outside the " +
-                                            std::to_string(image.cols) + "x" +
-                                            std::to_string(image.rows) + " image");
+    GT_INPUT_ERROR(atKey("camera.roi_px"), "region of interest lies outside the " +
+                                               std::to_string(image.cols) + "x" +
+                                               std::to_string(image.rows) + " image");
   Segmentation part;
   switch (options.method) {
     case SegmentationMethod::background:

@@ -6,6 +6,7 @@
 
 #include "graintwin/sim/mesh/stl.h"
 #include "graintwin/sim/rigs/rig_scene_parts.h"
+#include "graintwin/sim/scene_config.h"
 #include "graintwin/sim/simulation.h"
 
 namespace graintwin::sim::rigs {
@@ -22,7 +23,10 @@ void addDrumWalls(DrumScene& scene, const DrumRigDef& rig, const std::string& ma
     MeshWallDef mesh;
     mesh.name = "drum_mesh";
     mesh.material = material;
-    mesh.mesh = std::make_shared<const TriangleMesh>(readStl(rig.mesh_file, rig.mesh_unit));
+    StlReport report;
+    mesh.mesh =
+        std::make_shared<const TriangleMesh>(readStl(rig.mesh_file, rig.mesh_unit, &report));
+    printStlWarnings(report, rig.mesh_file, mesh.name);
     mesh.source = rig.mesh_file;
     mesh.orientation = Quaternion::fromAxisAngle({1, 0, 0}, -0.5 * kPi);  // file z -> world y
     scene.mesh = static_cast<int>(def.meshes.size());

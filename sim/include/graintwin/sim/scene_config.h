@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "graintwin/core/config.h"
+#include "graintwin/sim/mesh/stl.h"
 #include "graintwin/sim/simulation_def.h"
 
 namespace graintwin::sim {
@@ -42,5 +43,12 @@ WallDef readWall(const ConfigTable& table);
 ClumpShapeDef readClumpShape(const ConfigTable& table);
 PourDef readPour(const ConfigTable& table);
 MeshWallDef readMeshWall(const ConfigTable& table);
+
+// Prints what readStl reported for the mesh `mesh_name` read from `file` (dropped degenerate
+// facets, normals against the winding) on stderr, a line each:
+// "warning: FILE (mesh 'NAME'): ...". For every mesh read from an STL file ([[mesh]], a drum
+// rig's mesh wall).
+void printStlWarnings(const StlReport& report, const std::string& file,
+                      const std::string& mesh_name);
 
 }  // namespace graintwin::sim
