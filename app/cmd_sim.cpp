@@ -208,6 +208,8 @@ void runSim(const SimOptions& options) {
   summary.snapshots = outputs.snapshots();
   reportOutputs(outputs, summary);
   if (how != sim::RunStop::interrupted) {
+    // A pour short of its count is no error (the run is valid), but must not go unnoticed.
+    for (const auto& line : sim::pourShortfalls(summary)) std::cerr << "warning: " << line << "\n";
     outputs.removeCheckpoint();  // complete: nothing to resume
     return;
   }

@@ -136,6 +136,8 @@ void Simulation::pourIfDue() {
     if (pour.rate > 0) state.carry -= static_cast<double>(placed);
     if (pour.rate <= 0 && placed < want) {
       if (added || placed > 0) particlesChanged();  // a consistent state for the run's summary
+      state.inserted += placed;                     // and its pours (pourOutcome: no room)
+      state.carry = static_cast<double>(want - placed);
       GT_INPUT_ERROR((InputLocation{"", 0, 0, "pour[" + std::to_string(k) + "].count"}),
                      "could place only " + std::to_string(placed) + " of " + std::to_string(want) +
                          " particles at once without overlaps; enlarge the region or pour at a rate");
@@ -146,6 +148,27 @@ void Simulation::pourIfDue() {
     added = added || placed > 0;
   }
   if (added) particlesChanged();
+}
+
+const char* pourShortfallName(PourShortfall shortfall) {
+  switch (shortfall) {
+    case PourShortfall::none:
+      return "none";
+    case PourShortfall::no_room:
+      return "no_room";
+    case PourShortfall::unfinished:
+      return "unfinished";
+  }
+  return "?";
+}
+
+PourOutcome pourOutcome(const PourDef& pour, const PourState& state) {
+  PourOutcome o{pour.count, state.inserted, PourShortfall::none};
+  // An event that places all it owes leaves less than one particle owed (carry < 1) or ends
+  // the pour; one that finds no room for some keeps them owed (carry >= 1) for the next.
+  if (!state.done && o.placed < o.requested)
+    o.shortfall = state.carry >= 1 ? PourShortfall::no_room : PourShortfall::unfinished;
+  return o;
 }
 
 size_t Simulation::insertPour(size_t k, size_t count) {

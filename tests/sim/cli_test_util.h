@@ -2,9 +2,12 @@
 #pragma once
 
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 namespace graintwin::test {
 
@@ -15,6 +18,23 @@ inline int runGraintwin(const std::string& args, const std::string& log) {
       std::string("'") + GRAINTWIN_BINARY + "' " + args + " > '" + log + "' 2>&1";
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Starts the binary with `args` (after the program name) in a child process, stderr to `log` and
+// stdout to /dev/null, and returns the child's pid (-1: fork failed); the caller waits for it.
+// A child that cannot run the binary exits 127.
+inline pid_t startGraintwin(const std::vector<std::string>& args, const std::string& log) {
+  std::vector<std::string> strings = {GRAINTWIN_BINARY};
+  strings.insert(strings.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : strings) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  freopen(log.c_str(), "w", stderr);
+  freopen("/dev/null", "w", stdout);
+  execv(GRAINTWIN_BINARY, argv.data());
+  _exit(127);
 }
 
 }  // namespace graintwin::test

@@ -70,21 +70,35 @@ TEST_CASE("a blow-up exits 1 with the message and leaves no result.h5", "[sim][c
   CHECK_THAT(summary["message"].get<std::string>(), Catch::Contains("step"));
 }
 
+TEST_CASE("startGraintwin passes its arguments verbatim and logs stderr only", "[sim][cli]") {
+  const std::string dir = test::scratchDir("cli-start");
+  // No shell in between: a space and a quote stay part of the one argument.
+  const std::string missing = dir + "/it's missing.toml";
+  const pid_t pid = test::startGraintwin({"sim", missing, "-o", dir + "/out"}, dir + "/log.txt");
+  REQUIRE(pid > 0);
+  int status = 0;
+  REQUIRE(waitpid(pid, &status, 0) == pid);
+  const std::string log = test::readFile(dir + "/log.txt");
+  INFO(log);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 2);
+  CHECK_THAT(log, Catch::Contains("it's missing.toml"));
+
+  // stdout (where --help goes) is not in the log.
+  const pid_t help = test::startGraintwin({"--help"}, dir + "/help.txt");
+  REQUIRE(help > 0);
+  REQUIRE(waitpid(help, &status, 0) == help);
+  CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 0));
+  CHECK(test::readFile(dir + "/help.txt").empty());
+}
+
 TEST_CASE("SIGINT stops graintwin sim cleanly with complete outputs", "[sim][cli]") {
   const std::string dir = test::scratchDir("cli-interrupt");
   test::writeFile(dir + "/long.toml", test::tinyConfigToml(1000.0));
   const std::string out = dir + "/out";
-  const pid_t pid = fork();
+  const pid_t pid = test::startGraintwin({"sim", dir + "/long.toml", "-o", out, "--threads", "1"},
+                                         dir + "/log.txt");
   REQUIRE(pid >= 0);
-  if (pid == 0) {
-    const std::string log = dir + "/log.txt";
-    freopen(log.c_str(), "w", stderr);
-    freopen("/dev/null", "w", stdout);
-    const std::string config = dir + "/long.toml";
-    execl(GRAINTWIN_BINARY, GRAINTWIN_BINARY, "sim", config.c_str(), "-o", out.c_str(), "--threads",
-          "1", static_cast<char*>(nullptr));
-    _exit(127);
-  }
   // Wait for the first snapshot (the loop is about to run), then a little longer.
   for (int k = 0; k < 600 && !std::filesystem::exists(out + "/vtk/particles.pvd"); ++k)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));

@@ -119,6 +119,38 @@ TEST_CASE("a pour that does not fit mid-run exits 2 naming its line and abandons
   CHECK(test::filesContaining(out, ".tmp.").empty());
 }
 
+TEST_CASE("a pour at a rate that finds no room ends the run with a warning and its figures",
+          "[sim][cli][guards]") {
+  const std::string dir = test::scratchDir("cli-guards-pour-rate");
+  const std::string out = dir + "/out";
+  // 300 particles at the first event into a box that holds a few dozen.
+  const std::string text = test::tinyConfigToml() +
+                           "\n[[pour]]\nmaterial = \"coal\"\ncount = 300\nrate_per_s = 60000\n"
+                           "region_min_m = [-0.01, -0.01, 0.06]\n"
+                           "region_max_m = [0.01, 0.01, 0.065]\n[pour.size]\nradius_m = 0.0025\n";
+  test::writeFile(dir + "/pour.toml", text);
+  const int rc = runBounded("sim " + quoted(dir + "/pour.toml") + " -o " + quoted(out) + kRun,
+                            dir + "/log.txt");
+  const std::string log = test::readFile(dir + "/log.txt");
+  INFO(log);
+  CHECK(rc == 0);
+  const auto summary = nlohmann::json::parse(test::readFile(out + "/summary.json"));
+  CHECK(summary["completed"] == true);
+  REQUIRE(summary["pours"].size() == 1);
+  const auto& pour = summary["pours"][0];
+  const size_t placed = pour["placed"].get<size_t>();
+  CHECK(placed > 0);
+  CHECK(placed < 300);
+  CHECK(placed + 27 == summary["particles"].get<size_t>());  // the fill's 27 and the poured
+  CHECK(pour["requested"] == 300);
+  CHECK(pour["complete"] == false);
+  CHECK(pour["shortfall"] == "no_room");
+  const std::string warning =
+      "warning: pour[0]: placed " + std::to_string(placed) + " of 300 particles: no room";
+  CHECK_THAT(log, Catch::Contains(warning) && Catch::Contains("after 60 attempts"));
+  CHECK(log.find(warning) == log.rfind(warning));  // one line
+}
+
 TEST_CASE("a sphere outside the domain exits 2 naming the key, not as a blow-up",
           "[sim][cli][guards]") {
   const std::string dir = test::scratchDir("cli-guards-sphere");
@@ -233,17 +265,9 @@ TEST_CASE("Ctrl-C during a long setup ends graintwin sim at once", "[sim][cli][g
   }
   test::writeFile(dir + "/slow.toml", text);
   const std::string out = dir + "/out";
-  const pid_t pid = fork();
+  const pid_t pid = test::startGraintwin(
+      {"sim", dir + "/slow.toml", "-o", out, "--threads", "1", "--no-vtk"}, dir + "/log.txt");
   REQUIRE(pid >= 0);
-  if (pid == 0) {
-    const std::string log = dir + "/log.txt";
-    freopen(log.c_str(), "w", stderr);
-    freopen("/dev/null", "w", stdout);
-    const std::string config = dir + "/slow.toml";
-    execl(GRAINTWIN_BINARY, GRAINTWIN_BINARY, "sim", config.c_str(), "-o", out.c_str(), "--threads",
-          "1", "--no-vtk", static_cast<char*>(nullptr));
-    _exit(127);
-  }
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   const auto sent = std::chrono::steady_clock::now();
   kill(pid, SIGINT);

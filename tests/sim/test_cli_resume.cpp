@@ -40,17 +40,9 @@ std::string quoted(const std::string& s) {
 // Starts `graintwin sim CONFIG -o OUT --threads 1 extra...` in a child (stderr to `log`).
 pid_t startSim(const std::string& config, const std::string& out, const std::string& log,
                const std::vector<std::string>& extra) {
-  const pid_t pid = fork();
-  if (pid != 0) return pid;
-  freopen(log.c_str(), "w", stderr);
-  freopen("/dev/null", "w", stdout);
-  std::vector<std::string> args = {GRAINTWIN_BINARY, "sim", config, "-o", out, "--threads", "1"};
+  std::vector<std::string> args = {"sim", config, "-o", out, "--threads", "1"};
   args.insert(args.end(), extra.begin(), extra.end());
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  execv(GRAINTWIN_BINARY, argv.data());
-  _exit(127);
+  return test::startGraintwin(args, log);
 }
 
 bool waitFor(const std::function<bool()>& condition, double seconds) {

@@ -452,3 +452,82 @@ TEST_CASE("mesh walls appear in result.h5, walls.csv, the wall VTK and the defin
   const auto summary = nlohmann::json::parse(test::readFile(dir + "/summary.json"));
   CHECK(summary["walls"].contains("plate"));
 }
+
+TEST_CASE("summary.json tells per pour how many were asked for and placed, and why short",
+          "[sim][output][pour]") {
+  SimulationDef d = test::tinyDef();
+  PourDef crowded;  // 300 at the first event into a box that holds a few dozen
+  crowded.material = "coal";
+  crowded.count = 300;
+  crowded.size.radius = 0.0025;
+  crowded.region_min = {-0.01, -0.01, 0.06};
+  crowded.region_max = {0.01, 0.01, 0.065};
+  crowded.rate = 60000;
+  crowded.interval = 0.005;
+  PourDef fits = crowded;  // 3 at once, with room to spare
+  fits.count = 3;
+  fits.rate = 0;
+  fits.region_min = {-0.005, -0.005, 0.075};
+  fits.region_max = {0.005, 0.005, 0.095};
+  PourDef late = fits;  // starts after the end time
+  late.start = 0.01;
+  d.pours = {crowded, fits, late};
+  Simulation s(d);
+  s.run(d.end_time);
+  const size_t placed = s.particles().size() - 2 - 3;
+  REQUIRE(placed > 0);
+  REQUIRE(placed < 300);
+
+  const RunSummary summary = summarize(s, 0, RunStop::end_time, 0);
+  const auto j = toJson(summary);
+  REQUIRE(j["pours"].size() == 3);
+  const auto& p0 = j["pours"][0];
+  CHECK(p0["index"] == 0);
+  CHECK(p0["material"] == "coal");
+  CHECK(p0["requested"] == 300);
+  CHECK(p0["placed"] == placed);
+  CHECK(p0["complete"] == false);
+  CHECK(p0["shortfall"] == "no_room");
+  CHECK(j["pours"][1]["placed"] == 3);
+  CHECK(j["pours"][1]["complete"] == true);
+  CHECK(j["pours"][1]["shortfall"].is_null());
+  CHECK(j["pours"][2]["placed"] == 0);
+  CHECK(j["pours"][2]["complete"] == false);
+  CHECK(j["pours"][2]["shortfall"] == "unfinished");
+
+  const std::vector<std::string> lines = pourShortfalls(summary);
+  REQUIRE(lines.size() == 2);
+  CHECK(lines[0] == "pour[0]: placed " + std::to_string(placed) +
+                        " of 300 particles: no room in the insertion region after 60 attempts "
+                        "per particle (enlarge the region, lower rate_per_s or raise attempts)");
+  CHECK_THAT(lines[1], Catch::StartsWith("pour[2]: placed 0 of 3 particles: the run ended"));
+
+  // A pour that fits at once all in an event, and one at a rate that delivers all: complete.
+  SimulationDef ok = test::tinyDef();
+  PourDef steady = crowded;
+  steady.count = 10;
+  steady.rate = 2000;  // 10 per event
+  ok.pours = {steady};
+  Simulation t(ok);
+  t.run(ok.end_time);
+  CHECK(t.particles().size() == 12);
+  CHECK(pourShortfalls(summarize(t, 0, RunStop::end_time, 0)).empty());
+  CHECK(toJson(summarize(t, 0, RunStop::end_time, 0))["pours"][0]["complete"] == true);
+}
+
+TEST_CASE("an all-at-once pour that does not fit leaves its figures for the abandoned summary",
+          "[sim][output][pour]") {
+  SimulationDef d = test::tinyDef();
+  PourDef pour;
+  pour.material = "coal";
+  pour.count = 300;
+  pour.size.radius = 0.0025;
+  pour.region_min = {-0.01, -0.01, 0.06};
+  pour.region_max = {0.01, 0.01, 0.065};
+  d.pours = {pour};
+  Simulation s(d);
+  CHECK_THROWS_AS(s.step(), InputError);
+  const auto j = toJson(summarize(s, 0, RunStop::error, 0));
+  CHECK(j["pours"][0]["placed"] == s.particles().size() - 2);
+  CHECK(j["pours"][0]["shortfall"] == "no_room");
+}

@@ -27,6 +27,21 @@ json wallsJson(const std::vector<WallFinal>& walls) {
   return j;
 }
 
+json poursJson(const std::vector<PourFinal>& pours) {
+  json j = json::array();
+  for (const auto& p : pours) {
+    const PourShortfall why = p.outcome.shortfall;
+    j.push_back(
+        {{"index", p.index},
+         {"material", p.material},
+         {"requested", p.outcome.requested},
+         {"placed", p.outcome.placed},
+         {"complete", p.outcome.complete()},
+         {"shortfall", why == PourShortfall::none ? json(nullptr) : json(pourShortfallName(why))}});
+  }
+  return j;
+}
+
 }  // namespace
 
 const char* runStopName(RunStop stop) {
@@ -65,7 +80,28 @@ RunSummary summarize(const Simulation& sim, double wall_time_s, RunStop stop, si
     if (!h.torque.empty()) w.torque = h.torque.back();
     s.walls.push_back(w);
   }
+  for (size_t k = 0; k < sim.def().pours.size(); ++k) {
+    const PourDef& pour = sim.def().pours[k];
+    s.pours.push_back({k, pour.material, pourOutcome(pour, sim.pourStates()[k]), pour.attempts});
+  }
   return s;
+}
+
+std::vector<std::string> pourShortfalls(const RunSummary& summary) {
+  std::vector<std::string> lines;
+  for (const auto& p : summary.pours) {
+    if (p.outcome.complete()) continue;
+    std::string line = "pour[" + std::to_string(p.index) + "]: placed " +
+                       std::to_string(p.outcome.placed) + " of " +
+                       std::to_string(p.outcome.requested) + " particles: ";
+    if (p.outcome.shortfall == PourShortfall::no_room)
+      line += "no room in the insertion region after " + std::to_string(p.attempts) +
+              " attempts per particle (enlarge the region, lower rate_per_s or raise attempts)";
+    else
+      line += "the run ended before the pour finished (raise end_time_s or rate_per_s)";
+    lines.push_back(line);
+  }
+  return lines;
 }
 
 json toJson(const RunSummary& s) {
@@ -96,6 +132,7 @@ json toJson(const RunSummary& s) {
           {"snapshots", s.snapshots},
           {"time_step", adviceJson(s.advice)},
           {"walls", wallsJson(s.walls)},
+          {"pours", poursJson(s.pours)},
           {"state_hash", s.state_hash},
           {"resumed_from_step", resumed}};
 }

@@ -39,4 +39,22 @@ struct PourState {
   bool done = false;
 };
 
+// Why a pour placed fewer than it was asked to.
+enum class PourShortfall {
+  none,        // placed everything (count)
+  no_room,     // its last insertion event found no room in the region for all it owed
+  unfinished,  // placed all it owed so far: the run ended before the pour (at its rate) did
+};
+const char* pourShortfallName(PourShortfall shortfall);  // "none", "no_room", "unfinished"
+
+// What a pour was asked for and what it placed, derived from its definition and state (so a
+// resumed run reports the same as an uninterrupted one).
+struct PourOutcome {
+  size_t requested = 0;  // PourDef::count
+  size_t placed = 0;     // PourState::inserted
+  PourShortfall shortfall = PourShortfall::none;
+  bool complete() const { return shortfall == PourShortfall::none; }
+};
+PourOutcome pourOutcome(const PourDef& pour, const PourState& state);
+
 }  // namespace graintwin::sim

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "graintwin/core/vec3.h"
+#include "graintwin/sim/pour.h"
 #include "graintwin/sim/timestep.h"
 
 namespace graintwin::sim {
@@ -33,6 +34,14 @@ struct WallFinal {
   Vec3 torque;       // N m, on the wall about its reference point
 };
 
+// How one [[pour]] ended: asked for and placed.
+struct PourFinal {
+  size_t index = 0;      // the pour's position in the config (pour[index])
+  std::string material;  // its material
+  PourOutcome outcome;   // requested, placed and why short
+  int attempts = 0;      // its placement tries per particle and event
+};
+
 struct RunSummary {
   std::string config_file;       // path as given on the command line ("" in tests)
   size_t particles = 0;          // number of spheres
@@ -50,12 +59,18 @@ struct RunSummary {
   RunStop stop = RunStop::end_time;
   std::string message;           // where the run stopped and why (interruption, error)
   std::vector<WallFinal> walls;  // final force on every wall
+  std::vector<PourFinal> pours;  // every pour, in config order
   std::string state_hash;        // Simulation::stateHash().hex() at the end
   std::int64_t resumed_from_step = -1;  // the checkpoint's step of a resumed run; -1: not resumed
 };
 
 // The facts of `sim` as it stands now.
 RunSummary summarize(const Simulation& sim, double wall_time_s, RunStop stop, size_t snapshots);
+
+// One line per pour that placed fewer than it was asked to, naming it and why
+// ("pour[0]: placed 127 of 300 particles: no room in the insertion region after 60 attempts
+// per particle ..."), for warnings on stderr.
+std::vector<std::string> pourShortfalls(const RunSummary& summary);
 
 // summary.json: units in the key names (simulated_time_s, kinetic_energy_j, force_N).
 nlohmann::json toJson(const RunSummary& summary);
