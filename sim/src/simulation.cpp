@@ -11,23 +11,13 @@
 #include <stdexcept>
 
 #include "body_lanes.h"
+#include "domain_box.h"
 #include "graintwin/core/error.h"
 #include "work_partition.h"
 
 namespace graintwin::sim {
 
 namespace {
-
-std::string vecText(const Vec3& v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << "(" << v.x << ", " << v.y << ", " << v.z << ")";
-  return s.str();
-}
-
-bool inside(const Vec3& x, const Vec3& lo, const Vec3& hi) {
-  return x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z && x.z <= hi.z;
-}
 
 enum BlowUpReason { kNotFinite = 1, kOutsideDomain = 2, kTooFast = 3, kEnergyJump = 4 };
 
@@ -226,12 +216,12 @@ void Simulation::placeParticles() {
   // Every fill's lattice must hold its count, checked before anything is allocated or drawn.
   for (size_t f = 0; f < def_.fills.size(); ++f) {
     const LatticeFillDef& fill = def_.fills[f];
-    const Vec3 extent = fill.region_max - fill.region_min;
-    const double pitch = latticeOf(fill, shapeOf(fill)).pitch;
-    // In double: a huge region at a small pitch must not overflow the count of sites.
-    double sites = 1;
-    for (const double e : {extent.x, extent.y, extent.z})
-      sites *= std::max(0.0, std::floor(e / pitch));
+    const auto [pitch, nx, ny, nz] = latticeOf(fill, shapeOf(fill));
+    // In double: the rows are capped at count, but their product may still overflow a long.
+    // (A cap changes the product only where it already holds count.)
+    const double sites = static_cast<double>(std::max(0L, nx)) *
+                         static_cast<double>(std::max(0L, ny)) *
+                         static_cast<double>(std::max(0L, nz));
     if (!(sites >= static_cast<double>(fill.count))) {
       std::ostringstream s;
       s << "the fill region holds " << (std::isfinite(sites) ? sites : 0.0)

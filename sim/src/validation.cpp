@@ -5,6 +5,8 @@
 #include <set>
 #include <sstream>
 
+#include "domain_box.h"
+
 #include "graintwin/core/config.h"
 #include "graintwin/core/error.h"
 #include "graintwin/sim/simulation.h"
@@ -40,16 +42,9 @@ void requireMaterial(const SimulationDef& def, const std::string& key, const std
 
 void validateMeshes(const SimulationDef& def, std::set<std::string>& names);
 
-std::string vecText(const Vec3& v) {
-  std::ostringstream s;
-  s << "[" << v.x << ", " << v.y << ", " << v.z << "]";
-  return s.str();
-}
-
 // As the engine's blow-up check (a particle centre outside the domain stops the run).
 bool insideDomain(const SimulationDef& def, const Vec3& x) {
-  const Vec3 &lo = def.domain_min, &hi = def.domain_max;
-  return x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z && x.z <= hi.z;
+  return inside(x, def.domain_min, def.domain_max);
 }
 
 std::string domainText(const SimulationDef& def) {

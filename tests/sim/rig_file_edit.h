@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "../input_error_of.h"
 #include "graintwin/core/error.h"
 
 namespace graintwin::test {
@@ -70,16 +71,7 @@ struct FieldErrorCase {
   const char* table = "";    // the table header, for a missing key
 };
 
-// The InputError `f` throws (a test failure when it throws none).
-inline InputError inputErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  }
-  FAIL("expected an InputError");
-  throw std::logic_error("unreachable");
-}
+using testing::inputErrorOf;  // the InputError `f` throws (a test failure when none)
 
 // For each case: the bundled file edited, written to `temp_name`, loaded by `load(path)`; the
 // error must name that file, the key and the line, and the message start with "path:line".
