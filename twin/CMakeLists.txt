@@ -6,6 +6,7 @@ endif()
 # Depends on sim, vision, ingest and compare (core <- sim, vision, ingest <- compare <- twin).
 add_library(graintwin_twin
   src/experiment_source.cpp
+  src/background_frame.cpp
   src/rig_selection.cpp
   src/render_view.cpp
   src/slump_capture.cpp

@@ -49,9 +49,13 @@ json provenanceJson(const Observables& o) {
   json hashes = json::object(), params = json::object();
   for (const auto& [k, v] : o.provenance.hashes) hashes[k] = v;
   for (const auto& [k, v] : o.provenance.parameters) params[k] = v;
-  return {{"label", o.label},          {"source", o.provenance.source},
-          {"kind", o.provenance.kind}, {"version", o.provenance.version},
-          {"sha256", hashes},          {"parameters", params}};
+  json j = {{"label", o.label},          {"source", o.provenance.source},
+            {"kind", o.provenance.kind}, {"version", o.provenance.version},
+            {"sha256", hashes},          {"parameters", params}};
+  if (!o.provenance.segmentation.empty())
+    j["segmentation"] = {{"method", o.provenance.segmentation},
+                         {"reason", o.provenance.segmentation_reason}};
+  return j;
 }
 
 json metricsObject(const std::vector<Metric>& metrics) {

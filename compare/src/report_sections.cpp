@@ -161,6 +161,8 @@ std::string provenanceSection(const Comparison& c) {
     const Provenance& p = o->provenance;
     h += "<h3>" + htmlEscape(o->label) + "</h3>\n<table class='provenance'>\n" +
          rows({{"source", p.source}, {"kind", p.kind}, {"version", p.version}});
+    if (!p.segmentation.empty())
+      h += rows({{"segmentation", p.segmentation + " (" + p.segmentation_reason + ")"}});
     for (const auto& [k, v] : p.parameters) h += rows({{"parameter " + k, v}});
     for (const auto& [k, v] : p.hashes) h += rows({{"sha256 " + k, v}});
     h += "</table>\n";

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -10,7 +11,6 @@
 #include <filesystem>
 #include <sstream>
 
-#include "frame_pixels.h"
 #include "graintwin/core/discharge_analysis.h"
 #include "graintwin/core/error.h"
 #include "graintwin/core/sha256.h"
@@ -209,6 +209,35 @@ void checkReleaseAgrees(const ExperimentManifest& m, double stated, double frame
   GT_INPUT_ERROR((InputLocation{m.source, 0, 0, "events.release_time_s"}), s.str());
 }
 
+void numberFrames(FramesRecord& f, const FrameNumbering& n) {
+  f.first_number = n.first;
+  f.numbers = n.numbers;
+  f.missing = n.missing;
+  for (long long k : n.numbers) f.files.push_back(framePath(f.pattern, k));
+}
+
+// events.release_frame must be one of the frames present.
+void checkReleaseFrame(const ExperimentManifest& m, const FramesRecord& f) {
+  const long long k = *m.events.release_frame;
+  if (std::binary_search(f.numbers.begin(), f.numbers.end(), k)) return;
+  const bool missing = std::binary_search(f.missing.begin(), f.missing.end(), k);
+  GT_INPUT_ERROR((InputLocation{m.source, 0, 0, "events.release_frame"}),
+                 "release frame " + std::to_string(k) +
+                     (missing ? " is declared missing (files.missing_frames)"
+                              : " is not among the " + std::to_string(f.files.size()) +
+                                    " frames from " + std::to_string(f.first_number) + " to " +
+                                    std::to_string(f.numbers.back())));
+}
+
+// The empty rig beside the frames (<frames folder>/background.png, docs/twin.md), listed with
+// its hash so that a twin of the record knows to look for it.
+void addBackground(ExperimentRecord& r, const std::string& dir) {
+  const fs::path rel = fs::path(r.frames.pattern).parent_path() / kBackgroundFileName;
+  const fs::path path = fs::path(dir) / rel;
+  if (pathType(path, InputLocation{path.string(), 0, 0, ""}) != fs::file_type::regular) return;
+  r.inputs.push_back(inputFile("background", dir, rel.string(), false));
+}
+
 void ingestFrames(ExperimentRecord& r, const std::string& dir) {
   const ExperimentManifest& m = r.manifest;
   auto& f = r.frames;
@@ -230,24 +259,19 @@ void ingestFrames(ExperimentRecord& r, const std::string& dir) {
   }
   f.present = true;
   f.pattern = m.files.frames;
-  f.files = listFrames(dir, m.files.frames, m.files.first_frame, m.source);
+  numberFrames(f, checkFrameNumbering(m, findFrameNumbers(dir, f.pattern, m.source), m.source));
+  const std::string missing = missingFramesWarning(f.pattern, {f.first_number, {}, f.missing});
+  if (!missing.empty()) r.warnings.push_back(missing);
   for (const auto& file : f.files) f.sha256.push_back(sha256File((fs::path(dir) / file).string()));
   f.pixels_embedded = m.record.embed_frames;
   // Embedding decodes and checks every frame when the record is written; without it the
   // record would otherwise vouch for frames nobody has decoded.
-  if (!f.pixels_embedded) checkFramePixels(dir, f.files, m.camera.width_px, m.camera.height_px);
+  if (!f.pixels_embedded) checkFrameImages(dir, f.files, m.camera.width_px, m.camera.height_px);
+  addBackground(r, dir);
   if (m.events.release_frame) {
-    const long long first = m.files.first_frame >= 0
-                                ? m.files.first_frame
-                                : (f.files.front() == framePath(m.files.frames, 0) ? 0 : 1);
-    if (*m.events.release_frame < first ||
-        *m.events.release_frame >= first + (long long)f.files.size())
-      GT_INPUT_ERROR((InputLocation{m.source, 0, 0, "events.release_frame"}),
-                     "release frame " + std::to_string(*m.events.release_frame) +
-                         " is not among the " + std::to_string(f.files.size()) + " frames from " +
-                         std::to_string(first));
+    checkReleaseFrame(m, f);
     r.events["release_frame"] = double(*m.events.release_frame);
-    const double frame_time = double(*m.events.release_frame - first) / m.camera.fps;
+    const double frame_time = double(*m.events.release_frame - f.first_number) / m.camera.fps;
     if (m.events.release_time)  // the stated time stands (it is finer than a frame)
       checkReleaseAgrees(m, *m.events.release_time, frame_time);
     else
@@ -294,6 +318,13 @@ void refuseOverwritingInput(const ExperimentRecord& r, const std::string& dir,
 
 }  // namespace
 
+std::string absoluteFolder(const std::string& dir) {
+  std::error_code error;
+  fs::path absolute = fs::weakly_canonical(fs::absolute(dir, error), error);
+  if (error) absolute = fs::absolute(dir, error).lexically_normal();
+  return error ? dir : absolute.string();
+}
+
 std::string utcNow() {
   const std::time_t now = std::time(nullptr);
   std::tm utc{};
@@ -316,6 +347,7 @@ ExperimentRecord buildRecord(const std::string& dir) {
   r.graintwin_version = GRAINTWIN_VERSION;
   r.created_utc = utcNow();
   r.source_directory = dir;
+  r.source_directory_absolute = absoluteFolder(dir);
   r.manifest = readManifest(manifest_path);
   r.inputs.push_back(inputFile("manifest", dir, kManifestFileName, true));
   if (r.manifest.events.release_time) r.events["release_time_s"] = *r.manifest.events.release_time;

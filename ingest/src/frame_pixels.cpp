@@ -5,6 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "graintwin/core/error.h"
+#include "graintwin/ingest/frames.h"
 #include "h5.h"
 
 namespace graintwin::ingest {
@@ -38,7 +39,7 @@ void checkFrame(const cv::Mat& image, const cv::Mat& first, size_t i, const std:
 
 }  // namespace
 
-void checkFramePixels(const std::string& directory, const std::vector<std::string>& files,
+void checkFrameImages(const std::string& directory, const std::vector<std::string>& files,
                       int expected_width, int expected_height) {
   cv::Mat first;
   for (size_t i = 0; i < files.size(); ++i) {
@@ -99,6 +100,25 @@ std::vector<std::uint64_t> writeFramePixels(hid_t parent, const std::string& nam
     h5::writeAttr(dataset, "unit", std::string("-"));
   }
   return {dims[0], dims[1], dims[2], dims[3]};
+}
+
+void checkFramePixelsDataset(hid_t parent, const std::string& name, size_t frames,
+                             int expected_width, int expected_height) {
+  const std::string object = "/frames/" + name;
+  const std::vector<hsize_t> dims = h5::shape(parent, name, "/frames");
+  const InputLocation at{"", 0, 0, object};  // the caller adds the file
+  if (dims.size() != 4)
+    GT_INPUT_ERROR(at, "expected a 4-D dataset [frames, height, width, channels] (damaged record)");
+  if (dims[0] != frames)
+    GT_INPUT_ERROR(at, "the record holds " + std::to_string(dims[0]) + " frames of pixels but " +
+                           std::to_string(frames) + " frame files in /frames/files");
+  if (expected_width > 0 &&
+      (dims[2] != hsize_t(expected_width) || dims[1] != hsize_t(expected_height)))
+    GT_INPUT_ERROR((InputLocation{"", 0, 0, object + " (camera.resolution_px)"}),
+                   "the frames are " + std::to_string(dims[2]) + " x " + std::to_string(dims[1]) +
+                       " px but the manifest says " + std::to_string(expected_width) + " x " +
+                       std::to_string(expected_height));
+  for (size_t i = 0; i < frames; ++i) readFramePixels(parent, name, i);
 }
 
 std::vector<std::uint8_t> readFramePixels(hid_t parent, const std::string& name, size_t index) {

@@ -17,11 +17,10 @@ std::vector<std::uint64_t> writeFramePixels(hid_t parent, const std::string& nam
                                             const std::vector<std::string>& files,
                                             int expected_width, int expected_height);
 
-// The checks of writeFramePixels, with the same errors, for frames that are not embedded:
-// every frame decodes, the first has the expected size (when expected_width > 0), the others
-// the first's size and pixel type.
-void checkFramePixels(const std::string& directory, const std::vector<std::string>& files,
-                      int expected_width, int expected_height);
+// Checks parent/<name> (frames x height x width x channels, 8- or 16-bit) against the frame
+// list and the manifest's resolution, and reads every frame: InputError naming the object.
+void checkFramePixelsDataset(hid_t parent, const std::string& name, size_t frames,
+                             int expected_width, int expected_height);
 
 // Frame `index` of parent/<name> as bytes (row-major, channels interleaved).
 std::vector<std::uint8_t> readFramePixels(hid_t parent, const std::string& name, size_t index);

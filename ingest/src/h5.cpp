@@ -1,14 +1,22 @@
 #include "h5.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <initializer_list>
+#include <system_error>
 
 #include "graintwin/core/error.h"
 
 namespace graintwin::ingest::h5 {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -183,8 +191,27 @@ Id createFile(const std::string& path) {
   return Id(id, H5Fclose);
 }
 
+namespace {
+
+// A file that is not there or cannot be read is named so, not taken for a non-HDF5 file.
+void requireReadableFile(const std::string& path) {
+  const InputLocation at{path, 0, 0, ""};
+  std::error_code error;
+  const fs::file_status status = fs::status(path, error);
+  if (status.type() == fs::file_type::not_found) GT_INPUT_ERROR(at, "the file does not exist");
+  if (error) GT_INPUT_ERROR(at, "cannot access the file: " + error.message());
+  if (status.type() == fs::file_type::directory)
+    GT_INPUT_ERROR(at, "this is a folder, not an HDF5 file");
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) GT_INPUT_ERROR(at, std::string("the file cannot be read: ") + std::strerror(errno));
+  ::close(fd);
+}
+
+}  // namespace
+
 Id openFile(const std::string& path) {
   silenceErrors();
+  requireReadableFile(path);
   if (H5Fis_hdf5(path.c_str()) <= 0)
     GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}), "not an HDF5 file (or it cannot be read)");
   const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);

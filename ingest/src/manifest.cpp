@@ -1,5 +1,6 @@
 #include "graintwin/ingest/manifest.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -17,6 +18,7 @@ namespace graintwin::ingest {
 namespace {
 
 constexpr size_t kMaxManifestBytes = 1 << 20;
+constexpr double kMaxFrameCount = 1e7;  // frames in one sequence
 
 // A number given under `key` of the rig sub-table `t` (named `table` in the record), in the
 // unit its key names; listed as a rig parameter and returned in SI (`to_si` per unit).
@@ -356,6 +358,24 @@ LoadCellInfo readLoadCell(const ConfigTable& root) {
   return lc;
 }
 
+// files.frame_count and files.missing_frames (whole frame numbers, each listed once).
+void readFrameCounts(const ConfigTable& t, FileRefs& f) {
+  f.frame_count = t.integer("frame_count", 0, Range::closed(1, kMaxFrameCount));
+  if (t.contains("missing_frames")) {
+    for (double k : t.numbers("missing_frames", Range::closed(0, 1e9))) {
+      if (k != std::floor(k)) t.fail("missing_frames", "expected whole frame numbers");
+      f.missing_frames.push_back(static_cast<long long>(k));
+    }
+    std::vector<long long> sorted = f.missing_frames;
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+      t.fail("missing_frames", "a frame number is listed twice");
+  }
+  if (f.frames.empty() && (t.contains("frame_count") || t.contains("missing_frames")))
+    t.fail(t.contains("frame_count") ? "frame_count" : "missing_frames",
+           "frame_count and missing_frames describe files.frames, which is not given");
+}
+
 FileRefs readFiles(const ConfigTable& root) {
   FileRefs f;
   const auto t = root.optionalTable("files");
@@ -380,6 +400,7 @@ FileRefs readFiles(const ConfigTable& root) {
     t->fail("video", "give either files.frames or files.video, not both");
   if (f.first_frame >= 0 && f.frames.empty())
     t->fail("first_frame", "first_frame without files.frames");
+  readFrameCounts(*t, f);
   return f;
 }
 

@@ -1,5 +1,6 @@
 #include "graintwin/ingest/record.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +16,8 @@
 #include "h5.h"
 
 namespace graintwin::ingest {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -48,7 +51,18 @@ void writeEmbeddedFile(hid_t parent, const std::string& name, const std::string&
   if (std::ferror(file.get())) GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}), "read error");
 }
 
-void writeHeader(hid_t file, const ExperimentRecord& r) {
+// `dir` relative to the folder of the record at `path` ("" when it cannot be made relative).
+std::string folderFromRecord(const std::string& dir, const std::string& path) {
+  std::error_code error;
+  const fs::path folder = fs::weakly_canonical(fs::absolute(dir), error);
+  if (error) return "";
+  const fs::path record_dir = fs::weakly_canonical(fs::absolute(path), error).parent_path();
+  if (error) return "";
+  const fs::path relative = folder.lexically_relative(record_dir);
+  return relative.empty() ? "" : relative.string();
+}
+
+void writeHeader(hid_t file, const ExperimentRecord& r, const std::string& path) {
   h5::writeAttr(file, "schema", std::string(kRecordSchema));
   h5::writeAttr(file, "schema_version", static_cast<long long>(r.schema_version));
   h5::writeAttr(file, "kind", std::string("experiment"));
@@ -67,6 +81,11 @@ void writeHeader(hid_t file, const ExperimentRecord& r) {
   h5::writeAttr(experiment, "operator", m.operator_name);
   h5::writeAttr(experiment, "notes", m.notes);
   h5::writeAttr(experiment, "source_directory", r.source_directory);
+  h5::writeAttr(experiment, "source_directory_absolute", r.source_directory_absolute);
+  h5::writeAttr(experiment, "source_directory_from_record",
+                folderFromRecord(r.source_directory_absolute.empty() ? r.source_directory
+                                                                     : r.source_directory_absolute,
+                                 path));
 
   h5::Id rig = h5::createGroup(file, "rig");
   h5::writeAttr(rig, "type", rigTypeName(m.rig.type));
@@ -148,6 +167,13 @@ void writeFrames(hid_t file, const ExperimentRecord& r, const std::string& dir) 
   h5::writeAttr(frames, "count", static_cast<long long>(f.files.size()));
   h5::writeStrings(frames, "files", f.files);
   h5::writeStrings(frames, "sha256", f.sha256);
+  if (!f.video) {
+    h5::writeAttr(frames, "first_number", f.first_number);
+    const std::vector<std::int64_t> numbers(f.numbers.begin(), f.numbers.end());
+    const std::vector<std::int64_t> missing(f.missing.begin(), f.missing.end());
+    h5::writeInt64s(frames, "numbers", numbers, "-");
+    h5::writeInt64s(frames, "missing", missing, "-");
+  }
   if (f.pixels_embedded)
     writeFramePixels(frames, "pixels", dir, f.files, r.manifest.camera.width_px,
                      r.manifest.camera.height_px);
@@ -202,7 +228,7 @@ void writeRecord(const ExperimentRecord& r, const std::string& dir, const std::s
   AtomicFile out(path);
   {
     h5::Id file = h5::createFile(out.tempPath());
-    writeHeader(file, r);
+    writeHeader(file, r, path);
     if (r.load_cell.present) writeLoadCell(file, r, dir);
     if (r.frames.present) writeFrames(file, r, dir);
     h5::Id observables = h5::createGroup(file, "observables");
@@ -331,6 +357,30 @@ void readLoadCell(hid_t file, const std::string& path, ExperimentRecord& r) {
   lc.conversion = h5::readStringAttr(force, "conversion", "/signals/platform_force");
 }
 
+// The frame numbers of an image sequence, from its file names and the manifest (so records
+// written before /frames/numbers existed read alike). InputError for a name the pattern does
+// not give (a damaged record) or numbering the manifest refuses.
+FrameNumbering numberingOf(const ExperimentRecord& r, const std::string& path) {
+  std::vector<long long> found;
+  for (const auto& file : r.frames.files) {
+    const auto number = frameNumberOf(r.frames.pattern, file);
+    if (!number)
+      GT_INPUT_ERROR((InputLocation{path, 0, 0, "/frames/files"}),
+                     "'" + file + "' is not a file name of the pattern " + r.frames.pattern +
+                         " (damaged record)");
+    found.push_back(*number);
+  }
+  std::sort(found.begin(), found.end());
+  return checkFrameNumbering(r.manifest, found, path + ":/manifest");
+}
+
+void numberFrames(ExperimentRecord& r, const std::string& path) {
+  const FrameNumbering n = numberingOf(r, path);
+  r.frames.first_number = n.first;
+  r.frames.numbers = n.numbers;
+  r.frames.missing = n.missing;
+}
+
 void readFrames(hid_t file, const std::string& path, ExperimentRecord& r) {
   if (!h5::exists(file, "frames")) return;
   auto& f = r.frames;
@@ -343,6 +393,7 @@ void readFrames(hid_t file, const std::string& path, ExperimentRecord& r) {
   f.pixels_embedded = h5::exists(frames, "pixels");
   if (f.pixels_embedded)
     for (hsize_t d : h5::shape(frames, "pixels", "/frames")) f.pixel_shape.push_back(d);
+  if (!f.video) numberFrames(r, path);
 }
 
 void readObservables(hid_t file, const std::string& path, ExperimentRecord& r) {
@@ -412,6 +463,11 @@ ExperimentRecord readRecordUnlocated(const std::string& path) {
   {
     h5::Id experiment = h5::openGroup(file, "experiment", path);
     r.source_directory = h5::readStringAttr(experiment, "source_directory", "/experiment");
+    for (auto [name, field] :
+         {std::pair{"source_directory_absolute", &r.source_directory_absolute},
+          std::pair{"source_directory_from_record", &r.source_directory_from_record}})
+      if (h5::hasAttr(experiment, name))
+        *field = h5::readStringAttr(experiment, name, "/experiment");
   }
   readLoadCell(file, path, r);
   readFrames(file, path, r);
@@ -452,6 +508,13 @@ std::string readEmbeddedLoadCellFileUnlocated(const std::string& path) {
   return h5::readBytes(raw, "file_bytes", "/raw/load_cell");
 }
 
+void checkEmbeddedPixels(const ExperimentRecord& r, const std::string& path) {
+  h5::Id file = openRecord(path);
+  h5::Id frames = h5::openGroup(file, "frames", path);
+  checkFramePixelsDataset(frames, "pixels", r.frames.files.size(), r.manifest.camera.width_px,
+                          r.manifest.camera.height_px);
+}
+
 std::vector<std::uint8_t> readEmbeddedFrameUnlocated(const std::string& path, size_t index) {
   h5::Id file = openRecord(path);
   h5::Id frames = h5::openGroup(file, "frames", path);
@@ -461,6 +524,14 @@ std::vector<std::uint8_t> readEmbeddedFrameUnlocated(const std::string& path, si
 }
 
 }  // namespace
+
+FrameNumbering checkRecordFrames(const ExperimentRecord& r, const std::string& path) {
+  return locatedIn(path, [&] {
+    FrameNumbering n = numberingOf(r, path);
+    if (r.frames.pixels_embedded) checkEmbeddedPixels(r, path);
+    return n;
+  });
+}
 
 std::string readEmbeddedLoadCellFile(const std::string& path) {
   return locatedIn(path, [&] { return readEmbeddedLoadCellFileUnlocated(path); });

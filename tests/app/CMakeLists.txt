@@ -17,9 +17,11 @@ set_tests_properties(cli_cohesion_estimate_bad_voidage PROPERTIES
 # cli_expect.sh; each a few seconds): non-finite cohesion inputs and results; vision's numeric
 # options (finite, in range, inside the image); column_failed from the manifest's
 # [rig.fill] height_mm; a file as a rig run's output folder; --threads of twin / make-synthetic;
-# make-synthetic's camera options (finite, in the ranges of docs/twin.md).
+# make-synthetic's camera options (finite, in the ranges of docs/twin.md); a gap in the frames
+# and a truncated frame refused alike by ingest and the twin, inspect of a missing file.
 foreach(script cli_cohesion_finite cli_vision_numbers cli_vision_column_failed
-               cli_output_not_directory cli_threads_range cli_synthetic_numbers)
+               cli_output_not_directory cli_threads_range cli_synthetic_numbers
+               cli_recording_checks)
   add_test(NAME ${script}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:graintwin> ${PROJECT_SOURCE_DIR})
 endforeach()

@@ -2,6 +2,8 @@ if(NOT TARGET graintwin_twin)
   return()
 endif()
 # test_twin_slump.cpp runs the small rig three times (about a minute on one core);
+# test_recording_checks.cpp opens copies of the bundled slump-small example (seconds) and twins
+# one record twice, from two current directories (about 30 s);
 # test_drum_mesh_warnings.cpp builds the drum rig's scene with an STL wall (no run).
 graintwin_add_test(test_twin
   SOURCES
@@ -9,6 +11,7 @@ graintwin_add_test(test_twin
     test_render_view.cpp
     test_twin_slump.cpp
     test_drum_mesh_warnings.cpp
+    test_recording_checks.cpp
   LIBS graintwin::twin)
 
 # graintwin twin over a folder of recordings (two runs of the bundled example, ~25 s).

@@ -1,12 +1,16 @@
 #include "graintwin/twin/experiment_source.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <system_error>
 
 #include <opencv2/imgproc.hpp>
 
+#include "background_frame.h"
 #include "graintwin/core/config.h"
 #include "graintwin/core/error.h"
 #include "graintwin/ingest/experiment.h"
+#include "graintwin/ingest/frames.h"
 #include "graintwin/vision/camera_config.h"
 #include "graintwin/vision/image_io.h"
 #include "graintwin/vision/scale_targets.h"
@@ -23,16 +27,30 @@ bool isRecordPath(const std::string& path) {
   return ext == ".h5" || ext == ".hdf5";
 }
 
-// The empty rig next to the frames: <frames folder>/background.png (docs/twin.md); for a record,
-// in the recording folder it was ingested from, when that is still there.
-cv::Mat findBackground(const ExperimentSource& e) {
-  if (e.record.manifest.files.frames.empty()) return {};
-  const fs::path dir = fs::path(e.folder) / fs::path(e.record.manifest.files.frames).parent_path();
-  const fs::path bg = dir / "background.png";
-  if (!fs::is_regular_file(bg)) return {};
-  cv::Mat img = vision::loadImage(bg.string());
-  if (e.camera.resolution) vision::requireImageSize(img, *e.camera.resolution, bg.string());
-  return vision::undistortIfNeeded(e.camera, img);
+// The folder a record was ingested from, where it is now: the first candidate holding a
+// manifest (else the path as stored, for messages). `tried` gets the candidates.
+std::string recordFolder(const ingest::ExperimentRecord& r, const std::string& record_path,
+                         std::vector<std::string>& tried) {
+  tried = recordFolderCandidates(r, record_path);
+  for (const auto& folder : tried) {
+    std::error_code error;
+    if (fs::is_regular_file(fs::path(folder) / ingest::kManifestFileName, error)) return folder;
+  }
+  return r.source_directory;
+}
+
+// ingest's frame checks for the twin: a folder's frames decoded (buildRecord has checked their
+// numbering), a record's numbering and pixels; the declared-missing frames as a warning.
+void checkFrames(ExperimentSource& e) {
+  const ingest::ExperimentManifest& m = e.record.manifest;
+  const ingest::FramesRecord& f = e.record.frames;
+  if (e.from_record)
+    ingest::checkRecordFrames(e.record, e.path);
+  else
+    ingest::checkFrameImages(e.folder, f.files, m.camera.width_px, m.camera.height_px);
+  const std::string missing =
+      ingest::missingFramesWarning(f.pattern, {f.first_number, f.numbers, f.missing});
+  if (!missing.empty()) e.warnings.push_back(missing);
 }
 
 vision::CameraModel cameraOf(const ExperimentSource& e) {
@@ -57,6 +75,7 @@ bool isExperiment(const std::string& path) {
 
 ExperimentSource openExperiment(const std::string& path) {
   ExperimentSource e;
+  std::vector<std::string> folders_tried;
   e.path = path;
   if (fs::is_directory(path)) {
     e.folder = path;
@@ -64,7 +83,7 @@ ExperimentSource openExperiment(const std::string& path) {
   } else if (fs::is_regular_file(path) && isRecordPath(path)) {
     e.from_record = true;
     e.record = ingest::readRecord(path);
-    e.folder = e.record.source_directory;
+    e.folder = recordFolder(e.record, path, folders_tried);
   } else {
     GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}),
                    "expected an experiment folder holding manifest.toml or an .h5 record "
@@ -85,8 +104,12 @@ ExperimentSource openExperiment(const std::string& path) {
   if (e.from_record && !e.record.frames.pixels_embedded)
     GT_INPUT_ERROR((InputLocation{path, 0, 0, "/frames/pixels"}),
                    "the record holds no frame pixels (ingest with record.embed_frames = true)");
+  checkFrames(e);
   e.camera = cameraOf(e);
-  e.background = findBackground(e);
+  BackgroundFrame background = findBackground(e, folders_tried);
+  e.background = background.image;
+  e.segmentation = background.segmentation;
+  if (background.warning) e.warnings.push_back(*background.warning);
   if (!e.camera.mapping.valid() && e.frameCount() > 0) vision::resolveScale(e.camera, e.frame(0));
   return e;
 }
@@ -94,6 +117,24 @@ ExperimentSource openExperiment(const std::string& path) {
 size_t ExperimentSource::frameCount() const {
   if (from_record && !record.frames.pixel_shape.empty()) return record.frames.pixel_shape[0];
   return record.frames.files.size();
+}
+
+double ExperimentSource::frameTime(size_t index) const {
+  const auto& f = record.frames;
+  const double offset =
+      index < f.numbers.size() ? double(f.numbers[index] - f.first_number) : double(index);
+  return offset / camera.fps;
+}
+
+std::optional<size_t> ExperimentSource::frameIndexAt(long long offset) const {
+  const auto& numbers = record.frames.numbers;
+  if (numbers.empty())
+    return offset >= 0 && size_t(offset) < frameCount() ? std::optional<size_t>(offset)
+                                                        : std::nullopt;
+  const auto it =
+      std::lower_bound(numbers.begin(), numbers.end(), record.frames.first_number + offset);
+  if (it == numbers.end() || *it != record.frames.first_number + offset) return std::nullopt;
+  return static_cast<size_t>(it - numbers.begin());
 }
 
 std::string ExperimentSource::frameName(size_t index) const {

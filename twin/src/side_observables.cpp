@@ -87,6 +87,8 @@ compare::Provenance experimentProvenance(const ExperimentSource& e) {
   for (const auto& rp : m.rig.parameters)
     p.parameters.push_back({"rig." + rp.key, numberText(rp.value, 6) + " " + rp.unit});
   p.parameters.push_back({"material", m.material.name});
+  p.segmentation = e.segmentation.method;
+  p.segmentation_reason = e.segmentation.reason;
   return p;
 }
 

@@ -153,7 +153,7 @@ TwinResult runTwin(const TwinOptions& o) {
   std::vector<Figure> figs;
   std::vector<double> taus;
   for (int idx : figureFrames(release.frame, last, std::max<size_t>(1, o.figure_frames))) {
-    figs.push_back({idx, (idx - release.frame) / e.camera.fps, e.frame(idx), {}});
+    figs.push_back({idx, e.frameTime(size_t(idx)) - release.time, e.frame(idx), {}});
     taus.push_back(figs.back().tau);
   }
   const auto t_sim = std::chrono::steady_clock::now();
@@ -181,11 +181,14 @@ TwinResult runTwin(const TwinOptions& o) {
   compare::Observables sim = renderedObservables(sim_pile, px_per_m, cap.outcome, in);
   sim.label = "simulation";
   sim.provenance.parameters.push_back({"rig chosen by", rig.reason});
+  const Segmentation rendered = renderedSegmentation(e);
+  sim.provenance.segmentation = rendered.method;
+  sim.provenance.segmentation_reason = rendered.reason;
   particles.label = "simulation (particles)";
   exp.images.release_time = release.time;
   for (const auto& f : figs) {
     exp.images.frames.push_back(
-        {f.frame / e.camera.fps, encodePng(f.photo), "", e.frameName(f.frame)});
+        {e.frameTime(size_t(f.frame)), encodePng(f.photo), "", e.frameName(f.frame)});
     sim.images.frames.push_back(
         {f.tau, encodePng(f.rendering), "", "rendered, t = " + numberText(f.tau, 4) + " s"});
     settings.image_times.push_back(f.tau);
@@ -196,6 +199,8 @@ TwinResult runTwin(const TwinOptions& o) {
   result.comparison.simulation_rendered = particles;
   result.comparison.warnings.insert(result.comparison.warnings.end(), cap.outcome.warnings.begin(),
                                     cap.outcome.warnings.end());
+  result.comparison.warnings.insert(result.comparison.warnings.end(), e.warnings.begin(),
+                                    e.warnings.end());
 
   fs::create_directories(fs::path(o.output) / "figures");
   for (size_t k = 0; k < figs.size(); ++k) {

@@ -71,6 +71,9 @@ struct Provenance {
   std::string version;  // graintwin version that produced the observables
   std::vector<std::pair<std::string, std::string>> hashes;      // (file or role, sha256 hex)
   std::vector<std::pair<std::string, std::string>> parameters;  // (name, value as text)
+  std::string segmentation;         // how its images were segmented ("background subtraction
+                                    //   with <file>", "Otsu threshold"); "" = no images
+  std::string segmentation_reason;  // why that method
 };
 
 struct Observables {

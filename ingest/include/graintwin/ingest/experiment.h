@@ -10,6 +10,8 @@ namespace graintwin::ingest {
 
 // The manifest file name looked for in an experiment folder.
 inline constexpr const char* kManifestFileName = "manifest.toml";
+// The empty rig, beside the frames (docs/twin.md): the twin's background subtraction.
+inline constexpr const char* kBackgroundFileName = "background.png";
 
 // Reads EXPERIMENT_DIR/manifest.toml and every file it names, converts, analyses and returns
 // the record (not yet written). Throws InputError for bad input.
@@ -17,6 +19,10 @@ ExperimentRecord buildRecord(const std::string& experiment_dir);
 
 // buildRecord() and writeRecord() to `output` (atomically). Returns the record written.
 ExperimentRecord ingestExperiment(const std::string& experiment_dir, const std::string& output);
+
+// `dir` made absolute and normal (symbolic links resolved where it exists); `dir` itself when
+// that fails.
+std::string absoluteFolder(const std::string& dir);
 
 // The current UTC time as ISO-8601 with seconds, "2026-03-01T12:00:00Z".
 std::string utcNow();

@@ -116,7 +116,10 @@ struct FileRefs {
   std::string load_cell_csv;  // path relative to the experiment folder; empty = none
   std::string frames;         // printf-style pattern "frames/f_%05d.png"; empty = none
   int first_frame = -1;       // index of the first frame; -1 = 0 or 1, whichever exists
-  std::string video;          // video file; empty = none
+  long long frame_count = 0;  // frames the camera recorded from first_frame on, missing ones
+                              //   included; 0 = not stated
+  std::vector<long long> missing_frames;  // frame numbers the camera did not deliver
+  std::string video;                      // video file; empty = none
 };
 
 struct EventHints {
@@ -128,9 +131,9 @@ struct EventHints {
 
 struct AnalysisSettings {
   signals::OnsetSettings onset;  // arrival detection
-  double flow_fit_low = 0.2;   // -, fraction of the discharged mass where the flow fit starts
-  double flow_fit_high = 0.8;  // -, where it ends
-  double settle_window = 0;    // s, tail for the final reading; 0 = last 10 % after arrival
+  double flow_fit_low = 0.2;     // -, fraction of the discharged mass where the flow fit starts
+  double flow_fit_high = 0.8;    // -, where it ends
+  double settle_window = 0;      // s, tail for the final reading; 0 = last 10 % after arrival
 };
 
 struct RecordOptions {

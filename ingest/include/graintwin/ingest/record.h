@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "graintwin/core/time_series.h"
+#include "graintwin/ingest/frames.h"
 #include "graintwin/ingest/manifest.h"
 
 namespace graintwin::ingest {
@@ -68,14 +69,23 @@ struct FramesRecord {
   std::vector<std::string> sha256;  // per file
   bool pixels_embedded = false;
   std::vector<std::uint64_t> pixel_shape;  // frames, height, width, channels
+  // The camera's numbering (image sequences): frame number n was taken at (n - first_number)
+  // / fps. Derived from the file names and the manifest, in the record and at ingest alike.
+  long long first_number = 0;
+  std::vector<long long> numbers;  // per file in `files`
+  std::vector<long long> missing;  // declared missing (files.missing_frames)
 };
 
 struct ExperimentRecord {
   int schema_version = kRecordSchemaVersion;
-  std::string graintwin_version;  // of the writer
-  std::string created_utc;        // ISO-8601 time of the ingest
-  std::string source_directory;   // experiment folder as given
-  ExperimentManifest manifest;    // parsed; manifest.text is stored verbatim
+  std::string graintwin_version;             // of the writer
+  std::string created_utc;                   // ISO-8601 time of the ingest
+  std::string source_directory;              // experiment folder as given (relative to the ingest's
+                                             //   current directory when given so)
+  std::string source_directory_absolute;     // the same, absolute ("" in older records)
+  std::string source_directory_from_record;  // the same relative to the record file's folder
+                                             //   (set by writeRecord / readRecord; "" if unknown)
+  ExperimentManifest manifest;               // parsed; manifest.text is stored verbatim
   LoadCellRecord load_cell;
   FramesRecord frames;
   std::vector<ScalarObservable> observables;
@@ -101,6 +111,12 @@ ExperimentRecord readRecord(const std::string& path);
 
 // The verbatim bytes of an embedded input file (role "load_cell_csv").
 std::string readEmbeddedLoadCellFile(const std::string& path);
+// The frames of the record at `path` checked as ingest checks a folder's (frames.h): the
+// numbering of /frames/files against the manifest, the pixels' shape against the file list
+// and camera.resolution_px, every embedded frame read. Returns the numbering; InputError
+// naming the record and the key or HDF5 object.
+FrameNumbering checkRecordFrames(const ExperimentRecord& record, const std::string& path);
+
 // Decoded frame `index` from the record: rows x cols x channels, row-major uint8.
 std::vector<std::uint8_t> readEmbeddedFrame(const std::string& path, size_t index);
 

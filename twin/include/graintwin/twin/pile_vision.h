@@ -20,13 +20,17 @@ vision::PileImageOptions pileOptions(bool have_background, const FlankWindow& wi
 
 struct ReleaseFrame {
   int frame = 0;       // -, 0-based index of the release frame
-  double time = 0;     // s, frame / fps on the camera clock
+  double time = 0;     // s, on the camera clock (ExperimentSource::frameTime)
   std::string source;  // "events.release_frame", "events.release_time_s" or "motion onset"
 };
 
 // The release frame: events.release_frame, else events.release_time_s x fps, else the motion
 // onset of the frames. Throws InputError (at the manifest's events) when none is found.
 ReleaseFrame findReleaseFrame(const ExperimentSource& experiment);
+
+// The segmentation of the simulation's rendered images: the recording's method, with the
+// rendered empty rig as the background when the recording has one.
+Segmentation renderedSegmentation(const ExperimentSource& experiment);
 
 // measurePileImage() with `options`, errors and warnings naming `what` (a frame's file name or
 // "rendered simulation at t = ...").
