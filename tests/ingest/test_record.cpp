@@ -844,3 +844,35 @@ TEST_CASE("a group that exists but does not open is an input error naming it", "
   CHECK_THAT(e.detail(), Catch::Contains("expected a group"));
   fs::remove_all(dir);
 }
+
+TEST_CASE("a record keeps its folder absolute and relative to itself; older ones read alike",
+          "[record]") {
+  const fs::path dir = freshDir("paths");
+  fs::create_directories(dir / "recording");
+  makeExperiment(dir / "recording");
+  fs::create_directories(dir / "records");
+  const std::string record = (dir / "records" / "r.h5").string();
+  ingestExperiment((dir / "recording").string(), record);
+  ExperimentRecord r = readRecord(record);
+  CHECK(r.source_directory_absolute == fs::weakly_canonical(dir / "recording").string());
+  CHECK(r.source_directory_from_record == "../recording");
+  CHECK(r.frames.numbers == std::vector<long long>{0, 1, 2});
+
+  // A record written before the paths and the frame numbers were stored.
+  {
+    const hid_t file = H5Fopen(record.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    REQUIRE(file >= 0);
+    H5Adelete_by_name(file, "experiment", "source_directory_absolute", H5P_DEFAULT);
+    H5Adelete_by_name(file, "experiment", "source_directory_from_record", H5P_DEFAULT);
+    H5Ldelete(file, "frames/numbers", H5P_DEFAULT);
+    H5Ldelete(file, "frames/missing", H5P_DEFAULT);
+    H5Adelete_by_name(file, "frames", "first_number", H5P_DEFAULT);
+    H5Fclose(file);
+  }
+  r = readRecord(record);
+  CHECK(r.source_directory_absolute.empty());
+  CHECK(r.source_directory_from_record.empty());
+  CHECK(r.frames.numbers == std::vector<long long>{0, 1, 2});  // from the file names
+  CHECK(r.frames.first_number == 0);
+  fs::remove_all(dir);
+}

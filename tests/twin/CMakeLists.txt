@@ -12,7 +12,9 @@ graintwin_add_test(test_twin
     test_twin_slump.cpp
     test_drum_mesh_warnings.cpp
     test_recording_checks.cpp
-  LIBS graintwin::twin)
+  LIBS graintwin::twin ${HDF5_C_LIBRARIES})
+# test_recording_checks.cpp edits a record into the form older versions wrote.
+target_include_directories(test_twin PRIVATE ${HDF5_C_INCLUDE_DIRS})
 
 # graintwin twin over a folder of recordings (two runs of the bundled example, ~25 s).
 if(TARGET graintwin)

@@ -4,6 +4,7 @@
 // directory (or moved with its recording) that still finds its background frame.
 #include <catch2/catch.hpp>
 
+#include <hdf5.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -225,6 +226,31 @@ TEST_CASE("a record finds its background from another directory and when moved w
                  "frames/background.png, which was not found"));
 }
 
+TEST_CASE("a record from before the absolute path is found relative to itself",
+          "[twin][recording]") {
+  const fs::path base = scratch("old-record");
+  fs::create_directories(base);
+  fs::copy(kExample, base / "slump", fs::copy_options::recursive);
+  {
+    CurrentDirectory here(base);  // the record beside the folder, as `ingest slump -o slump.h5`
+    ingest::ingestExperiment("slump", "slump.h5");
+  }
+  const std::string record = (base / "slump.h5").string();
+  {
+    const hid_t file = H5Fopen(record.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    REQUIRE(file >= 0);
+    for (const char* name : {"source_directory_absolute", "source_directory_from_record"})
+      CHECK(H5Adelete_by_name(file, "experiment", name, H5P_DEFAULT) >= 0);
+    H5Fclose(file);
+  }
+  CurrentDirectory elsewhere(fs::temp_directory_path());
+  const twin::ExperimentSource e = twin::openExperiment(record);
+  CHECK(e.folder == (base / "slump").string());
+  CHECK(e.segmentation.method ==
+        "background subtraction with " + (base / "slump/frames/background.png").string());
+  CHECK(e.warnings.empty());
+}
+
 TEST_CASE("a record twinned from another directory gives the metrics of its own directory",
           "[twin][recording][slow]") {
   const fs::path base = scratch("twin-cwd");
@@ -257,6 +283,8 @@ TEST_CASE("a record twinned from another directory gives the metrics of its own 
     CHECK((*j)["simulation"]["segmentation"]["method"] ==
           "background subtraction with the rendered empty rig");
   }
+  CHECK_THAT(readText(base / "other/report.html"),
+             Catch::Contains("<td>segmentation</td><td><code>" + expected));
   CHECK(own["metrics"] == other["metrics"]);
   CHECK(own["warnings"] == other["warnings"]);
   REQUIRE(own["metrics"].contains("profile_rmse_mm"));
