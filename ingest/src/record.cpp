@@ -603,7 +603,11 @@ std::string describeRecord(const ExperimentRecord& r) {
   if (r.frames.present)
     s << "  frames         " << r.frames.files.size()
       << (r.frames.video ? " video file" : " images") << " (" << r.frames.pattern << ")"
-      << (r.frames.pixels_embedded ? ", pixels embedded" : ", referenced by SHA-256") << "\n";
+      << (r.frames.pixels_embedded ? ", pixels embedded" : ", referenced by SHA-256")
+      << (r.frames.missing.empty()
+              ? ""
+              : ", " + std::to_string(r.frames.missing.size()) + " declared missing")
+      << "\n";
   s << "events\n";
   for (const auto& [k, v] : r.events) s << "  " << k << " = " << number(v, 9) << "\n";
   for (const auto& [k, v] : r.event_notes) s << "  " << k << ": " << v << "\n";
