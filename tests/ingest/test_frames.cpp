@@ -48,7 +48,7 @@ TEST_CASE("frame numbers are read back from the names the pattern prints", "[fra
   CHECK(frameNumberOf("run7_%05d.png", "run7_00042.png") == std::optional<long long>(42));
 }
 
-TEST_CASE("a numbering without gaps passes; gaps and counts are checked", "[frames]") {
+TEST_CASE("a numbering without gaps passes, gaps and counts are checked", "[frames]") {
   FrameNumbering n = checkFrameNumbering(slumpManifest(""), range(0, 9), "m.toml");
   CHECK(n.first == 0);
   CHECK(n.numbers == range(0, 9));

@@ -845,7 +845,7 @@ TEST_CASE("a group that exists but does not open is an input error naming it", "
   fs::remove_all(dir);
 }
 
-TEST_CASE("a record keeps its folder absolute and relative to itself; older ones read alike",
+TEST_CASE("a record keeps its folder absolute and relative to itself, older ones read alike",
           "[record]") {
   const fs::path dir = freshDir("paths");
   fs::create_directories(dir / "recording");
