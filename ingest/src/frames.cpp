@@ -18,9 +18,11 @@ namespace {
 constexpr long long kMaxFrameNumber = 1000000000;  // files.first_frame's bound
 constexpr size_t kRangesShown = 8;
 
-// Consecutive runs of `numbers` (increasing) as [first, last] pairs.
-std::vector<std::pair<long long, long long>> runsOf(const std::vector<long long>& numbers) {
-  std::vector<std::pair<long long, long long>> runs;
+using Runs = std::vector<std::pair<long long, long long>>;  // [first, last] frame numbers
+
+// Consecutive runs of `numbers` (increasing).
+Runs runsOf(const std::vector<long long>& numbers) {
+  Runs runs;
   for (long long n : numbers) {
     if (!runs.empty() && runs.back().second + 1 == n)
       runs.back().second = n;
@@ -30,10 +32,15 @@ std::vector<std::pair<long long, long long>> runsOf(const std::vector<long long>
   return runs;
 }
 
+long long framesIn(const Runs& runs) {
+  long long count = 0;
+  for (const auto& [a, b] : runs) count += b - a + 1;
+  return count;
+}
+
 // "frames/frame_0007.png (frame 7)", "frames/frame_0007.png .. frames/frame_0009.png (frames
 // 7-9)", joined with ", "; the first kRangesShown runs, then how many more.
-std::string describeFrames(const std::string& pattern, const std::vector<long long>& numbers) {
-  const auto runs = runsOf(numbers);
+std::string describeFrames(const std::string& pattern, const Runs& runs) {
   std::ostringstream s;
   for (size_t i = 0; i < runs.size() && i < kRangesShown; ++i) {
     const auto [a, b] = runs[i];
@@ -51,11 +58,17 @@ bool contains(const std::vector<long long>& sorted, long long n) {
   return std::binary_search(sorted.begin(), sorted.end(), n);
 }
 
-// The numbers from first to last that are neither present nor declared missing.
-std::vector<long long> gapsIn(const FrameNumbering& n, long long last) {
-  std::vector<long long> gaps;
-  for (long long k = n.first; k <= last; ++k)
-    if (!contains(n.numbers, k) && !contains(n.missing, k)) gaps.push_back(k);
+// The runs of numbers from first to last that are neither present nor declared missing (as
+// runs, so that a stray frame number far beyond the recording costs no memory).
+Runs gapsIn(const FrameNumbering& n, long long last) {
+  Runs gaps;
+  for (long long k = n.first; k <= last; ++k) {
+    if (contains(n.numbers, k) || contains(n.missing, k)) continue;
+    if (!gaps.empty() && gaps.back().second + 1 == k)
+      gaps.back().second = k;
+    else
+      gaps.push_back({k, k});
+  }
   return gaps;
 }
 
@@ -94,16 +107,16 @@ void checkNoneAfterCount(const ExperimentManifest& m, const FrameNumbering& n,
 
 void refuseGaps(const ExperimentManifest& m, const FrameNumbering& n, long long last,
                 const std::string& source) {
-  const std::vector<long long> gaps = gapsIn(n, last);
+  const Runs gaps = gapsIn(n, last);
   if (gaps.empty()) return;
   const std::string& pattern = m.files.frames;
-  const std::string what = std::to_string(gaps.size()) + " frame" +
-                           (gaps.size() == 1 ? " is" : "s are") +
+  const long long count = framesIn(gaps);
+  const std::string what = std::to_string(count) + " frame" + (count == 1 ? " is" : "s are") +
                            " missing from the recording: " + describeFrames(pattern, gaps);
-  const std::string them = gaps.size() == 1 ? "it" : "them";
+  const std::string them = count == 1 ? "it" : "them";
   const std::string declare =
       "; if the camera did not deliver " + them + ", list " + them + " in files.missing_frames";
-  if (gaps.front() > n.numbers.back())  // only at the end: the stated count says so
+  if (gaps.front().first > n.numbers.back())  // only at the end: the stated count says so
     GT_INPUT_ERROR((InputLocation{source, 0, 0, "files.frame_count"}),
                    what + " (files.frame_count = " + std::to_string(m.files.frame_count) +
                        " from frame " + std::to_string(n.first) + ")" + declare);
@@ -211,7 +224,7 @@ std::string missingFramesWarning(const std::string& pattern, const FrameNumberin
   if (n.missing.empty()) return "";
   return std::to_string(n.missing.size()) + " frame" + (n.missing.size() == 1 ? " is" : "s are") +
          " missing from the recording, as files.missing_frames says: " +
-         describeFrames(pattern, n.missing) +
+         describeFrames(pattern, runsOf(n.missing)) +
          "; the other frames keep their times (frame number - " + std::to_string(n.first) +
          ") / fps";
 }

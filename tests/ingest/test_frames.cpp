@@ -82,6 +82,13 @@ TEST_CASE("a numbering without gaps passes, gaps and counts are checked", "[fram
   });
   CHECK(e.location().key == "files.missing_frames");
   CHECK_THAT(e.detail(), Catch::Contains("after the last frame 11"));
+  // A stray file far beyond the recording: one run named, its size counted.
+  std::vector<long long> stray = range(0, 9);
+  stray.push_back(5000000);
+  e = inputErrorOf([&] { checkFrameNumbering(slumpManifest(""), stray, "m.toml"); });
+  CHECK_THAT(e.detail(), Catch::Contains("4999990 frames are missing from the recording: "
+                                         "frames/f_010.png .. frames/f_4999999.png "
+                                         "(frames 10-4999999)"));
   e = inputErrorOf([] { checkFrameNumbering(slumpManifest(""), {}, "m.toml"); });
   CHECK_THAT(e.detail(), Catch::Contains("no frame found: frames/f_001.png does not exist"));
 }
