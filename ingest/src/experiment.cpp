@@ -210,9 +210,7 @@ void checkReleaseAgrees(const ExperimentManifest& m, double stated, double frame
 }
 
 void numberFrames(FramesRecord& f, const FrameNumbering& n) {
-  f.first_number = n.first;
-  f.numbers = n.numbers;
-  f.missing = n.missing;
+  f.setNumbering(n);
   for (long long k : n.numbers) f.files.push_back(framePath(f.pattern, k));
 }
 

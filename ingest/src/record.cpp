@@ -218,6 +218,12 @@ const ScalarObservable* ExperimentRecord::observable(const std::string& key) con
   return nullptr;
 }
 
+void FramesRecord::setNumbering(const FrameNumbering& n) {
+  first_number = n.first;
+  numbers = n.numbers;
+  missing = n.missing;
+}
+
 const SeriesObservable* ExperimentRecord::seriesObservable(const std::string& key) const {
   for (const auto& s : series)
     if (s.key == key) return &s;
@@ -374,13 +380,6 @@ FrameNumbering numberingOf(const ExperimentRecord& r, const std::string& path) {
   return checkFrameNumbering(r.manifest, found, path + ":/manifest");
 }
 
-void numberFrames(ExperimentRecord& r, const std::string& path) {
-  const FrameNumbering n = numberingOf(r, path);
-  r.frames.first_number = n.first;
-  r.frames.numbers = n.numbers;
-  r.frames.missing = n.missing;
-}
-
 void readFrames(hid_t file, const std::string& path, ExperimentRecord& r) {
   if (!h5::exists(file, "frames")) return;
   auto& f = r.frames;
@@ -393,7 +392,7 @@ void readFrames(hid_t file, const std::string& path, ExperimentRecord& r) {
   f.pixels_embedded = h5::exists(frames, "pixels");
   if (f.pixels_embedded)
     for (hsize_t d : h5::shape(frames, "pixels", "/frames")) f.pixel_shape.push_back(d);
-  if (!f.video) numberFrames(r, path);
+  if (!f.video) f.setNumbering(numberingOf(r, path));
 }
 
 void readObservables(hid_t file, const std::string& path, ExperimentRecord& r) {

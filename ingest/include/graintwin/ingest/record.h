@@ -74,6 +74,9 @@ struct FramesRecord {
   long long first_number = 0;
   std::vector<long long> numbers;  // per file in `files`
   std::vector<long long> missing;  // declared missing (files.missing_frames)
+
+  // Takes the numbering's first number, numbers and declared-missing frames.
+  void setNumbering(const FrameNumbering& numbering);
 };
 
 struct ExperimentRecord {
@@ -84,7 +87,8 @@ struct ExperimentRecord {
                                              //   current directory when given so)
   std::string source_directory_absolute;     // the same, absolute ("" in older records)
   std::string source_directory_from_record;  // the same relative to the record file's folder
-                                             //   (set by writeRecord / readRecord; "" if unknown)
+                                             //   (written by writeRecord, read by readRecord;
+                                             //   "" if unknown)
   ExperimentManifest manifest;               // parsed; manifest.text is stored verbatim
   LoadCellRecord load_cell;
   FramesRecord frames;
