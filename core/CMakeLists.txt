@@ -2,6 +2,8 @@ add_library(graintwin_core
   src/error.cpp
   src/config.cpp
   src/atomic_file.cpp
+  src/output_folder_lock.cpp
+  src/utc_time.cpp
   src/pile_profile.cpp
   src/flank_fit.cpp
   src/drained_angle.cpp

@@ -5,6 +5,7 @@
 
 #include "graintwin/core/atomic_file.h"
 #include "graintwin/core/error.h"
+#include "graintwin/core/utc_time.h"
 #include "graintwin/sim/output/def_json.h"
 #include "h5_util.h"
 
@@ -47,12 +48,7 @@ void writeMaterialNames(hid_t particles, const SimulationDef& def) {
 }  // namespace
 
 std::string utcNow() {
-  const std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return text;
+  return utcTimestampNow();
 }
 
 ResultWriter::ResultWriter(std::string path, const SimulationDef& def,
