@@ -38,9 +38,16 @@ const char* typeName(const toml::node& node) {
   }
 }
 
+// The source name of a value given on the command line: "--set KEY=VALUE (overriding FILE)".
+std::string overrideSource(const std::string& assignment, const std::string& file) {
+  return "--set " + assignment + " (overriding " + file + ")";
+}
+
 InputLocation nodeLocation(const toml::node& node, const std::string& file, std::string key) {
-  InputLocation loc{file, 0, 0, std::move(key)};
   const auto& src = node.source();
+  if (src.path && src.path->rfind("--set ", 0) == 0)  // a --set value: no line of the file
+    return InputLocation{*src.path, 0, 0, std::move(key)};
+  InputLocation loc{file, 0, 0, std::move(key)};
   if (src.begin.line > 0) {
     loc.line = static_cast<int>(src.begin.line);
     loc.column = static_cast<int>(src.begin.column);
@@ -79,12 +86,16 @@ void applyOverride(toml::table& root, const std::string& file, const std::string
     key = found.front();
   }
 
-  // Parse the value as TOML; anything that is not a TOML value is taken as a string.
+  // Parse the value as TOML; anything that is not a TOML value is taken as a string. Its
+  // source is the --set argument, so that errors about the value name it (nodeLocation).
+  const std::string source = overrideSource(assignment, file);
   toml::table parsed;
   try {
-    parsed = toml::parse("v = " + value);
+    parsed = toml::parse("v = " + value, source);
   } catch (const toml::parse_error&) {
-    parsed = toml::table{{"v", value}};
+    std::ostringstream quoted;
+    quoted << toml::value<std::string>(value);
+    parsed = toml::parse("v = " + quoted.str(), source);
   }
 
   toml::table* table = &root;
@@ -98,7 +109,8 @@ void applyOverride(toml::table& root, const std::string& file, const std::string
     table = next;
     rest = rest.substr(dot + 1);
   }
-  table->insert_or_assign(std::string(rest), *parsed.get("v"));
+  // Moved, not copied: toml++ keeps a node's source only when it is moved.
+  table->insert_or_assign(std::string(rest), std::move(*parsed.get("v")));
 }
 
 }  // namespace

@@ -92,3 +92,38 @@ TEST_CASE("config --set overrides find bare keys and refuse unknown ones", "[cor
         std::string::npos);
   std::remove(path.c_str());
 }
+
+TEST_CASE("a bad --set value is blamed on the --set argument, not on the file", "[core][config]") {
+  const std::string path = "override-value-test.toml";
+  {
+    FILE* f = std::fopen(path.c_str(), "w");
+    std::fputs("[fill]\nheight_mm = 150\ncorner = [1, 2, 3]\n", f);
+    std::fclose(f);
+  }
+  const auto read = [&](const std::string& assignment) {
+    return messageOf([&] {
+      const auto cfg = ConfigTable::fromFile(path, {assignment});
+      cfg.table("fill").number("height_mm", Range::positive());
+      cfg.table("fill").vec3("corner", Range::positive());
+    });
+  };
+  // Not a TOML value: taken as a string, which the reader refuses.
+  CHECK(read("fill.height_mm=tall") ==
+        "--set fill.height_mm=tall (overriding " + path +
+            "): 'fill.height_mm': expected a number, found a string");
+  // Named as given (a bare key), with the key it found.
+  CHECK(read("height_mm=-5") == "--set height_mm=-5 (overriding " + path +
+                                    "): 'fill.height_mm': value -5 is out of range; valid "
+                                    "range (0, inf)");
+  CHECK(read("fill.corner=[1, -2, 3]").find("--set fill.corner=[1, -2, 3] (overriding ") == 0);
+  // A value of the file itself keeps its line.
+  CHECK(messageOf([&] {
+          ConfigTable::fromFile(path).table("fill").number("height_mm", Range::closed(0, 1));
+        }).find(path + ":2:") == 0);
+  // A good value reads as before; a string value that needs quoting in TOML too.
+  CHECK(ConfigTable::fromFile(path, {"fill.height_mm=120"}).table("fill").number(
+            "height_mm", Range::positive()) == Approx(120));
+  CHECK(ConfigTable::fromFile(path, {"fill.name=a \"b\" c"}).table("fill").string("name") ==
+        "a \"b\" c");
+  std::remove(path.c_str());
+}
