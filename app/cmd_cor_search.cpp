@@ -24,6 +24,7 @@ struct CorSearchOptions {
 
 void runCorSearch(const CorSearchOptions& options) {
   const RigRunOptions& o = options.run;
+  const OutputFolderLock lock = lockOutputFolder(o.output);  // one run per folder
   if (rigs::rigType(o.rig) != "drop")
     GT_INPUT_ERROR((InputLocation{o.rig, 0, 0, "rig.type"}),
                    "cor-search needs a drop test rig ([rig] type = \"drop\")");

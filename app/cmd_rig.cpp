@@ -55,6 +55,7 @@ nlohmann::json summaryJson(const RunSummary& run, const rigs::SlumpInputs& in,
 }  // namespace
 
 void runRig(const RigRunOptions& options) {
+  const OutputFolderLock lock = lockOutputFolder(options.output);  // one run per folder
   const std::string type = rigs::rigType(options.rig);
   if (type == "hopper") return runHopperRig(options);
   if (type == "drop" || type == "incline" || type == "drum") return runSmallRig(options, type);

@@ -17,6 +17,7 @@
 #include "graintwin/sim/config_file.h"
 #include "graintwin/sim/output/run_outputs.h"
 #include "graintwin/sim/simulation.h"
+#include "output_directory.h"
 #include "progress_line.h"
 #include "rig_command.h"
 #include "stop_signal.h"
@@ -135,9 +136,9 @@ void reportOutputs(const sim::RunOutputs& o, const sim::RunSummary& s) {
 }
 
 void runSim(const SimOptions& options) {
-  // Before the (possibly long) setup: -o must be a directory or creatable as one, and a
-  // checkpoint there a file.
-  sim::checkOutputDirectory(options.output, "-o");
+  // Before the (possibly long) setup: -o must be a directory or creatable as one, not in use
+  // by another run (held until the end), and a checkpoint there a file.
+  const OutputFolderLock lock = lockOutputFolder(options.output, "-o");
   const std::string checkpoint = options.output + "/" + sim::kCheckpointFile;
   {
     std::error_code ec;
@@ -151,6 +152,7 @@ void runSim(const SimOptions& options) {
   sim::SimulationConfig config = sim::loadSimulationConfig(options.config, options.overrides);
   if (options.threads >= 0) config.def.threads = options.threads;
   sim::Simulation s = makeSimulation(config);
+  createOutputDirectory(options.output, "-o");  // an earlier run's summary.json goes first
   const bool resuming = options.resume && std::filesystem::exists(checkpoint);
   if (options.resume && !resuming)
     std::cerr << "sim: --resume: no checkpoint " << checkpoint << "; starting from the beginning\n";

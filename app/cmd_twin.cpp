@@ -13,7 +13,6 @@
 #include "commands.h"
 #include "graintwin/compare/report_html.h"
 #include "graintwin/core/error.h"
-#include "graintwin/sim/output/run_outputs.h"
 #include "graintwin/sim/rigs/rig_file.h"
 #include "graintwin/twin/experiment_source.h"
 #include "graintwin/twin/rig_selection.h"
@@ -74,14 +73,21 @@ void printResult(const twin::TwinResult& r) {
             << " s)\n";
 }
 
+// The report folder of a recording in a folder of recordings.
+std::string reportFolderOf(const twin::TwinOptions& base, const std::string& recording) {
+  return (fs::path(base.output) / fs::path(recording).stem()).string();
+}
+
 void runFolder(const twin::TwinOptions& base, const std::vector<std::string>& recordings) {
+  // No earlier report may stand beside this run's until it writes its own.
+  for (const auto& rec : recordings) removeEarlierRunMarkers(reportFolderOf(base, rec));
   std::vector<compare::ReportEntry> entries;
   int failed = 0;
   for (const auto& rec : recordings) {
     twin::TwinOptions o = base;
     o.experiment = rec;
     const std::string name = fs::path(rec).stem().string();
-    o.output = (fs::path(base.output) / name).string();
+    o.output = reportFolderOf(base, rec);
     std::cerr << "twin: " << rec << " -> " << o.output << "\n";
     try {
       const twin::TwinResult r = twin::runTwin(o);
@@ -104,7 +110,8 @@ void runFolder(const twin::TwinOptions& base, const std::vector<std::string>& re
 }
 
 void runTwinCommand(twin::TwinOptions o) {
-  sim::checkOutputDirectory(o.output, "--output");
+  const OutputFolderLock lock = lockOutputFolder(o.output);  // one run per folder
+  removeEarlierRunMarkers(o.output);
   o.progress = progressPrinter();
   if (fs::is_directory(o.experiment) && !twin::isExperiment(o.experiment)) {
     const auto recordings = recordingsIn(o.experiment);
@@ -202,6 +209,8 @@ void addTwinCommands(CLI::App& app) {
   m->callback([s] {
     twin::SyntheticOptions opts = *s;
     checkSyntheticCamera(opts.camera);
+    // One make-synthetic per target (replaced as a whole): the lock file lies beside it.
+    const OutputFolderLock lock = lockOutputTarget(opts.output, "-o");
     opts.progress = progressPrinter();
     opts.command_line = "graintwin make-synthetic " + opts.rig + " --material " + opts.material;
     for (const auto& ov : opts.overrides) opts.command_line += " --set " + ov;

@@ -11,6 +11,7 @@ graintwin_add_test(test_sim_clumps
 # Outputs (result.h5, VTK, CSV, summary.json), config errors and the sim command line.
 graintwin_add_test(test_sim_output
   SOURCES test_output.cpp test_config_errors.cpp test_cli.cpp test_cli_resume.cpp
+          test_cli_output_lock.cpp
   LIBS graintwin::sim ${HDF5_C_LIBRARIES}
   SERIAL)
 target_include_directories(test_sim_output PRIVATE ${HDF5_C_INCLUDE_DIRS})
@@ -18,7 +19,8 @@ if(TARGET graintwin)
   add_dependencies(test_sim_output graintwin)
   target_compile_definitions(test_sim_output PRIVATE GRAINTWIN_BINARY="$<TARGET_FILE:graintwin>")
 else()
-  set_source_files_properties(test_cli.cpp test_cli_resume.cpp PROPERTIES HEADER_FILE_ONLY ON)
+  set_source_files_properties(test_cli.cpp test_cli_resume.cpp test_cli_output_lock.cpp
+    PROPERTIES HEADER_FILE_ONLY ON)
 endif()
 
 # Verification tests against analytic values (contact kernels, Hertz impact, restitution,

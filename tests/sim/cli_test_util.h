@@ -4,9 +4,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace graintwin::test {
@@ -35,6 +38,17 @@ inline pid_t startGraintwin(const std::vector<std::string>& args, const std::str
   freopen("/dev/null", "w", stdout);
   execv(GRAINTWIN_BINARY, argv.data());
   _exit(127);
+}
+
+// Polls `condition` every few milliseconds until it holds (true) or `seconds` have passed
+// (false).
+inline bool waitFor(const std::function<bool()>& condition, double seconds) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (!condition()) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
 }
 
 }  // namespace graintwin::test

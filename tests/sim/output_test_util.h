@@ -140,6 +140,17 @@ inline std::string tinyConfigToml(double end_time_s = 0.003) {
   return t.str();
 }
 
+// The tiny scene in a cylindrical tube (radius 30 mm), until `end_time_s`, with a snapshot
+// every 50 ms: seconds of stepping for an end time of a few s (the CLI resume and lock tests).
+inline std::string tinyTubeConfigToml(double end_time_s) {
+  std::string text = tinyConfigToml(end_time_s);
+  const std::string interval = "snapshot_interval_s = 0.001\n";
+  text.replace(text.find(interval), interval.size(), "snapshot_interval_s = 0.05\n");
+  return text +
+         "\n[[wall]]\nname = \"tube\"\ntype = \"cylinder\"\nmaterial = \"steel\"\n"
+         "point_m = [0, 0, 0]\naxis = [0, 0, 1]\nradius_m = 0.03\nlength_m = 0.05\n";
+}
+
 // Reading result.h5 back with the C API.
 struct H5File {
   explicit H5File(const std::string& path)

@@ -24,12 +24,7 @@ namespace {
 // The tiny scene in a tube, run long enough for a few seconds of stepping, with a snapshot
 // every 50 ms.
 std::string resumeConfig(double end_time_s) {
-  std::string text = test::tinyConfigToml(end_time_s);
-  const std::string interval = "snapshot_interval_s = 0.001\n";
-  text.replace(text.find(interval), interval.size(), "snapshot_interval_s = 0.05\n");
-  return text +
-         "\n[[wall]]\nname = \"tube\"\ntype = \"cylinder\"\nmaterial = \"steel\"\n"
-         "point_m = [0, 0, 0]\naxis = [0, 0, 1]\nradius_m = 0.03\nlength_m = 0.05\n";
+  return test::tinyTubeConfigToml(end_time_s);
 }
 constexpr double kEndTime = 2.0;  // s: 200,000 steps
 
@@ -45,14 +40,7 @@ pid_t startSim(const std::string& config, const std::string& out, const std::str
   return test::startGraintwin(args, log);
 }
 
-bool waitFor(const std::function<bool()>& condition, double seconds) {
-  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (!condition()) {
-    if (std::chrono::steady_clock::now() > until) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return true;
-}
+using test::waitFor;
 
 nlohmann::json summaryOf(const std::string& out) {
   return nlohmann::json::parse(test::readFile(out + "/summary.json"));
