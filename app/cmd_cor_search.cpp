@@ -29,6 +29,7 @@ void runCorSearch(const CorSearchOptions& options) {
     GT_INPUT_ERROR((InputLocation{o.rig, 0, 0, "rig.type"}),
                    "cor-search needs a drop test rig ([rig] type = \"drop\")");
   auto in = rigs::loadRigInputs(o.rig, o.material, o.overrides, rigs::readDropRig);
+  printInputWarnings(in.sources.warnings);
   if (o.threads >= 0) in.rig.run.threads = o.threads;
   createOutputDirectory(o.output);
   const auto t0 = std::chrono::steady_clock::now();

@@ -49,6 +49,7 @@ nlohmann::json summaryJson(const RunSummary& run, const rigs::SlumpInputs& in,
   j["slump_wall_time_s"] = o.slump_wall_time;
   const nlohmann::json observables = rigs::slumpObservablesJson(o, scene);
   for (const auto& [key, value] : observables.items()) j[key] = value;
+  addInputWarnings(j, in.warnings);
   return j;
 }
 
@@ -60,6 +61,7 @@ void runRig(const RigRunOptions& options) {
   if (type == "hopper") return runHopperRig(options);
   if (type == "drop" || type == "incline" || type == "drum") return runSmallRig(options, type);
   rigs::SlumpInputs in = rigs::loadSlumpInputs(options.rig, options.material, options.overrides);
+  printInputWarnings(in.warnings);
   if (options.threads >= 0) in.rig.threads = options.threads;
   const rigs::SlumpScene scene = rigs::buildSlumpScene(in.rig, in.material);
   createOutputDirectory(options.output);

@@ -39,6 +39,7 @@ nlohmann::json summaryJson(const RunSummary& run, const HopperInputs& in,
   j["discharge_wall_time_s"] = o.discharge_wall_time;
   const nlohmann::json observables = rigs::hopperObservablesJson(o, scene);
   for (const auto& [key, value] : observables.items()) j[key] = value;
+  addInputWarnings(j, in.sources.warnings);
   return j;
 }
 
@@ -80,6 +81,7 @@ class HopperProgress {
 void runHopperRig(const RigRunOptions& options) {
   HopperInputs in =
       rigs::loadRigInputs(options.rig, options.material, options.overrides, rigs::readHopperRig);
+  printInputWarnings(in.sources.warnings);
   if (options.threads >= 0) in.rig.threads = options.threads;
   const rigs::HopperScene scene = rigs::buildHopperScene(in.rig, in.material);
   createOutputDirectory(options.output);

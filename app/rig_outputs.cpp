@@ -1,6 +1,7 @@
 #include "rig_outputs.h"
 
 #include <filesystem>
+#include <iostream>
 
 namespace graintwin::app {
 
@@ -37,6 +38,17 @@ void writeRigResult(const std::string& out, const SimulationDef& definition,
   }
   add_observables(scratch);
   std::filesystem::rename(scratch, out + "/result.h5");
+}
+
+void printInputWarnings(const std::vector<std::string>& warnings) {
+  for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
+}
+
+void addInputWarnings(nlohmann::json& summary, const std::vector<std::string>& warnings) {
+  nlohmann::json merged = warnings;  // first, then the run's own
+  if (const auto own = summary.find("warnings"); own != summary.end() && own->is_array())
+    for (const auto& w : *own) merged.push_back(w);
+  summary["warnings"] = std::move(merged);
 }
 
 }  // namespace graintwin::app

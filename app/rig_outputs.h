@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "graintwin/sim/output/result_writer.h"
 #include "graintwin/sim/output/vtk_writer.h"
 #include "graintwin/sim/simulation.h"
@@ -43,5 +45,10 @@ void writeRigResult(const std::string& out, const sim::SimulationDef& definition
                     const sim::Simulation& s, const SnapshotRecorder& rec,
                     const sim::RunSummary& summary,
                     const std::function<void(const std::string&)>& add_observables);
+
+// The inputs' plausibility warnings (rig_plausibility.h): printed on stderr before the run
+// ("warning: ..."), and added to summary.json's "warnings" (created when missing).
+void printInputWarnings(const std::vector<std::string>& warnings);
+void addInputWarnings(nlohmann::json& summary, const std::vector<std::string>& warnings);
 
 }  // namespace graintwin::app

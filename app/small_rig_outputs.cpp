@@ -11,6 +11,7 @@ using namespace sim;
 
 void writeSmallRigOutputs(const SmallRigRun& r) {
   const RigRunOptions& o = *r.options;
+  printInputWarnings(r.sources->warnings);
   r.recorder->offer(*r.state, true);
   RunSummary run = summarize(*r.state, r.wall_time, RunStop::end_time, r.recorder->stored().size());
   run.config_file = o.rig;
@@ -30,6 +31,7 @@ void writeSmallRigOutputs(const SmallRigRun& r) {
   j["overrides"] = src.overrides;
   const nlohmann::json observables = rigs::observablesJson(*r.observables);
   for (const auto& [key, value] : observables.items()) j[key] = value;
+  addInputWarnings(j, src.warnings);
   writeFileAtomically(o.output + "/summary.json", j.dump(2) + "\n");
   std::cerr << r.rig_name << ": " << r.message << "\n";
   std::cout << r.rig_name << " / " << r.material_name << ":\n"

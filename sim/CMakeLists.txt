@@ -26,6 +26,7 @@ add_library(graintwin_sim
   # Rigs (datasets/rigs) and their measurements: docs/rigs.md.
   src/rigs/material_set.cpp
   src/rigs/slump_rig.cpp
+  src/rigs/rig_plausibility.cpp
   src/rigs/half_tube_mesh.cpp
   src/rigs/slump_scene.cpp
   src/rigs/pile_measure.cpp

@@ -60,6 +60,7 @@ graintwin_add_test(test_sim_mesh_walls
 # material descriptions with located errors, a small slump.
 graintwin_add_test(test_sim_rigs
   SOURCES test_rigs_profile.cpp test_rigs_config.cpp test_rigs_slump.cpp test_rigs_cli.cpp
+          test_rigs_plausibility.cpp
   LIBS graintwin::sim)
 if(TARGET graintwin)
   add_dependencies(test_sim_rigs graintwin)

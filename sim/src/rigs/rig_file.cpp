@@ -127,6 +127,7 @@ SlumpInputs loadSlumpInputs(const std::string& rig_path, const std::string& mate
   in.rig_text = std::move(src.rig_text);
   in.material_text = std::move(src.material_text);
   in.overrides = std::move(src.overrides);
+  in.warnings = rigPlausibilityWarnings(in.rig, in.material);
   return in;
 }
 

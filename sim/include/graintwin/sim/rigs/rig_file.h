@@ -16,6 +16,7 @@
 
 #include "graintwin/core/config.h"
 #include "graintwin/sim/rigs/material_set.h"
+#include "graintwin/sim/rigs/rig_plausibility.h"
 #include "graintwin/sim/rigs/slump_rig.h"
 
 namespace graintwin::sim::rigs {
@@ -36,6 +37,7 @@ struct RigSources {
   std::string rig_path, material_path;  // as given
   std::string rig_text, material_text;  // verbatim, before overrides
   std::vector<std::string> overrides;   // as routed: "rig:key=value" or "material:key=value"
+  std::vector<std::string> warnings;    // implausible dimensions (rig_plausibility.h)
 };
 
 // Reads both files with the overrides routed and applied: `read_rig` reads the rig file's root
@@ -62,6 +64,7 @@ RigInputs<Def> loadRigInputs(const std::string& rig_path, const std::string& mat
   in.material = loadRigFiles(
       rig_path, material_path, overrides, [&](const ConfigTable& t) { in.rig = read(t); },
       in.sources);
+  in.sources.warnings = rigPlausibilityWarnings(in.rig, in.material);
   return in;
 }
 
@@ -71,9 +74,11 @@ struct SlumpInputs {
   std::string rig_path, material_path;  // as given
   std::string rig_text, material_text;  // verbatim, before overrides
   std::vector<std::string> overrides;   // as routed: "rig:key=value" or "material:key=value"
+  std::vector<std::string> warnings;    // implausible dimensions (rig_plausibility.h)
 };
 
-// Reads both files with the overrides applied. Throws InputError naming file, line and key.
+// Reads both files with the overrides applied and checks the dimensions' plausibility
+// (warnings). Throws InputError naming file, line and key.
 SlumpInputs loadSlumpInputs(const std::string& rig_path, const std::string& material_path,
                             const std::vector<std::string>& overrides = {});
 
