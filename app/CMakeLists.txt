@@ -20,3 +20,11 @@ add_executable(graintwin
   cmd_twin.cpp
 )
 target_link_libraries(graintwin PRIVATE graintwin::core graintwin::sim graintwin::bench graintwin::ingest graintwin::vision graintwin::twin CLI11::CLI11)
+
+# `cmake --install build --prefix PREFIX`: PREFIX/bin/graintwin with the bundled rigs, meshes
+# and materials in PREFIX/share/graintwin/datasets (twin's default --rigs-dir finds them
+# there, twin/include/graintwin/twin/rig_selection.h).
+install(TARGETS graintwin RUNTIME DESTINATION bin)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/datasets/rigs ${PROJECT_SOURCE_DIR}/datasets/meshes
+                  ${PROJECT_SOURCE_DIR}/datasets/materials
+        DESTINATION share/graintwin/datasets)

@@ -163,7 +163,11 @@ void addTwinCommands(CLI::App& app) {
   t->add_option("--rig", o->rig, "rig description (default: chosen for the manifest)")
       ->check(CLI::ExistingFile);
   o->rigs_dir = twin::bundledRigsDir();
-  t->add_option("--rigs-dir", o->rigs_dir, "where rig descriptions are looked up")
+  t->add_option("--rigs-dir", o->rigs_dir,
+                "where rig descriptions are looked up; default (as resolved here, after '='): "
+                "PREFIX/" +
+                    std::string(twin::kInstalledRigsDir) +
+                    " of an installed PREFIX/bin/graintwin, else the source tree's datasets/rigs")
       ->capture_default_str();
   t->add_option("--threads", o->threads, "OpenMP threads (0: all; default: the rig's)")
       ->check(CLI::Range(0, 1024));

@@ -30,8 +30,22 @@ std::string defaultRigFor(ingest::RigType type) {
 
 }  // namespace
 
-std::string bundledRigsDir() {
+std::string installedRigsDir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec || exe.empty()) return "";
+  return (exe.parent_path().parent_path() / kInstalledRigsDir).lexically_normal().string();
+}
+
+std::string sourceRigsDir() {
   return std::string(GRAINTWIN_DATA_DIR) + "/rigs";
+}
+
+std::string bundledRigsDir() {
+  const std::string installed = installedRigsDir();
+  std::error_code ec;
+  if (!installed.empty() && fs::is_directory(installed, ec)) return installed;
+  return sourceRigsDir();
 }
 
 std::vector<std::string> manifestRigOverrides(const ingest::ExperimentManifest& m) {

@@ -32,7 +32,16 @@ RigSelection selectRig(const ingest::ExperimentManifest& manifest, const std::st
 // with width_mm = depth_mm; fill.mass_kg (what the lab weighed) is not a rig setting.
 std::vector<std::string> manifestRigOverrides(const ingest::ExperimentManifest& manifest);
 
-// The bundled rig descriptions (this source tree's datasets/rigs), for the default --rigs-dir.
+// Where an installed graintwin keeps the rig descriptions, relative to the install prefix
+// (the executable's folder's parent; app/CMakeLists.txt's install rules put them there).
+inline constexpr const char* kInstalledRigsDir = "share/graintwin/datasets/rigs";
+// PREFIX/share/graintwin/datasets/rigs for the running executable PREFIX/bin/graintwin ("" when
+// the executable's path is unknown), whether or not it exists.
+std::string installedRigsDir();
+// The datasets/rigs of the source tree graintwin was built from (an absolute path).
+std::string sourceRigsDir();
+// The bundled rig descriptions, for the default --rigs-dir: installedRigsDir() when that folder
+// exists (an installed program), else sourceRigsDir() (a build tree or source checkout).
 std::string bundledRigsDir();
 
 }  // namespace graintwin::twin
