@@ -18,12 +18,13 @@ set_tests_properties(cli_cohesion_estimate_bad_voidage PROPERTIES
 # options (finite, in range, inside the image); column_failed from the manifest's
 # [rig.fill] height_mm; a file as a rig run's output folder; --threads of twin / make-synthetic;
 # make-synthetic's camera options (finite, in the ranges of docs/twin.md).
-# One run per output folder for twin, make-synthetic and the rigs (cli_output_lock); a rig's bad
-# --set value and implausible dimensions (cli_rig_inputs); twin's default --rigs-dir
-# (cli_rigs_dir).
+# README.md's command list holds every subcommand of --help (cli_readme_commands); one run per
+# output folder for twin, make-synthetic and the rigs (cli_output_lock); a rig's bad --set value
+# and implausible dimensions (cli_rig_inputs); twin's default --rigs-dir (cli_rigs_dir).
 foreach(script cli_cohesion_finite cli_vision_numbers cli_vision_column_failed
                cli_output_not_directory cli_threads_range cli_synthetic_numbers
-               cli_output_lock cli_rig_inputs cli_rigs_dir)
+               cli_readme_commands cli_output_lock cli_rig_inputs
+               cli_rigs_dir)
   add_test(NAME ${script}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:graintwin> ${PROJECT_SOURCE_DIR})
 endforeach()
