@@ -152,11 +152,13 @@ void runSim(const SimOptions& options) {
   sim::SimulationConfig config = sim::loadSimulationConfig(options.config, options.overrides);
   if (options.threads >= 0) config.def.threads = options.threads;
   sim::Simulation s = makeSimulation(config);
-  createOutputDirectory(options.output, "-o");  // an earlier run's summary.json goes first
   const bool resuming = options.resume && std::filesystem::exists(checkpoint);
   if (options.resume && !resuming)
     std::cerr << "sim: --resume: no checkpoint " << checkpoint << "; starting from the beginning\n";
   if (!resuming) {  // a checkpoint of an earlier run would not match these outputs
+    // An earlier run's summary.json goes before anything is written (when resuming: once the
+    // checkpoint is accepted, so that a refused --resume leaves the interrupted run as it was).
+    createOutputDirectory(options.output, "-o");
     std::error_code ec;
     if (std::filesystem::exists(checkpoint, ec))
       std::cerr << "sim: starting afresh: removing the checkpoint of an earlier run, " << checkpoint
@@ -173,6 +175,7 @@ void runSim(const SimOptions& options) {
   if (journal) outputs.enableCheckpoints(configFingerprint(config, options.overrides));
   if (resuming) {
     outputs.resume(s);
+    removeEarlierRunMarkers(options.output);
     std::cerr << "sim: resumed from " << checkpoint << " at t = " << s.time() << " s, step "
               << s.stepCount() << " (" << outputs.snapshots() << " earlier snapshots kept)\n";
   } else {

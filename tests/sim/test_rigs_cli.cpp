@@ -64,7 +64,7 @@ TEST_CASE("graintwin sim RIG --material runs a slump and reports the observables
   CHECK_FALSE(std::filesystem::exists(dir + "/out/.result-rig.h5"));
 }
 
-TEST_CASE("graintwin sim RIG --material exits 2 on a bad rig value, naming file, line and key",
+TEST_CASE("graintwin sim RIG --material exits 2 on a bad --set rig value, naming it and the file",
           "[rigs][cli]") {
   const std::string dir = scratch("bad");
   const std::string rig = kRoot + "/datasets/rigs/slump-60mm.toml";
@@ -74,7 +74,9 @@ TEST_CASE("graintwin sim RIG --material exits 2 on a bad rig value, naming file,
       dir + "/log.txt");
   CHECK(rc == 2);
   const std::string log = readText(dir + "/log.txt");
-  CHECK_THAT(log, Catch::Contains("slump-60mm.toml:") && Catch::Contains("fill.height_mm"));
+  // The value is the --set argument's (the short name as the key it stands for), not a line's.
+  CHECK_THAT(log, Catch::Contains("error: --set fill.height_mm=500 (overriding " + rig +
+                                  "): 'fill.height_mm': the fill must be below the tube's top"));
   CHECK_FALSE(std::filesystem::exists(dir + "/out/summary.json"));
 }
 

@@ -77,6 +77,7 @@ TEST_CASE("graintwin sim HOPPER --material exits 2 on a bad hopper value, naming
   const std::string log = readText(dir + "/log.txt");
   INFO(log);
   CHECK(rc == 2);
-  CHECK(log.find("hopper-40mm.toml:") != std::string::npos);
-  CHECK(log.find("hopper.opening_diameter_mm") != std::string::npos);
+  CHECK(log.find("error: --set opening_diameter_mm=-40 (overriding ") != std::string::npos);
+  CHECK(log.find("hopper-40mm.toml): 'hopper.opening_diameter_mm': value -40 is out of range") !=
+        std::string::npos);
 }
