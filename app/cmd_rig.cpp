@@ -49,16 +49,19 @@ nlohmann::json summaryJson(const RunSummary& run, const rigs::SlumpInputs& in,
   j["slump_wall_time_s"] = o.slump_wall_time;
   const nlohmann::json observables = rigs::slumpObservablesJson(o, scene);
   for (const auto& [key, value] : observables.items()) j[key] = value;
+  addInputWarnings(j, in.warnings);
   return j;
 }
 
 }  // namespace
 
 void runRig(const RigRunOptions& options) {
+  const OutputFolderLock lock = lockOutputFolder(options.output);  // one run per folder
   const std::string type = rigs::rigType(options.rig);
   if (type == "hopper") return runHopperRig(options);
   if (type == "drop" || type == "incline" || type == "drum") return runSmallRig(options, type);
   rigs::SlumpInputs in = rigs::loadSlumpInputs(options.rig, options.material, options.overrides);
+  printInputWarnings(in.warnings);
   if (options.threads >= 0) in.rig.threads = options.threads;
   const rigs::SlumpScene scene = rigs::buildSlumpScene(in.rig, in.material);
   createOutputDirectory(options.output);

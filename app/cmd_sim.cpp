@@ -17,6 +17,7 @@
 #include "graintwin/sim/config_file.h"
 #include "graintwin/sim/output/run_outputs.h"
 #include "graintwin/sim/simulation.h"
+#include "output_directory.h"
 #include "progress_line.h"
 #include "rig_command.h"
 #include "stop_signal.h"
@@ -135,9 +136,9 @@ void reportOutputs(const sim::RunOutputs& o, const sim::RunSummary& s) {
 }
 
 void runSim(const SimOptions& options) {
-  // Before the (possibly long) setup: -o must be a directory or creatable as one, and a
-  // checkpoint there a file.
-  sim::checkOutputDirectory(options.output, "-o");
+  // Before the (possibly long) setup: -o must be a directory or creatable as one, not in use
+  // by another run (held until the end), and a checkpoint there a file.
+  const OutputFolderLock lock = lockOutputFolder(options.output, "-o");
   const std::string checkpoint = options.output + "/" + sim::kCheckpointFile;
   {
     std::error_code ec;
@@ -155,6 +156,9 @@ void runSim(const SimOptions& options) {
   if (options.resume && !resuming)
     std::cerr << "sim: --resume: no checkpoint " << checkpoint << "; starting from the beginning\n";
   if (!resuming) {  // a checkpoint of an earlier run would not match these outputs
+    // An earlier run's summary.json goes before anything is written (when resuming: once the
+    // checkpoint is accepted, so that a refused --resume leaves the interrupted run as it was).
+    createOutputDirectory(options.output, "-o");
     std::error_code ec;
     if (std::filesystem::exists(checkpoint, ec))
       std::cerr << "sim: starting afresh: removing the checkpoint of an earlier run, " << checkpoint
@@ -171,6 +175,7 @@ void runSim(const SimOptions& options) {
   if (journal) outputs.enableCheckpoints(configFingerprint(config, options.overrides));
   if (resuming) {
     outputs.resume(s);
+    removeEarlierRunMarkers(options.output);
     std::cerr << "sim: resumed from " << checkpoint << " at t = " << s.time() << " s, step "
               << s.stepCount() << " (" << outputs.snapshots() << " earlier snapshots kept)\n";
   } else {
