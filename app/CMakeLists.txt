@@ -12,6 +12,7 @@ add_executable(graintwin
   rig_outputs.cpp
   progress_line.cpp
   stop_signal.cpp
+  run_control.cpp
   cmd_bench.cpp
   output_directory.cpp
   cmd_cohesion.cpp

@@ -16,9 +16,11 @@
 #include "graintwin/core/state_hash.h"
 #include "graintwin/sim/config_file.h"
 #include "graintwin/sim/output/run_outputs.h"
+#include "graintwin/sim/run_driver.h"
 #include "graintwin/sim/simulation.h"
 #include "progress_line.h"
 #include "rig_command.h"
+#include "run_control.h"
 #include "stop_signal.h"
 
 namespace graintwin::app {
@@ -34,12 +36,6 @@ struct SimOptions {
   double checkpoint_every = 60;        // --checkpoint-every-s: wall-clock s; 0: no checkpoints
   bool resume = false;                 // --resume: continue from OUTDIR/checkpoint.bin
   std::string material;                // --material: CONFIG is a rig (rig_command.h)
-};
-
-// A run stopped by SIGINT/SIGTERM: exit code 1 with where it stopped (outputs are complete).
-class RunInterrupted : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
 };
 
 sim::Simulation makeSimulation(const sim::SimulationConfig& config) {
@@ -71,47 +67,17 @@ std::string configFingerprint(const sim::SimulationConfig& config,
          " bytes, " + std::to_string(overrides.size()) + " overrides)";
 }
 
-// Checkpoints every `every_s` of wall-clock time (0: none) and on request.
-class Checkpoints {
- public:
-  explicit Checkpoints(double every_s) : every_(every_s), last_(Clock::now()) {}
-  bool enabled() const { return every_ > 0; }
-  bool due() const {
-    return enabled() && std::chrono::duration<double>(Clock::now() - last_).count() >= every_;
-  }
-  void write(sim::Simulation& s, sim::RunOutputs& outputs, ProgressLine& progress,
-             const char* why) {
-    last_ = Clock::now();
-    if (s.stepCount() == last_step_) return;
-    outputs.checkpoint(s);
-    last_step_ = s.stepCount();
-    std::ostringstream m;
-    m << "sim: checkpoint (" << why << ") at t = " << s.time() << " s, step " << s.stepCount()
-      << " -> " << outputs.path(sim::kCheckpointFile);
-    progress.note(m.str());
-  }
-
- private:
-  using Clock = std::chrono::steady_clock;
-  double every_;
-  Clock::time_point last_;
-  std::int64_t last_step_ = -1;
-};
-
-// Steps to the end time, rest, or a stop signal, writing snapshots and checkpoints when due.
-sim::RunStop runLoop(sim::Simulation& s, sim::RunOutputs& outputs, const StopSignal& stop,
-                     ProgressLine& progress, Checkpoints& checkpoints) {
-  const double end = s.def().end_time;
-  const bool rest = s.def().rest_kinetic_energy > 0;
-  while (s.time() + 0.5 * s.dt() < end) {
-    if (stop.requested()) return sim::RunStop::interrupted;
-    s.step();
-    if (outputs.snapshotDue(s)) outputs.snapshot(s);
-    progress.update(s.time(), s.stepCount());
-    if (checkpoints.due()) checkpoints.write(s, outputs, progress, "periodic");
-    if (rest && s.stepCount() % 100 == 0 && s.atRest()) return sim::RunStop::rest;
-  }
-  return sim::RunStop::end_time;
+// The plain config as the driver's one phase: to the end time, or rest (checked every 100
+// steps) when configured; `at_rest` is set when it stopped at rest.
+sim::RunPhase plainPhase(bool& at_rest) {
+  sim::RunPhase p;
+  p.name = "run";
+  p.end_time = [](const sim::Simulation& s) { return s.def().end_time; };
+  p.done = [&at_rest](sim::Simulation& s) {
+    at_rest = s.def().rest_kinetic_energy > 0 && s.stepCount() % 100 == 0 && s.atRest();
+    return at_rest;
+  };
+  return p;
 }
 
 std::string stopMessage(const sim::Simulation& s, sim::RunStop how, const StopSignal& stop) {
@@ -125,36 +91,27 @@ std::string stopMessage(const sim::Simulation& s, sim::RunStop how, const StopSi
   return "reached the end time at " + m.str();
 }
 
-void reportOutputs(const sim::RunOutputs& o, const sim::RunSummary& s) {
+void reportOutputs(const sim::RunOutputs& o, const sim::RunSummary& s, bool vtk) {
   std::cerr << "sim: " << s.message << "; "
             << s.steps - std::max<std::int64_t>(s.resumed_from_step, 0) << " steps in "
             << s.wall_time << " s" << (s.resumed_from_step >= 0 ? " since resuming" : "") << "\n"
             << "sim: wrote " << o.path("result.h5") << " (" << o.snapshots() << " snapshots), "
-            << o.path("walls.csv") << ", " << o.path("summary.json") << ", " << o.path("vtk/")
-            << "\n";
+            << o.path("walls.csv") << ", " << o.path("summary.json")
+            << (vtk ? ", " + o.path("vtk/") : std::string()) << "\n";
 }
 
 void runSim(const SimOptions& options) {
-  // Before the (possibly long) setup: -o must be a directory or creatable as one, and a
-  // checkpoint there a file.
+  // Before the (possibly long) setup: -o must be a directory or creatable as one, a checkpoint
+  // there a file, and --resume needs one.
   sim::checkOutputDirectory(options.output, "-o");
   const std::string checkpoint = options.output + "/" + sim::kCheckpointFile;
-  {
-    std::error_code ec;
-    if (std::filesystem::exists(checkpoint, ec) &&
-        !std::filesystem::is_regular_file(checkpoint, ec))
-      GT_INPUT_ERROR((InputLocation{checkpoint, 0, 0, options.resume ? "--resume" : "-o"}),
-                     "exists but is not a checkpoint file (a directory?); move it away");
-  }
+  checkCheckpointPath(checkpoint, options.resume);
   // Until the outputs exist, Ctrl-C ends the program at once (setup can take long and has
   // nothing to save).
   sim::SimulationConfig config = sim::loadSimulationConfig(options.config, options.overrides);
   if (options.threads >= 0) config.def.threads = options.threads;
   sim::Simulation s = makeSimulation(config);
-  const bool resuming = options.resume && std::filesystem::exists(checkpoint);
-  if (options.resume && !resuming)
-    std::cerr << "sim: --resume: no checkpoint " << checkpoint << "; starting from the beginning\n";
-  if (!resuming) {  // a checkpoint of an earlier run would not match these outputs
+  if (!options.resume) {  // a checkpoint of an earlier run would not match these outputs
     std::error_code ec;
     if (std::filesystem::exists(checkpoint, ec))
       std::cerr << "sim: starting afresh: removing the checkpoint of an earlier run, " << checkpoint
@@ -164,21 +121,30 @@ void runSim(const SimOptions& options) {
   }
   describeStart(s);
   StopSignal stop;  // from here on, Ctrl-C waits for the loop to stop cleanly
-  Checkpoints checkpoints(options.checkpoint_every);
   // A resumed run keeps its journal even without further checkpoints, for the next resume.
-  const bool journal = checkpoints.enabled() || resuming;
+  const bool journal = options.checkpoint_every > 0 || options.resume;
   sim::RunOutputs outputs(options.output, s, {options.config, config.text}, {options.vtk});
   if (journal) outputs.enableCheckpoints(configFingerprint(config, options.overrides));
-  if (resuming) {
-    outputs.resume(s);
+  if (!options.resume) outputs.snapshot(s);  // the first state, always
+  ProgressLine progress(std::cerr, ::isatty(STDERR_FILENO) == 1, s.def().end_time);
+  sim::RunControl control = appRunControl(
+      stop, progress, options.checkpoint_every, checkpoint,
+      [&](sim::Simulation& sim, const std::string& state) { outputs.checkpoint(sim, state); });
+  control.progress_every = 1;
+  control.progress = [&](const sim::Simulation& sim, const sim::PhaseProgress&) {
+    if (outputs.snapshotDue(sim)) outputs.snapshot(sim);
+    progress.update(sim.time(), sim.stepCount());
+  };
+  bool at_rest = false;
+  sim::RunDriver driver({plainPhase(at_rest)});
+  if (options.resume) {  // before the run: a refused checkpoint leaves OUTDIR as it was
+    std::string state;
+    outputs.resume(s, &state);
+    driver.restore(state, checkpoint);
     std::cerr << "sim: resumed from " << checkpoint << " at t = " << s.time() << " s, step "
               << s.stepCount() << " (" << outputs.snapshots() << " earlier snapshots kept)\n";
-  } else {
-    outputs.snapshot(s);  // the first state, always
+    progress.resumedAt(s.time(), s.stepCount());
   }
-  ProgressLine progress(std::cerr, ::isatty(STDERR_FILENO) == 1, s.def().end_time);
-  if (resuming) progress.resumedAt(s.time(), s.stepCount());
-  sim::RunStop how = sim::RunStop::end_time;
   auto abandon = [&](const std::string& message) {
     progress.finish(s.time(), s.stepCount());
     sim::RunSummary summary = sim::summarize(s, progress.elapsedSeconds(), sim::RunStop::error, 0);
@@ -186,8 +152,9 @@ void runSim(const SimOptions& options) {
     summary.message = message;
     outputs.abandon(summary);
   };
+  sim::DriverStop stopped = sim::DriverStop::completed;
   try {
-    how = runLoop(s, outputs, stop, progress, checkpoints);
+    stopped = driver.run(s, control);
   } catch (const SimulationError& e) {
     abandon(e.what());
     throw;
@@ -196,29 +163,26 @@ void runSim(const SimOptions& options) {
     abandon(located.what());
     throw located;
   }
+  const sim::RunStop how = stopped == sim::DriverStop::interrupted ? sim::RunStop::interrupted
+                           : at_rest                               ? sim::RunStop::rest
+                                                                   : sim::RunStop::end_time;
   progress.finish(s.time(), s.stepCount());
-  // Before the last snapshot, which a resumed run would not have at this step.
-  if (how == sim::RunStop::interrupted && checkpoints.enabled())
-    checkpoints.write(s, outputs, progress, stop.name());
-  outputs.snapshot(s);  // the last state, always
+  outputs.snapshot(s);  // the last state, always (after the checkpoint of a stop)
   sim::RunSummary summary = sim::summarize(s, progress.elapsedSeconds(), how, 0);
   summary.config_file = options.config;
   summary.message = stopMessage(s, how, stop);
   outputs.finish(s, summary);
   summary.snapshots = outputs.snapshots();
-  reportOutputs(outputs, summary);
+  summary.resumed_from_step = outputs.resumedFromStep();
+  reportOutputs(outputs, summary, options.vtk);
   if (how != sim::RunStop::interrupted) {
     // A pour short of its count is no error (the run is valid), but must not go unnoticed.
     for (const auto& line : sim::pourShortfalls(summary)) std::cerr << "warning: " << line << "\n";
     outputs.removeCheckpoint();  // complete: nothing to resume
     return;
   }
-  const bool resumable = std::filesystem::exists(checkpoint);
-  throw RunInterrupted(summary.message + "; the outputs in " + options.output +
-                       " are complete up to there" +
-                       (resumable ? "; continue with --resume (from its checkpoint at step " +
-                                        std::to_string(s.stepCount()) + ")"
-                                  : std::string()));
+  throw RunInterrupted(
+      interruptedMessage(summary.message, options.output, checkpoint, s.stepCount()));
 }
 
 }  // namespace
@@ -242,19 +206,20 @@ void addSimCommand(CLI::App& app) {
   cmd->add_flag("!--no-vtk", options->vtk, "do not write OUTDIR/vtk/");
   cmd->add_option("--checkpoint-every-s", options->checkpoint_every,
                   "wall-clock seconds between checkpoints to OUTDIR/checkpoint.bin (also written "
-                  "on SIGINT/SIGTERM); 0: none (docs/checkpoints.md)")
+                  "on SIGINT/SIGTERM), plain configs and rigs alike; 0: none "
+                  "(docs/checkpoints.md)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--resume", options->resume,
-                "continue from OUTDIR/checkpoint.bin (same config and --set values); without "
-                "one, start from the beginning");
+                "continue from OUTDIR/checkpoint.bin (same config, --material and --set "
+                "values), plain configs and rigs alike; without one: error (exit 2)");
   cmd->add_option(
       "--material", options->material,
       "material file (datasets/materials): CONFIG is then a rig (datasets/rigs, docs/rigs.md)");
   cmd->callback([options] {
     if (options->material.empty()) return runSim(*options);
     runRig({options->config, options->material, options->output, options->overrides,
-            options->threads, options->vtk});
+            options->threads, options->vtk, options->checkpoint_every, options->resume});
   });
 }
 

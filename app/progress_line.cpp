@@ -1,5 +1,6 @@
 #include "progress_line.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -33,6 +34,19 @@ void ProgressLine::resumedAt(double time_s, std::int64_t steps) {
   start_steps_ = steps;
 }
 
+void ProgressLine::setPhase(const std::string& name, double start_time_s, double end_time_s,
+                            double time_s, std::int64_t steps) {
+  if (name == phase_ && end_time_s == end_time_) return;
+  if (name != phase_) {
+    start_ = Clock::now();
+    start_time_ = time_s;
+    start_steps_ = steps;
+  }
+  phase_ = name;
+  phase_start_time_ = start_time_s;
+  end_time_ = end_time_s;
+}
+
 std::string ProgressLine::text(double time_s, std::int64_t steps) const {
   const double elapsed = elapsedSeconds();
   const double rate = elapsed > 0 ? (steps - start_steps_) / elapsed : 0;
@@ -41,7 +55,16 @@ std::string ProgressLine::text(double time_s, std::int64_t steps) const {
   const double remaining = end_time_ - start_time_;
   const double done = remaining > 0 ? std::min(1.0, (time_s - start_time_) / remaining) : 1.0;
   const double eta = done > 0 ? elapsed * (1 - done) / done : NAN;
-  char line[160];
+  char line[200];
+  if (!phase_.empty()) {
+    const double span = end_time_ - phase_start_time_;
+    const double share = span > 0 ? std::clamp((time_s - phase_start_time_) / span, 0.0, 1.0) : 1.0;
+    std::snprintf(line, sizeof line,
+                  "sim: %s %5.1f %% (t = %.4g s of %.4g s), %lld steps, %.0f steps/s, ETA %s",
+                  phase_.c_str(), 100 * share, time_s, end_time_, static_cast<long long>(steps),
+                  rate, formatDuration(eta).c_str());
+    return line;
+  }
   std::snprintf(line, sizeof line,
                 "sim: t = %.4g s of %.4g s (%5.1f %%), %lld steps, %.0f steps/s, ETA %s", time_s,
                 end_time_, 100 * fraction, static_cast<long long>(steps), rate,

@@ -15,6 +15,8 @@ struct RigRunOptions {
   std::vector<std::string> overrides;  // --set key=value, routed to the file holding the key
   int threads = -1;                    // --threads; -1: as the rig says
   bool vtk = true;                     // --no-vtk clears it
+  double checkpoint_every = 60;        // --checkpoint-every-s: wall-clock s; 0: no checkpoints
+  bool resume = false;                 // --resume: continue from OUTDIR/checkpoint.bin
 };
 
 void runRig(const RigRunOptions& options);

@@ -22,6 +22,7 @@ add_library(graintwin_sim
   src/pouring.cpp
   src/bulk_density.cpp
   src/checkpoint.cpp
+  src/run_driver.cpp
   src/mesh_wall.cpp
   # Rigs (datasets/rigs) and their measurements: docs/rigs.md.
   src/rigs/material_set.cpp

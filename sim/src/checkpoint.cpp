@@ -215,7 +215,8 @@ void Simulation::transferState(IO& io) {
   }
 }
 
-void Simulation::saveCheckpoint(const std::string& path, const std::string& fingerprint) {
+void Simulation::saveCheckpoint(const std::string& path, const std::string& fingerprint,
+                                const std::string& run_state) {
   if (listsStale()) particlesChanged();  // as step() does: a file whose lists match its particles
   Writer w;
   w.buffer().append(kMagic, sizeof kMagic);
@@ -225,13 +226,15 @@ void Simulation::saveCheckpoint(const std::string& path, const std::string& fing
   w.pod<std::uint64_t>(def_.pours.size());
   w.pod<std::uint64_t>(meshes_.size());
   transferState(w);
+  w.str(run_state);
   StateHash h;
   h.addBytes(w.buffer().data(), w.buffer().size());
   w.pod(h.value());
   writeFileAtomically(path, w.buffer());
 }
 
-void Simulation::loadCheckpoint(const std::string& path, const std::string& fingerprint) {
+void Simulation::loadCheckpoint(const std::string& path, const std::string& fingerprint,
+                                std::string* run_state) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}), "is a directory, not a checkpoint file");
@@ -250,9 +253,12 @@ void Simulation::loadCheckpoint(const std::string& path, const std::string& fing
   std::uint32_t version = 0;
   r.pod(version);
   if (version != kCheckpointVersion)
-    GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}),
-                   "checkpoint format version " + std::to_string(version) + ", this graintwin reads " +
-                       std::to_string(kCheckpointVersion));
+    GT_INPUT_ERROR(
+        (InputLocation{path, 0, 0, ""}),
+        "checkpoint format version " + std::to_string(version) +
+            (version < kCheckpointVersion ? " (an older graintwin)" : " (a newer graintwin)") +
+            ", this graintwin reads " + std::to_string(kCheckpointVersion) +
+            " only; run without --resume to start afresh");
   std::string stored_fingerprint;
   r.str(stored_fingerprint);
   if (stored_fingerprint != fingerprint)
@@ -268,12 +274,15 @@ void Simulation::loadCheckpoint(const std::string& path, const std::string& fing
   // that fails half-way leaves this simulation as it was, never half loaded.
   Simulation staged = *this;
   staged.transferState(r);
+  std::string stored_run_state;
+  r.str(stored_run_state);
   if (r.position() != r.size()) r.fail("unread bytes after the state");
   const std::string problem =
       inconsistency(staged.particles_, staged.bodies_, staged.neighbors_, walls_.size());
   if (!problem.empty()) r.fail(problem);
   staged.copyMemberRows();  // derived from the particles, not saved
   *this = std::move(staged);
+  if (run_state) *run_state = std::move(stored_run_state);
   split_.clear();  // the learnt costs were of the particles before: estimated afresh
 }
 

@@ -41,7 +41,7 @@ graintwin_add_test(test_sim_pouring
 
 # Checkpoint and restart.
 graintwin_add_test(test_sim_checkpoint
-  SOURCES test_checkpoint.cpp
+  SOURCES test_checkpoint.cpp test_run_driver.cpp
   LIBS graintwin::sim)
 
 # Triangle meshes: STL, welding, candidate grid, sphere-mesh contact features.

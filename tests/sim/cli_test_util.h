@@ -4,9 +4,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace graintwin::test {
@@ -35,6 +38,23 @@ inline pid_t startGraintwin(const std::vector<std::string>& args, const std::str
   freopen("/dev/null", "w", stdout);
   execv(GRAINTWIN_BINARY, argv.data());
   _exit(127);
+}
+
+// Polls `condition` every 10 ms for up to `seconds`; false when it never held.
+inline bool waitFor(const std::function<bool()>& condition, double seconds) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (!condition()) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+// How often `part` occurs in `text`.
+inline size_t countOf(const std::string& text, const std::string& part) {
+  size_t n = 0;
+  for (size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+  return n;
 }
 
 }  // namespace graintwin::test

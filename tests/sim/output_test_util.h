@@ -204,4 +204,28 @@ inline double readDoubleAttr(hid_t file, const std::string& path, const std::str
   return value;
 }
 
+// (time_s, step) of every snapshot in OUT/result.h5, in order (empty without the file).
+inline std::vector<std::pair<double, std::int64_t>> snapshotList(const std::string& out) {
+  H5File f(out + "/result.h5");
+  std::vector<std::pair<double, std::int64_t>> list;
+  if (f.id < 0) return list;
+  const hid_t g = H5Gopen2(f.id, "/particles/snapshots", H5P_DEFAULT);
+  H5G_info_t info{};
+  H5Gget_info(g, &info);
+  H5Gclose(g);
+  for (hsize_t k = 0; k < info.nlinks; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%06llu", static_cast<unsigned long long>(k));
+    const std::string path = std::string("/particles/snapshots/") + name;
+    std::int64_t step = -1;
+    const hid_t object = H5Oopen(f.id, path.c_str(), H5P_DEFAULT);
+    const hid_t attr = H5Aopen(object, "step", H5P_DEFAULT);
+    H5Aread(attr, H5T_NATIVE_INT64, &step);
+    H5Aclose(attr);
+    H5Oclose(object);
+    list.emplace_back(readDoubleAttr(f.id, path, "time_s"), step);
+  }
+  return list;
+}
+
 }  // namespace graintwin::test

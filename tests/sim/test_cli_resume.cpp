@@ -45,57 +45,18 @@ pid_t startSim(const std::string& config, const std::string& out, const std::str
   return test::startGraintwin(args, log);
 }
 
-bool waitFor(const std::function<bool()>& condition, double seconds) {
-  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (!condition()) {
-    if (std::chrono::steady_clock::now() > until) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return true;
-}
-
 nlohmann::json summaryOf(const std::string& out) {
   return nlohmann::json::parse(test::readFile(out + "/summary.json"));
 }
 
-// (time_s, step) of every snapshot in result.h5, in order.
-std::vector<std::pair<double, std::int64_t>> snapshotsOf(const std::string& out) {
-  test::H5File f(out + "/result.h5");
-  std::vector<std::pair<double, std::int64_t>> list;
-  if (f.id < 0) return list;
-  const hid_t g = H5Gopen2(f.id, "/particles/snapshots", H5P_DEFAULT);
-  H5G_info_t info{};
-  H5Gget_info(g, &info);
-  H5Gclose(g);
-  for (hsize_t k = 0; k < info.nlinks; ++k) {
-    char name[32];
-    std::snprintf(name, sizeof name, "%06llu", static_cast<unsigned long long>(k));
-    const std::string path = std::string("/particles/snapshots/") + name;
-    std::int64_t step = -1;
-    const hid_t object = H5Oopen(f.id, path.c_str(), H5P_DEFAULT);
-    const hid_t attr = H5Aopen(object, "step", H5P_DEFAULT);
-    H5Aread(attr, H5T_NATIVE_INT64, &step);
-    H5Aclose(attr);
-    H5Oclose(object);
-    list.emplace_back(test::readDoubleAttr(f.id, path, "time_s"), step);
-  }
-  return list;
-}
-
 // The last snapshot's positions.
 std::vector<double> lastPositions(const std::string& out) {
-  const auto list = snapshotsOf(out);
+  const auto list = test::snapshotList(out);
   test::H5File f(out + "/result.h5");
   char name[32];
   std::snprintf(name, sizeof name, "%06zu", list.size() - 1);
   return test::readDataset<double>(f.id, std::string("/particles/snapshots/") + name + "/position",
                                    H5T_NATIVE_DOUBLE);
-}
-
-size_t count(const std::string& text, const std::string& part) {
-  size_t n = 0;
-  for (size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
-  return n;
 }
 
 struct Reference {
@@ -126,7 +87,7 @@ const Reference& reference() {
     r.hash = summary["state_hash"].get<std::string>();
     r.steps = summary["steps"].get<std::int64_t>();
     CHECK(summary["resumed_from_step"].is_null());
-    r.snapshots = snapshotsOf(dir + "/out");
+    r.snapshots = test::snapshotList(dir + "/out");
     r.last_positions = lastPositions(dir + "/out");
     r.vtk_files = vtkFiles(dir + "/out");
     CHECK(r.snapshots.size() >= 41);  // t = 0, every 50 ms, the end
@@ -153,10 +114,10 @@ void resumeAndCompare(const std::string& dir, const std::string& out) {
   CHECK(from > 0);
   CHECK(from < ref.steps);
   CHECK(summary["snapshots"] == ref.snapshots.size());
-  CHECK(snapshotsOf(out) == ref.snapshots);
+  CHECK(test::snapshotList(out) == ref.snapshots);
   CHECK(lastPositions(out) == ref.last_positions);
   CHECK(vtkFiles(out) == ref.vtk_files);
-  CHECK(count(test::readFile(out + "/vtk/particles.pvd"), "<DataSet") == ref.snapshots.size());
+  CHECK(test::countOf(test::readFile(out + "/vtk/particles.pvd"), "<DataSet") == ref.snapshots.size());
   // Complete: nothing left to resume, no temporary files.
   CHECK_FALSE(std::filesystem::exists(out + "/checkpoint.bin"));
   CHECK_FALSE(std::filesystem::exists(out + "/snapshots.journal"));
@@ -175,7 +136,7 @@ TEST_CASE("a run killed with SIGKILL resumes from its last checkpoint bit-identi
       startSim(dir + "/run.toml", out, dir + "/log.txt", {"--checkpoint-every-s", "0.2"});
   REQUIRE(pid > 0);
   const bool checkpointed =
-      waitFor([&] { return std::filesystem::exists(out + "/checkpoint.bin"); }, 30);
+      test::waitFor([&] { return std::filesystem::exists(out + "/checkpoint.bin"); }, 30);
   std::this_thread::sleep_for(std::chrono::milliseconds(100));  // beyond it: work to lose
   kill(pid, SIGKILL);
   int status = 0;
@@ -203,7 +164,7 @@ TEST_CASE("a run stopped by SIGINT checkpoints and resumes bit-identical",
   // Interrupted once it has made progress (its second snapshot, step 5,000 of 200,000), not
   // after a fixed sleep: on a quiet machine the whole run takes about 0.5 s.
   const bool started =
-      waitFor([&] { return std::filesystem::exists(out + "/vtk/particles_000005000.vtp"); }, 30);
+      test::waitFor([&] { return std::filesystem::exists(out + "/vtk/particles_000005000.vtp"); }, 30);
   kill(pid, SIGINT);
   int status = 0;
   waitpid(pid, &status, 0);
@@ -220,7 +181,7 @@ TEST_CASE("a run stopped by SIGINT checkpoints and resumes bit-identical",
   resumeAndCompare(dir, out);
 }
 
-TEST_CASE("resume (--resume) refuses a checkpoint of another config and starts afresh without one",
+TEST_CASE("resume (--resume) refuses a checkpoint of another config, and a folder without one",
           "[sim][cli][checkpoint]") {
   const std::string dir = test::scratchDir("cli-resume-changed");
   const std::string out = dir + "/out";
@@ -228,7 +189,7 @@ TEST_CASE("resume (--resume) refuses a checkpoint of another config and starts a
   const pid_t pid = startSim(dir + "/run.toml", out, dir + "/log.txt", {});
   REQUIRE(pid > 0);
   const bool started =
-      waitFor([&] { return std::filesystem::exists(out + "/vtk/particles_000005000.vtp"); }, 30);
+      test::waitFor([&] { return std::filesystem::exists(out + "/vtk/particles_000005000.vtp"); }, 30);
   kill(pid, SIGINT);
   int status = 0;
   waitpid(pid, &status, 0);
@@ -254,12 +215,16 @@ TEST_CASE("resume (--resume) refuses a checkpoint of another config and starts a
   CHECK(std::filesystem::exists(out + "/result.h5"));
   CHECK(test::filesContaining(out, ".tmp.").empty());
 
-  // No checkpoint: --resume says so and runs from the start.
+  // No checkpoint: --resume says so and exits 2 before writing anything (it used to start
+  // afresh silently).
   const std::string fresh = dir + "/fresh";
   CHECK(runGraintwin("sim " + quoted(dir + "/run.toml") + " -o " + quoted(fresh) +
                          " --resume --threads 1 --set simulation.end_time_s=0.01",
-                     dir + "/log-fresh.txt") == 0);
-  CHECK_THAT(test::readFile(dir + "/log-fresh.txt"),
-             Catch::Contains("no checkpoint") && Catch::Contains("starting from the beginning"));
-  CHECK(summaryOf(fresh)["resumed_from_step"].is_null());
+                     dir + "/log-fresh.txt") == 2);
+  const std::string fresh_log = test::readFile(dir + "/log-fresh.txt");
+  CHECK_THAT(fresh_log, Catch::Contains(fresh + "/checkpoint.bin") &&
+                            Catch::Contains("no checkpoint to resume from") &&
+                            Catch::Contains("run without --resume"));
+  CHECK_FALSE(std::filesystem::exists(fresh + "/summary.json"));
+  CHECK_FALSE(std::filesystem::exists(fresh + "/vtk"));
 }

@@ -11,6 +11,7 @@ target_sources(graintwin_sim PRIVATE
   number_format.cpp
   csv_writer.cpp
   run_outputs.cpp
+  snapshot_journal.cpp
 )
 if(TARGET hdf5::hdf5)
   target_link_libraries(graintwin_sim PRIVATE hdf5::hdf5)

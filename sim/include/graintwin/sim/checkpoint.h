@@ -3,7 +3,9 @@
 // the same thread count... and in fact with any: the engine is thread-count independent).
 //
 // Layout: magic "GTCHKPT\0", format version (uint32), fingerprint string, then sections of
-// length-prefixed arrays, then an FNV-1a 64 checksum of everything before it.
+// length-prefixed arrays, then the run state (run_driver.h: the phase list, the current phase
+// and its start, the rig's own state; length-prefixed bytes), then an FNV-1a 64 checksum of
+// everything before it.
 #pragma once
 
 #include <cstdint>
@@ -12,7 +14,7 @@
 namespace graintwin::sim {
 
 // 2: wall motions, pending pour sizes; 3: body-frame momenta; 4: no stored body inertia;
-// 5: the bodies' vectors and rotations column by column
-inline constexpr std::uint32_t kCheckpointVersion = 5;
+// 5: the bodies' vectors and rotations column by column; 6: the run state (phase, rig state)
+inline constexpr std::uint32_t kCheckpointVersion = 6;
 
 }  // namespace graintwin::sim

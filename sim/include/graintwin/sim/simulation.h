@@ -86,9 +86,12 @@ class Simulation {
   // Checkpoints (checkpoint.cpp): the whole evolving state, written atomically. `fingerprint`
   // identifies the configuration (e.g. its text); loading refuses a different one. Saving after
   // additions without particlesChanged() calls it first (which reorders particles and bodies:
-  // indices held by the caller go stale, as after a step).
-  void saveCheckpoint(const std::string& path, const std::string& fingerprint);
-  void loadCheckpoint(const std::string& path, const std::string& fingerprint);
+  // indices held by the caller go stale, as after a step). `run_state`: the run driver's bytes
+  // (run_driver.h), stored beside the state and handed back by loadCheckpoint.
+  void saveCheckpoint(const std::string& path, const std::string& fingerprint,
+                      const std::string& run_state = {});
+  void loadCheckpoint(const std::string& path, const std::string& fingerprint,
+                      std::string* run_state = nullptr);
 
   // Replaces the motion of wall `wall` (or mesh `mesh`) from now on: for protocols whose next
   // phase starts when a state is reached (a slump released once its fill is at rest).

@@ -14,6 +14,7 @@
 
 #include "graintwin/sim/output/result_writer.h"
 #include "graintwin/sim/output/run_summary.h"
+#include "graintwin/sim/output/snapshot_journal.h"
 #include "graintwin/sim/output/vtk_writer.h"
 #include "graintwin/sim/simulation.h"
 
@@ -53,15 +54,16 @@ class RunOutputs {
   // with another one is refused.
   void enableCheckpoints(std::string fingerprint);
   // Checkpoints (need enableCheckpoints): marks the snapshots written so far in the
-  // journal, then writes OUTDIR/checkpoint.bin (Simulation::saveCheckpoint, atomic).
-  void checkpoint(Simulation& sim);
+  // journal, then writes OUTDIR/checkpoint.bin (Simulation::saveCheckpoint, atomic) with the
+  // run driver's state (run_driver.h).
+  void checkpoint(Simulation& sim, const std::string& run_state = {});
   // Resuming (needs enableCheckpoints; call before any snapshot): loads
   // OUTDIR/checkpoint.bin into `sim` and takes the snapshots up to its step from the journal
   // into result.h5 and the VTK collections; VTK files that the interrupted run wrote after
   // the checkpoint are removed, as are result.h5 temporary files that a killed run left.
   // Throws InputError when the checkpoint or journal belongs to another configuration, is
-  // missing or damaged. Returns the step.
-  std::int64_t resume(Simulation& sim);
+  // missing or damaged. Returns the step; `run_state` receives the checkpoint's run state.
+  std::int64_t resume(Simulation& sim, std::string* run_state = nullptr);
   // After a completed run: removes checkpoint.bin and the journal (nothing left to resume).
   void removeCheckpoint();
   // The checkpoint's step when resumed, else -1.
@@ -76,8 +78,7 @@ class RunOutputs {
   std::string directory_;
   std::unique_ptr<ResultWriter> result_;
   std::unique_ptr<VtkSeriesWriter> vtk_;
-  class Journal;
-  std::unique_ptr<Journal> journal_;
+  std::unique_ptr<SnapshotJournal> journal_;
   std::string fingerprint_;  // "" without checkpoints
   std::int64_t resumed_from_step_ = -1;
   size_t snapshots_ = 0;
