@@ -13,6 +13,7 @@ add_executable(graintwin
   progress_line.cpp
   stop_signal.cpp
   run_control.cpp
+  rig_session.cpp
   cmd_bench.cpp
   output_directory.cpp
   cmd_cohesion.cpp

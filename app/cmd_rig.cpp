@@ -2,8 +2,6 @@
 // (the hopper: cmd_rig_hopper.cpp). The slump: fill, release, rest, measure; writes
 // OUTDIR/result.h5 (snapshots, walls, /observables), OUTDIR/vtk/, OUTDIR/walls.csv and
 // OUTDIR/summary.json with the observables.md keys at its top level.
-#include <unistd.h>
-
 #include <iostream>
 #include <memory>
 
@@ -17,9 +15,9 @@
 #include "graintwin/sim/rigs/slump_run.h"
 #include "graintwin/sim/simulation.h"
 #include "output_directory.h"
-#include "progress_line.h"
 #include "rig_command.h"
 #include "rig_outputs.h"
+#include "rig_session.h"
 
 namespace graintwin::app {
 
@@ -55,6 +53,7 @@ nlohmann::json summaryJson(const RunSummary& run, const rigs::SlumpInputs& in,
 }  // namespace
 
 void runRig(const RigRunOptions& options) {
+  checkRigCheckpoint(options);
   const std::string type = rigs::rigType(options.rig);
   if (type == "hopper") return runHopperRig(options);
   if (type == "drop" || type == "incline" || type == "drum") return runSmallRig(options, type);
@@ -65,32 +64,18 @@ void runRig(const RigRunOptions& options) {
   std::cerr << "rig: " << in.rig.name << " with " << in.material.particle.name << ": pouring "
             << scene.fill_count << (in.material.shapes.empty() ? " spheres" : " clumps")
             << ", dt = " << scene.def.dt << " s, C_e used " << scene.cohesion_pp << " J/m^3\n";
-  SnapshotRecorder rec(options.output, options.vtk, in.rig.snapshot_interval);
-  const bool terminal = ::isatty(STDERR_FILENO) == 1;
-  ProgressLine fill_line(std::cerr, terminal, in.rig.fill_time_limit);
-  std::unique_ptr<ProgressLine> slump_line;
-  std::int64_t slump_first_step = 0;  // the slump line counts its own steps
-  rigs::SlumpObserver observer;
-  observer.progress = [&](const Simulation& s, rigs::SlumpPhase phase) {
-    rec.offer(s, false);
-    if (phase == rigs::SlumpPhase::fill) return fill_line.update(s.time(), s.stepCount());
-    if (!slump_line) {
-      fill_line.finish(s.time(), s.stepCount());
-      slump_line =
-          std::make_unique<ProgressLine>(std::cerr, terminal, s.time() + in.rig.slump_time_limit);
-      slump_first_step = s.stepCount();
-    }
-    slump_line->update(s.time(), s.stepCount() - slump_first_step);
-  };
+  RigSession session(options, rigFingerprint(in.rig_text, in.material_text, in.overrides),
+                     in.rig.snapshot_interval, adviseTimeStep(scene.def).warnings);
   std::unique_ptr<Simulation> final_state;
-  const rigs::SlumpOutcome o = rigs::runSlump(scene, in.rig, observer, &final_state);
-  if (slump_line)
-    slump_line->finish(final_state->time(), final_state->stepCount() - slump_first_step);
+  const rigs::SlumpOutcome o = rigs::runSlump(scene, in.rig, {}, &final_state, session.control());
+  if (o.interrupted) session.interrupted(*final_state, o.phase, in.rig.name);
+  SnapshotRecorder& rec = session.recorder();
   rec.offer(*final_state, true);
   RunSummary run =
       summarize(*final_state, o.fill_wall_time + o.slump_wall_time,
                 o.slump_at_rest ? RunStop::rest : RunStop::end_time, rec.stored().size());
   run.config_file = options.rig;
+  run.resumed_from_step = session.resumedFromStep();
   run.message = "released at t = " + std::to_string(o.release_time) + " s" +
                 (o.fill_at_rest ? " (fill at rest)" : " (fill time limit)") + ", " +
                 (o.slump_at_rest ? "pile at rest" : "time limit") +
@@ -99,6 +84,7 @@ void runRig(const RigRunOptions& options) {
   writeResult(options.output, in, *final_state, rec, run, o);
   writeFileAtomically(options.output + "/summary.json",
                       summaryJson(run, in, scene, o).dump(2) + "\n");
+  session.completed();
   std::cerr << "rig: " << run.message << "\n";
   std::cout << in.rig.name << " / " << in.material.particle.name << ":\n"
             << rigs::slumpReportText(o);

@@ -11,6 +11,7 @@
 #include "graintwin/sim/rigs/small_rig_observables.h"
 #include "graintwin/sim/simulation.h"
 #include "output_directory.h"
+#include "rig_session.h"
 #include "small_rig_outputs.h"
 
 namespace graintwin::app {
@@ -45,15 +46,19 @@ void runInclineRig(const RigRunOptions& o) {
   if (o.threads >= 0) in.rig.run.threads = o.threads;
   std::cerr << in.rig.name << ": " << in.rig.particle.shape << " on a tilting plane from "
             << in.rig.start_angle * 180 / 3.141592653589793 << " deg\n";
-  const auto t0 = std::chrono::steady_clock::now();
+  const rigs::RigSources& src = in.sources;
+  RigSession session(o, rigFingerprint(src.rig_text, src.material_text, src.overrides), 0,
+                     adviseTimeStep(rigs::inclineDef(in.rig, in.material)).warnings);
   std::unique_ptr<Simulation> s;
-  const rigs::InclineMeasurement r = rigs::runIncline(in.rig, in.material, &s);
-  SnapshotRecorder rec(o.output, o.vtk, 0);
+  const rigs::InclineMeasurement r = rigs::runIncline(in.rig, in.material, &s, session.control());
+  if (r.interrupted) session.interrupted(*s, r.phase, in.rig.name);
   const rigs::RigObservables obs = rigs::inclineObservables(in.rig, r);
   writeSmallRigOutputs({&o, &in.sources, "rig_incline", in.rig.name, in.material.particle.name,
-                        s.get(), &s->def(), &rec, secondsSince(t0), &obs,
+                        s.get(), &s->def(), &session.recorder(), session.elapsedSeconds(), &obs,
                         r.slipped ? "slipped at t = " + std::to_string(r.slip_time) + " s"
-                                  : "no slip up to the maximum tilt"});
+                                  : "no slip up to the maximum tilt",
+                        session.resumedFromStep()});
+  session.completed();
 }
 
 void runDrumRig(const RigRunOptions& o) {
@@ -63,16 +68,19 @@ void runDrumRig(const RigRunOptions& o) {
   std::cerr << in.rig.name << ": pouring " << scene.fill_count
             << (in.material.shapes.empty() ? " spheres" : " clumps") << ", dt = " << scene.def.dt
             << " s, " << in.rig.rpm << " rpm\n";
-  SnapshotRecorder rec(o.output, o.vtk, in.rig.run.snapshot_interval);
-  const auto t0 = std::chrono::steady_clock::now();
+  const rigs::RigSources& src = in.sources;
+  RigSession session(o, rigFingerprint(src.rig_text, src.material_text, src.overrides),
+                     in.rig.run.snapshot_interval, adviseTimeStep(scene.def).warnings);
   std::unique_ptr<Simulation> s;
-  const rigs::DrumMeasurement r = rigs::runDrum(
-      scene, in.rig, [&](const Simulation& sim) { rec.offer(sim, false); }, &s);
+  const rigs::DrumMeasurement r = rigs::runDrum(scene, in.rig, {}, &s, session.control());
+  if (r.interrupted) session.interrupted(*s, r.phase, in.rig.name);
   const rigs::RigObservables obs = rigs::drumObservables(in.rig, scene, r);
   writeSmallRigOutputs({&o, &in.sources, "rig_drum", in.rig.name, in.material.particle.name,
-                        s.get(), &r.definition, &rec, secondsSince(t0), &obs,
+                        s.get(), &r.definition, &session.recorder(), session.elapsedSeconds(), &obs,
                         "rotating from t = " + std::to_string(r.rotation_start) + " s, " +
-                            std::to_string(r.samples) + " surface samples"});
+                            std::to_string(r.samples) + " surface samples",
+                        session.resumedFromStep()});
+  session.completed();
 }
 
 }  // namespace

@@ -2,24 +2,76 @@
 
 #include <filesystem>
 
+#include "graintwin/sim/output/run_outputs.h"
+
 namespace graintwin::app {
 
 using namespace sim;
 
 SnapshotRecorder::SnapshotRecorder(const std::string& out, bool vtk, double interval)
-    : interval_(interval) {
+    : out_(out), interval_(interval) {
   if (vtk) vtk_ = std::make_unique<VtkSeriesWriter>(out + "/vtk");
 }
+
+SnapshotRecorder::~SnapshotRecorder() = default;
 
 void SnapshotRecorder::offer(const Simulation& s, bool force) {
   const bool due = interval_ > 0 && s.time() + 0.5 * s.dt() >= next_;
   if (!(due || force) || s.stepCount() == last_step_) return;
-  stored_.push_back({s.snapshot(), s.stepCount()});
+  Snapshot snapshot = s.snapshot();
   if (vtk_)
-    vtk_->write(stored_.back().state, s.stepCount(), s.walls(), s.meshes(), s.def().domain_min,
+    vtk_->write(snapshot, s.stepCount(), s.walls(), s.meshes(), s.def().domain_min,
                 s.def().domain_max);
-  last_step_ = s.stepCount();
-  while (interval_ > 0 && next_ <= s.time() + 0.5 * s.dt()) next_ += interval_;
+  if (!fingerprint_.empty()) {
+    if (!journal_)
+      journal_ = std::make_unique<SnapshotJournal>(out_ + "/" + kJournalFile, fingerprint_);
+    journal_->snapshot(snapshot, s.stepCount());
+  }
+  keep(std::move(snapshot), s.stepCount(), s.dt());
+}
+
+void SnapshotRecorder::keep(Snapshot snapshot, std::int64_t step, double dt) {
+  const double time = snapshot.time;
+  stored_.push_back({std::move(snapshot), step});
+  last_step_ = step;
+  while (interval_ > 0 && next_ <= time + 0.5 * dt) next_ += interval_;
+}
+
+void SnapshotRecorder::enableCheckpoints(std::string fingerprint) {
+  fingerprint_ = std::move(fingerprint);
+}
+
+void SnapshotRecorder::checkpoint(Simulation& s, const std::string& run_state) {
+  if (!journal_)
+    journal_ = std::make_unique<SnapshotJournal>(out_ + "/" + kJournalFile, fingerprint_);
+  journal_->mark(s.stepCount(), stored_.size());  // first: the checkpoint must find its mark
+  s.saveCheckpoint(out_ + "/" + kCheckpointFile, fingerprint_, run_state);
+}
+
+std::string SnapshotRecorder::resume(Simulation& s) {
+  const std::string checkpoint = out_ + "/" + kCheckpointFile, journal = out_ + "/" + kJournalFile;
+  std::string run_state;
+  const JournalReplay replay = replayJournal(
+      journal, fingerprint_, checkpoint,
+      [&] {
+        s.loadCheckpoint(checkpoint, fingerprint_, &run_state);
+        return s.stepCount();
+      },
+      [&](const Snapshot& snapshot, std::int64_t step) {
+        if (vtk_) vtk_->adopt(snapshot.time, step);
+        keep(snapshot, step, s.dt());
+      });
+  if (vtk_) vtk_->writeCollections();
+  journal_ = std::make_unique<SnapshotJournal>(journal, fingerprint_, replay.end);
+  removeAfterCheckpoint(out_, vtk_ ? vtk_->directory() : "", replay.step, replay.last_kept);
+  return run_state;
+}
+
+void SnapshotRecorder::removeCheckpoint() {
+  journal_.reset();
+  std::error_code ec;
+  std::filesystem::remove(out_ + "/" + kCheckpointFile, ec);
+  std::filesystem::remove(out_ + "/" + kJournalFile, ec);
 }
 
 void writeRigResult(const std::string& out, const SimulationDef& definition,

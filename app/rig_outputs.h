@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "graintwin/sim/output/result_writer.h"
+#include "graintwin/sim/output/snapshot_journal.h"
 #include "graintwin/sim/output/vtk_writer.h"
 #include "graintwin/sim/simulation.h"
 
@@ -20,19 +21,38 @@ struct StoredSnapshot {
   std::int64_t step = 0;
 };
 
-// Keeps snapshots every interval [s] (and when forced), writes VTK as they come.
+// Keeps snapshots every interval [s] (and when forced), writes VTK as they come; with
+// checkpoints, journals them (OUT/snapshots.journal, snapshot_journal.h) so that a resumed run
+// has the snapshots from before its checkpoint.
 class SnapshotRecorder {
  public:
   SnapshotRecorder(const std::string& out, bool vtk, double interval);
+  ~SnapshotRecorder();
   void offer(const sim::Simulation& s, bool force);
   const std::vector<StoredSnapshot>& stored() const { return stored_; }
 
+  // Makes the run checkpointable (before the first snapshot); `fingerprint` identifies the
+  // rig, material and overrides.
+  void enableCheckpoints(std::string fingerprint);
+  // Marks the journal, then writes OUT/checkpoint.bin with the run state.
+  void checkpoint(sim::Simulation& s, const std::string& run_state);
+  // Loads OUT/checkpoint.bin into `s`, takes the journal's snapshots up to it and removes what
+  // the interrupted run wrote after it; returns the run state. InputError when the checkpoint
+  // or journal is of another run, missing or damaged.
+  std::string resume(sim::Simulation& s);
+  // After a completed run: removes the checkpoint and the journal.
+  void removeCheckpoint();
+
  private:
+  void keep(sim::Snapshot snapshot, std::int64_t step, double dt);
+  std::string out_;
   double interval_;
   double next_ = 0;
   std::int64_t last_step_ = -1;
   std::vector<StoredSnapshot> stored_;
   std::unique_ptr<sim::VtkSeriesWriter> vtk_;
+  std::string fingerprint_;  // "" without checkpoints
+  std::unique_ptr<sim::SnapshotJournal> journal_;
 };
 
 // OUT/result.h5 of a rig run: `definition` (with the rig's wall or mesh motions), the rig and

@@ -15,6 +15,7 @@ void writeSmallRigOutputs(const SmallRigRun& r) {
   RunSummary run = summarize(*r.state, r.wall_time, RunStop::end_time, r.recorder->stored().size());
   run.config_file = o.rig;
   run.message = r.message;
+  run.resumed_from_step = r.resumed_from_step;
   writeWallsCsv(o.output + "/walls.csv", r.state->wallForces());
   const rigs::RigSources& src = *r.sources;
   writeRigResult(o.output, *r.definition, src.rig_path,

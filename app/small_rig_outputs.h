@@ -24,6 +24,7 @@ struct SmallRigRun {
   double wall_time = 0;                            // s
   const sim::rigs::RigObservables* observables = nullptr;
   std::string message;  // how the run ended
+  std::int64_t resumed_from_step = -1;  // the checkpoint's step of a resumed run; -1: not resumed
 };
 
 void writeSmallRigOutputs(const SmallRigRun& run);

@@ -94,13 +94,6 @@ bool poured(const Simulation& s) {
                      [](const PourState& p) { return p.done; });
 }
 
-void runTo(Simulation& s, double until, const std::function<void(const Simulation&)>& progress) {
-  while (s.time() + 0.5 * s.dt() < until) {
-    s.step();
-    if (progress && s.stepCount() % kProgressEvery == 0) progress(s);
-  }
-}
-
 // Time average of the samples' surfaces (cells with material in at least half of them).
 DrumSurface meanSurface(const std::vector<DrumSurface>& samples, const DrumRigDef& rig) {
   DrumSurface mean = samples.front();
@@ -116,6 +109,193 @@ DrumSurface meanSurface(const std::vector<DrumSurface>& samples, const DrumRigDe
   }
   fitDrumSurface(mean, rig.chord_fraction);
   return mean;
+}
+
+// What the phases keep: the fill's chunk end (the pour is checked every 0.01 s), the settle's
+// start, the samples of the measurement and the next sample's index.
+struct DrumTrack {
+  double chunk_end = 0;     // s
+  double settle_start = 0;  // s
+  double first_sample = 0;  // s
+  int next_sample = 0;      // k of the next sample at first_sample + k sample_interval
+  int right = 0;            // samples rising to the right
+  std::vector<DrumSurface> samples;
+};
+
+void saveSurface(StateBytesWriter& w, const DrumSurface& d) {
+  w.vec(d.x);
+  w.vec(d.h);
+  w.pod(d.angle);
+  w.pod(d.angle_stderr);
+  w.pod(d.slope);
+  w.pod<std::uint8_t>(d.rises_to_right);
+  w.pod(d.fit_x_min);
+  w.pod(d.fit_x_max);
+  w.pod(d.points);
+  w.pod<std::uint8_t>(d.valid);
+}
+
+DrumSurface loadSurface(StateBytesReader& r) {
+  DrumSurface d;
+  std::uint8_t right = 0, valid = 0;
+  r.vec(d.x);
+  r.vec(d.h);
+  r.pod(d.angle);
+  r.pod(d.angle_stderr);
+  r.pod(d.slope);
+  r.pod(right);
+  r.pod(d.fit_x_min);
+  r.pod(d.fit_x_max);
+  r.pod(d.points);
+  r.pod(valid);
+  d.rises_to_right = right != 0;
+  d.valid = valid != 0;
+  return d;
+}
+
+PhaseState drumState(const DrumScene& scene, const DrumRigDef& rig, DrumMeasurement& out,
+                     DrumTrack& track) {
+  PhaseState st;
+  st.save = [&out, &track](StateBytesWriter& w) {
+    w.pod(track.chunk_end);
+    w.pod(track.settle_start);
+    w.pod(track.first_sample);
+    w.pod(track.next_sample);
+    w.pod(track.right);
+    w.pod<std::uint8_t>(out.poured);
+    w.pod<std::uint8_t>(!out.definition.walls.empty() || !out.definition.meshes.empty());
+    w.pod(out.rotation_start);
+    w.pod(out.fit_stderr);
+    w.vec(out.angle.time);
+    w.vec(out.angle.value);
+    w.strings(out.warnings);
+    w.pod<std::uint64_t>(track.samples.size());
+    for (const DrumSurface& d : track.samples) saveSurface(w, d);
+  };
+  st.load = [&scene, &rig, &out, &track](StateBytesReader& r) {
+    std::uint8_t poured_flag = 0, turning = 0;
+    std::uint64_t n = 0;
+    r.pod(track.chunk_end);
+    r.pod(track.settle_start);
+    r.pod(track.first_sample);
+    r.pod(track.next_sample);
+    r.pod(track.right);
+    r.pod(poured_flag);
+    r.pod(turning);
+    r.pod(out.rotation_start);
+    r.pod(out.fit_stderr);
+    r.vec(out.angle.time);
+    r.vec(out.angle.value);
+    r.strings(out.warnings);
+    r.pod(n);
+    if (n > 1000000) r.fail("sample count out of range");
+    track.samples.clear();
+    for (std::uint64_t k = 0; k < n; ++k) track.samples.push_back(loadSurface(r));
+    out.poured = poured_flag != 0;
+    if (turning) {
+      out.definition = scene.def;
+      out.definition.end_time =
+          out.rotation_start + rig.rotation_settle_time + rig.window + scene.def.dt;
+      const auto turn = drumRotation(rig, out.rotation_start, out.definition.end_time + 1);
+      for (size_t w : scene.walls) out.definition.walls[w].motion = turn;
+      if (scene.mesh >= 0) out.definition.meshes[scene.mesh].motion = turn;
+    }
+  };
+  return st;
+}
+
+// Pours until every particle is placed (checked every 0.01 s) or the fill time limit.
+RunPhase drumFill(const DrumRigDef& rig, DrumMeasurement& out, DrumTrack& track) {
+  RunPhase p;
+  p.name = "fill";
+  p.begin = [&track](Simulation& s) { track.chunk_end = s.time() + 0.01; };
+  p.end_time = [&rig](const Simulation&) { return rig.fill_time_limit + 0.02; };
+  p.done = [&rig, &track](Simulation& s) {
+    if (s.time() + 0.5 * s.dt() < track.chunk_end) return false;
+    if (poured(s) || s.time() >= rig.fill_time_limit) return true;
+    track.chunk_end = s.time() + 0.01;
+    return false;
+  };
+  p.finish = [&out](Simulation& s) {
+    out.poured = poured(s);
+    if (!out.poured) out.warnings.push_back("not every particle was placed by fill.time_limit_s");
+  };
+  return p;
+}
+
+RunPhase drumSettle(const DrumRigDef& rig, DrumTrack& track) {
+  RunPhase p;
+  p.name = "settle";
+  p.begin = [&track](Simulation& s) { track.settle_start = s.time(); };
+  p.end_time = [&rig, &track](const Simulation&) {
+    return track.settle_start + rig.fill_settle_time;
+  };
+  return p;
+}
+
+// The drum turns from its start on; the flow settles into the rotation.
+RunPhase drumSpinUp(const DrumScene& scene, const DrumRigDef& rig, DrumMeasurement& out) {
+  RunPhase p;
+  p.name = "spin_up";
+  p.begin = [&scene, &rig, &out](Simulation& s) {
+    out.rotation_start = s.time();
+    const double end = out.rotation_start + rig.rotation_settle_time + rig.window + s.dt();
+    out.definition = scene.def;
+    out.definition.end_time = end;
+    const std::vector<MotionSegmentDef> turn = drumRotation(rig, out.rotation_start, end + 1);
+    for (size_t w : scene.walls) {
+      out.definition.walls[w].motion = turn;
+      s.setWallMotion(w, turn);
+    }
+    if (scene.mesh >= 0) {
+      out.definition.meshes[scene.mesh].motion = turn;
+      s.setMeshMotion(static_cast<size_t>(scene.mesh), turn);
+    }
+  };
+  p.end_time = [&rig, &out](const Simulation&) {
+    return out.rotation_start + rig.rotation_settle_time;
+  };
+  return p;
+}
+
+// Every sample due by now (at first_sample + k sample_interval, over the window); true once
+// the last is taken.
+bool takeDueSamples(const Simulation& s, const DrumScene& scene, const DrumRigDef& rig,
+                    DrumMeasurement& out, DrumTrack& track) {
+  const double r = 0.5 * rig.diameter;
+  auto target = [&](int k) { return track.first_sample + k * rig.sample_interval; };
+  auto in_window = [&](int k) { return target(k) <= track.first_sample + rig.window + 1e-12; };
+  while (in_window(track.next_sample) && s.time() + 0.5 * s.dt() >= target(track.next_sample)) {
+    ++track.next_sample;
+    std::vector<std::int64_t> body;
+    const SphereSet all = drumSpheres(s, &body);
+    const SphereSet bed = bedSpheres(all, r, 0.1 * maxRadius(scene.def.pours[0].size), body);
+    DrumSurface d = measureDrumSurface(bed, r, rig.grid, rig.chord_fraction);
+    if (!d.valid) continue;
+    out.angle.push(s.time(), d.angle);
+    track.right += d.rises_to_right ? 1 : 0;
+    out.fit_stderr += d.angle_stderr;
+    track.samples.push_back(std::move(d));
+  }
+  return !in_window(track.next_sample);
+}
+
+RunPhase drumMeasure(const DrumScene& scene, const DrumRigDef& rig, DrumMeasurement& out,
+                     DrumTrack& track) {
+  RunPhase p;
+  p.name = "measure";
+  p.begin = [&scene, &rig, &out, &track](Simulation& s) {
+    track.first_sample = s.time();
+    track.next_sample = 0;
+    takeDueSamples(s, scene, rig, out, track);
+  };
+  p.end_time = [&rig, &track](const Simulation&) {
+    return track.first_sample + rig.window + rig.sample_interval;
+  };
+  p.done = [&scene, &rig, &out, &track](Simulation& s) {
+    return takeDueSamples(s, scene, rig, out, track);
+  };
+  return p;
 }
 
 }  // namespace
@@ -174,43 +354,29 @@ SphereSet drumSpheres(const Simulation& sim, std::vector<std::int64_t>* body) {
 
 DrumMeasurement runDrum(const DrumScene& scene, const DrumRigDef& rig,
                         const std::function<void(const Simulation&)>& progress,
-                        std::unique_ptr<Simulation>* final_state) {
+                        std::unique_ptr<Simulation>* final_state, const RunControl& control) {
   DrumMeasurement out;
+  DrumTrack track;
   auto s = std::make_unique<Simulation>(scene.def);
-  while (!poured(*s) && s->time() < rig.fill_time_limit) runTo(*s, s->time() + 0.01, progress);
-  out.poured = poured(*s);
-  if (!out.poured) out.warnings.push_back("not every particle was placed by fill.time_limit_s");
-  runTo(*s, s->time() + rig.fill_settle_time, progress);
-  out.rotation_start = s->time();
-  const double end = out.rotation_start + rig.rotation_settle_time + rig.window + s->dt();
-  out.definition = scene.def;
-  out.definition.end_time = end;
-  const std::vector<MotionSegmentDef> turn = drumRotation(rig, out.rotation_start, end + 1);
-  for (size_t w : scene.walls) {
-    out.definition.walls[w].motion = turn;
-    s->setWallMotion(w, turn);
+  RunDriver driver({drumFill(rig, out, track), drumSettle(rig, track), drumSpinUp(scene, rig, out),
+                    drumMeasure(scene, rig, out, track)},
+                   drumState(scene, rig, out, track));
+  const RunControl c =
+      withRigProgress(control, kProgressEvery, [&](const Simulation& sim, const PhaseProgress& p) {
+        if (progress && !p.phase_end) progress(sim);
+      });
+  const DriverStop stop = driver.run(*s, c);
+  out.phase = driver.phaseName();
+  out.end_time = s->time();
+  out.steps = s->stepCount();
+  out.particles = s->particles().size();
+  if (stop == DriverStop::interrupted) {
+    out.interrupted = true;
+    if (final_state) *final_state = std::move(s);
+    return out;
   }
-  if (scene.mesh >= 0) {
-    out.definition.meshes[scene.mesh].motion = turn;
-    s->setMeshMotion(static_cast<size_t>(scene.mesh), turn);
-  }
-  runTo(*s, out.rotation_start + rig.rotation_settle_time, progress);
-  const double r = 0.5 * rig.diameter;
-  std::vector<DrumSurface> samples;
-  int right = 0;
-  const double first = s->time();
-  for (int k = 0; first + k * rig.sample_interval <= first + rig.window + 1e-12; ++k) {
-    runTo(*s, first + k * rig.sample_interval, progress);
-    std::vector<std::int64_t> body;
-    const SphereSet all = drumSpheres(*s, &body);
-    const SphereSet bed = bedSpheres(all, r, 0.1 * maxRadius(scene.def.pours[0].size), body);
-    DrumSurface d = measureDrumSurface(bed, r, rig.grid, rig.chord_fraction);
-    if (!d.valid) continue;
-    out.angle.push(s->time(), d.angle);
-    right += d.rises_to_right ? 1 : 0;
-    out.fit_stderr += d.angle_stderr;
-    samples.push_back(std::move(d));
-  }
+  const std::vector<DrumSurface>& samples = track.samples;
+  const int right = track.right;
   out.samples = static_cast<int>(samples.size());
   if (out.samples == 0) {
     out.warnings.push_back("no free surface found in the window");
@@ -227,9 +393,6 @@ DrumMeasurement runDrum(const DrumScene& scene, const DrumRigDef& rig,
     out.rises_to_right = 2 * right > out.samples;
     out.surface = meanSurface(samples, rig);
   }
-  out.end_time = s->time();
-  out.steps = s->stepCount();
-  out.particles = s->particles().size();
   if (final_state) *final_state = std::move(s);
   return out;
 }

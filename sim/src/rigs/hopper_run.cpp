@@ -1,6 +1,5 @@
 #include "graintwin/sim/rigs/hopper_run.h"
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -15,10 +14,6 @@ namespace {
 
 constexpr double kFlightSpeed = 0.2;  // m/s, a grain between hopper and platform moving up or
                                       // down faster than this is in flight (falling, bouncing)
-
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 void report(const Simulation& s, HopperPhase phase, const HopperObserver& o) {
   if (o.progress) o.progress(s, phase);
@@ -45,34 +40,6 @@ SphereSet spheresBetween(const Simulation& sim, double z_lo, double z_hi) {
     s.radius.push_back(p.radius[i]);
   }
   return s;
-}
-
-// After the gate opens: to released.end_time, or the end of the discharge (checked every 100
-// steps): no grain has left the hopper for flow_stop_time since the gate fully opened, and the
-// kinetic energy is below released.rest_kinetic_energy. Sets out.last_exit_time; true: ended.
-bool runDischarge(Simulation& s, const HopperScene& scene, const HopperRigDef& rig,
-                  const SimulationDef& released, const HopperObserver& o, HopperOutcome& out) {
-  const std::int64_t every = std::max<std::int64_t>(1, o.every);
-  const double open_at = out.gate_time + out.gate.fully_open;
-  size_t below = grainsBelowHopper(s, scene);
-  double last_change = out.gate_time;
-  bool ended = false;
-  while (!ended && s.time() + 0.5 * s.dt() < released.end_time) {
-    s.step();
-    if (s.stepCount() % every == 0) report(s, HopperPhase::discharge, o);
-    if (s.stepCount() % 100 != 0) continue;
-    const size_t now = grainsBelowHopper(s, scene);
-    if (now != below) {
-      below = now;
-      last_change = s.time();
-    }
-    const double quiet_since = std::max(last_change, open_at);
-    ended = s.time() - quiet_since >= rig.flow_stop_time &&
-            s.kineticEnergy() < released.rest_kinetic_energy;
-  }
-  out.last_exit_time = last_change - out.gate_time;
-  report(s, HopperPhase::discharge, o);
-  return ended;
 }
 
 ContainerRegion hopperRegion(const HopperScene& scene, const HopperRigDef& rig) {
@@ -150,6 +117,96 @@ signals::DischargeSettings dischargeSettings(const Simulation& sim, const Hopper
   return d;
 }
 
+// What the phases keep besides the outcome: the grains below the hopper at the last count and
+// when it last changed, the wall clocks.
+struct DischargeTrack {
+  size_t below = 0;
+  double last_change = 0;  // s
+  PhaseWallClock fill_clock, discharge_clock;
+};
+
+// The fill, then its bulk density in the hopper.
+RunPhase fillPhase(const HopperScene& scene, const HopperRigDef& rig, HopperOutcome& out,
+                   DischargeTrack& track) {
+  return rigFillPhase([&scene, &rig, &out, &track](Simulation& s, bool at_rest) {
+    out.fill_at_rest = at_rest;
+    out.fill = measureBulkDensity(s, hopperRegion(scene, rig));
+    track.fill_clock.stop();
+    out.fill_wall_time = track.fill_clock.seconds();
+  });
+}
+
+// From the gate opening to released.end_time, or the end of the discharge (checked every 100
+// steps): no grain has left the hopper for flow_stop_time since the gate fully opened, and the
+// kinetic energy is below released.rest_kinetic_energy. Sets out.last_exit_time.
+RunPhase dischargePhase(const HopperScene& scene, const HopperRigDef& rig, HopperOutcome& out,
+                        DischargeTrack& track) {
+  RunPhase p;
+  p.name = "discharge";
+  p.begin = [&scene, &rig, &out, &track](Simulation& s) {
+    track.discharge_clock.start();
+    out.gate_time = s.time();
+    out.gate = gateTiming(scene, rig);
+    out.definition = openedDef(scene, rig, out.gate_time);
+    s.setWallMotion(scene.gate_wall, out.definition.walls[scene.gate_wall].motion);
+    track.below = grainsBelowHopper(s, scene);
+    track.last_change = out.gate_time;
+  };
+  p.end_time = [&out](const Simulation&) { return out.definition.end_time; };
+  p.done = [&scene, &rig, &out, &track](Simulation& s) {
+    if (s.stepCount() % 100 != 0) return false;
+    const size_t now = grainsBelowHopper(s, scene);
+    if (now != track.below) {
+      track.below = now;
+      track.last_change = s.time();
+    }
+    const double quiet_since = std::max(track.last_change, out.gate_time + out.gate.fully_open);
+    out.discharge_ended = s.time() - quiet_since >= rig.flow_stop_time &&
+                          s.kineticEnergy() < out.definition.rest_kinetic_energy;
+    return out.discharge_ended;
+  };
+  p.finish = [&out, &track](Simulation&) {
+    out.last_exit_time = track.last_change - out.gate_time;
+    track.discharge_clock.stop();
+    out.discharge_wall_time = track.discharge_clock.seconds();
+  };
+  return p;
+}
+
+PhaseState hopperState(const HopperScene& scene, const HopperRigDef& rig, HopperOutcome& out,
+                       DischargeTrack& track) {
+  PhaseState st;
+  st.save = [&out, &track](StateBytesWriter& w) {
+    w.pod<std::uint8_t>(out.fill_at_rest);
+    w.pod(out.fill);
+    w.pod<std::uint8_t>(!out.definition.walls.empty());
+    w.pod(out.gate_time);
+    w.pod(out.gate);
+    w.pod<std::uint64_t>(track.below);
+    w.pod(track.last_change);
+    track.fill_clock.save(w);
+    track.discharge_clock.save(w);
+  };
+  st.load = [&scene, &rig, &out, &track](StateBytesReader& r) {
+    std::uint8_t at_rest = 0, opened = 0;
+    std::uint64_t below = 0;
+    r.pod(at_rest);
+    r.pod(out.fill);
+    r.pod(opened);
+    r.pod(out.gate_time);
+    r.pod(out.gate);
+    r.pod(below);
+    r.pod(track.last_change);
+    track.fill_clock.load(r);
+    track.discharge_clock.load(r);
+    out.fill_at_rest = at_rest != 0;
+    out.fill_wall_time = track.fill_clock.seconds();
+    track.below = static_cast<size_t>(below);
+    if (opened) out.definition = openedDef(scene, rig, out.gate_time);
+  };
+  return st;
+}
+
 }  // namespace
 
 size_t grainsBelowHopper(const Simulation& sim, const HopperScene& scene) {
@@ -209,27 +266,30 @@ void measureHopper(const Simulation& sim, const HopperScene& scene, const Hopper
 }
 
 HopperOutcome runHopper(const HopperScene& scene, const HopperRigDef& rig,
-                        const HopperObserver& observer, std::unique_ptr<Simulation>* final_state) {
+                        const HopperObserver& observer, std::unique_ptr<Simulation>* final_state,
+                        const RunControl& control) {
   HopperOutcome out;
-  const auto t0 = std::chrono::steady_clock::now();
+  DischargeTrack track;
+  track.fill_clock.start();
   auto s = std::make_unique<Simulation>(scene.def);
-  out.fill_at_rest = runFillPhase(
-      *s, [&](const Simulation& sim) { report(sim, HopperPhase::fill, observer); }, observer.every);
-  out.fill = measureBulkDensity(*s, hopperRegion(scene, rig));
-  out.gate_time = s->time();
-  out.gate = gateTiming(scene, rig);
-  out.fill_wall_time = secondsSince(t0);
-  const auto t1 = std::chrono::steady_clock::now();
-  out.definition = openedDef(scene, rig, out.gate_time);
-  s->setWallMotion(scene.gate_wall, out.definition.walls[scene.gate_wall].motion);
-  out.discharge_ended = runDischarge(*s, scene, rig, out.definition, observer, out);
-  out.discharge_wall_time = secondsSince(t1);
+  RunDriver driver({fillPhase(scene, rig, out, track), dischargePhase(scene, rig, out, track)},
+                   hopperState(scene, rig, out, track));
+  const RunControl c =
+      withRigProgress(control, observer.every, [&](const Simulation& sim, const PhaseProgress& p) {
+        report(sim, p.index == 0 ? HopperPhase::fill : HopperPhase::discharge, observer);
+      });
+  const DriverStop stop = driver.run(*s, c);
+  out.phase = driver.phaseName();
   out.end_time = s->time();
   out.steps = s->stepCount();
   out.particles = s->particles().size();
   out.kinetic_energy = s->kineticEnergy();
-  measureHopper(*s, scene, rig, out);
-  checkOutcome(rig, out);
+  if (stop == DriverStop::interrupted) {
+    out.interrupted = true;
+  } else {
+    measureHopper(*s, scene, rig, out);
+    checkOutcome(rig, out);
+  }
   if (final_state) *final_state = std::move(s);
   return out;
 }

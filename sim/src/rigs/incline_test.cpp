@@ -55,8 +55,75 @@ SimulationDef inclineDef(const InclineRigDef& rig, const MaterialSet& m) {
   return def;
 }
 
+namespace {
+
+// The tilt phase's own state: where the particle was along the slope when the tilting started,
+// and when the next sample of the series is due.
+struct TiltTrack {
+  double s0 = 0;           // m
+  double next_sample = 0;  // s
+};
+
+RunPhase settlePhase(const InclineRigDef& rig) {
+  RunPhase p;
+  p.name = "settle";
+  p.end_time = [&rig](const Simulation&) { return rig.settle_time; };
+  return p;
+}
+
+// Samples the tilt and the slide every sample interval, to the slip (slid past slip_distance)
+// or the end time.
+RunPhase tiltPhase(const InclineRigDef& rig, InclineMeasurement& out, TiltTrack& track) {
+  RunPhase p;
+  p.name = "tilt";
+  p.begin = [&track](Simulation& s) {
+    track.s0 = dot(particlePosition(s), downSlope(s.walls()[0].def.normal));
+    track.next_sample = s.time();
+  };
+  p.end_time = [](const Simulation& s) { return s.def().end_time; };
+  p.done = [&rig, &out, &track](Simulation& s) {
+    const Vec3 n = s.walls()[0].def.normal;
+    const double slid = dot(particlePosition(s), downSlope(n)) - track.s0;
+    if (s.time() >= track.next_sample) {
+      out.tilt.push(s.time(), tiltOf(n));
+      out.displacement.push(s.time(), slid);
+      track.next_sample += rig.sample_interval;
+    }
+    if (slid <= rig.slip_distance) return false;
+    out.slipped = true;
+    out.slip_angle = tiltOf(n);
+    out.friction = std::tan(out.slip_angle);
+    out.slip_time = s.time();
+    return true;
+  };
+  return p;
+}
+
+PhaseState tiltState(InclineMeasurement& out, TiltTrack& track) {
+  PhaseState st;
+  st.save = [&out, &track](StateBytesWriter& w) {
+    w.pod(track.s0);
+    w.pod(track.next_sample);
+    w.vec(out.tilt.time);
+    w.vec(out.tilt.value);
+    w.vec(out.displacement.time);
+    w.vec(out.displacement.value);
+  };
+  st.load = [&out, &track](StateBytesReader& r) {
+    r.pod(track.s0);
+    r.pod(track.next_sample);
+    r.vec(out.tilt.time);
+    r.vec(out.tilt.value);
+    r.vec(out.displacement.time);
+    r.vec(out.displacement.value);
+  };
+  return st;
+}
+
+}  // namespace
+
 InclineMeasurement runIncline(const InclineRigDef& rig, const MaterialSet& m,
-                              std::unique_ptr<Simulation>* final_state) {
+                              std::unique_ptr<Simulation>* final_state, const RunControl& control) {
   auto s = std::make_unique<Simulation>(inclineDef(rig, m));
   const Quaternion to_world = Quaternion::fromAxisAngle({0, 1, 0}, rig.start_angle);
   placeParticle(*s, rig.particle, m, to_world * rig.orientation, {}, planeNormal(rig.start_angle),
@@ -64,30 +131,13 @@ InclineMeasurement runIncline(const InclineRigDef& rig, const MaterialSet& m,
   InclineMeasurement out;
   out.input_friction = rig.plane == SurfaceKind::particle ? m.particle_particle.static_friction
                                                           : m.particle_boundary.static_friction;
-  const double end = s->def().end_time;
-  while (s->time() + 0.5 * s->dt() < rig.settle_time) s->step();
-  const Vec3 n0 = s->walls()[0].def.normal;
-  const double s0 = dot(particlePosition(*s), downSlope(n0));
-  double next_sample = s->time();
-  while (s->time() + 0.5 * s->dt() < end) {
-    s->step();
-    const Vec3 n = s->walls()[0].def.normal;
-    const double slid = dot(particlePosition(*s), downSlope(n)) - s0;
-    if (s->time() >= next_sample) {
-      out.tilt.push(s->time(), tiltOf(n));
-      out.displacement.push(s->time(), slid);
-      next_sample += rig.sample_interval;
-    }
-    if (slid > rig.slip_distance) {
-      out.slipped = true;
-      out.slip_angle = tiltOf(n);
-      out.friction = std::tan(out.slip_angle);
-      out.slip_time = s->time();
-      break;
-    }
-  }
-  if (!out.slipped) out.warnings.push_back("no slip up to plane.max_angle_deg");
+  TiltTrack track;
+  RunDriver driver({settlePhase(rig), tiltPhase(rig, out, track)}, tiltState(out, track));
+  const DriverStop stop = driver.run(*s, control);
+  out.phase = driver.phaseName();
   out.steps = s->stepCount();
+  out.interrupted = stop == DriverStop::interrupted;
+  if (!out.slipped && !out.interrupted) out.warnings.push_back("no slip up to plane.max_angle_deg");
   if (final_state) *final_state = std::move(s);
   return out;
 }

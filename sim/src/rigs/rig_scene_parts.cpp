@@ -63,12 +63,17 @@ void setRigTimeStep(SimulationDef& def, double dt, double rayleigh_fraction,
       std::min(rayleigh_fraction * advice.rayleigh_time, advice.collision_time / collision_steps);
 }
 
-bool runFillPhase(Simulation& s, const std::function<void(const Simulation&)>& progress,
-                  std::int64_t every) {
-  const double end = s.def().end_time;
-  s.run(end, progress, every);
-  if (progress) progress(s);
-  return s.time() + 0.5 * s.dt() < end;
+RunPhase rigFillPhase(std::function<void(Simulation&, bool at_rest)> finish) {
+  RunPhase p;
+  p.name = "fill";
+  p.end_time = [](const Simulation& s) { return s.def().end_time; };
+  p.done = [](Simulation& s) {
+    return s.def().rest_kinetic_energy > 0 && s.stepCount() % 100 == 0 && s.atRest();
+  };
+  p.finish = [finish = std::move(finish)](Simulation& s) {
+    finish(s, s.time() + 0.5 * s.dt() < s.def().end_time);
+  };
+  return p;
 }
 
 std::string fillHeightWarning(double measured, double target) {

@@ -3,7 +3,9 @@
 // setMeshMotion), let the flow settle into the rotation, then sample the free surface
 // (drum_surface.h) every sample interval over the window. dynamic_angle = the mean of the
 // samples' fitted angles, with their standard deviation; free_surface = the mean height per
-// grid cell over the samples (cells with material in at least half of them).
+// grid cell over the samples (cells with material in at least half of them). The protocol is
+// four phases of the run driver (run_driver.h): "fill", "settle", "spin_up" and "measure"; the
+// samples taken so far and the phases' times go into checkpoints.
 #pragma once
 
 #include <cstdint>
@@ -16,6 +18,7 @@
 #include "graintwin/sim/rigs/drum_rig.h"
 #include "graintwin/sim/rigs/drum_surface.h"
 #include "graintwin/sim/rigs/material_set.h"
+#include "graintwin/sim/run_driver.h"
 #include "graintwin/sim/simulation_def.h"
 
 namespace graintwin::sim::rigs {
@@ -49,14 +52,19 @@ struct DrumMeasurement {
   std::int64_t steps = 0;
   std::vector<std::string> warnings;
   SimulationDef definition;  // with the rotation, for outputs
+  bool interrupted = false;  // stopped by control.stop_requested: only the state so far
+  std::string phase;         // the phase it ended in
 };
 
 // The sampled spheres (moving particles) in the drum frame (x, z from the axis); `body`, when
 // given, receives each sphere's particle (bedSpheres).
 SphereSet drumSpheres(const Simulation& sim, std::vector<std::int64_t>* body = nullptr);
 
+// `progress` is called every 500 steps; `control` adds checkpoints, stop requests, resuming and
+// phase progress.
 DrumMeasurement runDrum(const DrumScene& scene, const DrumRigDef& rig,
                         const std::function<void(const Simulation&)>& progress = {},
-                        std::unique_ptr<Simulation>* final_state = nullptr);
+                        std::unique_ptr<Simulation>* final_state = nullptr,
+                        const RunControl& control = {});
 
 }  // namespace graintwin::sim::rigs

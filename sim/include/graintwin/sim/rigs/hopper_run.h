@@ -5,6 +5,9 @@
 // limit, then measure: the platform's normal force against time at the load cell's rate, the
 // discharge observables of that signal, the drained angle in the hopper, the pile below, and
 // the mass accounting by particles (filled = in the hopper + on the platform + lost + in flight).
+// The protocol is two phases of the run driver (run_driver.h), "fill" and "discharge"; the state
+// they keep (fill measurement, gate time, the count below the hopper and the last exit time,
+// wall times) goes into checkpoints.
 #pragma once
 
 #include <cstdint>
@@ -19,6 +22,7 @@
 #include "graintwin/sim/bulk_density.h"
 #include "graintwin/sim/rigs/hopper_scene.h"
 #include "graintwin/sim/rigs/pile_measure.h"
+#include "graintwin/sim/run_driver.h"
 
 namespace graintwin::sim {
 class Simulation;
@@ -70,13 +74,18 @@ struct HopperOutcome {
   double discharge_wall_time = 0;      // s, wall clock from the gate opening to the end
   std::vector<std::string> warnings;
   SimulationDef definition;  // the run's definition with the gate's motion (for outputs)
+  bool interrupted = false;  // stopped by control.stop_requested: only the state so far
+  std::string phase;         // the phase it ended in ("fill", "discharge")
 };
 
-// Runs the protocol. Returns the final simulation through `final_state` when given. Throws
-// SimulationError on a blow-up and InputError for a definition the engine refuses.
+// Runs the protocol. Returns the final simulation through `final_state` when given. `control`
+// adds checkpoints, stop requests, resuming and phase progress (run_driver.h). Throws
+// SimulationError on a blow-up and InputError for a definition the engine refuses (or a
+// checkpoint of another run).
 HopperOutcome runHopper(const HopperScene& scene, const HopperRigDef& rig,
                         const HopperObserver& observer = {},
-                        std::unique_ptr<Simulation>* final_state = nullptr);
+                        std::unique_ptr<Simulation>* final_state = nullptr,
+                        const RunControl& control = {});
 
 // The platform's normal force [N] against time from the gate opening [s], from `gate_time -
 // baseline` on (the force the particles exert on the platform, along its upward normal).

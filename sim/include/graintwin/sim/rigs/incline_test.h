@@ -12,6 +12,7 @@
 
 #include "graintwin/core/time_series.h"
 #include "graintwin/sim/rigs/incline_rig.h"
+#include "graintwin/sim/run_driver.h"
 #include "graintwin/sim/simulation_def.h"
 
 namespace graintwin::sim::rigs {
@@ -26,12 +27,18 @@ struct InclineMeasurement {
   TimeSeries tilt;            // rad, the plane's tilt against time
   TimeSeries displacement;    // m, down the slope since the tilting started
   std::vector<std::string> warnings;
+  bool interrupted = false;  // stopped by control.stop_requested: only the state so far
+  std::string phase;         // the phase it ended in ("settle", "tilt")
 };
 
 // The incline's definition (the plane with its motion; the run places the particle).
 SimulationDef inclineDef(const InclineRigDef& rig, const MaterialSet& m);
 
+// Two phases of the run driver (run_driver.h): "settle" (the particle comes to rest on the
+// plane) and "tilt" (to the slip or the end); `control` adds checkpoints, stop requests,
+// resuming and phase progress.
 InclineMeasurement runIncline(const InclineRigDef& rig, const MaterialSet& m,
-                              std::unique_ptr<Simulation>* final_state = nullptr);
+                              std::unique_ptr<Simulation>* final_state = nullptr,
+                              const RunControl& control = {});
 
 }  // namespace graintwin::sim::rigs

@@ -9,11 +9,8 @@
 #include <vector>
 
 #include "graintwin/sim/rigs/material_set.h"
+#include "graintwin/sim/run_driver.h"
 #include "graintwin/sim/simulation_def.h"
-
-namespace graintwin::sim {
-class Simulation;
-}
 
 namespace graintwin::sim::rigs {
 
@@ -33,10 +30,10 @@ std::vector<PourDef> rigPours(const MaterialSet& m, PourDef base, size_t count, 
 void setRigTimeStep(SimulationDef& def, double dt, double rayleigh_fraction,
                     double collision_steps);
 
-// A fill phase: runs `s` to its definition's end time, or rest as the definition sets it,
-// calling `progress` every `every` steps and once at the end. True when it stopped at rest.
-bool runFillPhase(Simulation& s, const std::function<void(const Simulation&)>& progress,
-                  std::int64_t every);
+// The fill phase of a poured rig (run_driver.h): to the scene's end time (the fill time limit),
+// or rest as the definition sets it, checked every 100 steps as Simulation::run does; then
+// `finish(sim, at_rest)` measures the fill (at_rest: it stopped before the time limit).
+RunPhase rigFillPhase(std::function<void(Simulation&, bool at_rest)> finish);
 
 // The warning for a measured fill height [m] more than 5 % off the target [m]; "" otherwise.
 std::string fillHeightWarning(double measured, double target);

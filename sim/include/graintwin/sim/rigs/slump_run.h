@@ -4,7 +4,10 @@
 // below 1/2 M v_rest^2 after the minimum time) or the time limit, and measure the pile.
 //
 // The release time is only known once the fill has settled: the tube's motion is set then
-// (Simulation::setMeshMotion), in the same simulation.
+// (Simulation::setMeshMotion), in the same simulation. The protocol is two phases of the run
+// driver (run_driver.h), "fill" and "slump"; the state they keep (release time, the fill's
+// measurement, wall times) goes into checkpoints, so a run resumed in either phase ends as an
+// uninterrupted one.
 #pragma once
 
 #include <cstdint>
@@ -16,6 +19,7 @@
 #include "graintwin/sim/bulk_density.h"
 #include "graintwin/sim/rigs/pile_measure.h"
 #include "graintwin/sim/rigs/slump_scene.h"
+#include "graintwin/sim/run_driver.h"
 
 namespace graintwin::sim::rigs {
 
@@ -42,13 +46,18 @@ struct SlumpOutcome {
   double slump_wall_time = 0;         // s, wall clock of the release and slump
   std::vector<std::string> warnings;  // fill off its target height, phases not at rest
   SimulationDef definition;           // the run's definition with the release motion (for outputs)
+  bool interrupted = false;           // stopped by control.stop_requested: only the state so far
+  std::string phase;                  // the phase it ended in ("fill", "slump")
 };
 
-// Runs the protocol. Returns the final simulation through `final_state` when given. Throws
-// SimulationError on a blow-up and InputError for a definition the engine refuses.
+// Runs the protocol. Returns the final simulation through `final_state` when given. `control`
+// adds checkpoints, stop requests, resuming and phase progress (run_driver.h). Throws
+// SimulationError on a blow-up and InputError for a definition the engine refuses (or a
+// checkpoint of another run).
 SlumpOutcome runSlump(const SlumpScene& scene, const SlumpRigDef& rig,
                       const SlumpObserver& observer = {},
-                      std::unique_ptr<Simulation>* final_state = nullptr);
+                      std::unique_ptr<Simulation>* final_state = nullptr,
+                      const RunControl& control = {});
 
 // The pile observables of a simulation at rest (SI), with column_failed against `fill_height`.
 void measureSlump(const Simulation& sim, const SlumpRigDef& rig, double fill_height,
