@@ -15,7 +15,7 @@
 namespace graintwin::app {
 
 void checkRigCheckpoint(const RigRunOptions& options) {
-  sim::checkOutputDirectory(options.output, "-o");
+  sim::checkOutputDirectory(options.output, "--output");  // as createOutputDirectory names it
   checkCheckpointPath(options.output + "/" + sim::kCheckpointFile, options.resume);
 }
 
