@@ -98,3 +98,14 @@ if(TARGET graintwin)
 else()
   set_source_files_properties(test_cli_guards.cpp PROPERTIES HEADER_FILE_ONLY ON)
 endif()
+
+# Rig runs checkpointed and resumed (slump killed in its fill and slump phases, hopper in its
+# discharge), SIGTERM on a rig run, --resume without a checkpoint.
+if(TARGET graintwin)
+  graintwin_add_test(test_sim_rigs_resume
+    SOURCES test_rigs_resume.cpp
+    LIBS graintwin::sim ${HDF5_C_LIBRARIES})
+  target_include_directories(test_sim_rigs_resume PRIVATE ${HDF5_C_INCLUDE_DIRS})
+  add_dependencies(test_sim_rigs_resume graintwin)
+  target_compile_definitions(test_sim_rigs_resume PRIVATE GRAINTWIN_BINARY="$<TARGET_FILE:graintwin>")
+endif()

@@ -290,3 +290,17 @@ TEST_CASE("Ctrl-C during a long setup ends graintwin sim at once", "[sim][cli][g
   CHECK(waited < 2.0);
   CHECK_FALSE(std::filesystem::exists(out + "/result.h5"));
 }
+
+TEST_CASE("graintwin sim --no-vtk writes no vtk/ and does not say it did", "[sim][cli][guards]") {
+  const std::string dir = test::scratchDir("cli-guards-no-snapshot-files");
+  test::writeFile(dir + "/tiny.toml", test::tinyConfigToml());
+  const int rc =
+      runBounded("sim " + quoted(dir + "/tiny.toml") + " -o " + quoted(dir + "/out") + kRun,
+                 dir + "/log.txt");
+  const std::string log = test::readFile(dir + "/log.txt");
+  INFO(log);
+  CHECK(rc == 0);
+  CHECK_THAT(log, Catch::Contains("sim: wrote ") && Catch::Contains("summary.json"));
+  CHECK_THAT(log, !Catch::Contains("vtk"));
+  CHECK_FALSE(std::filesystem::exists(dir + "/out/vtk"));
+}
