@@ -1,8 +1,9 @@
 // Rig runs (`graintwin sim RIG --material M`) checkpoint and resume as plain configs do: a small
-// slump killed (SIGKILL) in its fill phase and in its slump phase, and a small hopper killed in
-// its discharge, resumed with --resume, end with the same state hash, the same summary (every
-// key but the wall-clock ones) and the same result.h5 snapshots as an uninterrupted run; SIGTERM
-// writes a checkpoint, a summary saying where it stopped and exits 1 saying how to resume;
+// slump killed (SIGKILL) in its fill phase and in its slump phase, a small hopper killed in its
+// discharge and a small drum killed while sampling its surface, resumed with --resume, end with the
+// same state hash, the same summary (every key but the wall-clock ones) and the same result.h5
+// snapshots as an uninterrupted run; SIGTERM writes a checkpoint, a summary saying where it stopped
+// and exits 1 saying how to resume;
 // --resume without a checkpoint exits 2.
 #include <catch2/catch.hpp>
 
@@ -56,6 +57,12 @@ const std::vector<std::string> kHopper =
              "wall_height_mm=80", "drop_height_mm=100", "platform.diameter_mm=200",
              "catch_diameter_mm=300", "snapshot_interval_s=0.05", "run.time_limit_s=0.5"});
 
+// A drum of 99 spheres whose surface is sampled every 0.05 s over 1.5 s (41,000 steps).
+const std::vector<std::string> kDrum =
+    rigArgs("drum-84mm.toml", {"particles.size_scale=7", "fill.fraction=0.3", "rpm=30",
+                               "fill.settle_time_s=0.1", "measure.settle_time_s=0.2",
+                               "measure.window_s=1.5", "measure.sample_interval_s=0.05"});
+
 std::vector<std::string> withArgs(std::vector<std::string> args,
                                   const std::vector<std::string>& extra) {
   args.insert(args.end(), extra.begin(), extra.end());
@@ -101,7 +108,8 @@ const Reference& reference(const std::string& name, const std::vector<std::strin
   // The progress names the phases; the time-step warning of summary.json reaches the terminal.
   const std::string log = test::readFile(dir + "/log.txt");
   CHECK_THAT(log, Catch::Contains("sim: fill ended at t = ") &&
-                      Catch::Contains("warning: a collision at 2 m/s lasts only"));
+                      Catch::Contains("warning: a collision at ") &&
+                      Catch::Contains(" lasts only "));
   Reference r;
   r.summary = summaryOf(dir + "/out");
   CHECK(r.summary["time_step"]["warnings"].size() == 1);
@@ -130,7 +138,8 @@ std::string resumeAndCompare(const std::string& dir, const std::string& out,
   CHECK(comparable(summary) == comparable(ref.summary));
   CHECK(test::snapshotList(out) == ref.snapshots);
   CHECK(vtkFiles(out) == ref.vtk_files);
-  CHECK(test::countOf(test::readFile(out + "/vtk/particles.pvd"), "<DataSet") == ref.snapshots.size());
+  CHECK(test::countOf(test::readFile(out + "/vtk/particles.pvd"), "<DataSet") ==
+        ref.snapshots.size());
   CHECK_FALSE(std::filesystem::exists(out + "/checkpoint.bin"));
   CHECK_FALSE(std::filesystem::exists(out + "/snapshots.journal"));
   return log;
@@ -203,6 +212,24 @@ TEST_CASE("a hopper killed in its discharge resumes bit-identical", "[rigs][cli]
   // The observables a twin compares, from the resumed run.
   REQUIRE(ref.summary.contains("discharged_mass_kg"));
   CHECK(summaryOf(dir + "/out")["discharged_mass_kg"] == ref.summary["discharged_mass_kg"]);
+}
+
+TEST_CASE("a drum killed while sampling its surface resumes bit-identical",
+          "[rigs][cli][checkpoint]") {
+  const Reference& ref = reference("drum", kDrum);
+  const std::string dir = test::scratchDir("rig-resume-drum");
+  const int status = interruptWhen(
+      kDrum, dir, dir + "/out",
+      [](const std::string& log) { return log.find("sim: spin_up ended") != std::string::npos; },
+      SIGKILL);
+  REQUIRE(WIFSIGNALED(status));
+  const std::string log = resumeAndCompare(dir, dir + "/out", kDrum, ref);
+  CHECK_THAT(log, Catch::Contains("in the measure phase"));
+  // The samples taken before the kill come back from the checkpoint: the same mean of as many.
+  const nlohmann::json resumed = summaryOf(dir + "/out");
+  CHECK(resumed["samples"] == ref.summary["samples"]);
+  CHECK(resumed["samples"].get<double>() > 20);
+  CHECK(resumed["dynamic_angle_deg"] == ref.summary["dynamic_angle_deg"]);
 }
 
 TEST_CASE("SIGTERM on a rig run checkpoints, says how to resume and exits 1",
