@@ -35,7 +35,8 @@ compare::HopperData recordHopperData(const ingest::ExperimentRecord& r) {
   return d;
 }
 
-HopperRun runHopperRig(const HopperInputs& in, const RunProgress& progress) {
+HopperRun runHopperRig(const HopperInputs& in, const RunProgress& progress,
+                       const sim::RunControl& control) {
   HopperRun run;
   run.scene = sim::rigs::buildHopperScene(in.rig, in.material);
   sim::rigs::HopperObserver observer;
@@ -48,7 +49,7 @@ HopperRun runHopperRig(const HopperInputs& in, const RunProgress& progress) {
     }
     progress("discharge", s.time(), s.stepCount(), gate + in.rig.discharge_time_limit);
   };
-  run.outcome = sim::rigs::runHopper(run.scene, in.rig, observer);
+  run.outcome = sim::rigs::runHopper(run.scene, in.rig, observer, nullptr, control);
   return run;
 }
 

@@ -24,8 +24,11 @@ struct HopperRun {
   sim::rigs::HopperOutcome outcome;
 };
 
-// Builds and runs the hopper rig, progress as for the slump ("fill", "discharge").
-HopperRun runHopperRig(const HopperInputs& inputs, const RunProgress& progress = {});
+// Builds and runs the hopper rig, progress as for the slump ("fill", "discharge"). `control`
+// (sim/run_driver.h) adds stop requests, checkpoints and resuming: the run's outcome lives in
+// its rig state, so a resumed run gives the same outcome (outcome.interrupted after a stop).
+HopperRun runHopperRig(const HopperInputs& inputs, const RunProgress& progress = {},
+                       const sim::RunControl& control = {});
 
 // The simulated platform force and its discharge observables (core's analysis in the rig).
 compare::HopperData simulationHopperData(const HopperRun& run);
