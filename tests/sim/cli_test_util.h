@@ -51,4 +51,11 @@ inline bool waitFor(const std::function<bool()>& condition, double seconds) {
   return true;
 }
 
+// How often `part` occurs in `text`.
+inline size_t countOf(const std::string& text, const std::string& part) {
+  size_t n = 0;
+  for (size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+  return n;
+}
+
 }  // namespace graintwin::test
