@@ -12,8 +12,7 @@ constexpr double kMm = 1 / units::mm;
 constexpr double kDeg = 1 / units::deg;
 
 void judge(Metric& m) {
-  if (!m.tolerance) return;
-  m.verdict = std::abs(m.value) <= *m.tolerance ? Verdict::pass : Verdict::fail;
+  m.verdict = judgedVerdict(m);
 }
 
 // The fields every metric sets, in one aggregate (also avoids a GCC 12 -Wrestrict false
@@ -21,19 +20,10 @@ void judge(Metric& m) {
 Metric makeMetric(const std::string& key, const std::string& label, const std::string& unit,
                   double scale, const std::string& quantity_unit, double quantity_scale,
                   double tolerance) {
-  return Metric{key,
-                label,
-                unit,
-                scale,
-                0,
-                std::nullopt,
-                std::nullopt,
-                std::nullopt,
-                quantity_unit,
-                quantity_scale,
-                tolerance,
-                Verdict::not_judged,
-                ""};
+  return Metric{
+      key,          label,        unit,          scale,          0,         std::nullopt,
+      std::nullopt, std::nullopt, quantity_unit, quantity_scale, tolerance, Verdict::not_judged,
+      "",           std::nullopt};
 }
 
 Metric profileBase(const std::string& key, const std::string& label, double u_exp, double u_sim,
@@ -118,6 +108,18 @@ const char* verdictName(Verdict v) {
     default:
       return "not judged";
   }
+}
+
+std::optional<double> verdictThreshold(const Metric& m) {
+  if (!m.tolerance) return std::nullopt;
+  if (!m.replicates) return *m.tolerance;
+  return std::max(*m.tolerance, m.replicates->spread.expanded_uncertainty());
+}
+
+Verdict judgedVerdict(const Metric& m) {
+  const std::optional<double> threshold = verdictThreshold(m);
+  if (!threshold) return Verdict::not_judged;
+  return std::abs(m.value) <= *threshold ? Verdict::pass : Verdict::fail;
 }
 
 Metric profileRmse(const ProfileAlignment& a, double u_exp, double u_sim, double tolerance) {

@@ -45,10 +45,21 @@ json anchorsJson(const PlatformAnchors& a) {
           {"final_force_N", finite(a.final_force)}};
 }
 
+// A parameter named once is a string; one named several times (each --set override) an array
+// of its values in order.
+void addParameter(json& params, const std::string& key, const std::string& value) {
+  if (!params.contains(key)) {
+    params[key] = value;
+    return;
+  }
+  if (!params[key].is_array()) params[key] = json::array({params[key]});
+  params[key].push_back(value);
+}
+
 json provenanceJson(const Observables& o) {
   json hashes = json::object(), params = json::object();
   for (const auto& [k, v] : o.provenance.hashes) hashes[k] = v;
-  for (const auto& [k, v] : o.provenance.parameters) params[k] = v;
+  for (const auto& [k, v] : o.provenance.parameters) addParameter(params, k, v);
   return {{"label", o.label},          {"source", o.provenance.source},
           {"kind", o.provenance.kind}, {"version", o.provenance.version},
           {"sha256", hashes},          {"parameters", params}};
@@ -60,9 +71,26 @@ json metricsObject(const std::vector<Metric>& metrics) {
   return j;
 }
 
+json replicatesJson(const Metric& m) {
+  if (!m.replicates) return nullptr;
+  const ReplicateSpread& s = m.replicates->spread;
+  json values = json::array();
+  for (double v : m.replicates->values) values.push_back(finite(v * m.scale));
+  return {{"n", s.replicates},
+          {"values", values},
+          {"mean", finite(s.mean * m.scale)},
+          {"spread", finite(s.spread * m.scale)},
+          {"measurement_uncertainty", finite(s.measurement_uncertainty * m.scale)},
+          {"combined_uncertainty", finite(s.combined_uncertainty * m.scale)},
+          {"degrees_of_freedom", finite(s.degrees_of_freedom)},
+          {"coverage_factor", finite(s.coverage_factor)},
+          {"normalised_difference", finite(s.normalised_residual)}};
+}
+
 }  // namespace
 
 json metricJson(const Metric& m) {
+  const std::optional<double> threshold = verdictThreshold(m);
   return {{"label", m.label},
           {"unit", m.unit},
           {"value", finite(m.value * m.scale)},
@@ -71,7 +99,9 @@ json metricJson(const Metric& m) {
           {"simulation", optionalScaled(m.simulation, m.quantity_scale)},
           {"quantity_unit", m.quantity_unit},
           {"tolerance", optionalScaled(m.tolerance, m.scale)},
+          {"verdict_threshold", optionalScaled(threshold, m.scale)},
           {"verdict", verdictName(m.verdict)},
+          {"replicates", replicatesJson(m)},
           {"note", m.note}};
 }
 
@@ -99,6 +129,7 @@ json metricsJson(const Comparison& c) {
   j["counts"] = {{"pass", c.count(Verdict::pass)},
                  {"fail", c.count(Verdict::fail)},
                  {"not_judged", c.count(Verdict::not_judged)}};
+  j["simulation_replicates"] = c.replicates;
   j["metrics"] = metricsObject(c.metrics);
   j["metric_order"] = json::array();  // the objects' keys are sorted; this is the report's order
   for (const Metric& m : c.metrics) j["metric_order"].push_back(m.key);

@@ -36,9 +36,32 @@ SvgSeries series(const std::string& label, const std::vector<double>& x,
   return s;
 }
 
-// `rendered`: the rendered simulation's pile of the same kind, drawn as a third line.
+// The simulation's legend text: its label, with replicates "(mean of N replicates)".
+std::string simulationLabel(const Comparison& c) {
+  return c.replicates > 1
+             ? c.simulation.label + " (mean of " + std::to_string(c.replicates) + " replicates)"
+             : c.simulation.label;
+}
+
+// The replicates' min-max band, x shifted by `x_shift` and scaled.
+SvgBand bandOf(const ReplicateBand& b, double x_shift, double sx, double sy) {
+  SvgBand out;
+  out.label = "simulation, min-max of " + std::to_string(b.replicates) + " replicates";
+  out.colour = kSimulationColour;
+  const size_t stride = std::max<size_t>(1, (b.x.size() + kMaxPoints - 1) / kMaxPoints);
+  for (size_t i = 0; i < b.x.size(); i += stride) {
+    out.x.push_back((b.x[i] + x_shift) * sx);
+    out.low.push_back(b.low[i] * sy);
+    out.high.push_back(b.high[i] * sy);
+  }
+  return out;
+}
+
+// `rendered`: the rendered simulation's pile of the same kind, drawn as a third line; `band`:
+// the replicates' profiles.
 std::string profilePlot(const std::string& id, const std::string& what, const ProfileAlignment& a,
-                        const Comparison& c, const PileData* rendered) {
+                        const Comparison& c, const PileData* rendered,
+                        const std::optional<ReplicateBand>& band) {
   SvgPlot p;
   p.id = id;
   p.title = what + " profile, both centred on their pile axes";
@@ -49,8 +72,9 @@ std::string profilePlot(const std::string& id, const std::string& what, const Pr
   p.height = 360;
   p.series.push_back(series(c.experiment.label, a.experiment_centred.x, a.experiment_centred.h, 1e3,
                             1e3, kExperimentColour, false));
-  p.series.push_back(series(c.simulation.label, a.simulation_centred.x, a.simulation_centred.h, 1e3,
+  p.series.push_back(series(simulationLabel(c), a.simulation_centred.x, a.simulation_centred.h, 1e3,
                             1e3, kSimulationColour, true));
+  if (band) p.bands.push_back(bandOf(*band, 0, 1e3, 1e3));
   if (rendered && rendered->profile) {  // the vision method's view of the same simulation
     const PileProfile r = centredOnAxis(*rendered->profile);
     p.series.push_back(
@@ -71,7 +95,8 @@ std::string forcePlot(const Comparison& c) {
   p.y_label = "platform force (N)";
   p.width = 760;
   p.series.push_back(series(c.experiment.label, e.time, e.value, 1, 1, kExperimentColour, false));
-  p.series.push_back(series(c.simulation.label, s.time, s.value, 1, 1, kSimulationColour, true));
+  p.series.push_back(series(simulationLabel(c), s.time, s.value, 1, 1, kSimulationColour, true));
+  if (c.force_band) p.bands.push_back(bandOf(*c.force_band, a.shift, 1, 1));
   return renderSvg(p);
 }
 
@@ -107,14 +132,16 @@ std::string plotsSection(const Comparison& c) {
   bool any = false;
   const Observables* r = c.simulation_rendered ? &*c.simulation_rendered : nullptr;
   if (c.pile && c.pile->valid) {
-    h += profilePlot("plot-profile", "Pile", *c.pile, c, r && r->pile ? &*r->pile : nullptr);
+    h += profilePlot("plot-profile", "Pile", *c.pile, c, r && r->pile ? &*r->pile : nullptr,
+                     c.pile_band);
     h += profileDifference("plot-profile-difference", *c.pile);
     any = true;
   }
   if (c.pile_below && c.pile_below->valid) {
     const PileData* below =
         r && r->hopper && r->hopper->pile_below ? &*r->hopper->pile_below : nullptr;
-    h += profilePlot("plot-profile-below", "Pile below the hopper", *c.pile_below, c, below);
+    h += profilePlot("plot-profile-below", "Pile below the hopper", *c.pile_below, c, below,
+                     c.pile_below_band);
     h += profileDifference("plot-profile-below-difference", *c.pile_below);
     any = true;
   }

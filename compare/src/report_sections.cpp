@@ -18,10 +18,6 @@ std::string cell(const std::string& text, const char* cls = nullptr) {
          htmlEscape(text) + "</td>";
 }
 
-std::string scaled(const std::optional<double>& v, double scale) {
-  return v ? number(*v * scale) : "-";
-}
-
 std::string verdictClass(Verdict v) {
   return v == Verdict::pass ? "pass" : v == Verdict::fail ? "fail" : "not-judged";
 }
@@ -73,32 +69,67 @@ std::string number(double v) {
   return buf;
 }
 
+namespace {
+
+// "value unit" of a scaled SI value, "-" when absent.
+std::string withUnit(const std::optional<double>& v, double scale, const std::string& unit) {
+  return v ? number(*v * scale) + (unit.empty() ? "" : " " + unit) : "-";
+}
+
+// The replicates' columns of one metric: spread (N), combined uncertainty, |d| / u_c.
+std::string spreadCells(const Metric& m, const std::string& unit) {
+  if (!m.replicates) return cell("-", "num") + cell("-", "num") + cell("-", "num");
+  const ReplicateSpread& s = m.replicates->spread;
+  return cell(number(s.spread * m.scale) + unit + " (N = " + std::to_string(s.replicates) + ")",
+              "num") +
+         cell(number(s.combined_uncertainty * m.scale) + unit +
+                  " (k = " + number(s.coverage_factor) + ")",
+              "num") +
+         cell(number(std::abs(s.normalised_residual)), "num");
+}
+
+}  // namespace
+
 std::string metricsSection(const std::string& title, const std::string& id,
                            const std::vector<Metric>& metrics) {
   std::string h = "<h2>" + htmlEscape(title) + "</h2>\n";
   if (metrics.empty()) return h + "<p>No quantity measured on both sides.</p>\n";
+  bool spread = false;
+  for (const Metric& m : metrics) spread |= m.replicates.has_value();
   h += "<table id='" + htmlEscape(id) +
-       "'>\n<tr><th>metric</th><th>value</th><th>&plusmn; u</th>"
-       "<th>tolerance</th><th>verdict</th><th>experiment</th><th>simulation</th>"
-       "<th>definition</th></tr>\n";
+       "'>\n<tr><th>metric</th><th>value d</th><th>&plusmn; u (measurement)</th>" +
+       std::string(spread ? "<th>simulation spread s</th><th>combined u<sub>c</sub></th>"
+                            "<th>|d| / u<sub>c</sub></th>"
+                          : "") +
+       "<th>tolerance</th><th>judged against</th><th>verdict</th><th>experiment</th>"
+       "<th>simulation</th><th>definition</th></tr>\n";
   for (const Metric& m : metrics) {
     const std::string unit = m.unit.empty() ? "" : " " + m.unit;
-    const std::string qunit = m.quantity_unit.empty() ? "" : " " + m.quantity_unit;
+    const std::optional<double> threshold = verdictThreshold(m);
     h += "<tr class='" + verdictClass(m.verdict) + "'>" + cell(m.label + " [" + m.key + "]") +
          cell(number(m.value * m.scale) + unit, "num") +
-         cell(scaled(m.uncertainty, m.scale), "num") +
-         cell(m.tolerance ? "\u2264 " + number(*m.tolerance * m.scale) + unit : "-", "num") +
+         cell(withUnit(m.uncertainty, m.scale, m.unit), "num") +
+         (spread ? spreadCells(m, unit) : "") +
+         cell(m.tolerance ? "\u2264 " + withUnit(m.tolerance, m.scale, m.unit) : "-", "num") +
+         cell(threshold ? "\u2264 " + withUnit(threshold, m.scale, m.unit) : "-", "num") +
          cell(verdictName(m.verdict)) +
-         cell(m.experiment ? scaled(m.experiment, m.quantity_scale) + qunit : "-", "num") +
-         cell(m.simulation ? scaled(m.simulation, m.quantity_scale) + qunit : "-", "num") +
-         cell(m.note) + "</tr>\n";
+         cell(withUnit(m.experiment, m.quantity_scale, m.quantity_unit), "num") +
+         cell(withUnit(m.simulation, m.quantity_scale, m.quantity_unit), "num") + cell(m.note) +
+         "</tr>\n";
   }
-  return h + "</table>\n";
+  h += "</table>\n";
+  if (spread)
+    h += "<p>With simulation replicates the difference d is the recording against the "
+         "replicates' mean; s is their sample standard deviation; u<sub>c</sub> = "
+         "sqrt(u<sup>2</sup> + s<sup>2</sup> (1 + 1/N)); a metric passes when |d| is at most "
+         "the larger of the tolerance and k u<sub>c</sub> (k: Student's t at 97.5 % for the "
+         "Welch-Satterthwaite degrees of freedom).</p>\n";
+  return h;
 }
 
 std::string imagesSection(const std::vector<ImagePair>& pairs) {
+  if (pairs.empty()) return "";  // no images on one side or both: the warnings say which
   std::string h = "<h2>Images at matching times after the release</h2>\n";
-  if (pairs.empty()) return h + "<p>No image pairs (images on one side or none).</p>\n";
   h += "<div id='images'>\n";
   for (const ImagePair& p : pairs) {
     h += "<div class='pair-row'><p>t = " + number(p.time) +

@@ -105,10 +105,34 @@ std::string line(const Frame& f, const SvgSeries& s) {
   return out;
 }
 
-std::string legend(const Frame& f, const std::vector<SvgSeries>& series) {
+// One polygon per finite run of points: along `high`, back along `low`.
+std::string band(const Frame& f, const SvgBand& b) {
+  std::string out, upper, lower;
+  auto flush = [&] {
+    if (!upper.empty())
+      out += "<polygon class='band' fill='" + htmlEscape(b.colour) +
+             "' fill-opacity='0.25' stroke='none' points='" + upper + lower + "'/>\n";
+    upper.clear();
+    lower.clear();
+  };
+  for (size_t i = 0; i < b.x.size() && i < b.low.size() && i < b.high.size(); ++i) {
+    if (!std::isfinite(b.x[i]) || !std::isfinite(b.low[i]) || !std::isfinite(b.high[i])) {
+      flush();
+      continue;
+    }
+    upper += num(f.px(b.x[i])) + "," + num(f.py(b.high[i])) + " ";
+    lower = num(f.px(b.x[i])) + "," + num(f.py(b.low[i])) + " " + lower;
+  }
+  flush();
+  return out;
+}
+
+std::string legend(const Frame& f, const SvgPlot& p) {
+  const std::vector<SvgSeries>& series = p.series;
+  const size_t entries = series.size() + p.bands.size();
   // Top left, on a white box: the plots here start flat (floor, baseline) on the left.
   std::string s = "<g class='legend'><rect x='" + num(f.left + 6) + "' y='" + num(f.top + 4) +
-                  "' width='190' height='" + num(16.0 * static_cast<double>(series.size()) + 6) +
+                  "' width='250' height='" + num(16.0 * static_cast<double>(entries) + 6) +
                   "' fill='white' fill-opacity='0.85' stroke='#bbb'/>";
   double y = f.top + 18;
   for (const SvgSeries& e : series) {
@@ -117,6 +141,13 @@ std::string legend(const Frame& f, const std::vector<SvgSeries>& series) {
          num(y - 4) + "' stroke='" + htmlEscape(e.colour) + "' stroke-width='2'" +
          (e.dashed ? " stroke-dasharray='6 4'" : "") + "/>";
     s += "<text x='" + num(x + 30) + "' y='" + num(y) + "'>" + htmlEscape(e.label) + "</text>\n";
+    y += 16;
+  }
+  for (const SvgBand& b : p.bands) {
+    const double x = f.left + 12;
+    s += "<rect x='" + num(x) + "' y='" + num(y - 10) + "' width='24' height='10' fill='" +
+         htmlEscape(b.colour) + "' fill-opacity='0.25'/>";
+    s += "<text x='" + num(x + 30) + "' y='" + num(y) + "'>" + htmlEscape(b.label) + "</text>\n";
     y += 16;
   }
   return s + "</g>\n";
@@ -146,6 +177,13 @@ std::string renderSvg(const SvgPlot& p) {
       if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
         ex.add(s.x[i]);
         ey.add(s.y[i]);
+      }
+  for (const SvgBand& b : p.bands)
+    for (size_t i = 0; i < b.x.size() && i < b.low.size() && i < b.high.size(); ++i)
+      if (std::isfinite(b.x[i]) && std::isfinite(b.low[i]) && std::isfinite(b.high[i])) {
+        ex.add(b.x[i]);
+        ey.add(b.low[i]);
+        ey.add(b.high[i]);
       }
   if (ex.empty()) throw Error("plot '" + p.title + "' has no finite point", GT_CODE_LOCATION);
   ex.widen();
@@ -178,8 +216,9 @@ std::string renderSvg(const SvgPlot& p) {
                   "' viewBox='0 0 " + num(p.width) + " " + num(sized.height) +
                   "' font-family='sans-serif' font-size='12'>\n";
   s += axes(f, xt, yt, sized);
+  for (const SvgBand& b : p.bands) s += band(f, b);
   for (const SvgSeries& e : p.series) s += line(f, e);
-  if (p.series.size() > 1) s += legend(f, p.series);  // one line: the y label says it
+  if (p.series.size() + p.bands.size() > 1) s += legend(f, p);  // one line: the y label says it
   return s + "</svg>\n";
 }
 

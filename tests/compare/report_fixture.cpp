@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "graintwin/compare/observables_io.h"
+#include "graintwin/compare/replicate_comparison.h"
 #include "graintwin/core/discharge_analysis.h"
 #include "graintwin/core/units.h"
 #include "platform_signal.h"
@@ -138,6 +139,29 @@ Comparison sampleComparison() {
   CompareSettings settings;
   settings.title = "sample & <comparison>";
   return compareObservables(e, s, settings, r);
+}
+
+Comparison sampleReplicateComparison() {
+  Observables e = side("experiment", 31, 30, 1520, 0.5, 0.0, 0.02);
+  e.provenance = {"recording/", "lab recording", "0.1.0", {}, {{"fill_height_mm", "120"}}};
+  e.images = images(0.0, 12);
+  std::vector<Observables> replicates;
+  const double angles[] = {30.5, 32, 33.5}, heights[] = {47, 50, 53}, flows[] = {0.47, 0.5, 0.53};
+  for (int k = 0; k < 3; ++k) {
+    Observables s = side("simulation", angles[k], angles[k] - 0.5, 1500, flows[k], 0.0, 0.0);
+    s.pile->profile =
+        cone(heights[k] * units::mm, angles[k] * units::deg, (angles[k] - 0.5) * units::deg);
+    s.provenance = {"run/",
+                    "simulation (rendered + vision)",
+                    "0.1.0",
+                    {},
+                    {{"override", "rig:run.seed=1"}, {"override", "material:mu_s=0.3"}}};
+    if (k == 0) s.images = images(1.0, 13);
+    replicates.push_back(s);
+  }
+  CompareSettings settings;
+  settings.title = "replicates";
+  return compareReplicates(e, replicates, settings);
 }
 
 }  // namespace graintwin::compare::test

@@ -19,4 +19,8 @@ std::string trianglePng(int width, int height, int pile_rows);
 
 Comparison sampleComparison();
 
+// The same experiment against three simulation replicates (flanks 30.5 to 33.5 deg, piles 47
+// to 53 mm, flow rates 0.47 to 0.53 kg/s): metrics with their spread, profile and force bands.
+Comparison sampleReplicateComparison();
+
 }  // namespace graintwin::compare::test

@@ -150,7 +150,7 @@ TEST_CASE("metrics.json and the report are written and the index links them", "[
   writeReport(c, out("report.html"));
   const nlohmann::json j = nlohmann::json::parse(slurp(out("metrics.json")));
   CHECK(j["schema"] == kMetricsSchema);
-  CHECK(j["schema_version"] == 1);
+  CHECK(j["schema_version"] == 2);
   CHECK(j["metrics"].size() == c.metrics.size());
   REQUIRE(j["metric_order"].size() == c.metrics.size());
   CHECK(j["metric_order"][0] == c.metrics[0].key);

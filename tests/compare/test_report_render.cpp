@@ -71,10 +71,14 @@ std::string withProbe(std::string html) {
   var svgs = document.querySelectorAll('svg.plot'), laid = 0;
   svgs.forEach(function (s) { var b = s.getBBox(); if (b.width > 100 && b.height > 100) laid++; });
   var lines = document.querySelectorAll('svg.plot polyline.series').length;
+  var bands = 0;
+  document.querySelectorAll('svg.plot polygon.band').forEach(function (b) {
+    var r = b.getBBox(); if (r.width > 50 && r.height > 5) bands++; });
   var imgs = Array.prototype.slice.call(document.images);
   var decoded = imgs.filter(function (i) { return i.complete && i.naturalWidth > 0; }).length;
   var r = document.createElement('pre'); r.id = 'probe-result';
-  r.textContent = 'svg=' + svgs.length + ' laid=' + laid + ' lines=' + lines + ' img=' +
+  r.textContent = 'svg=' + svgs.length + ' laid=' + laid + ' lines=' + lines +
+      ' bands=' + bands + ' img=' +
       imgs.length + ' decoded=' + decoded + ' errors=' + window.__errors.length;
   document.body.appendChild(r);
 });</script>)";
@@ -86,6 +90,18 @@ std::string withProbe(std::string html) {
 bool check(bool ok, const std::string& what) {
   std::cout << (ok ? "ok:   " : "FAIL: ") << what << "\n";
   return ok;
+}
+
+// The probe's summary line of `page` rendered by chromium ("(no probe result)" when missing).
+std::string probeResult(const std::string& chromium, const fs::path& dir, const std::string& name,
+                        int& rc) {
+  std::ofstream(dir / (name + "_probe.html")) << withProbe(slurp(dir / (name + ".html")));
+  rc = runChromium(chromium, dir, "--dump-dom", dir / (name + "_probe.html"),
+                   dir / (name + "_probe_dom.html"), dir / ("chromium-" + name + "-probe.log"));
+  const std::string dom = slurp(dir / (name + "_probe_dom.html"));
+  const size_t at = dom.find("<pre id=\"probe-result\">");
+  return at == std::string::npos ? "(no probe result)"
+                                 : dom.substr(at + 23, dom.find("</pre>", at) - at - 23);
 }
 
 }  // namespace
@@ -101,7 +117,6 @@ int main() {
   fs::create_directories(dir);
   const Comparison c = test::sampleComparison();
   writeReport(c, (dir / "report.html").string());
-  std::ofstream(dir / "report_probe.html") << withProbe(slurp(dir / "report.html"));
 
   bool ok = true;
   // 1. The report as written: no console messages at all, the DOM has the plots.
@@ -116,18 +131,30 @@ int main() {
   ok &= check(console.empty(), "no console messages" + (console.empty() ? "" : ":\n" + console));
 
   // 2. The probe: plots laid out with their lines, images decoded, no errors.
-  rc = runChromium(chromium, dir, "--dump-dom", dir / "report_probe.html", dir / "probe_dom.html",
-                   dir / "chromium-probe.log");
-  const std::string probe_dom = slurp(dir / "probe_dom.html");
-  const size_t at = probe_dom.find("<pre id=\"probe-result\">");
-  const std::string result =
-      at == std::string::npos ? "(no probe result)"
-                              : probe_dom.substr(at + 23, probe_dom.find("</pre>", at) - at - 23);
+  const std::string result = probeResult(chromium, dir, "report", rc);
   // Plots: profile, its difference, force, its difference. Lines: profile (experiment,
   // simulation, rendered simulation), force (two), one per difference.
-  const std::string want = "svg=4 laid=4 lines=7 img=" + std::to_string(2 * c.images.size()) +
-                           " decoded=" + std::to_string(2 * c.images.size()) + " errors=0";
+  const std::string want =
+      "svg=4 laid=4 lines=7 bands=0 img=" + std::to_string(2 * c.images.size()) +
+      " decoded=" + std::to_string(2 * c.images.size()) + " errors=0";
   ok &= check(rc == 0 && result == want, "probe: '" + result + "', expected '" + want + "'");
+
+  // 2b. Against three simulation replicates: the profile and force plots carry the replicates'
+  // min-max band, laid out (a polygon wider than 50 px and taller than 5 px), and the metrics
+  // table the spread columns with their units.
+  const Comparison rc3 = test::sampleReplicateComparison();
+  writeReport(rc3, (dir / "report_replicates.html").string());
+  const std::string replicates = probeResult(chromium, dir, "report_replicates", rc);
+  const std::string want3 =
+      "svg=4 laid=4 lines=6 bands=2 img=" + std::to_string(2 * rc3.images.size()) +
+      " decoded=" + std::to_string(2 * rc3.images.size()) + " errors=0";
+  ok &= check(rc == 0 && replicates == want3,
+              "replicates probe: '" + replicates + "', expected '" + want3 + "'");
+  const std::string html3 = slurp(dir / "report_replicates.html");
+  ok &= check(html3.find("simulation spread s") != std::string::npos &&
+                  html3.find(" deg (N = 3)") != std::string::npos &&
+                  html3.find("min-max of 3 replicates") != std::string::npos,
+              "the replicates' report shows the spread column (unit, N) and names the band");
 
   // 3. The index page over reports: renders, links them, no console messages.
   writeIndex({reportEntry(c, "report.html"), reportEntry(c, "report_probe.html")}, "Reports",

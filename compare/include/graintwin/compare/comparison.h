@@ -18,6 +18,7 @@
 #include "graintwin/compare/metrics.h"
 #include "graintwin/compare/observables.h"
 #include "graintwin/compare/profile_alignment.h"
+#include "graintwin/compare/replicate_band.h"
 #include "graintwin/compare/tolerances.h"
 
 namespace graintwin::compare {
@@ -46,6 +47,12 @@ struct Comparison {
   Tolerances tolerances;
   std::vector<std::string> warnings;  // what could not be compared, doubtful alignments
   std::string created_utc;            // ISO-8601 time of the comparison
+  // Simulation replicates (seeds) behind `simulation` (compareReplicates): 1 = one run, no
+  // spread; with N >= 2 `simulation` is their mean and each metric carries its spread.
+  size_t replicates = 1;
+  std::optional<ReplicateBand> pile_band;        // the replicates' pile profiles (m)
+  std::optional<ReplicateBand> pile_below_band;  // the replicates' piles below the hopper (m)
+  std::optional<ReplicateBand> force_band;       // the replicates' platform forces (s, N)
 
   size_t count(Verdict v) const;  // metrics with that verdict
   bool passed() const { return count(Verdict::fail) == 0; }

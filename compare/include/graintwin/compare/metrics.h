@@ -10,12 +10,22 @@
 #include "graintwin/compare/force_alignment.h"
 #include "graintwin/compare/observables.h"
 #include "graintwin/compare/profile_alignment.h"
+#include "graintwin/compare/replicate_spread.h"
 #include "graintwin/compare/tolerances.h"
 
 namespace graintwin::compare {
 
 enum class Verdict { pass, fail, not_judged };
 const char* verdictName(Verdict v);  // "pass", "fail", "not judged"
+
+// A metric over N >= 2 simulation replicates (seeds; compareReplicates in
+// replicate_comparison.h): the metric against each replicate and the spread of `value`.
+struct MetricReplicates {
+  std::vector<double> values;  // SI, the metric against each replicate's simulation, seed order
+  ReplicateSpread spread;      // SI: spread.spread is the simulation's scatter of the metric,
+                               //   spread.residual the metric's value, spread.mean the mean of
+                               //   `values`, u_c and k as documented in replicate_spread.h
+};
 
 struct Metric {
   std::string key;    // metrics.json key, e.g. "profile_rmse_mm", "angle_left_difference_deg"
@@ -30,8 +40,16 @@ struct Metric {
   double quantity_scale = 1;          // display = SI * quantity_scale for experiment/simulation
   std::optional<double> tolerance;    // SI, |value| <= tolerance passes
   Verdict verdict = Verdict::not_judged;
-  std::string note;  // the definition, or why it was not judged
+  std::string note;                            // the definition, or why it was not judged
+  std::optional<MetricReplicates> replicates;  // with N >= 2 simulation replicates
 };
+
+// What |value| is judged against (SI): the tolerance; with replicates the larger of the
+// tolerance and k u_c (a difference inside the run-to-run scatter is not a failure).
+// nullopt: not judged (no tolerance).
+std::optional<double> verdictThreshold(const Metric& m);
+// pass when |value| <= verdictThreshold, fail above it, not judged without a tolerance.
+Verdict judgedVerdict(const Metric& m);
 
 // Profile RMSE and maximum |deviation| over the common support (m). Uncertainty: the two
 // sides' per-sample height uncertainties in quadrature (RMSE of noise-free profiles would be

@@ -12,7 +12,7 @@
 namespace graintwin::compare {
 
 inline constexpr const char* kMetricsSchema = "graintwin.metrics";
-inline constexpr int kMetricsSchemaVersion = 1;
+inline constexpr int kMetricsSchemaVersion = 2;  // 2: replicates, repeated parameters
 
 nlohmann::json metricJson(const Metric& metric);
 nlohmann::json forceAlignmentJson(const ForceAlignment& alignment);

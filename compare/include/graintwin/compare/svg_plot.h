@@ -16,6 +16,15 @@ struct SvgSeries {
   bool dashed = false;
 };
 
+// A shaded band between two curves (e.g. min-max of simulation replicates), drawn under the
+// lines as one polygon per finite run of points.
+struct SvgBand {
+  std::string label;               // legend text
+  std::vector<double> x;           // in the plot's x unit
+  std::vector<double> low, high;   // same length as x, in the plot's y unit
+  std::string colour = "#d62728";  // CSS colour (drawn at 25 % opacity)
+};
+
 struct SvgPlot {
   std::string id;  // element id (for tests and links), e.g. "plot-profile"
   std::string title;
@@ -24,6 +33,7 @@ struct SvgPlot {
   double width = 640, height = 360;  // px
   bool equal_aspect = false;         // same scale on both axes (profiles)
   std::vector<SvgSeries> series;
+  std::vector<SvgBand> bands;  // drawn first, listed in the legend after the series
 };
 
 // Ticks covering [lo, hi]: about `target` values at a step of 1, 2 or 5 x 10^k.
