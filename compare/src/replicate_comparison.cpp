@@ -96,14 +96,13 @@ double rmsSpread(const ReplicateBand& band, const std::vector<double>& x, double
   return n ? std::sqrt(sum / static_cast<double>(n)) : 0.0;
 }
 
-// The band's standard deviation where |h_sim - h_exp| is largest (profileMaxDeviation's point).
-double spreadAtMaxDeviation(const ReplicateBand& band, const ProfileAlignment& a) {
-  size_t at = 0;
-  for (size_t i = 0; i < a.x.size(); ++i)
-    if (std::abs(a.h_simulation[i] - a.h_experiment[i]) >
-        std::abs(a.h_simulation[at] - a.h_experiment[at]))
-      at = i;
-  return a.x.empty() ? 0.0 : band.spreadAt(a.x[at]).value_or(0.0);
+// The band's largest standard deviation over the common support: the maximum deviation is the
+// largest of many pointwise differences, so it is weighed against the scatter where the
+// replicates scatter most (the pointwise one where it happens to lie would understate it).
+double largestSpread(const ReplicateBand& band, const ProfileAlignment& a) {
+  double largest = 0;
+  for (double x : a.x) largest = std::max(largest, band.spreadAt(x).value_or(0.0));
+  return largest;
 }
 
 // The simulation's spread of a metric that is not the mean of its per-replicate values
@@ -114,7 +113,7 @@ std::optional<double> curveSpread(const Metric& m, const Comparison& c) {
   const auto& band = below ? c.pile_below_band : c.pile_band;
   const auto& a = below ? c.pile_below : c.pile;
   if (key == "profile_rmse_mm" && band && a) return rmsSpread(*band, a->x);
-  if (key == "profile_max_deviation_mm" && band && a) return spreadAtMaxDeviation(*band, *a);
+  if (key == "profile_max_deviation_mm" && band && a) return largestSpread(*band, *a);
   if (key == "force_time_nrmse" && c.force_band && c.force) {
     const std::vector<double>& fe = c.force->experiment_aligned.value;
     const auto [lo, hi] = std::minmax_element(fe.begin(), fe.end());

@@ -11,8 +11,8 @@
 // (flank angles, height, density, flow rate ...) are linear in the simulated value: their value
 // is the mean of the per-replicate values and s their sample standard deviation. The profile
 // RMSE and maximum deviation are taken against the mean profile, with s the RMS of the band's
-// pointwise standard deviation over the common support (RMSE) or the band's standard deviation
-// where the deviation is largest; the force NRMSE against the mean force, s the band's RMS
+// pointwise standard deviation over the common support (RMSE) or its largest value there
+// (maximum deviation); the force NRMSE against the mean force, s the band's RMS
 // standard deviation over the aligned window divided by the experiment's range.
 #pragma once
 
