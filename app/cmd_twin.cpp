@@ -63,15 +63,21 @@ std::vector<std::string> recordingsIn(const std::string& folder) {
 void printResult(const twin::TwinResult& r) {
   const auto& c = r.comparison;
   std::cout << c.title << "\n";
-  for (const auto& m : c.metrics)
-    std::cout << "  " << m.key << " = " << m.value * m.scale << " " << m.unit << "  ["
-              << compare::verdictName(m.verdict) << "]\n";
+  for (const auto& m : c.metrics) {
+    std::cout << "  " << m.key << " = " << m.value * m.scale << " " << m.unit;
+    if (m.replicates)
+      std::cout << "  (spread " << m.replicates->spread.spread * m.scale << " " << m.unit
+                << " over " << m.replicates->spread.replicates << " seeds, u_c "
+                << m.replicates->spread.combined_uncertainty * m.scale << " " << m.unit << ")";
+    std::cout << "  [" << compare::verdictName(m.verdict) << "]\n";
+  }
   for (const auto& m : c.vision_error)
     std::cout << "  vision error " << m.key << " = " << m.value * m.scale << " " << m.unit << "\n";
   for (const auto& w : c.warnings) std::cout << "  warning: " << w << "\n";
   std::cout << "report: " << r.report_html << "\nmetrics: " << r.metrics_json
             << "\nwall time: " << r.wall_time << " s (simulation " << r.simulation_wall_time
-            << " s)\n";
+            << " s, " << r.seeds.size() << " replicate" << (r.seeds.size() == 1 ? "" : "s")
+            << ")\n";
 }
 
 void runFolder(const twin::TwinOptions& base, const std::vector<std::string>& recordings) {
@@ -159,6 +165,15 @@ void addTwinCommands(CLI::App& app) {
   t->add_option("--rigs-dir", o->rigs_dir, "where rig descriptions are looked up")
       ->capture_default_str();
   t->add_option("--threads", o->threads, "OpenMP threads (0: all; default: the rig's)")
+      ->check(CLI::Range(0, 1024));
+  t->add_option("--replicates", o->replicates,
+                "simulation runs with seeds seed, seed + 1, ...: each metric gets their spread "
+                "beside the measurement uncertainty (1: one run, no spread)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  t->add_option("--replicate-jobs", o->replicate_jobs,
+                "replicates run at once, each on its share of the threads (0: one per core)")
+      ->capture_default_str()
       ->check(CLI::Range(0, 1024));
   t->add_option("--figures", o->figure_frames, "photo / rendering pairs in the report")
       ->capture_default_str()

@@ -11,6 +11,7 @@ add_library(graintwin_twin
   src/slump_capture.cpp
   src/pile_vision.cpp
   src/side_observables.cpp
+  src/replicate_runs.cpp
   src/twin_run.cpp
   src/synthetic.cpp
   src/hopper_twin.cpp

@@ -11,7 +11,8 @@ mkdir -p "$work/in/broken"
 cp -r "$src/datasets/examples/slump-small-synthetic" "$work/in/a"
 "$bin" ingest "$work/in/a" -o "$work/in/b.h5" --quiet || { echo "ingest failed"; exit 1; }
 printf 'schema_version = 1\n' > "$work/in/broken/manifest.toml"
-"$bin" twin "$work/in" --threads 1 -o "$work/out" > "$work/stdout" 2> "$work/stderr"
+# One replicate each: the folder and the record are compared here, not the seeds.
+"$bin" twin "$work/in" --threads 1 --replicates 1 -o "$work/out" > "$work/stdout" 2> "$work/stderr"
 rc=$?
 fail() { echo "FAIL: $1"; echo "--- stdout"; cat "$work/stdout"; echo "--- stderr"; cat "$work/stderr"; exit 1; }
 [ "$rc" -eq 2 ] || fail "exit code $rc, expected 2 (one recording refused)"

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <nlohmann/json.hpp>
 
@@ -62,8 +63,12 @@ const compare::Metric& metric(const std::vector<compare::Metric>& ms, const std:
   throw;
 }
 
-twin::TwinResult twinOf(const std::string& out, const std::vector<std::string>& overrides) {
+// One replicate unless asked: these cases check the pipeline on one run (the replicates'
+// spread: test_twin_replicates.cpp).
+twin::TwinResult twinOf(const std::string& out, const std::vector<std::string>& overrides,
+                        size_t replicates = 1) {
   twin::TwinOptions t;
+  t.replicates = replicates;
   t.experiment = recording().string();
   t.output = (scratch() / out).string();
   t.overrides = overrides;
@@ -136,6 +141,12 @@ TEST_CASE("twin with a wrong mu_r shows a flatter, lower pile by the right amoun
                 mean / units::deg, expected / units::deg);
     mean_sum += mean;
     expected_sum += expected;
+    // metrics.json keeps every override (both of --set), in order.
+    const auto overrides = readJson(r.metrics_json)["simulation"]["parameters"]["override"];
+    REQUIRE(overrides.is_array());
+    const std::string all = overrides.dump();
+    CHECK(all.find("mu_r=0.005") != std::string::npos);
+    CHECK(all.find("run.seed=" + std::to_string(seed)) != std::string::npos);
     const auto& height = metric(ms, "pile_height_error_rel");
     CHECK(height.value < -0.15);
     CHECK(height.verdict == compare::Verdict::fail);
@@ -195,8 +206,8 @@ TEST_CASE("twin of a synthetic hopper recording with the parameters that made it
   twin::TwinOptions t;
   t.experiment = dir.string();
   t.output = (scratch() / "hopper-out").string();
-  t.threads = 1;
   t.rigs_dir = kSource + "/datasets/rigs";
+  t.replicates = 2;  // seeds 2 and 3, side by side on two cores
   const auto r = twin::runTwin(t);
   for (const auto& m : r.comparison.metrics)
     std::printf("  hopper %-28s %9.4f %s\n", m.key.c_str(), m.value * m.scale, m.unit.c_str());
@@ -208,4 +219,27 @@ TEST_CASE("twin of a synthetic hopper recording with the parameters that made it
   CHECK(std::abs(metric(ms, "mass_flow_rate_error_rel").value) < 0.10);
   CHECK(fs::is_regular_file(r.report_html));
   CHECK(fs::is_regular_file(r.metrics_json));
+  // Two replicates: the force band, each metric's spread over both, the seeds named.
+  CHECK(r.seeds == std::vector<std::uint64_t>{2, 3});
+  CHECK(r.comparison.replicates == 2);
+  REQUIRE(r.comparison.force_band);
+  CHECK(r.comparison.force_band->replicates == 2);
+  for (const auto& m : ms) {
+    INFO(m.key);
+    REQUIRE(m.replicates);
+    CHECK(m.replicates->values.size() == 2);
+    CHECK(m.replicates->spread.combined_uncertainty >= m.replicates->spread.spread);
+  }
+  // The load-cell recording is not called a rendering, and the report has no empty images
+  // section (a hopper recording has no frames).
+  CHECK(r.comparison.experiment.provenance.kind ==
+        "synthetic recording (simulator + load-cell model)");
+  std::ifstream in(r.report_html);
+  const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(html.find("Images at matching times") == std::string::npos);
+  CHECK(html.find("class='band'") != std::string::npos);
+  CHECK(html.find("min-max of 2 replicates") != std::string::npos);
+  const auto j = readJson(r.metrics_json);
+  CHECK(j["simulation_replicates"] == 2);
+  CHECK(j["metrics"]["force_time_nrmse"]["replicates"]["n"] == 2);
 }

@@ -77,7 +77,10 @@ compare::Provenance experimentProvenance(const ExperimentSource& e) {
   compare::Provenance p;
   const ingest::ExperimentManifest& m = e.record.manifest;
   p.source = e.path;
-  p.kind = isSynthetic(m) ? "synthetic recording (simulator + renderer)" : "lab recording";
+  p.kind = !isSynthetic(m) ? "lab recording"
+           : m.rig.type == ingest::RigType::hopper
+               ? "synthetic recording (simulator + load-cell model)"
+               : "synthetic recording (simulator + renderer)";
   p.version = e.record.graintwin_version;
   for (const auto& in_file : e.record.inputs)
     p.hashes.push_back({in_file.role + ": " + in_file.path, in_file.sha256});

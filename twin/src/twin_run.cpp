@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 
 #include "graintwin/compare/metrics_json.h"
+#include "graintwin/compare/replicate_comparison.h"
 #include "graintwin/compare/report_html.h"
 #include "graintwin/compare/tolerances.h"
 #include "graintwin/core/error.h"
@@ -16,6 +17,7 @@
 #include "graintwin/twin/side_observables.h"
 #include "graintwin/vision/image_io.h"
 #include "number_text.h"
+#include "replicate_runs.h"
 
 namespace graintwin::twin {
 
@@ -67,6 +69,21 @@ void writeOutputs(const std::string& output, TwinResult& result) {
   compare::writeReport(result.comparison, result.report_html);
 }
 
+// Replicates, their seeds and how many run at once, in the simulation's provenance.
+void addReplicateProvenance(compare::Provenance& p, const std::vector<std::uint64_t>& seeds,
+                            size_t jobs) {
+  p.parameters.push_back({"replicates", std::to_string(seeds.size())});
+  p.parameters.push_back({"seeds", detail::seedsText(seeds)});
+  p.parameters.push_back({"replicates run at once", std::to_string(jobs)});
+}
+
+// Each replicate's warnings, named by its seed when there are several.
+void addReplicateWarnings(std::vector<std::string>& out, const std::vector<std::string>& warnings,
+                          std::uint64_t seed, size_t replicates) {
+  for (const std::string& w : warnings)
+    out.push_back(replicates > 1 ? "replicate seed " + std::to_string(seed) + ": " + w : w);
+}
+
 // A hopper recording: the load cell's discharge observables against the simulated platform's.
 TwinResult runHopperTwin(const TwinOptions& o, const ExperimentSource& e) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -75,17 +92,27 @@ TwinResult runHopperTwin(const TwinOptions& o, const ExperimentSource& e) {
   HopperInputs in = sim::rigs::loadRigInputs<sim::rigs::HopperRigDef>(
       rig.rig_file, materialFor(o.material, e.record.manifest, e.folder), overrides,
       sim::rigs::readHopperRig);
-  if (o.threads >= 0) in.rig.threads = o.threads;
   const compare::CompareSettings settings = compareSettings(o, e);
   compare::Observables exp = experimentHopperObservables(e);
   TwinResult result;
+  result.seeds = detail::replicateSeeds(in.rig.seed, o.replicates);
+  const size_t jobs = detail::replicateJobs(o.replicates, o.replicate_jobs, o.threads);
+  std::vector<HopperRun> runs(o.replicates);
+  std::vector<compare::Observables> sims(o.replicates);
   const auto t_sim = std::chrono::steady_clock::now();
-  const HopperRun run = runHopperRig(in, o.progress);
+  detail::forEachReplicate(o.replicates, jobs, [&](size_t k) {
+    HopperInputs ink = in;
+    ink.rig.seed = result.seeds[k];
+    ink.rig.threads = detail::threadsPerReplicate(in.rig.threads, o.threads, jobs);
+    runs[k] = runHopperRig(ink, detail::replicateProgress(o.progress, k, o.replicates, jobs));
+    sims[k] = simulationHopperObservables(runs[k], ink, rig.reason);
+  });
   result.simulation_wall_time = secondsSince(t_sim);
-  compare::Observables sim = simulationHopperObservables(run, in, rig.reason);
-  result.comparison = compare::compareObservables(exp, sim, settings);
-  result.comparison.warnings.insert(result.comparison.warnings.end(), run.outcome.warnings.begin(),
-                                    run.outcome.warnings.end());
+  addReplicateProvenance(sims[0].provenance, result.seeds, jobs);
+  result.comparison = compare::compareReplicates(exp, sims, settings);
+  for (size_t k = 0; k < runs.size(); ++k)
+    addReplicateWarnings(result.comparison.warnings, runs[k].outcome.warnings, result.seeds[k],
+                         runs.size());
   writeOutputs(o.output, result);
   result.wall_time = secondsSince(t0);
   return result;
@@ -126,8 +153,69 @@ std::string materialFor(const std::string& material, const ingest::ExperimentMan
   return p.string();
 }
 
+namespace {
+
+// One simulation replicate of a slump twin: the run, its final state through the camera and
+// the vision pipeline, its two sides (rendered + vision, particles).
+struct SlumpReplicate {
+  SlumpCapture capture;
+  cv::Mat final_image;  // the rendered final state
+  compare::Observables rendered, particles;
+};
+
+// The shared inputs of a slump twin's replicates.
+struct SlumpTwinInputs {
+  const ExperimentSource& experiment;
+  const sim::rigs::SlumpInputs& inputs;
+  const vision::RenderCamera& camera;
+  const vision::PileImageOptions& vision_options;
+  std::string rig_reason;
+};
+
+SlumpReplicate runSlumpReplicate(const SlumpTwinInputs& t, const sim::rigs::SlumpInputs& in,
+                                 const std::vector<double>& taus, const RunProgress& progress) {
+  SlumpReplicate r;
+  r.capture = runSlumpCapture(in, taus, progress);
+  const ExperimentSource& e = t.experiment;
+  const vision::Walls walls =
+      slumpBaseWalls(in.rig.base_diameter, -sim::rigs::meanRadius(in.material.size));
+  const cv::Mat sim_background = e.background.empty()
+                                     ? cv::Mat()
+                                     : renderSpheres(r.capture.final_state, walls, t.camera, true);
+  r.final_image = renderSpheres(r.capture.final_state, walls, t.camera, false);
+  const vision::PileImageResult pile =
+      measurePile(r.final_image, sim_background, e.camera, t.vision_options,
+                  "rendered simulation (final state)");
+  const double px_per_m = e.camera.mapping.pxPerMetreAt({0, 0});
+  r.rendered = renderedObservables(pile, px_per_m, r.capture.outcome, in);
+  r.rendered.label = "simulation";
+  r.rendered.provenance.parameters.push_back({"rig chosen by", t.rig_reason});
+  r.particles = simulationObservables(r.capture.outcome, in);
+  r.particles.label = "simulation (particles)";
+  return r;
+}
+
+// The replicates of a slump twin, `jobs` at a time; replicate 0 keeps the states at `taus`.
+std::vector<SlumpReplicate> runSlumpReplicates(const TwinOptions& o, const SlumpTwinInputs& t,
+                                               const std::vector<std::uint64_t>& seeds,
+                                               const std::vector<double>& taus, size_t jobs) {
+  std::vector<SlumpReplicate> out(seeds.size());
+  detail::forEachReplicate(seeds.size(), jobs, [&](size_t k) {
+    sim::rigs::SlumpInputs in = t.inputs;
+    in.rig.seed = seeds[k];
+    in.rig.threads = detail::threadsPerReplicate(t.inputs.rig.threads, o.threads, jobs);
+    out[k] = runSlumpReplicate(t, in, k == 0 ? taus : std::vector<double>{},
+                               detail::replicateProgress(o.progress, k, seeds.size(), jobs));
+  });
+  return out;
+}
+
+}  // namespace
+
 TwinResult runTwin(const TwinOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
+  if (o.replicates < 1)
+    GT_INPUT_ERROR((InputLocation{"--replicates", 0, 0, ""}), "at least 1 replicate");
   TwinResult result;
   // Everything that can be refused is read before the simulation starts.
   const ExperimentSource e = openExperiment(o.experiment);
@@ -136,7 +224,6 @@ TwinResult runTwin(const TwinOptions& o) {
   const std::vector<std::string> overrides = rigOverrides(o, e, rig);
   sim::rigs::SlumpInputs in = sim::rigs::loadSlumpInputs(
       rig.rig_file, materialFor(o.material, e.record.manifest, e.folder), overrides);
-  if (o.threads >= 0) in.rig.threads = o.threads;
   compare::CompareSettings settings = compareSettings(o, e);
   const vision::RenderCamera camera =
       renderCameraFor(e.camera, e.record.manifest.camera, e.record.manifest.source);
@@ -149,53 +236,52 @@ TwinResult runTwin(const TwinOptions& o) {
   const vision::PileImageResult exp_pile =
       measurePile(e.frame(last), e.background, e.camera, vopt, e.frameName(last));
 
-  // 2. The simulation, keeping the states at the figure frames' times after the release.
+  // 2. The simulation replicates, the first keeping the states at the figure frames' times
+  // after the release; 3. each through the camera and the same vision pipeline.
   std::vector<Figure> figs;
   std::vector<double> taus;
   for (int idx : figureFrames(release.frame, last, std::max<size_t>(1, o.figure_frames))) {
     figs.push_back({idx, (idx - release.frame) / e.camera.fps, e.frame(idx), {}});
     taus.push_back(figs.back().tau);
   }
+  result.seeds = detail::replicateSeeds(in.rig.seed, o.replicates);
+  const size_t jobs = detail::replicateJobs(o.replicates, o.replicate_jobs, o.threads);
   const auto t_sim = std::chrono::steady_clock::now();
-  const SlumpCapture cap = runSlumpCapture(in, taus, o.progress);
+  std::vector<SlumpReplicate> reps =
+      runSlumpReplicates(o, {e, in, camera, vopt, rig.reason}, result.seeds, taus, jobs);
   result.simulation_wall_time = secondsSince(t_sim);
-
-  // 3. The simulation through the camera and the same vision pipeline.
+  const SlumpReplicate& first = reps[0];
   const vision::Walls walls =
       slumpBaseWalls(in.rig.base_diameter, -sim::rigs::meanRadius(in.material.size));
-  const cv::Mat sim_background =
-      e.background.empty() ? cv::Mat() : renderSpheres(cap.final_state, walls, camera, true);
-  const cv::Mat sim_final = renderSpheres(cap.final_state, walls, camera, false);
-  const vision::PileImageResult sim_pile =
-      measurePile(sim_final, sim_background, e.camera, vopt, "rendered simulation (final state)");
   for (size_t k = 0; k < figs.size(); ++k)
-    figs[k].rendering =
-        figs[k].frame == last ? sim_final : renderSpheres(cap.frames[k], walls, camera, false);
+    figs[k].rendering = figs[k].frame == last
+                            ? first.final_image
+                            : renderSpheres(first.capture.frames[k], walls, camera, false);
 
   // 4. Compare and write. The recording is compared with the simulation measured the same way
   // (rendered through its camera, the same vision pipeline), so the method's own bias cancels;
-  // the rendered measurement against the particles is the vision method's error.
-  const double px_per_m = e.camera.mapping.pxPerMetreAt({0, 0});
+  // the rendered measurement against the particles is the vision method's error (of the first
+  // replicate).
   compare::Observables exp = experimentObservables(e, exp_pile, in);
-  compare::Observables particles = simulationObservables(cap.outcome, in);
-  compare::Observables sim = renderedObservables(sim_pile, px_per_m, cap.outcome, in);
-  sim.label = "simulation";
-  sim.provenance.parameters.push_back({"rig chosen by", rig.reason});
-  particles.label = "simulation (particles)";
+  std::vector<compare::Observables> sims;
+  for (const SlumpReplicate& r : reps) sims.push_back(r.rendered);
+  addReplicateProvenance(sims[0].provenance, result.seeds, jobs);
   exp.images.release_time = release.time;
   for (const auto& f : figs) {
     exp.images.frames.push_back(
         {f.frame / e.camera.fps, encodePng(f.photo), "", e.frameName(f.frame)});
-    sim.images.frames.push_back(
+    sims[0].images.frames.push_back(
         {f.tau, encodePng(f.rendering), "", "rendered, t = " + numberText(f.tau, 4) + " s"});
     settings.image_times.push_back(f.tau);
   }
-  result.comparison = compare::compareObservables(exp, sim, settings);
+  result.comparison = compare::compareReplicates(exp, sims, settings);
   // rendered + vision (sim) against the particles: compare's metrics of that pair.
-  result.comparison.vision_error = compare::compareObservables(particles, sim, settings).metrics;
-  result.comparison.simulation_rendered = particles;
-  result.comparison.warnings.insert(result.comparison.warnings.end(), cap.outcome.warnings.begin(),
-                                    cap.outcome.warnings.end());
+  result.comparison.vision_error =
+      compare::compareObservables(first.particles, first.rendered, settings).metrics;
+  result.comparison.simulation_rendered = first.particles;
+  for (size_t k = 0; k < reps.size(); ++k)
+    addReplicateWarnings(result.comparison.warnings, reps[k].capture.outcome.warnings,
+                         result.seeds[k], reps.size());
 
   fs::create_directories(fs::path(o.output) / "figures");
   for (size_t k = 0; k < figs.size(); ++k) {
