@@ -145,8 +145,9 @@ TEST_CASE("twin with a wrong mu_r shows a flatter, lower pile by the right amoun
     const auto overrides = readJson(r.metrics_json)["simulation"]["parameters"]["override"];
     REQUIRE(overrides.is_array());
     const std::string all = overrides.dump();
-    CHECK(all.find("mu_r=0.005") != std::string::npos);
-    CHECK(all.find("run.seed=" + std::to_string(seed)) != std::string::npos);
+    CHECK(all.find("material:particle_particle.rolling_friction=0.005") != std::string::npos);
+    CHECK(all.find("rig:run.seed=" + std::to_string(seed)) != std::string::npos);
+    CHECK(all.find("rig:fill.height_mm=80") != std::string::npos);  // the manifest's, first
     const auto& height = metric(ms, "pile_height_error_rel");
     CHECK(height.value < -0.15);
     CHECK(height.verdict == compare::Verdict::fail);
@@ -209,14 +210,23 @@ TEST_CASE("twin of a synthetic hopper recording with the parameters that made it
   t.rigs_dir = kSource + "/datasets/rigs";
   t.replicates = 2;  // seeds 2 and 3, side by side on two cores
   const auto r = twin::runTwin(t);
-  for (const auto& m : r.comparison.metrics)
-    std::printf("  hopper %-28s %9.4f %s\n", m.key.c_str(), m.value * m.scale, m.unit.c_str());
   const auto& ms = r.comparison.metrics;
-  // The same run on both sides: only the load cell's tare and noise (5 mN) and the lab analysis
-  // of the logged signal stand between them.
-  CHECK(metric(ms, "force_time_nrmse").value < 0.05);
-  CHECK(std::abs(metric(ms, "discharged_mass_error_rel").value) < 0.02);
-  CHECK(std::abs(metric(ms, "mass_flow_rate_error_rel").value) < 0.10);
+  for (const auto& m : ms)
+    std::printf("  hopper %-28s %9.4f %s (seed 2 alone %9.4f, spread %9.4f)\n", m.key.c_str(),
+                m.value * m.scale, m.unit.c_str(),
+                m.replicates ? m.replicates->values[0] * m.scale : 0.0,
+                m.replicates ? m.replicates->spread.spread * m.scale : 0.0);
+  // The first replicate is the same run as the recording: only the load cell's tare and noise
+  // (5 mN) and the lab analysis of the logged signal stand between them. (The mean of seeds 2
+  // and 3 is not: seed 3's flow rate was 28 % lower on this 900-sphere fill.)
+  auto first = [&](const std::string& key) {
+    const compare::Metric& m = metric(ms, key);
+    REQUIRE(m.replicates);
+    return m.replicates->values[0];
+  };
+  CHECK(first("force_time_nrmse") < 0.05);
+  CHECK(std::abs(first("discharged_mass_error_rel")) < 0.02);
+  CHECK(std::abs(first("mass_flow_rate_error_rel")) < 0.10);
   CHECK(fs::is_regular_file(r.report_html));
   CHECK(fs::is_regular_file(r.metrics_json));
   // Two replicates: the force band, each metric's spread over both, the seeds named.
