@@ -31,8 +31,11 @@ tr.chosen { font-weight: bold; }
 std::string summary(const Comparison& c) {
   std::ostringstream s;
   s << "<p class='summary " << (c.passed() ? "pass" : "fail") << "' id='verdict'>"
-    << (c.passed() ? "All judged metrics within tolerance" : "Some metrics out of tolerance")
-    << ": " << c.count(Verdict::pass) << " pass, " << c.count(Verdict::fail) << " fail, "
+    << (c.passed() ? "All judged metrics within tolerance" : "Some metrics out of tolerance");
+  if (c.replicates > 1)
+    s << (c.passed() ? " or the simulation's scatter" : " and beyond the simulation's scatter")
+      << " (" << c.replicates << " replicates)";
+  s << ": " << c.count(Verdict::pass) << " pass, " << c.count(Verdict::fail) << " fail, "
     << c.count(Verdict::not_judged) << " not judged.</p>\n";
   return s.str();
 }

@@ -153,7 +153,8 @@ int main() {
   const std::string html3 = slurp(dir / "report_replicates.html");
   ok &= check(html3.find("simulation spread s") != std::string::npos &&
                   html3.find(" deg (N = 3)") != std::string::npos &&
-                  html3.find("min-max of 3 replicates") != std::string::npos,
+                  html3.find("min-max of 3 replicates") != std::string::npos &&
+                  html3.find("the simulation's scatter (3 replicates)") != std::string::npos,
               "the replicates' report shows the spread column (unit, N) and names the band");
 
   // 3. The index page over reports: renders, links them, no console messages.
