@@ -11,15 +11,15 @@ graintwin_add_test(test_twin
     test_drum_mesh_warnings.cpp
   LIBS graintwin::twin)
 
-# The scatter, stated (issue 19): one recording (mu_s 0.3, seed 3) twinned with 4 replicates
-# each of the same parameters, mu_s 0.6 and mu_r 0.005 (13 small-rig runs, about 20 s per case
-# on 2 free cores; the replicates run side by side). Label: replicates.
+# The scatter, stated (issue 19): one recording (mu_s 0.3, seed 3) twinned with 8 replicates
+# each of the same parameters, mu_s 0.6 and mu_r 0.005 (per case the recording and 8 small-rig
+# runs, about 45 s of CPU, two side by side: ~25 s on 2 free cores). Label: replicates (ctest -L replicates).
 # scripts/replicates-full.sh runs it with 8 replicates.
 add_executable(test_twin_replicates test_twin_replicates.cpp)
 target_link_libraries(test_twin_replicates PRIVATE graintwin_test_main graintwin::twin)
 target_compile_definitions(test_twin_replicates PRIVATE GRAINTWIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(test_twin_replicates WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-  PROPERTIES LABELS "twin;replicates;slow" ENVIRONMENT "GOMP_SPINCOUNT=1000")
+  PROPERTIES LABELS replicates ENVIRONMENT "GOMP_SPINCOUNT=1000")
 
 # graintwin twin over a folder of recordings (two runs of the bundled example, ~25 s).
 if(TARGET graintwin)
