@@ -13,8 +13,8 @@ graintwin_add_test(test_twin
 
 # The scatter, stated (issue 19): one recording (mu_s 0.3, seed 3) twinned with 8 replicates
 # each of the same parameters, mu_s 0.6 and mu_r 0.005 (per case the recording and 8 small-rig
-# runs, about 45 s of CPU, two side by side: ~25 s on 2 free cores). Label: replicates (ctest -L replicates).
-# scripts/replicates-full.sh runs it with 8 replicates.
+# runs, about 45 s of CPU, two side by side: ~25 s on 2 free cores). Label: replicates
+# (ctest -L replicates). scripts/replicates-full.sh runs it with 16 replicates.
 add_executable(test_twin_replicates test_twin_replicates.cpp)
 target_link_libraries(test_twin_replicates PRIVATE graintwin_test_main graintwin::twin)
 target_compile_definitions(test_twin_replicates PRIVATE GRAINTWIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
