@@ -126,7 +126,7 @@ TEST_CASE("bands of profiles and signals: mean, standard deviation, min and max"
   CHECK(c.high[2] == Approx(6));
 }
 
-TEST_CASE("a difference inside the replicates' scatter passes; one far beyond it fails",
+TEST_CASE("a difference inside the replicates' scatter passes, one far beyond it fails",
           "[compare][replicates]") {
   const Observables exp = pileSide(40 * mm, 31 * deg, 30 * deg);
   // Three seeds: left flank 30, 32, 34 deg (sim - exp: -1, 1, 3 deg), right 30, 30.5, 31.
