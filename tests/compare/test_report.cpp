@@ -115,6 +115,10 @@ TEST_CASE("the report holds every section escaped and self-contained", "[compare
             occurrences(html, "<tr class='not-judged'>") ==
         c.metrics.size() + c.vision_error.size());
   CHECK_THAT(html, Catch::Contains("angle_left_difference_deg"));
+  // Every number column with its unit: the drained angle's u (0.4 deg each side, in
+  // quadrature 0.5657 deg) and its tolerance.
+  CHECK_THAT(html, Catch::Contains("<td class='num'>0.5657 deg</td>"));
+  CHECK_THAT(html, Catch::Contains("<td class='num'>\u2264 2 deg</td>"));
   CHECK_THAT(html, Catch::Contains("mu_r"));
   CHECK_THAT(html, Catch::Contains(std::string(64, 'a')));  // the input hash
 }
