@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <nlohmann/json.hpp>
 
@@ -62,8 +63,12 @@ const compare::Metric& metric(const std::vector<compare::Metric>& ms, const std:
   throw;
 }
 
-twin::TwinResult twinOf(const std::string& out, const std::vector<std::string>& overrides) {
+// One replicate unless asked: these cases check the pipeline on one run (the replicates'
+// spread: test_twin_replicates.cpp).
+twin::TwinResult twinOf(const std::string& out, const std::vector<std::string>& overrides,
+                        size_t replicates = 1) {
   twin::TwinOptions t;
+  t.replicates = replicates;
   t.experiment = recording().string();
   t.output = (scratch() / out).string();
   t.overrides = overrides;
@@ -136,6 +141,13 @@ TEST_CASE("twin with a wrong mu_r shows a flatter, lower pile by the right amoun
                 mean / units::deg, expected / units::deg);
     mean_sum += mean;
     expected_sum += expected;
+    // metrics.json keeps every override (both of --set), in order.
+    const auto overrides = readJson(r.metrics_json)["simulation"]["parameters"]["override"];
+    REQUIRE(overrides.is_array());
+    const std::string all = overrides.dump();
+    CHECK(all.find("material:particle_particle.rolling_friction=0.005") != std::string::npos);
+    CHECK(all.find("rig:run.seed=" + std::to_string(seed)) != std::string::npos);
+    CHECK(all.find("rig:fill.height_mm=80") != std::string::npos);  // the manifest's, first
     const auto& height = metric(ms, "pile_height_error_rel");
     CHECK(height.value < -0.15);
     CHECK(height.verdict == compare::Verdict::fail);
@@ -195,17 +207,49 @@ TEST_CASE("twin of a synthetic hopper recording with the parameters that made it
   twin::TwinOptions t;
   t.experiment = dir.string();
   t.output = (scratch() / "hopper-out").string();
-  t.threads = 1;
   t.rigs_dir = kSource + "/datasets/rigs";
+  t.replicates = 2;  // seeds 2 and 3, side by side on two cores
   const auto r = twin::runTwin(t);
-  for (const auto& m : r.comparison.metrics)
-    std::printf("  hopper %-28s %9.4f %s\n", m.key.c_str(), m.value * m.scale, m.unit.c_str());
   const auto& ms = r.comparison.metrics;
-  // The same run on both sides: only the load cell's tare and noise (5 mN) and the lab analysis
-  // of the logged signal stand between them.
-  CHECK(metric(ms, "force_time_nrmse").value < 0.05);
-  CHECK(std::abs(metric(ms, "discharged_mass_error_rel").value) < 0.02);
-  CHECK(std::abs(metric(ms, "mass_flow_rate_error_rel").value) < 0.10);
+  for (const auto& m : ms)
+    std::printf("  hopper %-28s %9.4f %s (seed 2 alone %9.4f, spread %9.4f)\n", m.key.c_str(),
+                m.value * m.scale, m.unit.c_str(),
+                m.replicates ? m.replicates->values[0] * m.scale : 0.0,
+                m.replicates ? m.replicates->spread.spread * m.scale : 0.0);
+  // The first replicate is the same run as the recording: only the load cell's tare and noise
+  // (5 mN) and the lab analysis of the logged signal stand between them. (The mean of seeds 2
+  // and 3 is not: seed 3's flow rate was 28 % lower on this 900-sphere fill.)
+  auto first = [&](const std::string& key) {
+    const compare::Metric& m = metric(ms, key);
+    REQUIRE(m.replicates);
+    return m.replicates->values[0];
+  };
+  CHECK(first("force_time_nrmse") < 0.05);
+  CHECK(std::abs(first("discharged_mass_error_rel")) < 0.02);
+  CHECK(std::abs(first("mass_flow_rate_error_rel")) < 0.10);
   CHECK(fs::is_regular_file(r.report_html));
   CHECK(fs::is_regular_file(r.metrics_json));
+  // Two replicates: the force band, each metric's spread over both, the seeds named.
+  CHECK(r.seeds == std::vector<std::uint64_t>{2, 3});
+  CHECK(r.comparison.replicates == 2);
+  REQUIRE(r.comparison.force_band);
+  CHECK(r.comparison.force_band->replicates == 2);
+  for (const auto& m : ms) {
+    INFO(m.key);
+    REQUIRE(m.replicates);
+    CHECK(m.replicates->values.size() == 2);
+    CHECK(m.replicates->spread.combined_uncertainty >= m.replicates->spread.spread);
+  }
+  // The load-cell recording is not called a rendering, and the report has no empty images
+  // section (a hopper recording has no frames).
+  CHECK(r.comparison.experiment.provenance.kind ==
+        "synthetic recording (simulator + load-cell model)");
+  std::ifstream in(r.report_html);
+  const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(html.find("Images at matching times") == std::string::npos);
+  CHECK(html.find("class='band'") != std::string::npos);
+  CHECK(html.find("min-max of 2 replicates") != std::string::npos);
+  const auto j = readJson(r.metrics_json);
+  CHECK(j["simulation_replicates"] == 2);
+  CHECK(j["metrics"]["force_time_nrmse"]["replicates"]["n"] == 2);
 }
