@@ -17,5 +17,7 @@ void addIngestCommands(CLI::App& app);
 void addVisionCommands(CLI::App& app);
 // graintwin twin RECORDING -o REPORT_DIR, graintwin make-synthetic (docs/twin.md)
 void addTwinCommands(CLI::App& app);
+// graintwin calibrate RECORDING... --material M --param KEY=LO:HI -o CALIB_DIR (docs/calibrate.md)
+void addCalibrateCommand(CLI::App& app);
 
 }  // namespace graintwin::app

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   graintwin::app::addIngestCommands(app);
   graintwin::app::addVisionCommands(app);
   graintwin::app::addTwinCommands(app);
+  graintwin::app::addCalibrateCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

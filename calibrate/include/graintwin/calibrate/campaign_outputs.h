@@ -1,0 +1,35 @@
+// What a finished campaign leaves in CALIB_DIR (docs/calibrate.md):
+//   material.toml     the start material with the calibrated values, each with its 95 %
+//                     interval in a comment
+//   calibration.json  every run, the targets with their scatter, the posterior (estimates,
+//                     intervals, correlations), the sensitivities and identifiability verdicts
+//   report.html       convergence, traces, pairwise posterior maps, sensitivity table,
+//                     verdicts, and links to the twins of the start and calibrated materials
+// Each written atomically.
+#pragma once
+
+#include <string>
+
+#include "graintwin/calibrate/campaign.h"
+
+namespace graintwin::calibrate {
+
+// The full material key of a parameter name (the twin's short names mu_s, mu_r, cor,
+// cohesion_j_m3, e_pa expanded); other names unchanged.
+std::string materialKey(const std::string& name);
+
+// The start material as TOML with `result`'s posterior medians set, each calibrated line
+// commented with its interval. Keys that are not the material's (rig keys) are left out and
+// listed in the header comment.
+std::string calibratedMaterialToml(const CampaignSpec& spec, const CampaignResult& result);
+
+std::string calibrationJson(const CampaignSpec& spec, const CampaignResult& result);
+
+struct TwinLinks {
+  std::vector<std::string> before, after;  // report.html paths per recording, relative to CALIB_DIR
+};
+
+std::string calibrationReportHtml(const CampaignSpec& spec, const CampaignResult& result,
+                                  const TwinLinks& twins);
+
+}  // namespace graintwin::calibrate

@@ -1,0 +1,392 @@
+#include "graintwin/calibrate/campaign.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "graintwin/calibrate/acquisition.h"
+#include "graintwin/calibrate/gaussian_process.h"
+#include "graintwin/calibrate/parameter_space.h"
+#include "graintwin/calibrate/sobol.h"
+#include "graintwin/calibrate/twin_observables.h"
+#include "graintwin/core/error.h"
+
+namespace graintwin::calibrate {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kLogShift = 1.0;        // L = ln(misfit + 1): one unit of chi-square
+constexpr double kGainFraction = 0.1;    // stop when EI < 0.1 x the misfit's scatter
+constexpr const char* kStoreFile = "campaign.json";
+
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+void say(const CampaignOptions& o, const std::string& line) {
+  if (o.progress) o.progress(line);
+}
+
+ParameterSpace spaceOf(const CampaignSpec& spec) {
+  std::vector<Parameter> p;
+  for (const auto& r : spec.parameters)
+    p.push_back({r.key, r.lo, r.hi, r.log ? Scale::log : Scale::linear});
+  return ParameterSpace(p);
+}
+
+std::string runFolder(const std::string& dir, int id) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%04d", id);
+  return (fs::path(dir) / "runs" / name).string();
+}
+
+std::string numberArg(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
+// The twin command of one recording for one run.
+SimulationTask taskFor(const CampaignSpec& spec, const CampaignOptions& o,
+                       const std::string& dir, const CampaignRun& run, size_t rec,
+                       const std::string& rec_name) {
+  SimulationTask t;
+  t.run = run.id;
+  t.recording = rec;
+  t.output = (fs::path(runFolder(dir, run.id)) / rec_name).string();
+  auto& a = t.arguments;
+  a = {"twin", spec.recordings[rec], "--material", spec.material};
+  for (const auto& f : spec.fixed) a.insert(a.end(), {"--set", f});
+  for (size_t k = 0; k < spec.parameters.size(); ++k)
+    a.insert(a.end(), {"--set", spec.parameters[k].key + "=" + numberArg(run.values[k])});
+  a.insert(a.end(), {"--set", "run.seed=" + std::to_string(run.seed)});
+  if (!spec.rig.empty()) a.insert(a.end(), {"--rig", spec.rig});
+  if (!spec.rigs_dir.empty()) a.insert(a.end(), {"--rigs-dir", spec.rigs_dir});
+  if (!spec.tolerances.empty()) a.insert(a.end(), {"--tolerances", spec.tolerances});
+  a.insert(a.end(), {"--threads", std::to_string(o.threads_per_run), "--figures", "1", "-o",
+                     t.output});
+  return t;
+}
+
+// Runs `runs` (all recordings of each) and records each in the store as it completes.
+void execute(const std::vector<CampaignRun>& runs, const CampaignSpec& spec,
+             const std::string& dir, RunExecutor& executor, CampaignStore& store,
+             const CampaignOptions& o) {
+  if (runs.empty()) return;
+  const std::vector<std::string> names = recordingNames(spec.recordings);
+  std::vector<SimulationTask> tasks;
+  std::map<int, CampaignRun> open;
+  std::map<int, size_t> left;
+  for (const auto& r : runs) {
+    open[r.id] = r;
+    open[r.id].results.assign(spec.recordings.size(), {});
+    left[r.id] = spec.recordings.size();
+    for (size_t k = 0; k < spec.recordings.size(); ++k)
+      tasks.push_back(taskFor(spec, o, dir, r, k, names[k]));
+  }
+  auto done = [&](const SimulationTask& t, const TaskOutcome& outcome) {
+    CampaignRun& r = open.at(t.run);
+    if (outcome.exit_code != 0) {
+      r.status = RunStatus::failed;
+      r.message += names[t.recording] + ": exit " + std::to_string(outcome.exit_code) + ", " +
+                   outcome.log_path + ":\n" + outcome.log_tail;
+    } else {
+      try {
+        r.results[t.recording] =
+            readTwinObservables(t.output + "/metrics.json", spec.recordings[t.recording]);
+        r.results[t.recording].wall_time = outcome.wall_time;
+      } catch (const InputError& e) {
+        r.status = RunStatus::failed;
+        r.message += e.what();
+      }
+    }
+    if (--left.at(t.run) > 0) return;
+    if (r.status == RunStatus::pending) r.status = RunStatus::done;
+    store.finish(r);
+    std::ostringstream line;
+    line << "calibrate: run " << r.id << " (" << runPurposeName(r.purpose) << ") "
+         << runStatusName(r.status) << ":";
+    for (size_t k = 0; k < spec.parameters.size(); ++k)
+      line << " " << spec.parameters[k].key << "=" << r.values[k];
+    line << " seed " << r.seed << " [" << outcome.wall_time << " s]";
+    say(o, line.str());
+  };
+  executor.run(tasks, done, o.stop);
+}
+
+CampaignRun newRun(const CampaignSpec& spec, const ParameterSpace& space, int id, int batch,
+                   RunPurpose purpose, const Eigen::VectorXd& unit) {
+  CampaignRun r;
+  r.id = id;
+  r.batch = batch;
+  r.purpose = purpose;
+  r.unit.assign(unit.data(), unit.data() + unit.size());
+  const Eigen::VectorXd v = space.fromUnit(unit);
+  r.values.assign(v.data(), v.data() + v.size());
+  r.seed = runSeed(spec.seed, id);
+  return r;
+}
+
+std::vector<const CampaignRun*> doneRuns(const std::vector<CampaignRun>& runs) {
+  std::vector<const CampaignRun*> d;
+  for (const auto& r : runs)
+    if (r.status == RunStatus::done) d.push_back(&r);
+  return d;
+}
+
+bool hasPurpose(const CampaignStore& s, RunPurpose p) {
+  return std::any_of(s.runs().begin(), s.runs().end(),
+                     [&](const CampaignRun& r) { return r.purpose == p; });
+}
+
+// The targets (one per recording and observable present in every done run) with the
+// measurement uncertainty; the scatter from the replicate group (its base run and replicates).
+std::vector<Target> targetsOf(const CampaignSpec& spec, const std::vector<CampaignRun>& runs) {
+  const auto done = doneRuns(runs);
+  std::vector<Target> targets;
+  if (done.empty()) return targets;
+  const std::vector<std::string> names = recordingNames(spec.recordings);
+  // The replicate group: every done run at the replicates' unit point.
+  std::vector<const CampaignRun*> group;
+  for (const auto* r : done)
+    if (r->purpose == RunPurpose::replicate) {
+      for (const auto* q : done)
+        if (q->unit == r->unit) group.push_back(q);
+      break;
+    }
+  for (size_t k = 0; k < spec.recordings.size(); ++k)
+    for (const auto& [key, v] : done.front()->results[k].values) {
+      bool everywhere = true;
+      for (const auto* r : done) everywhere = everywhere && r->results[k].values.count(key);
+      if (!everywhere) continue;
+      Target t;
+      t.name = names[k] + "." + key;
+      t.value = v.experiment;
+      t.measurementSd = v.uncertainty;
+      if (group.size() >= 2) {
+        double mean = 0, sq = 0;
+        for (const auto* r : group) mean += r->results[k].values.at(key).simulation;
+        mean /= static_cast<double>(group.size());
+        for (const auto* r : group) {
+          const double d = r->results[k].values.at(key).simulation - mean;
+          sq += d * d;
+        }
+        t.scatterSd = std::sqrt(sq / static_cast<double>(group.size() - 1));
+      }
+      if (t.measurementSd > 0 || t.scatterSd > 0) targets.push_back(t);
+    }
+  return targets;
+}
+
+Eigen::VectorXd observablesOf(const CampaignRun& r, const std::vector<Target>& targets,
+                              const CampaignSpec& spec) {
+  const std::vector<std::string> names = recordingNames(spec.recordings);
+  Eigen::VectorXd y(static_cast<Eigen::Index>(targets.size()));
+  for (size_t i = 0; i < targets.size(); ++i) {
+    y[static_cast<Eigen::Index>(i)] = kNaN;
+    for (size_t k = 0; k < names.size(); ++k) {
+      const std::string prefix = names[k] + ".";
+      if (targets[i].name.rfind(prefix, 0) != 0) continue;
+      const auto it = r.results[k].values.find(targets[i].name.substr(prefix.size()));
+      if (it != r.results[k].values.end()) y[static_cast<Eigen::Index>(i)] = it->second.simulation;
+    }
+  }
+  return y;
+}
+
+Eigen::MatrixXd unitMatrix(const std::vector<const CampaignRun*>& runs, int d) {
+  Eigen::MatrixXd x(static_cast<Eigen::Index>(runs.size()), d);
+  for (size_t i = 0; i < runs.size(); ++i)
+    for (int j = 0; j < d; ++j) x(static_cast<Eigen::Index>(i), j) = runs[i]->unit[static_cast<size_t>(j)];
+  return x;
+}
+
+int simulationsUsed(const CampaignStore& s, const CampaignSpec& spec) {
+  return static_cast<int>(s.runs().size()) * simulationsPerRun(spec);
+}
+
+// The best done run by misfit (NaN misfits skipped); -1 when none.
+int bestRun(const std::vector<CampaignRun>& runs, const std::vector<double>& misfit) {
+  int best = -1;
+  for (size_t i = 0; i < runs.size(); ++i)
+    if (std::isfinite(misfit[i]) && (best < 0 || misfit[i] < misfit[static_cast<size_t>(best)]))
+      best = static_cast<int>(i);
+  return best;
+}
+
+// The GP of ln(misfit + shift) over the done runs.
+GaussianProcess logMisfitSurrogate(const std::vector<CampaignRun>& runs,
+                                   const std::vector<double>& misfit, int d) {
+  std::vector<const CampaignRun*> used;
+  std::vector<double> y;
+  for (size_t i = 0; i < runs.size(); ++i)
+    if (std::isfinite(misfit[i])) {
+      used.push_back(&runs[i]);
+      y.push_back(std::log(misfit[i] + kLogShift));
+    }
+  const Eigen::VectorXd yv = Eigen::Map<const Eigen::VectorXd>(y.data(), static_cast<Eigen::Index>(y.size()));
+  return GaussianProcess::fit(unitMatrix(used, d), yv, Eigen::VectorXd::Zero(yv.size()));
+}
+
+// Step 3's next batch, or empty when the stopping rule holds (`reason` says which).
+std::vector<CampaignRun> nextProposals(const CampaignSpec& spec, const ParameterSpace& space,
+                                       const CampaignStore& store,
+                                       const std::vector<Target>& targets, std::string& reason) {
+  const int left_runs = (spec.budget - simulationsUsed(store, spec)) / simulationsPerRun(spec);
+  if (left_runs <= 0) {
+    reason = "budget";
+    return {};
+  }
+  const std::vector<double> misfit = runMisfits(spec, store.runs(), targets);
+  const GaussianProcess gp = logMisfitSurrogate(store.runs(), misfit, space.dimension());
+  const int batch = store.nextBatch();
+  const int q = std::min(store.batchSize(), left_runs);
+  const std::vector<Proposal> picks =
+      proposeBatch(gp, Eigen::MatrixXd(0, space.dimension()), q,
+                   spec.seed * 1000003ull + static_cast<std::uint64_t>(batch));
+  if (picks.empty() ||
+      expectedGainBelowScatter(picks.front().expectedImprovement, misfitScatter(targets),
+                               kGainFraction)) {
+    reason = "expected gain below the scatter";
+    return {};
+  }
+  std::vector<CampaignRun> out;
+  int id = static_cast<int>(store.runs().size());
+  for (const auto& p : picks) out.push_back(newRun(spec, space, id++, batch, RunPurpose::proposal, p.unit));
+  return out;
+}
+
+void finishWithPosterior(const CampaignSpec& spec, const ParameterSpace& space,
+                         CampaignResult& result) {
+  const auto done = doneRuns(result.runs);
+  const Eigen::MatrixXd x = unitMatrix(done, space.dimension());
+  std::vector<GaussianProcess> gps;
+  for (size_t i = 0; i < result.targets.size(); ++i) {
+    Eigen::VectorXd y(x.rows());
+    for (Eigen::Index r = 0; r < x.rows(); ++r)
+      y[r] = observablesOf(*done[static_cast<size_t>(r)], result.targets, spec)[static_cast<Eigen::Index>(i)];
+    const double s2 = result.targets[i].scatterSd * result.targets[i].scatterSd;
+    gps.push_back(GaussianProcess::fit(x, y, Eigen::VectorXd::Constant(x.rows(), s2)));
+  }
+  std::vector<const Surrogate*> surrogates;
+  for (const auto& g : gps) surrogates.push_back(&g);
+  result.posterior = samplePosterior(space, surrogates, result.targets, spec.seed);
+  result.sensitivities = sensitivitiesAt(surrogates, result.targets, result.posterior.medianUnit);
+  result.verdicts = identifiabilityVerdicts(space, result.posterior, result.sensitivities);
+}
+
+}  // namespace
+
+std::uint64_t runSeed(std::uint64_t seed, int id) {
+  std::uint64_t z = seed + 0x9e3779b97f4a7c15ull * static_cast<std::uint64_t>(id + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  z ^= z >> 31;
+  return 1 + z % 2147483646ull;
+}
+
+std::vector<std::string> recordingNames(const std::vector<std::string>& recordings) {
+  std::vector<std::string> names;
+  std::set<std::string> used;
+  for (const auto& r : recordings) {
+    fs::path p(r);
+    if (p.filename().empty()) p = p.parent_path();
+    std::string base = p.stem().string(), name = base;
+    for (int k = 2; used.count(name); ++k) name = base + "-" + std::to_string(k);
+    used.insert(name);
+    names.push_back(name);
+  }
+  return names;
+}
+
+std::vector<double> runMisfits(const CampaignSpec& spec, const std::vector<CampaignRun>& runs,
+                               const std::vector<Target>& targets) {
+  std::vector<double> m(runs.size(), kNaN);
+  if (targets.empty()) return m;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    if (runs[i].status != RunStatus::done) continue;
+    const Eigen::VectorXd y = observablesOf(runs[i], targets, spec);
+    if (y.allFinite()) m[i] = misfit(targets, y);
+  }
+  return m;
+}
+
+CampaignResult runCampaign(const CampaignSpec& spec, const std::string& directory,
+                           RunExecutor& executor, const CampaignOptions& o) {
+  checkCampaignSpec(spec);
+  const ParameterSpace space = spaceOf(spec);
+  const std::string store_path = (fs::path(directory) / kStoreFile).string();
+  const std::string fingerprint = campaignFingerprint(spec);
+  fs::create_directories(directory);
+  const bool exists = fs::exists(store_path);
+  if (exists && !o.resume)
+    GT_INPUT_ERROR((InputLocation{store_path, 0, 0, "-o"}),
+                   "holds a campaign already: continue it with --resume, or give another -o");
+  if (!exists && o.resume)
+    GT_INPUT_ERROR((InputLocation{store_path, 0, 0, "--resume"}), "no campaign to resume here");
+  const int batch = spec.batch > 0 ? spec.batch : std::max(1, executor.slots());
+  CampaignStore store = exists ? CampaignStore::load(store_path, fingerprint)
+                               : CampaignStore(store_path, fingerprint, batch);
+  auto stopped = [&] { return o.stop && o.stop(); };
+  std::string reason;
+  // Pending runs of a killed campaign first, with their parameters and seeds.
+  execute(store.pending(), spec, directory, executor, store, o);
+  if (!stopped() && !hasPurpose(store, RunPurpose::start)) {
+    const SobolSequence sobol(space.dimension(), spec.seed);
+    const Eigen::MatrixXd pts = sobol.points(0, startRunsFor(spec));
+    std::vector<CampaignRun> runs;
+    for (Eigen::Index i = 0; i < pts.rows(); ++i)
+      runs.push_back(newRun(spec, space, static_cast<int>(i), 0, RunPurpose::start, pts.row(i).transpose()));
+    store.propose(runs);
+    say(o, "calibrate: start design of " + std::to_string(runs.size()) + " runs");
+    execute(runs, spec, directory, executor, store, o);
+  }
+  if (!stopped() && spec.replicates > 0 && !hasPurpose(store, RunPurpose::replicate)) {
+    const std::vector<Target> measured = targetsOf(spec, store.runs());
+    const int best = bestRun(store.runs(), runMisfits(spec, store.runs(), measured));
+    if (best < 0) throw Error("no start run finished (see the runs' logs in " + directory + "/runs)", GT_CODE_LOCATION);
+    std::vector<CampaignRun> runs;
+    const auto& b = store.runs()[static_cast<size_t>(best)];
+    const Eigen::VectorXd u = Eigen::Map<const Eigen::VectorXd>(b.unit.data(), static_cast<Eigen::Index>(b.unit.size()));
+    for (int k = 0; k < spec.replicates; ++k)
+      runs.push_back(newRun(spec, space, static_cast<int>(store.runs().size()) + k, store.nextBatch(),
+                            RunPurpose::replicate, u));
+    store.propose(runs);
+    say(o, "calibrate: " + std::to_string(runs.size()) + " replicates of run " + std::to_string(best) +
+               " for the run-to-run scatter");
+    execute(runs, spec, directory, executor, store, o);
+  }
+  while (!stopped() && reason.empty()) {
+    if (store.closed()) {
+      reason = store.endReason();
+      break;
+    }
+    const std::vector<Target> targets = targetsOf(spec, store.runs());
+    const std::vector<CampaignRun> runs = nextProposals(spec, space, store, targets, reason);
+    if (runs.empty()) break;
+    store.propose(runs);
+    execute(runs, spec, directory, executor, store, o);
+  }
+  CampaignResult result;
+  result.stopped = stopped();
+  if (!result.stopped && !store.closed()) store.close(reason);
+  result.end_reason = result.stopped ? "stopped" : store.endReason();
+  result.runs = store.runs();
+  result.targets = targetsOf(spec, result.runs);
+  result.misfit = runMisfits(spec, result.runs, result.targets);
+  result.best_run = bestRun(result.runs, result.misfit);
+  for (const auto& r : result.runs)
+    for (const auto& x : r.results) {
+      result.wall_time += x.wall_time;
+      result.simulations += r.status == RunStatus::pending ? 0 : 1;
+    }
+  if (!result.stopped) finishWithPosterior(spec, space, result);
+  return result;
+}
+
+}  // namespace graintwin::calibrate
