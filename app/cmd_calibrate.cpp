@@ -14,6 +14,7 @@
 #include "commands.h"
 #include "graintwin/calibrate/campaign.h"
 #include "graintwin/calibrate/campaign_outputs.h"
+#include "graintwin/calibrate/mpi_executor.h"
 #include "graintwin/calibrate/recording_check.h"
 #include "graintwin/calibrate/twin_observables.h"
 #include "graintwin/core/atomic_file.h"
@@ -37,6 +38,7 @@ struct CalibrateArgs {
   int budget = 40, jobs = 0, threads = 0, start_runs = 0, replicates = 3, batch = 0;
   std::uint64_t seed = 1;
   std::string output, resume;
+  bool mpi = false;  // --mpi: under mpirun, rank 0 proposes, the others simulate
 };
 
 constexpr const char* kSpecFile = "campaign.toml";
@@ -123,7 +125,25 @@ void printResult(const CampaignSpec& spec, const CampaignResult& r, const std::s
             << "/report.html\ncalibration: " << dir << "/calibration.json\n";
 }
 
+// MPI_Finalize however rank 0's campaign ends (its executor, destroyed first, has told the
+// workers to stop).
+struct MpiSession {
+  int rank = 0, size = 1;
+  bool on = false;
+  explicit MpiSession(bool mpi) : on(mpi) {
+    if (on) rank = mpiStart(size);
+  }
+  ~MpiSession() {
+    if (on) mpiFinish();
+  }
+};
+
 void runCalibrate(const CalibrateArgs& a) {
+  MpiSession mpi(a.mpi);
+  if (mpi.rank != 0) return runMpiWorker(selfExecutable());
+  // Made first, so that a refused campaign still releases the MPI workers.
+  std::unique_ptr<RunExecutor> mpi_executor;
+  if (mpi.on) mpi_executor = makeMpiExecutor(mpi.size, selfExecutable());
   const bool resume = !a.resume.empty();
   const std::string dir = resume ? a.resume : a.output;
   if (resume && (!a.inputs.empty() || !a.output.empty()))
@@ -150,9 +170,18 @@ void runCalibrate(const CalibrateArgs& a) {
                          ", or give another -o");
     writeFileAtomically(spec_path, campaignFileText(spec));
   }
-  const int jobs = a.jobs > 0 ? a.jobs : (spec.jobs > 0 ? spec.jobs : coreCount());
-  const int threads = spec.threads > 0 ? spec.threads : std::max(1, coreCount() / jobs);
-  auto executor = makeLocalExecutor(jobs, selfExecutable());
+  if (mpi.on && a.jobs > 0)
+    GT_INPUT_ERROR((InputLocation{"command line", 0, 0, "--jobs"}),
+                   "with --mpi the ranks are the jobs (mpirun -np K: K - 1 at once)");
+  const int jobs = mpi.on ? mpi.size - 1 : a.jobs > 0 ? a.jobs : spec.jobs > 0 ? spec.jobs : coreCount();
+  // Under MPI a rank cannot see how many share its node: one thread each unless told.
+  const int threads = a.threads > 0   ? a.threads
+                      : spec.threads > 0 ? spec.threads
+                      : mpi.on           ? 1
+                                         : std::max(1, coreCount() / jobs);
+  std::unique_ptr<RunExecutor> local;
+  if (!mpi.on) local = makeLocalExecutor(jobs, selfExecutable());
+  RunExecutor* executor = mpi.on ? mpi_executor.get() : local.get();
   StopSignal stop;
   CampaignOptions o;
   o.resume = resume;
@@ -216,6 +245,8 @@ void addCalibrateCommand(CLI::App& app) {
   c->add_option("--seed", a->seed, "seed of the proposals and the runs")->capture_default_str();
   c->add_option("-o,--output", a->output, "CALIB_DIR");
   c->add_option("--resume", a->resume, "continue the campaign in CALIB_DIR");
+  c->add_flag("--mpi", a->mpi,
+              "under mpirun -np K: rank 0 proposes and records, ranks 1..K-1 simulate");
   c->callback([a] { runCalibrate(*a); });
 }
 

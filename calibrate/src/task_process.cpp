@@ -1,8 +1,8 @@
-// A simulation task as a child process: posix_spawn of the graintwin executable with its
+// A simulation task as a child process: fork and exec of the graintwin executable with its
 // output into OUTPUT.log, polled so that a stop request can end it.
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -34,22 +34,31 @@ std::string lastLines(const std::string& path, size_t lines) {
   return out;
 }
 
+// fork + exec rather than posix_spawn: the child asks the kernel to kill it when the thread
+// that started it dies (PR_SET_PDEATHSIG), so a campaign killed with SIGKILL leaves no twin
+// running on into the folder its resume runs again. Only async-signal-safe calls after fork.
 pid_t spawn(const std::string& program, const SimulationTask& task, const std::string& log) {
   std::vector<std::string> argv_text{program};
   argv_text.insert(argv_text.end(), task.arguments.begin(), task.arguments.end());
   std::vector<char*> argv;
   for (auto& a : argv_text) argv.push_back(a.data());
   argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw Error("cannot start " + program + ": " + std::strerror(rc), GT_CODE_LOCATION);
+  const int out = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (out < 0) throw Error("cannot write " + log + ": " + std::strerror(errno), GT_CODE_LOCATION);
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(127);  // the parent died before the request
+    const int in = ::open("/dev/null", O_RDONLY);
+    if (in < 0 || ::dup2(in, STDIN_FILENO) < 0 || ::dup2(out, STDOUT_FILENO) < 0 ||
+        ::dup2(out, STDERR_FILENO) < 0)
+      ::_exit(127);
+    ::execve(program.c_str(), argv.data(), environ);
+    ::_exit(127);
+  }
+  ::close(out);
+  if (pid < 0) throw Error("cannot start " + program + ": " + std::strerror(errno), GT_CODE_LOCATION);
   return pid;
 }
 

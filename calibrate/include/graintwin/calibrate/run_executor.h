@@ -1,7 +1,7 @@
 // Executors run what the campaign gives them and nothing else (architecture.md, "Campaigns"):
 // one simulation task is one `graintwin twin` of one recording with one parameter set, in its
-// own folder, as a child process (a killed campaign leaves no half-run state in itself; a
-// killed child leaves a folder without metrics.json, which a resume runs again). The local
+// own folder, as a child process that dies with the campaign (a killed campaign leaves no
+// half-run state in itself; a killed child leaves a folder without metrics.json, which a resume runs again). The local
 // executor keeps `jobs` children at once; the MPI executor (mpi_executor.h) hands the tasks to
 // the other ranks, which run them the same way. The outcome of a task does not depend on where
 // or beside what it ran (the engine is thread-count independent), so --jobs, MPI and resume
