@@ -1,0 +1,44 @@
+#include "graintwin/calibrate/objective.h"
+
+#include <cmath>
+
+#include "graintwin/core/error.h"
+#include "key_location.h"
+
+namespace graintwin::calibrate {
+
+double totalVariance(const Target& t) {
+  return t.measurementSd * t.measurementSd + t.scatterSd * t.scatterSd;
+}
+
+void validateTargets(const std::vector<Target>& targets) {
+  GT_REQUIRE_INPUT(!targets.empty(), keyLocation("targets"),
+                   "a calibration needs at least one observable to fit");
+  for (const Target& t : targets) {
+    const InputLocation where = keyLocation(t.name);
+    GT_REQUIRE_INPUT(std::isfinite(t.value), where, "the recording's value is not finite");
+    GT_REQUIRE_INPUT(t.measurementSd >= 0.0 && t.scatterSd >= 0.0 &&
+                         std::isfinite(t.measurementSd) && std::isfinite(t.scatterSd),
+                     where, "uncertainties must be finite and >= 0");
+    GT_REQUIRE_INPUT(totalVariance(t) > 0.0, where,
+                     "needs a measurement uncertainty or a run-to-run scatter above zero");
+  }
+}
+
+double misfit(const std::vector<Target>& targets, const Eigen::VectorXd& observables) {
+  GT_ASSERT(observables.size() == static_cast<Eigen::Index>(targets.size()));
+  double sum = 0.0;
+  for (size_t i = 0; i < targets.size(); ++i) {
+    const double r = observables[static_cast<Eigen::Index>(i)] - targets[i].value;
+    sum += r * r / totalVariance(targets[i]);
+  }
+  return sum;
+}
+
+double misfitScatter(const std::vector<Target>& targets) {
+  double sum = 0.0;
+  for (const Target& t : targets) sum += t.scatterSd * t.scatterSd / totalVariance(t);
+  return sum;
+}
+
+}  // namespace graintwin::calibrate

@@ -1,0 +1,161 @@
+// The whole loop on an analytic stand-in for the twin: two smooth nonlinear "observables" of a
+// friction (linear scale) and a cohesion (log scale), with run-to-run scatter and a noisy
+// recording, fitted by design + batched EI + posterior in at most 30 evaluations.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "../input_error_of.h"
+#include "analytic_surrogate.h"
+#include "graintwin/calibrate/calibrator.h"
+#include "graintwin/calibrate/random.h"
+
+using namespace graintwin;
+using namespace graintwin::calibrate;
+using graintwin::testing::inputErrorOf;
+
+namespace {
+
+const ParameterSpace kSpace({{"friction", 0.1, 1.0, Scale::linear},
+                             {"cohesion_energy_density_j_m3", 10.0, 1000.0, Scale::log}});
+const double kScatter[2] = {0.5, 0.02};      // deg, kg/s: seed-to-seed
+const double kMeasurement[2] = {0.3, 0.02};  // deg, kg/s: the recording's own
+
+// The twin's noise-free response: a pile angle (deg) and a flow rate (kg/s).
+Eigen::Vector2d response(const Eigen::VectorXd& values) {
+  const double a = values[0];
+  const double t = std::log(values[1] / 10.0) / std::log(100.0);
+  return {25.0 + 15.0 * a + 6.0 * std::sin(2.5 * a) + 4.0 * t + 2.0 * t * t,
+          2.0 * std::exp(-1.2 * a) * (1.0 + 0.5 * t)};
+}
+
+struct Outcome {
+  Eigen::VectorXd truthUnit;
+  std::vector<Target> targets;
+  Posterior posterior;
+  int runs = 0;
+};
+
+// The posterior the exact response would give: what the surrogates' posterior should match.
+Posterior exactPosterior(const std::vector<Target>& targets) {
+  using calibrate::testing::AnalyticSurrogate;
+  const AnalyticSurrogate angle(
+      [](const Eigen::VectorXd& u) { return response(kSpace.fromUnit(u))[0]; });
+  const AnalyticSurrogate flow(
+      [](const Eigen::VectorXd& u) { return response(kSpace.fromUnit(u))[1]; });
+  return samplePosterior(kSpace, {&angle, &flow}, targets, 1);
+}
+
+Outcome calibrateOnce(std::uint64_t seed, int budget) {
+  Rng rng(deriveSeed(seed, 99));
+  Outcome out;
+  out.truthUnit = Eigen::Vector2d(0.1 + 0.8 * rng.uniform(), 0.1 + 0.8 * rng.uniform());
+  const Eigen::Vector2d truth = response(kSpace.fromUnit(out.truthUnit));
+  std::vector<Target> targets;
+  const char* names[2] = {"slump.angle_deg", "hopper.flow_kg_s"};
+  for (int i = 0; i < 2; ++i) {
+    const double sd = std::hypot(kScatter[i], kMeasurement[i]);
+    targets.push_back({names[i], truth[i] + sd * rng.normal(), kMeasurement[i], kScatter[i]});
+  }
+  out.targets = targets;
+  Calibrator calibrator(kSpace, targets, seed);
+  while (static_cast<int>(calibrator.runs().size()) < budget) {
+    const int left = budget - static_cast<int>(calibrator.runs().size());
+    const bool design = static_cast<int>(calibrator.runs().size()) < calibrator.designSize();
+    const std::vector<Eigen::VectorXd> batch =
+        calibrator.ask(design ? calibrator.designSize() : std::min(4, left));
+    for (const Eigen::VectorXd& x : batch) {
+      Eigen::VectorXd y = response(x);
+      for (int i = 0; i < 2; ++i) y[i] += kScatter[i] * rng.normal();
+      calibrator.tell({x, y});
+    }
+  }
+  out.runs = static_cast<int>(calibrator.runs().size());
+  out.posterior = calibrator.posterior();
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "Design + batched EI + posterior recover an analytic twin's parameters in 28 runs, "
+    "with 95 % intervals that hold the truth",
+    "[calibrate]") {
+  const int seeds = 10;
+  int covered = 0, cases = 0;
+  double meanWidth = 0.0;
+  for (int s = 0; s < seeds; ++s) {
+    const Outcome o = calibrateOnce(static_cast<std::uint64_t>(s), 28);
+    const Posterior exact = exactPosterior(o.targets);
+    CHECK(o.runs <= 30);
+    for (int j = 0; j < 2; ++j) {
+      const ParameterEstimate& e = o.posterior.parameters[static_cast<size_t>(j)];
+      const double truth = kSpace.fromUnit(j, o.truthUnit[j]);
+      const double error = o.posterior.medianUnit[j] - o.truthUnit[j];
+      const double sd = std::sqrt(o.posterior.covarianceUnit(j, j));
+      const double exactSd = std::sqrt(exact.covarianceUnit(j, j));
+      const double width = kSpace.toUnit(j, e.hi95) - kSpace.toUnit(j, e.lo95);
+      INFO("seed " << s << ", " << e.name << ": truth " << truth << ", median " << e.median << " ["
+                   << e.lo95 << ", " << e.hi95 << "], unit error " << error << ", sd " << sd
+                   << "; exact posterior " << exact.parameters[static_cast<size_t>(j)].median
+                   << ", sd " << exactSd);
+      CHECK(std::abs(error) < 0.15);
+      CHECK(std::abs(error) < 3.5 * sd);
+      // The surrogates' posterior is the one the exact model gives, to within its own spread;
+      // wider where the surrogates are still unsure, never much narrower.
+      CHECK(std::abs(o.posterior.medianUnit[j] - exact.medianUnit[j]) < exactSd);
+      CHECK(sd > 0.75 * exactSd);
+      CHECK(sd < 1.6 * exactSd);
+      covered += e.lo95 <= truth && truth <= e.hi95;
+      ++cases;
+      meanWidth += width / (2 * seeds);
+    }
+  }
+  INFO("coverage " << covered << " / " << cases << ", mean 95 % width " << meanWidth
+                   << " of the range");
+  CHECK(covered >= cases - 3);
+  CHECK(meanWidth < 0.3);
+}
+
+TEST_CASE("Proposals are a deterministic function of the told runs and the seed", "[calibrate]") {
+  const std::vector<Target> targets{{"slump.angle_deg", 38.0, 0.3, 0.5},
+                                    {"hopper.flow_kg_s", 1.2, 0.02, 0.02}};
+  auto replay = [&](std::uint64_t seed, int told) {
+    Calibrator c(kSpace, targets, seed);
+    for (const Eigen::VectorXd& x : c.ask(told)) c.tell({x, response(x)});
+    return c;
+  };
+  const Calibrator a = replay(4, 10), b = replay(4, 10);
+  const auto batchA = a.ask(3), batchB = b.ask(3);
+  for (size_t k = 0; k < 3; ++k) CHECK(batchA[k] == batchB[k]);
+  // Pending points change the proposals (they are fantasised), deterministically too.
+  const auto withPending = a.ask(2, {batchA[0]});
+  CHECK(withPending == b.ask(2, {batchA[0]}));
+  CHECK((withPending[0] - batchA[0]).norm() > 1e-6);
+  // The design is handed out once: asking during the design with pending points skips them.
+  Calibrator fresh(kSpace, targets, 4);
+  const auto firstTwo = fresh.ask(2);
+  const auto next = fresh.ask(1, firstTwo);
+  CHECK(next[0] == fresh.ask(3)[2]);
+  // Another seed, another campaign.
+  CHECK(replay(5, 10).ask(1)[0] != batchA[0]);
+}
+
+TEST_CASE("tell rejects runs that do not fit the campaign, naming what is wrong", "[calibrate]") {
+  const std::vector<Target> targets{{"slump.angle_deg", 38.0, 0.3, 0.5}};
+  Calibrator c(kSpace, targets, 1);
+  const auto outside = inputErrorOf([&] {
+    c.tell({Eigen::Vector2d(1.5, 100.0), Eigen::VectorXd::Ones(1)});
+  });
+  CHECK(outside.location().key == "friction");
+  const auto sizes = inputErrorOf([&] {
+    c.tell({Eigen::Vector2d(0.5, 100.0), Eigen::VectorXd::Ones(2)});
+  });
+  CHECK_THAT(sizes.detail(), Catch::Contains("expected 1 observables"));
+  const auto nan = inputErrorOf([&] {
+    c.tell({Eigen::Vector2d(0.5, 100.0), Eigen::VectorXd::Constant(1, std::nan(""))});
+  });
+  CHECK(nan.location().key == "slump.angle_deg");
+  const auto noUncertainty = inputErrorOf([] { Calibrator(kSpace, {{"x", 1.0, 0.0, 0.0}}, 1); });
+  CHECK(noUncertainty.location().key == "x");
+  CHECK(c.runs().empty());
+}

@@ -1,0 +1,76 @@
+#include <Eigen/LU>
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "analytic_surrogate.h"
+#include "graintwin/calibrate/posterior.h"
+
+using namespace graintwin::calibrate;
+using graintwin::calibrate::testing::AnalyticSurrogate;
+
+TEST_CASE("The posterior of a linear-Gaussian problem matches the analytic one", "[calibrate]") {
+  // mu = A u, Gaussian errors: the posterior is N(u*, (A^T W A)^-1) (far from the cube's faces).
+  Eigen::Matrix2d a;
+  a << 2.0, 1.0, 1.0, -1.0;
+  const Eigen::Vector2d truth(0.4, 0.6);
+  const Eigen::Vector2d y = a * truth;
+  const AnalyticSurrogate first([&](const Eigen::VectorXd& u) { return a.row(0).dot(u); });
+  const AnalyticSurrogate second([&](const Eigen::VectorXd& u) { return a.row(1).dot(u); });
+  // sigma^2 = 0.012^2 + 0.016^2 = 0.02^2 for the first, 0.03^2 for the second.
+  const std::vector<Target> targets{{"y1", y[0], 0.012, 0.016}, {"y2", y[1], 0.03, 0.0}};
+  const ParameterSpace space({{"p", 0.0, 1.0, Scale::linear}, {"q", 0.0, 1.0, Scale::linear}});
+  const Posterior post = samplePosterior(space, {&first, &second}, targets, 5);
+
+  const Eigen::Matrix2d w = Eigen::Vector2d(1 / 0.0004, 1 / 0.0009).asDiagonal();
+  const Eigen::Matrix2d covariance = (a.transpose() * w * a).inverse();
+  const Eigen::Vector2d sd = covariance.diagonal().cwiseSqrt();
+  const double rho = covariance(0, 1) / (sd[0] * sd[1]);
+  INFO("analytic sd " << sd.transpose() << ", rho " << rho << "; sampled sd "
+                      << post.covarianceUnit.diagonal().cwiseSqrt().transpose() << ", rho "
+                      << post.correlation(0, 1) << ", acceptance " << post.acceptanceRate);
+  for (int j = 0; j < 2; ++j) {
+    CHECK(std::abs(post.meanUnit[j] - truth[j]) < 0.08 * sd[j]);
+    CHECK(std::abs(post.medianUnit[j] - truth[j]) < 0.08 * sd[j]);
+    CHECK(std::sqrt(post.covarianceUnit(j, j)) == Approx(sd[j]).epsilon(0.06));
+    // The 95 % interval: truth +- 1.96 sd.
+    CHECK(post.parameters[static_cast<size_t>(j)].lo95 ==
+          Approx(truth[j] - 1.96 * sd[j]).margin(0.12 * sd[j]));
+    CHECK(post.parameters[static_cast<size_t>(j)].hi95 ==
+          Approx(truth[j] + 1.96 * sd[j]).margin(0.12 * sd[j]));
+    CHECK(std::abs(post.modeUnit[j] - truth[j]) < 0.3 * sd[j]);
+  }
+  CHECK(post.correlation(0, 1) == Approx(rho).margin(0.04));
+  CHECK(post.acceptanceRate > 0.2);
+  // Seeded: the same seed gives the same draws.
+  const Posterior again = samplePosterior(space, {&first, &second}, targets, 5);
+  CHECK(again.samplesUnit == post.samplesUnit);
+}
+
+TEST_CASE("The surrogate's own variance widens the posterior", "[calibrate]") {
+  class Unsure : public AnalyticSurrogate {
+   public:
+    Unsure() : AnalyticSurrogate([](const Eigen::VectorXd& u) { return u[0]; }) {}
+    Prediction predict(const Eigen::VectorXd& u) const override { return {u[0], 0.03 * 0.03}; }
+  };
+  const AnalyticSurrogate sure([](const Eigen::VectorXd& u) { return u[0]; });
+  const Unsure unsure;
+  const std::vector<Target> targets{{"y", 0.5, 0.04, 0.0}};
+  const ParameterSpace space({{"p", 0.0, 1.0, Scale::linear}});
+  const double sdSure = std::sqrt(samplePosterior(space, {&sure}, targets, 1).covarianceUnit(0, 0));
+  const double sdUnsure =
+      std::sqrt(samplePosterior(space, {&unsure}, targets, 1).covarianceUnit(0, 0));
+  CHECK(sdSure == Approx(0.04).epsilon(0.06));
+  CHECK(sdUnsure == Approx(0.05).epsilon(0.06));  // sqrt(0.04^2 + 0.03^2)
+}
+
+TEST_CASE("Posterior intervals of a log-scale parameter are in its own unit", "[calibrate]") {
+  const ParameterSpace space({{"c", 10.0, 1000.0, Scale::log}});
+  Eigen::MatrixXd samples(5, 1);
+  samples << 0.1, 0.3, 0.5, 0.7, 0.9;
+  const Posterior post = summarisePosterior(space, samples, Eigen::VectorXd::Constant(1, 0.5));
+  CHECK(post.parameters[0].median == Approx(100.0));
+  CHECK(post.parameters[0].mode == Approx(100.0));
+  // The 2.5 % quantile of the five draws: 0.1 + 0.1 * 0.2 = 0.12 in the cube.
+  CHECK(post.parameters[0].lo95 == Approx(10.0 * std::pow(100.0, 0.12)));
+  CHECK(post.parameters[0].hi95 == Approx(10.0 * std::pow(100.0, 0.88)));
+}
