@@ -33,7 +33,11 @@ struct Outcome {
   std::vector<Target> targets;
   Posterior posterior;
   int runs = 0;
+  bool stoppedEarly = false;  // by the stopping rule, before the budget
 };
+
+// Stop when the expected gain left is below a tenth of the misfit's run-to-run scatter.
+const double kStopFraction = 0.1;
 
 // The posterior the exact response would give: what the surrogates' posterior should match.
 Posterior exactPosterior(const std::vector<Target>& targets) {
@@ -61,6 +65,10 @@ Outcome calibrateOnce(std::uint64_t seed, int budget) {
   while (static_cast<int>(calibrator.runs().size()) < budget) {
     const int left = budget - static_cast<int>(calibrator.runs().size());
     const bool design = static_cast<int>(calibrator.runs().size()) < calibrator.designSize();
+    if (!design && calibrator.converged(kStopFraction)) {
+      out.stoppedEarly = true;
+      break;
+    }
     const std::vector<Eigen::VectorXd> batch =
         calibrator.ask(design ? calibrator.designSize() : std::min(4, left));
     for (const Eigen::VectorXd& x : batch) {
@@ -81,12 +89,14 @@ TEST_CASE(
     "with 95 % intervals that hold the truth",
     "[calibrate]") {
   const int seeds = 10;
-  int covered = 0, cases = 0;
-  double meanWidth = 0.0;
+  int covered = 0, cases = 0, stopped = 0;
+  double meanWidth = 0.0, meanRuns = 0.0;
   for (int s = 0; s < seeds; ++s) {
-    const Outcome o = calibrateOnce(static_cast<std::uint64_t>(s), 28);
+    const Outcome o = calibrateOnce(static_cast<std::uint64_t>(s), 30);
     const Posterior exact = exactPosterior(o.targets);
     CHECK(o.runs <= 30);
+    stopped += o.stoppedEarly;
+    meanRuns += static_cast<double>(o.runs) / seeds;
     for (int j = 0; j < 2; ++j) {
       const ParameterEstimate& e = o.posterior.parameters[static_cast<size_t>(j)];
       const double truth = kSpace.fromUnit(j, o.truthUnit[j]);
@@ -111,9 +121,11 @@ TEST_CASE(
     }
   }
   INFO("coverage " << covered << " / " << cases << ", mean 95 % width " << meanWidth
-                   << " of the range");
+                   << " of the range; " << stopped << " campaigns stopped by the rule, mean runs "
+                   << meanRuns);
   CHECK(covered >= cases - 3);
   CHECK(meanWidth < 0.3);
+  CHECK(stopped > 0);  // the rule does stop some campaigns before the budget
 }
 
 TEST_CASE("Proposals are a deterministic function of the told runs and the seed", "[calibrate]") {
