@@ -52,6 +52,7 @@ double gpLogMarginalLikelihood(const GpData& data, const GpHyperparameters& hype
 GaussianProcess::GaussianProcess(GpData data, GpHyperparameters hyper, double offset, double scale)
     : data_(std::move(data)), hyper_(std::move(hyper)), offset_(offset), scale_(scale) {
   kernel_ = kernelOf(hyper_);
+  pointsByColumn_ = data_.inputs.transpose();
   GpSolution s = solveGp(data_, hyper_);
   cholesky_ = std::move(s.cholesky);
   alpha_ = std::move(s.alpha);
@@ -74,9 +75,7 @@ GaussianProcess GaussianProcess::withHyperparameters(const Eigen::MatrixXd& inpu
 }
 
 Prediction GaussianProcess::predict(const Eigen::VectorXd& unit) const {
-  const Eigen::Index n = data_.inputs.rows();
-  Eigen::VectorXd kStar(n);
-  for (Eigen::Index i = 0; i < n; ++i) kStar[i] = kernel_(unit, data_.inputs.row(i).transpose());
+  const Eigen::VectorXd kStar = kernel_.crossCovariance(pointsByColumn_, unit);
   const Eigen::VectorXd h = meanBasis(unit, data_.mean);
   const double mean = h.dot(beta_) + kStar.dot(alpha_);
   const Eigen::VectorXd v = cholesky_.matrixL().solve(kStar);
@@ -86,9 +85,7 @@ Prediction GaussianProcess::predict(const Eigen::VectorXd& unit) const {
 }
 
 Eigen::VectorXd GaussianProcess::meanGradient(const Eigen::VectorXd& unit) const {
-  Eigen::VectorXd gradient = Eigen::VectorXd::Zero(unit.size());
-  for (Eigen::Index i = 0; i < data_.inputs.rows(); ++i)
-    gradient += alpha_[i] * kernel_.gradientFirst(unit, data_.inputs.row(i).transpose());
+  Eigen::VectorXd gradient = kernel_.weightedGradient(pointsByColumn_, unit, alpha_);
   if (data_.mean == MeanFunction::linear) gradient += beta_.tail(unit.size());
   return scale_ * gradient;
 }

@@ -63,6 +63,18 @@ TEST_CASE("Matern 5/2 kernel: values and gradients against finite differences", 
     CHECK(gx[j] == Approx((k(ap, b) - k(am, b)) / (2 * h)).epsilon(1e-6));
   }
   CHECK(k.gradientFirst(a, a).norm() == 0.0);
+  // The vectorised forms against the scalar ones.
+  Eigen::MatrixXd points(2, 3);
+  points << 0.5, 0.2, 0.9, 0.4, 0.9, 0.1;
+  const Eigen::Vector3d weights(0.7, -1.2, 2.0);
+  const Eigen::VectorXd cross = k.crossCovariance(points, a);
+  Eigen::VectorXd weighted = Eigen::VectorXd::Zero(2);
+  for (int i = 0; i < 3; ++i) {
+    CHECK(cross[i] == Approx(k(a, points.col(i))).epsilon(1e-14));
+    weighted += weights[i] * k.gradientFirst(a, points.col(i));
+  }
+  const Eigen::VectorXd vectorised = k.weightedGradient(points, a, weights);
+  for (int j = 0; j < 2; ++j) CHECK(vectorised[j] == Approx(weighted[j]).epsilon(1e-12));
 }
 
 TEST_CASE("GP log marginal likelihood equals a direct dense computation", "[calibrate]") {

@@ -89,6 +89,7 @@ class GaussianProcess : public Surrogate {
   double offset_;  // data units: y = offset + scale * standardised
   double scale_;
   Matern52 kernel_;
+  Eigen::MatrixXd pointsByColumn_;        // the inputs transposed, d x n
   Eigen::LLT<Eigen::MatrixXd> cholesky_;  // of K = s2 R + diag(noise) + nugget I (+ jitter)
   Eigen::VectorXd alpha_;                 // K^-1 (y - H beta)
   Eigen::VectorXd beta_;                  // mean coefficients (standardised)

@@ -17,6 +17,12 @@ struct Matern52 {
   Eigen::VectorXd gradientLogLengthScales(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
   // d k / d a: -s2 5/3 (1 + sqrt5 r) exp(-sqrt5 r) (a - b) / l^2 (zero at a = b).
   Eigen::VectorXd gradientFirst(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
+
+  // k(x, p_i) for every column p_i of `points` (d x n): one vectorised pass.
+  Eigen::VectorXd crossCovariance(const Eigen::MatrixXd& points, const Eigen::VectorXd& x) const;
+  // sum_i w_i d k(x, p_i) / d x, the gradient of a weighted sum of cross-covariances.
+  Eigen::VectorXd weightedGradient(const Eigen::MatrixXd& points, const Eigen::VectorXd& x,
+                                   const Eigen::VectorXd& weights) const;
 };
 
 }  // namespace graintwin::calibrate
