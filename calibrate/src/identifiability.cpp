@@ -20,16 +20,18 @@ std::string termName(const Parameter& p) {
   return p.scale == Scale::log ? "ln(" + p.name + ")" : p.name;
 }
 
+// d u_j / d x_j's inverse: the width of parameter j's range in its own unit (or in ln x).
+double rangeWidth(const Parameter& p) {
+  return p.scale == Scale::log ? std::log(p.hi / p.lo) : p.hi - p.lo;
+}
+
 // The unit-cube combination w . u = const stated in the parameters' own units:
 // u_j = (x_j - lo_j) / (hi_j - lo_j) (or of ln x_j), normalised to the first coefficient 1.
 std::string combinationText(const ParameterSpace& space, const std::vector<int>& indices,
                             const Eigen::VectorXd& w) {
   std::vector<double> c;
-  for (size_t k = 0; k < indices.size(); ++k) {
-    const Parameter& p = space.parameter(indices[k]);
-    const double width = p.scale == Scale::log ? std::log(p.hi / p.lo) : p.hi - p.lo;
-    c.push_back(w[static_cast<Eigen::Index>(k)] / width);
-  }
+  for (size_t k = 0; k < indices.size(); ++k)
+    c.push_back(w[static_cast<Eigen::Index>(k)] / rangeWidth(space.parameter(indices[k])));
   std::string text = termName(space.parameter(indices[0]));
   for (size_t k = 1; k < indices.size(); ++k) {
     const double ratio = c[k] / c[0];
@@ -45,11 +47,15 @@ Eigen::VectorXd embedded(const Eigen::VectorXd& r, const std::vector<int>& indic
   return v;
 }
 
-// "angle: 1 : 1.28, height: 1 : 1.31" for the pair's sensitivities.
-std::string ratiosText(const Sensitivities& s, const std::vector<int>& pair) {
+// "angle 1 : 1.28, height 1 : 1.31": each observable's d/dx_a : d/dx_b, in the parameters'
+// own units (per ln x for a log parameter), as the combination is stated.
+std::string ratiosText(const ParameterSpace& space, const Sensitivities& s,
+                       const std::vector<int>& pair) {
   std::string text;
+  const double widthA = rangeWidth(space.parameter(pair[0]));
+  const double widthB = rangeWidth(space.parameter(pair[1]));
   for (Eigen::Index i = 0; i < s.jacobian.rows(); ++i) {
-    const double a = s.jacobian(i, pair[0]), b = s.jacobian(i, pair[1]);
+    const double a = s.jacobian(i, pair[0]) / widthA, b = s.jacobian(i, pair[1]) / widthB;
     if (!text.empty()) text += ", ";
     text += s.observables[static_cast<size_t>(i)] + " " +
             (std::abs(a) > 1e-12 * std::abs(b) ? "1 : " + number(b / a) : "0 : 1");
@@ -91,14 +97,16 @@ Verdict pairVerdict(const ParameterSpace& space, const Posterior& post, const Se
   v.separatingCandidates = separatingCandidates(candidates, v.freeDirection, o.separatingShare);
   const std::string& na = space.parameter(a).name;
   const std::string& nb = space.parameter(b).name;
-  v.text =
-      na + " and " + nb + " are not separately identifiable from these observables: correlation " +
-      number(v.correlation, "%.2f") + " along " +
-      combinationText(space, v.parameters, eigen.eigenvectors().col(0)) +
-      (s.jacobian.rows() > 0 ? "; the observables move them in nearly the same ratio (d/d" + na +
-                                   " : d/d" + nb + " = " + ratiosText(s, v.parameters) + ")"
-                             : std::string()) +
-      "; " + separationText(v.separatingCandidates);
+  v.text = na + " and " + nb +
+           " are not separately identifiable from these observables: correlation " +
+           number(v.correlation, "%.2f") + " along " +
+           combinationText(space, v.parameters, eigen.eigenvectors().col(0)) +
+           (s.jacobian.rows() > 0
+                ? "; the observables move them in nearly the same ratio (d/d" +
+                      termName(space.parameter(a)) + " : d/d" + termName(space.parameter(b)) +
+                      " = " + ratiosText(space, s, v.parameters) + ")"
+                : std::string()) +
+           "; " + separationText(v.separatingCandidates);
   return v;
 }
 

@@ -85,7 +85,7 @@ Outcome calibrateOnce(std::uint64_t seed, int budget) {
 }  // namespace
 
 TEST_CASE(
-    "Design + batched EI + posterior recover an analytic twin's parameters in 28 runs, "
+    "Design + batched EI + posterior recover an analytic twin's parameters in at most 30 runs, "
     "with 95 % intervals that hold the truth",
     "[calibrate]") {
   const int seeds = 10;
@@ -170,4 +170,58 @@ TEST_CASE("tell rejects runs that do not fit the campaign, naming what is wrong"
   const auto noUncertainty = inputErrorOf([] { Calibrator(kSpace, {{"x", 1.0, 0.0, 0.0}}, 1); });
   CHECK(noUncertainty.location().key == "x");
   CHECK(c.runs().empty());
+}
+
+namespace {
+
+const ParameterSpace kFrictions({{"particle_particle.static_friction", 0.2, 1.0, Scale::linear},
+                                 {"particle_particle.rolling_friction", 0.01, 0.4, Scale::linear}});
+
+// A slump angle that depends on the frictions only through one combination, and a hopper
+// flow rate that weighs them differently.
+Eigen::Vector2d frictionResponse(const Eigen::VectorXd& x) {
+  const double combined = x[0] + 1.3 * x[1];
+  return {20.0 + 18.0 * std::pow(combined, 0.8), 3.0 * std::exp(-0.4 * x[0] - 3.0 * x[1])};
+}
+
+std::vector<Verdict> verdictsAfterLoop(int observables, std::uint64_t seed) {
+  Rng rng(seed);
+  const Eigen::Vector2d truth = frictionResponse(Eigen::Vector2d(0.6, 0.15));
+  const std::vector<Target> all{{"slump.angle_deg", truth[0] + 0.5 * rng.normal(), 0.3, 0.4},
+                                {"hopper.flow_kg_s", truth[1] + 0.02 * rng.normal(), 0.01, 0.015}};
+  const std::vector<Target> targets(all.begin(), all.begin() + observables);
+  Calibrator c(kFrictions, targets, seed);
+  while (c.runs().size() < 24)
+    for (const Eigen::VectorXd& x : c.ask(c.runs().empty() ? c.designSize() : 4)) {
+      const Eigen::Vector2d y = frictionResponse(x);
+      c.tell({x, y.head(observables) +
+                     Eigen::Vector2d(0.4 * rng.normal(), 0.015 * rng.normal()).head(observables)});
+    }
+  return c.verdicts(c.posterior());
+}
+
+}  // namespace
+
+TEST_CASE(
+    "From the loop's surrogates: one slump angle cannot separate the frictions, "
+    "an added flow rate can",
+    "[calibrate]") {
+  for (const std::uint64_t seed : {1u, 2u}) {
+    const std::vector<Verdict> angleOnly = verdictsAfterLoop(1, seed);
+    REQUIRE(!angleOnly.empty());
+    INFO(angleOnly.front().text);
+    CHECK(angleOnly.front().parameters == std::vector<int>{0, 1});
+    CHECK(angleOnly.front().kind != VerdictKind::unconstrained);
+    CHECK_THAT(angleOnly.front().text,
+               Catch::Contains("not separately identifiable") || Catch::Contains("ridge"));
+    // The surrogates' sensitivities in the parameters' units: the angle's 1 : 1.3.
+    const std::string& text = angleOnly.front().text;
+    const std::string ratioLabel = "slump.angle_deg 1 : ";
+    REQUIRE(text.find(ratioLabel) != std::string::npos);
+    CHECK(std::stod(text.substr(text.find(ratioLabel) + ratioLabel.size())) ==
+          Approx(1.3).margin(0.1));
+    const std::vector<Verdict> both = verdictsAfterLoop(2, seed);
+    for (const Verdict& v : both) INFO(v.text);
+    CHECK(both.empty());
+  }
 }
