@@ -15,6 +15,7 @@ add_library(graintwin_calibrate
   src/gp_fit.cpp
   src/expected_improvement.cpp
   src/objective.cpp
+  src/scatter.cpp
   src/acquisition.cpp
   src/ensemble_sampler.cpp
   src/posterior.cpp

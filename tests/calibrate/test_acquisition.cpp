@@ -4,6 +4,8 @@
 #include "graintwin/calibrate/acquisition.h"
 #include "graintwin/calibrate/expected_improvement.h"
 #include "graintwin/calibrate/objective.h"
+#include "graintwin/calibrate/random.h"
+#include "graintwin/calibrate/scatter.h"
 #include "graintwin/calibrate/sobol.h"
 
 using namespace graintwin::calibrate;
@@ -103,4 +105,19 @@ TEST_CASE("The expected gain left shrinks as the minimum is found", "[calibrate]
   CHECK(eiFine < 0.2 * eiCoarse);
   CHECK(expectedGainBelowScatter(0.05, 1.0, 0.1));
   CHECK_FALSE(expectedGainBelowScatter(0.2, 1.0, 0.1));
+}
+
+TEST_CASE("The pooled run-to-run scatter of replicate groups", "[calibrate]") {
+  // Groups {1, 3} and {2, 4, 6}: squares 2 + 8 = 10 over 1 + 2 degrees of freedom.
+  const ScatterEstimate small = pooledScatter({{1.0, 3.0}, {2.0, 4.0, 6.0}, {5.0}});
+  CHECK(small.degreesOfFreedom == 3);
+  CHECK(small.sd == Approx(std::sqrt(10.0 / 3.0)));
+  CHECK(pooledScatter({{1.0}, {}}).degreesOfFreedom == 0);
+  CHECK(pooledScatter({{1.0}}).sd == 0.0);
+  // Draws of sd 0.5 around different means: the pooled sd recovers 0.5.
+  Rng rng(12);
+  std::vector<std::vector<double>> groups(200);
+  for (size_t g = 0; g < groups.size(); ++g)
+    for (int k = 0; k < 3; ++k) groups[g].push_back(static_cast<double>(g) + 0.5 * rng.normal());
+  CHECK(pooledScatter(groups).sd == Approx(0.5).epsilon(0.05));  // 400 dof: sd error ~3.5 %
 }

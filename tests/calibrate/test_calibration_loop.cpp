@@ -225,3 +225,26 @@ TEST_CASE(
     CHECK(both.empty());
   }
 }
+
+TEST_CASE("Replicate runs at the same parameters are fine for the surrogates and the proposals",
+          "[calibrate]") {
+  const std::vector<Target> targets{{"slump.angle_deg", 38.0, 0.3, 0.5},
+                                    {"hopper.flow_kg_s", 1.2, 0.02, 0.02}};
+  Calibrator c(kSpace, targets, 9);
+  Rng rng(9);
+  for (const Eigen::VectorXd& x : c.ask(c.designSize())) c.tell({x, response(x)});
+  const Eigen::VectorXd best = c.runs().front().parameters;
+  for (int k = 0; k < 4; ++k) {  // four seeds at one point, as the twin's replicates
+    Eigen::VectorXd y = response(best);
+    y[0] += 0.5 * rng.normal();
+    y[1] += 0.02 * rng.normal();
+    c.tell({best, y});
+  }
+  const auto batch = c.ask(4);
+  REQUIRE(batch.size() == 4);
+  for (const Eigen::VectorXd& x : batch)
+    CHECK((kSpace.toUnit(x) - kSpace.toUnit(best)).norm() >= 0.02);
+  const Posterior post = c.posterior();
+  CHECK(post.samplesUnit.rows() > 1000);
+  CHECK(std::isfinite(c.expectedImprovementLeft()));
+}
