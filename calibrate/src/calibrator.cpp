@@ -57,9 +57,16 @@ void Calibrator::tell(const Run& run) {
         std::isfinite(run.parameters[j]) && insideRange(space_.toUnit(j, run.parameters[j])),
         keyLocation(space_.parameter(j).name),
         "value " + std::to_string(run.parameters[j]) + " is outside the range");
-  for (size_t i = 0; i < targets_.size(); ++i)
-    GT_REQUIRE_INPUT(std::isfinite(run.observables[static_cast<Eigen::Index>(i)]),
-                     keyLocation(targets_[i].name), "the run's value is not finite");
+  const std::vector<int> first = sharedObservableOf(targets_);
+  for (size_t i = 0; i < targets_.size(); ++i) {
+    const double value = run.observables[static_cast<Eigen::Index>(i)];
+    GT_REQUIRE_INPUT(std::isfinite(value), keyLocation(targets_[i].name),
+                     "the run's value is not finite");
+    GT_REQUIRE_INPUT(value == run.observables[first[i]], keyLocation(targets_[i].name),
+                     "shares observable '" + targets_[i].observable +
+                         "' but the run reports another value than for " +
+                         targets_[static_cast<size_t>(first[i])].name);
+  }
   runs_.push_back(run);
 }
 
@@ -90,20 +97,26 @@ GaussianProcess Calibrator::misfitSurrogate() const {
   return GaussianProcess::fit(unitInputs(), y, Eigen::VectorXd::Zero(y.size()), options_.misfitGp);
 }
 
-std::vector<GaussianProcess> Calibrator::observableSurrogates() const {
+std::vector<std::shared_ptr<const GaussianProcess>> Calibrator::observableSurrogates() const {
   GT_ASSERT(runs_.size() >= 2);
   GpOptions gpOptions = options_.observableGp;
   if (static_cast<int>(runs_.size()) <= space_.dimension() + 2)
     gpOptions.mean = MeanFunction::constant;
   const Eigen::MatrixXd x = unitInputs();
-  std::vector<GaussianProcess> surrogates;
+  const std::vector<int> first = sharedObservableOf(targets_);
+  std::vector<std::shared_ptr<const GaussianProcess>> surrogates;
   for (size_t i = 0; i < targets_.size(); ++i) {
+    if (first[i] != static_cast<int>(i)) {
+      surrogates.push_back(surrogates[static_cast<size_t>(first[i])]);
+      continue;
+    }
     Eigen::VectorXd y(x.rows());
     for (size_t r = 0; r < runs_.size(); ++r)
       y[static_cast<Eigen::Index>(r)] = runs_[r].observables[static_cast<Eigen::Index>(i)];
     const Eigen::VectorXd noise =
         Eigen::VectorXd::Constant(x.rows(), targets_[i].scatterSd * targets_[i].scatterSd);
-    surrogates.push_back(GaussianProcess::fit(x, y, noise, gpOptions));
+    surrogates.push_back(
+        std::make_shared<const GaussianProcess>(GaussianProcess::fit(x, y, noise, gpOptions)));
   }
   return surrogates;
 }
@@ -143,22 +156,24 @@ double Calibrator::expectedImprovementLeft() const {
 }
 
 bool Calibrator::converged(double fraction) const {
+  const int afterDesign = static_cast<int>(runs_.size()) - designSize_;
+  if (afterDesign < std::max(2, space_.dimension())) return false;
   return expectedGainBelowScatter(expectedImprovementLeft(), misfitScatter(targets_), fraction);
 }
 
 Posterior Calibrator::posterior() const {
   GT_ASSERT(static_cast<int>(runs_.size()) >= std::min(designSize_, 2));
-  const std::vector<GaussianProcess> surrogates = observableSurrogates();
+  const auto surrogates = observableSurrogates();
   std::vector<const Surrogate*> pointers;
-  for (const auto& s : surrogates) pointers.push_back(&s);
+  for (const auto& s : surrogates) pointers.push_back(s.get());
   return samplePosterior(space_, pointers, targets_, deriveSeed(seed_, 7), options_.sampler);
 }
 
 std::vector<Verdict> Calibrator::verdicts(const Posterior& posterior,
                                           const Sensitivities& candidates) const {
-  const std::vector<GaussianProcess> surrogates = observableSurrogates();
+  const auto surrogates = observableSurrogates();
   std::vector<const Surrogate*> pointers;
-  for (const auto& s : surrogates) pointers.push_back(&s);
+  for (const auto& s : surrogates) pointers.push_back(s.get());
   return identifiabilityVerdicts(
       space_, posterior, sensitivitiesAt(pointers, targets_, posterior.medianUnit), candidates);
 }

@@ -1,6 +1,7 @@
 #include "graintwin/calibrate/identifiability.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -121,12 +122,17 @@ Sensitivities sensitivitiesAt(const std::vector<const Surrogate*>& surrogates,
                               const std::vector<Target>& targets, const Eigen::VectorXd& unit) {
   GT_ASSERT(surrogates.size() == targets.size());
   Sensitivities s;
-  s.jacobian.resize(static_cast<Eigen::Index>(targets.size()), unit.size());
+  std::vector<Eigen::VectorXd> rows;
   for (size_t i = 0; i < targets.size(); ++i) {
-    s.observables.push_back(targets[i].name);
-    s.jacobian.row(static_cast<Eigen::Index>(i)) =
-        surrogates[i]->meanGradient(unit).transpose() / std::sqrt(totalVariance(targets[i]));
+    const auto first = surrogates.begin() + static_cast<long>(i);
+    if (std::find(surrogates.begin(), first, surrogates[i]) != first) continue;  // shared: once
+    s.observables.push_back(targets[i].observable.empty() ? targets[i].name
+                                                          : targets[i].observable);
+    rows.push_back(surrogates[i]->meanGradient(unit) / std::sqrt(totalVariance(targets[i])));
   }
+  s.jacobian.resize(static_cast<Eigen::Index>(rows.size()), unit.size());
+  for (size_t r = 0; r < rows.size(); ++r)
+    s.jacobian.row(static_cast<Eigen::Index>(r)) = rows[r].transpose();
   return s;
 }
 

@@ -23,6 +23,27 @@ void validateTargets(const std::vector<Target>& targets) {
     GT_REQUIRE_INPUT(totalVariance(t) > 0.0, where,
                      "needs a measurement uncertainty or a run-to-run scatter above zero");
   }
+  const std::vector<int> first = sharedObservableOf(targets);
+  for (size_t i = 0; i < targets.size(); ++i)
+    GT_REQUIRE_INPUT(targets[i].scatterSd == targets[static_cast<size_t>(first[i])].scatterSd,
+                     keyLocation(targets[i].name),
+                     "shares observable '" + targets[i].observable + "' with " +
+                         targets[static_cast<size_t>(first[i])].name +
+                         " but states another run-to-run scatter (one simulation has one)");
+}
+
+std::vector<int> sharedObservableOf(const std::vector<Target>& targets) {
+  std::vector<int> first(targets.size());
+  for (size_t i = 0; i < targets.size(); ++i) {
+    first[i] = static_cast<int>(i);
+    if (targets[i].observable.empty()) continue;
+    for (size_t j = 0; j < i; ++j)
+      if (targets[j].observable == targets[i].observable) {
+        first[i] = static_cast<int>(j);
+        break;
+      }
+  }
+  return first;
 }
 
 double misfit(const std::vector<Target>& targets, const Eigen::VectorXd& observables) {

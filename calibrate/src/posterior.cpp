@@ -50,10 +50,26 @@ double logLikelihood(const std::vector<const Surrogate*>& surrogates,
   if (!insideCube(unit)) return -std::numeric_limits<double>::infinity();
   double sum = 0.0;
   for (size_t i = 0; i < targets.size(); ++i) {
+    const auto first = surrogates.begin() + static_cast<long>(i);
+    if (std::find(surrogates.begin(), first, surrogates[i]) != first)
+      continue;  // counted with the first target of its surrogate
     const Prediction p = surrogates[i]->predict(unit);
-    const double v = totalVariance(targets[i]) + p.variance;
-    const double r = targets[i].value - p.mean;
-    sum += -0.5 * r * r / v - 0.5 * std::log(2.0 * std::numbers::pi * v);
+    // Sums over the targets sharing this surrogate, weights 1 / sigma_k^2.
+    double weight = 0.0, weightedResidual = 0.0, weightedSquares = 0.0, logVariances = 0.0;
+    int count = 0;
+    for (size_t k = i; k < targets.size(); ++k) {
+      if (surrogates[k] != surrogates[i]) continue;
+      const double variance = totalVariance(targets[k]);
+      const double r = targets[k].value - p.mean;
+      weight += 1.0 / variance;
+      weightedResidual += r / variance;
+      weightedSquares += r * r / variance;
+      logVariances += std::log(variance);
+      ++count;
+    }
+    const double shared = 1.0 + p.variance * weight;
+    sum += -0.5 * (weightedSquares - p.variance * weightedResidual * weightedResidual / shared) -
+           0.5 * (logVariances + std::log(shared) + count * std::log(2.0 * std::numbers::pi));
   }
   return sum;
 }

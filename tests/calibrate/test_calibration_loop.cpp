@@ -248,3 +248,63 @@ TEST_CASE("Replicate runs at the same parameters are fine for the surrogates and
   CHECK(post.samplesUnit.rows() > 1000);
   CHECK(std::isfinite(c.expectedImprovementLeft()));
 }
+
+TEST_CASE("One parameter from three repeat recordings: few runs, honest intervals", "[calibrate]") {
+  const ParameterSpace space({{"particle_particle.rolling_friction", 0.01, 0.4, Scale::linear}});
+  auto angle = [](double muR) { return 22.0 + 45.0 * muR - 40.0 * muR * muR; };  // deg
+  const double scatter = 0.6, measurement = 0.3;                                 // deg
+  int covered = 0;
+  const int hidden = 8;
+  for (int h = 0; h < hidden; ++h) {
+    Rng rng(deriveSeed(77, static_cast<std::uint64_t>(h)));
+    const double truth = 0.05 + 0.3 * rng.uniform();
+    std::vector<Target> targets;
+    for (int k = 0; k < 3; ++k)  // the same slump repeated: three recordings, three piles
+      targets.push_back({"slump-" + std::to_string(k + 1) + ".angle_deg",
+                         angle(truth) + std::hypot(scatter, measurement) * rng.normal(),
+                         measurement, scatter, "slump.angle_deg"});
+    Calibrator c(space, targets, static_cast<std::uint64_t>(h));
+    while (c.runs().size() < 16 &&
+           (static_cast<int>(c.runs().size()) < c.designSize() || !c.converged(0.1)))
+      for (const Eigen::VectorXd& x : c.ask(c.runs().empty() ? c.designSize() : 2)) {
+        const double y = angle(x[0]) + scatter * rng.normal();  // one run, compared with all three
+        c.tell({x, Eigen::Vector3d(y, y, y)});
+      }
+    const Posterior post = c.posterior();
+    const ParameterEstimate& e = post.parameters[0];
+    // The analytic posterior sd: sigma / sqrt(3) over the slope at the truth.
+    const double sdExpected =
+        std::hypot(scatter, measurement) / std::sqrt(3.0) / (45.0 - 80.0 * truth);
+    const double sd = std::sqrt(post.covarianceUnit(0, 0)) * 0.39;
+    INFO("truth " << truth << ": median " << e.median << " [" << e.lo95 << ", " << e.hi95
+                  << "], sd " << sd << " (analytic " << sdExpected << "), " << c.runs().size()
+                  << " runs");
+    CHECK(c.runs().size() <= 16);
+    CHECK(c.runs().size() >= static_cast<size_t>(c.designSize() + 2));
+    CHECK(std::abs(e.median - truth) < 3.0 * sd);
+    // Never more certain than the three recordings allow; wider by the surrogate's own
+    // uncertainty after a dozen noisy runs, but not much.
+    CHECK(sd > 0.9 * sdExpected);
+    CHECK(sd < 2.0 * sdExpected);
+    covered += e.lo95 <= truth && truth <= e.hi95;
+  }
+  CHECK(covered >= hidden - 1);
+}
+
+TEST_CASE("Targets sharing an observable must agree on its scatter and its run values",
+          "[calibrate]") {
+  const ParameterSpace space({{"p", 0.0, 1.0, Scale::linear}});
+  const auto scatter = inputErrorOf([&] {
+    Calibrator(space, {{"a-1", 1.0, 0.1, 0.2, "a"}, {"a-2", 1.1, 0.1, 0.3, "a"}}, 1);
+  });
+  CHECK(scatter.location().key == "a-2");
+  Calibrator c(space, {{"a-1", 1.0, 0.1, 0.2, "a"}, {"a-2", 1.1, 0.1, 0.2, "a"}}, 1);
+  const auto values = inputErrorOf([&] {
+    c.tell({Eigen::VectorXd::Constant(1, 0.5), Eigen::Vector2d(1.0, 1.2)});
+  });
+  CHECK(values.location().key == "a-2");
+  c.tell({Eigen::VectorXd::Constant(1, 0.5), Eigen::Vector2d(1.0, 1.0)});
+  c.tell({Eigen::VectorXd::Constant(1, 0.7), Eigen::Vector2d(1.3, 1.3)});
+  const auto surrogates = c.observableSurrogates();
+  CHECK(surrogates[0] == surrogates[1]);
+}

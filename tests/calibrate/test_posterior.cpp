@@ -74,3 +74,26 @@ TEST_CASE("Posterior intervals of a log-scale parameter are in its own unit", "[
   CHECK(post.parameters[0].lo95 == Approx(10.0 * std::pow(100.0, 0.12)));
   CHECK(post.parameters[0].hi95 == Approx(10.0 * std::pow(100.0, 0.88)));
 }
+
+TEST_CASE("Targets sharing a surrogate share its error in the likelihood", "[calibrate]") {
+  // Two recordings y1, y2 of one observable with surrogate N(mu, c): jointly Gaussian with
+  // covariance diag(s1^2, s2^2) + c 1 1^T, written out here with a 2 x 2 inverse.
+  class Unsure : public AnalyticSurrogate {
+   public:
+    Unsure() : AnalyticSurrogate([](const Eigen::VectorXd& u) { return 2.0 * u[0]; }) {}
+    Prediction predict(const Eigen::VectorXd& u) const override { return {2.0 * u[0], 0.09}; }
+  };
+  const Unsure shared, other;
+  const std::vector<Target> targets{{"y1", 1.1, 0.1, 0.2}, {"y2", 0.8, 0.3, 0.2}};
+  const Eigen::VectorXd u = Eigen::VectorXd::Constant(1, 0.45);
+  Eigen::Matrix2d covariance;
+  covariance << 0.05 + 0.09, 0.09, 0.09, 0.13 + 0.09;
+  const Eigen::Vector2d r(1.1 - 0.9, 0.8 - 0.9);
+  const double expected = -0.5 * r.dot(covariance.inverse() * r) -
+                          0.5 * std::log(covariance.determinant()) - std::log(2 * M_PI);
+  CHECK(logLikelihood({&shared, &shared}, targets, u) == Approx(expected).epsilon(1e-12));
+  // Two different surrogates with the same predictions: independent errors.
+  const double independent = -0.5 * (r[0] * r[0] / 0.14 + r[1] * r[1] / 0.22) -
+                             0.5 * std::log(0.14 * 0.22) - std::log(2 * M_PI);
+  CHECK(logLikelihood({&shared, &other}, targets, u) == Approx(independent).epsilon(1e-12));
+}

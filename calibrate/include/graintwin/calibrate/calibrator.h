@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "graintwin/calibrate/acquisition.h"
@@ -61,7 +62,9 @@ class Calibrator {
   // The largest expected improvement of the misfit left (misfit units); +infinity while the
   // design is unfinished.
   double expectedImprovementLeft() const;
-  // The stopping rule: expectedImprovementLeft() < fraction * misfitScatter(targets).
+  // The stopping rule: expectedImprovementLeft() < fraction * misfitScatter(targets), and at
+  // least max(2, d) runs after the design (the design alone has not seen the optimum's
+  // neighbourhood, and its surrogates are too unsure there for a posterior).
   bool converged(double fraction) const;
 
   // Needs at least designSize runs.
@@ -70,7 +73,8 @@ class Calibrator {
   std::vector<Verdict> verdicts(const Posterior& posterior,
                                 const Sensitivities& candidates = {}) const;
 
-  std::vector<GaussianProcess> observableSurrogates() const;
+  // One GP per target, fitted to the runs; targets sharing an observable share the pointer.
+  std::vector<std::shared_ptr<const GaussianProcess>> observableSurrogates() const;
   GaussianProcess misfitSurrogate() const;
 
   const ParameterSpace& space() const { return space_; }

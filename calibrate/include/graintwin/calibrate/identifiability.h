@@ -32,7 +32,8 @@ struct Sensitivities {
                                          // (d mu_i / d u_j) / sigma_i, per unit range
 };
 
-// The surrogates' mean gradients at `unit`, divided by each target's sqrt(totalVariance).
+// The surrogates' mean gradients at `unit`, divided by each target's sqrt(totalVariance); a
+// surrogate shared by several targets gives one row, named by their observable.
 Sensitivities sensitivitiesAt(const std::vector<const Surrogate*>& surrogates,
                               const std::vector<Target>& targets, const Eigen::VectorXd& unit);
 

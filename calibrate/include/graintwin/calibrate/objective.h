@@ -10,15 +10,34 @@
 namespace graintwin::calibrate {
 
 struct Target {
+  Target() = default;
+  Target(std::string name, double value, double measurementSd, double scatterSd,
+         std::string observable = {})
+      : name(std::move(name)),
+        value(value),
+        measurementSd(measurementSd),
+        scatterSd(scatterSd),
+        observable(std::move(observable)) {}
+
   std::string name;            // e.g. "slump-a.flank_angle_deg"
   double value = 0.0;          // the recording's value, in the observable's unit
   double measurementSd = 0.0;  // the recording's uncertainty, same unit, >= 0
   double scatterSd = 0.0;  // the simulation's run-to-run scatter (seed to seed), same unit, >= 0
+  // The simulated quantity it is compared with, when several targets share one (repeat
+  // recordings of the same test: one simulation, several piles). Targets with the same non-empty
+  // observable share one surrogate (and its error, in the posterior) and need the same
+  // scatterSd; a run reports the same value for each. Empty: its own.
+  std::string observable;
 };
 
+// For each target, the index of the first target with its observable (itself when its own).
+std::vector<int> sharedObservableOf(const std::vector<Target>& targets);
+
 // sigma_i^2 = measurementSd^2 + scatterSd^2: the variance a simulation at the true parameters
-// differs from the recording by. Throws graintwin::InputError naming the target if it is zero.
+// differs from the recording by.
 double totalVariance(const Target& target);
+// Throws graintwin::InputError naming the target when sigma_i is zero, a value is not finite, or
+// targets sharing an observable state different scatters.
 void validateTargets(const std::vector<Target>& targets);
 
 // sum_i (observables_i - value_i)^2 / sigma_i^2: the chi-square misfit of one run.

@@ -1,11 +1,14 @@
 // The posterior over the parameters given the targets and the observables' surrogates.
 //
 // Prior: uniform on the unit cube (uniform in each parameter, or in its logarithm for a log
-// scale). Likelihood: independent Gaussians, one per observable,
-//   ln p(y | u) = sum_i -1/2 (y_i - mu_i(u))^2 / v_i(u) - 1/2 ln(2 pi v_i(u)),
+// scale). Likelihood: Gaussian, for a target alone
+//   ln p(y_i | u) = -1/2 (y_i - mu_i(u))^2 / v_i(u) - 1/2 ln(2 pi v_i(u)),
 //   v_i(u) = measurementSd_i^2 + scatterSd_i^2 + var_i(u),
 // where var_i is the surrogate's own variance: where the surrogate is unsure, the posterior
-// is wider instead of trusting a guess. Sampled by an affine-invariant ensemble (seeded,
+// is wider instead of trusting a guess. Targets given the same surrogate (the same pointer:
+// repeat recordings of one test) share its error: their joint covariance is
+// diag(sigma_k^2) + var(u) 1 1^T (Sherman-Morrison), so three recordings shrink the recordings'
+// noise by sqrt 3 but not the surrogate's. Sampled by an affine-invariant ensemble (seeded,
 // deterministic), started from the best points of a scrambled Sobol' scan of the cube.
 #pragma once
 
@@ -47,7 +50,8 @@ struct Posterior {
   double acceptanceRate = 0.0;
 };
 
-// ln p(y | u) as above; -infinity outside the unit cube. One surrogate per target.
+// ln p(y | u) as above; -infinity outside the unit cube. One surrogate per target (the same
+// pointer for targets that share an observable).
 double logLikelihood(const std::vector<const Surrogate*>& surrogates,
                      const std::vector<Target>& targets, const Eigen::VectorXd& unit);
 
