@@ -90,6 +90,21 @@ Eigen::VectorXd GaussianProcess::meanGradient(const Eigen::VectorXd& unit) const
   return scale_ * gradient;
 }
 
+GaussianProcess::LeaveOneOut GaussianProcess::leaveOneOut() const {
+  const Eigen::Index n = data_.inputs.rows();
+  const Eigen::VectorXd inverseDiagonal =
+      cholesky_.solve(Eigen::MatrixXd::Identity(n, n)).diagonal();
+  LeaveOneOut loo;
+  loo.residuals = scale_ * alpha_.array() / inverseDiagonal.array();
+  loo.variances = scale_ * scale_ / inverseDiagonal.array();
+  return loo;
+}
+
+double GaussianProcess::leaveOneOutMeanSquaredZ() const {
+  const LeaveOneOut loo = leaveOneOut();
+  return (loo.residuals.array().square() / loo.variances.array()).mean();
+}
+
 GaussianProcess GaussianProcess::conditionedOn(const Eigen::VectorXd& x, double y,
                                                double noiseVariance) const {
   GpData data = data_;

@@ -243,3 +243,49 @@ TEST_CASE("GP hyperparameters recover the length scales of GP draws", "[calibrat
   CHECK(logError0 < 0.25);
   CHECK(logError1 < 0.4);
 }
+
+TEST_CASE("GP leave-one-out residuals equal refits without each point; honest on GP draws",
+          "[calibrate]") {
+  const Eigen::MatrixXd x = sobolDesign(2, 12, 6);
+  const Eigen::VectorXd y = valuesOf(x);
+  const double noise = 4e-3;
+  const GaussianProcess gp = GaussianProcess::fit(x, y, Eigen::VectorXd::Constant(12, noise));
+  const GaussianProcess::LeaveOneOut loo = gp.leaveOneOut();
+  // Independent: simple kriging on the other 11 points, the mean held at the full fit's
+  // constant (the prediction far away, where every covariance has vanished).
+  const double mean = gp.predict(Eigen::Vector2d(1e3, 1e3)).mean;
+  const Matern52 kernel{gp.hyperparameters().lengthScales, gp.signalVariance()};
+  const double diagonalNoise = noise + gp.nuggetVariance();
+  for (int i = 0; i < 12; ++i) {
+    Eigen::MatrixXd k(11, 11);
+    Eigen::VectorXd kStar(11), rest(11);
+    for (int a = 0, ra = 0; a < 12; ++a) {
+      if (a == i) continue;
+      kStar[ra] = kernel(x.row(i).transpose(), x.row(a).transpose());
+      rest[ra] = y[a] - mean;
+      for (int b = 0, rb = 0; b < 12; ++b) {
+        if (b == i) continue;
+        k(ra, rb) =
+            kernel(x.row(a).transpose(), x.row(b).transpose()) + (a == b ? diagonalNoise : 0.0);
+        ++rb;
+      }
+      ++ra;
+    }
+    const Eigen::MatrixXd inverse = k.inverse();
+    CHECK(loo.residuals[i] == Approx(y[i] - mean - kStar.dot(inverse * rest)).epsilon(1e-6));
+    CHECK(loo.variances[i] ==
+          Approx(gp.signalVariance() + diagonalNoise - kStar.dot(inverse * kStar)).epsilon(1e-6));
+  }
+  // On draws from a GP with the fitted model's family, z^2 averages about 1.
+  const Matern52 truth{Eigen::Vector2d(0.3, 0.5), 1.0};
+  double meanZ2 = 0.0;
+  for (int s = 0; s < 4; ++s) {
+    Rng rng(static_cast<std::uint64_t>(50 + s));
+    const Eigen::MatrixXd points = sobolDesign(2, 48, static_cast<std::uint64_t>(s));
+    const Eigen::VectorXd draw = gpDraw(points, truth, 1e-3, rng);
+    meanZ2 += GaussianProcess::fit(points, draw, Eigen::VectorXd::Constant(48, 1e-3))
+                  .leaveOneOutMeanSquaredZ() /
+              4;
+  }
+  CHECK(meanZ2 == Approx(1.0).margin(0.3));
+}

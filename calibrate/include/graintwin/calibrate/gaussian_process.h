@@ -73,6 +73,17 @@ class GaussianProcess : public Surrogate {
   // noise variance `noiseVariance` (data units^2): a fantasised observation.
   GaussianProcess conditionedOn(const Eigen::VectorXd& x, double y, double noiseVariance) const;
 
+  // Leave-one-out residuals y_i - mu_{-i}(x_i) and their predictive variances (noise included),
+  // data units, in closed form (R&W eq. 5.12, the mean's coefficients held fixed). For a GP
+  // whose uncertainty is honest, residual^2 / variance averages about 1.
+  struct LeaveOneOut {
+    Eigen::VectorXd residuals;
+    Eigen::VectorXd variances;
+  };
+  LeaveOneOut leaveOneOut() const;
+  // The mean of residual^2 / variance over the leave-one-out predictions.
+  double leaveOneOutMeanSquaredZ() const;
+
   const GpHyperparameters& hyperparameters() const { return hyper_; }
   double logMarginalLikelihood() const { return logLikelihood_; }
   // The fitted nugget and signal variance in the data's units^2.
