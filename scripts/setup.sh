@@ -16,6 +16,7 @@ packages=(
   python3-h5py python3-numpy            # documented Python reading of records (tests)
   clang-14 libclang-rt-14-dev           # libFuzzer targets (scripts/fuzz-ingest.sh)
   chromium                              # headless rendering test of the compare report
+  libopenmpi-dev openmpi-bin            # graintwin calibrate --mpi (mpirun)
 )
 
 missing=()

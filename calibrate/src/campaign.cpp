@@ -8,9 +8,9 @@
 #include <set>
 #include <sstream>
 
-#include "graintwin/calibrate/acquisition.h"
-#include "graintwin/calibrate/gaussian_process.h"
+#include "graintwin/calibrate/calibrator.h"
 #include "graintwin/calibrate/parameter_space.h"
+#include "graintwin/calibrate/scatter.h"
 #include "graintwin/calibrate/sobol.h"
 #include "graintwin/calibrate/twin_observables.h"
 #include "graintwin/core/error.h"
@@ -21,7 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kLogShift = 1.0;        // L = ln(misfit + 1): one unit of chi-square
 constexpr double kGainFraction = 0.1;    // stop when EI < 0.1 x the misfit's scatter
 constexpr const char* kStoreFile = "campaign.json";
 
@@ -64,7 +63,9 @@ SimulationTask taskFor(const CampaignSpec& spec, const CampaignOptions& o,
   for (const auto& f : spec.fixed) a.insert(a.end(), {"--set", f});
   for (size_t k = 0; k < spec.parameters.size(); ++k)
     a.insert(a.end(), {"--set", spec.parameters[k].key + "=" + numberArg(run.values[k])});
-  a.insert(a.end(), {"--set", "run.seed=" + std::to_string(run.seed)});
+  // Each recording's simulation its own seed: repeat recordings of one rig are then
+  // independent replicates, not one simulation run several times.
+  a.insert(a.end(), {"--set", "run.seed=" + std::to_string(run.seed + rec)});
   if (!spec.rig.empty()) a.insert(a.end(), {"--rig", spec.rig});
   if (!spec.rigs_dir.empty()) a.insert(a.end(), {"--rigs-dir", spec.rigs_dir});
   if (!spec.tolerances.empty()) a.insert(a.end(), {"--tolerances", spec.tolerances});
@@ -144,40 +145,36 @@ bool hasPurpose(const CampaignStore& s, RunPurpose p) {
                      [&](const CampaignRun& r) { return r.purpose == p; });
 }
 
-// The targets (one per recording and observable present in every done run) with the
-// measurement uncertainty; the scatter from the replicate group (its base run and replicates).
+// Groups of done runs at the same unit point (two or more): the replicates and any repeats.
+std::vector<std::vector<const CampaignRun*>> replicateGroups(
+    const std::vector<const CampaignRun*>& done) {
+  std::map<std::vector<double>, std::vector<const CampaignRun*>> by_point;
+  for (const auto* r : done) by_point[r->unit].push_back(r);
+  std::vector<std::vector<const CampaignRun*>> groups;
+  for (auto& [unit, runs] : by_point)
+    if (runs.size() >= 2) groups.push_back(runs);
+  return groups;
+}
+
+// The targets: one per recording and observable present in every done run, with the
+// measurement uncertainty and the run-to-run scatter pooled over the replicate groups.
 std::vector<Target> targetsOf(const CampaignSpec& spec, const std::vector<CampaignRun>& runs) {
   const auto done = doneRuns(runs);
   std::vector<Target> targets;
   if (done.empty()) return targets;
   const std::vector<std::string> names = recordingNames(spec.recordings);
-  // The replicate group: every done run at the replicates' unit point.
-  std::vector<const CampaignRun*> group;
-  for (const auto* r : done)
-    if (r->purpose == RunPurpose::replicate) {
-      for (const auto* q : done)
-        if (q->unit == r->unit) group.push_back(q);
-      break;
-    }
+  const auto groups = replicateGroups(done);
   for (size_t k = 0; k < spec.recordings.size(); ++k)
     for (const auto& [key, v] : done.front()->results[k].values) {
       bool everywhere = true;
       for (const auto* r : done) everywhere = everywhere && r->results[k].values.count(key);
       if (!everywhere) continue;
-      Target t;
-      t.name = names[k] + "." + key;
-      t.value = v.experiment;
-      t.measurementSd = v.uncertainty;
-      if (group.size() >= 2) {
-        double mean = 0, sq = 0;
-        for (const auto* r : group) mean += r->results[k].values.at(key).simulation;
-        mean /= static_cast<double>(group.size());
-        for (const auto* r : group) {
-          const double d = r->results[k].values.at(key).simulation - mean;
-          sq += d * d;
-        }
-        t.scatterSd = std::sqrt(sq / static_cast<double>(group.size() - 1));
+      std::vector<std::vector<double>> values;
+      for (const auto& g : groups) {
+        values.emplace_back();
+        for (const auto* r : g) values.back().push_back(r->results[k].values.at(key).simulation);
       }
+      Target t(names[k] + "." + key, v.experiment, v.uncertainty, pooledScatter(values).sd);
       if (t.measurementSd > 0 || t.scatterSd > 0) targets.push_back(t);
     }
   return targets;
@@ -199,13 +196,6 @@ Eigen::VectorXd observablesOf(const CampaignRun& r, const std::vector<Target>& t
   return y;
 }
 
-Eigen::MatrixXd unitMatrix(const std::vector<const CampaignRun*>& runs, int d) {
-  Eigen::MatrixXd x(static_cast<Eigen::Index>(runs.size()), d);
-  for (size_t i = 0; i < runs.size(); ++i)
-    for (int j = 0; j < d; ++j) x(static_cast<Eigen::Index>(i), j) = runs[i]->unit[static_cast<size_t>(j)];
-  return x;
-}
-
 int simulationsUsed(const CampaignStore& s, const CampaignSpec& spec) {
   return static_cast<int>(s.runs().size()) * simulationsPerRun(spec);
 }
@@ -219,18 +209,21 @@ int bestRun(const std::vector<CampaignRun>& runs, const std::vector<double>& mis
   return best;
 }
 
-// The GP of ln(misfit + shift) over the done runs.
-GaussianProcess logMisfitSurrogate(const std::vector<CampaignRun>& runs,
-                                   const std::vector<double>& misfit, int d) {
-  std::vector<const CampaignRun*> used;
-  std::vector<double> y;
-  for (size_t i = 0; i < runs.size(); ++i)
-    if (std::isfinite(misfit[i])) {
-      used.push_back(&runs[i]);
-      y.push_back(std::log(misfit[i] + kLogShift));
-    }
-  const Eigen::VectorXd yv = Eigen::Map<const Eigen::VectorXd>(y.data(), static_cast<Eigen::Index>(y.size()));
-  return GaussianProcess::fit(unitMatrix(used, d), yv, Eigen::VectorXd::Zero(yv.size()));
+// The ask/tell object told every done run in id order (the store's order: the same on a
+// resume and under any executor), with the start design's size.
+Calibrator calibratorOf(const CampaignSpec& spec, const ParameterSpace& space,
+                        const std::vector<CampaignRun>& runs, const std::vector<Target>& targets) {
+  CalibratorOptions options;
+  options.designSize = startRunsFor(spec);
+  Calibrator c(space, targets, spec.seed, options);
+  for (const auto* r : doneRuns(runs)) {
+    const Eigen::VectorXd y = observablesOf(*r, targets, spec);
+    if (!y.allFinite()) continue;
+    c.tell({Eigen::Map<const Eigen::VectorXd>(r->values.data(),
+                                              static_cast<Eigen::Index>(r->values.size())),
+            y});
+  }
+  return c;
 }
 
 // Step 3's next batch, or empty when the stopping rule holds (`reason` says which).
@@ -242,42 +235,28 @@ std::vector<CampaignRun> nextProposals(const CampaignSpec& spec, const Parameter
     reason = "budget";
     return {};
   }
-  const std::vector<double> misfit = runMisfits(spec, store.runs(), targets);
-  const GaussianProcess gp = logMisfitSurrogate(store.runs(), misfit, space.dimension());
-  const int batch = store.nextBatch();
-  const int q = std::min(store.batchSize(), left_runs);
-  const std::vector<Proposal> picks =
-      proposeBatch(gp, Eigen::MatrixXd(0, space.dimension()), q,
-                   spec.seed * 1000003ull + static_cast<std::uint64_t>(batch));
-  if (picks.empty() ||
-      expectedGainBelowScatter(picks.front().expectedImprovement, misfitScatter(targets),
-                               kGainFraction)) {
+  const Calibrator c = calibratorOf(spec, space, store.runs(), targets);
+  if (c.converged(kGainFraction)) {
     reason = "expected gain below the scatter";
     return {};
   }
+  const int batch = store.nextBatch();
   std::vector<CampaignRun> out;
   int id = static_cast<int>(store.runs().size());
-  for (const auto& p : picks) out.push_back(newRun(spec, space, id++, batch, RunPurpose::proposal, p.unit));
+  for (const Eigen::VectorXd& values : c.ask(std::min(store.batchSize(), left_runs)))
+    out.push_back(newRun(spec, space, id++, batch, RunPurpose::proposal, space.toUnit(values)));
   return out;
 }
 
 void finishWithPosterior(const CampaignSpec& spec, const ParameterSpace& space,
                          CampaignResult& result) {
-  const auto done = doneRuns(result.runs);
-  const Eigen::MatrixXd x = unitMatrix(done, space.dimension());
-  std::vector<GaussianProcess> gps;
-  for (size_t i = 0; i < result.targets.size(); ++i) {
-    Eigen::VectorXd y(x.rows());
-    for (Eigen::Index r = 0; r < x.rows(); ++r)
-      y[r] = observablesOf(*done[static_cast<size_t>(r)], result.targets, spec)[static_cast<Eigen::Index>(i)];
-    const double s2 = result.targets[i].scatterSd * result.targets[i].scatterSd;
-    gps.push_back(GaussianProcess::fit(x, y, Eigen::VectorXd::Constant(x.rows(), s2)));
-  }
-  std::vector<const Surrogate*> surrogates;
-  for (const auto& g : gps) surrogates.push_back(&g);
-  result.posterior = samplePosterior(space, surrogates, result.targets, spec.seed);
-  result.sensitivities = sensitivitiesAt(surrogates, result.targets, result.posterior.medianUnit);
-  result.verdicts = identifiabilityVerdicts(space, result.posterior, result.sensitivities);
+  const Calibrator c = calibratorOf(spec, space, result.runs, result.targets);
+  result.posterior = c.posterior();
+  const auto surrogates = c.observableSurrogates();
+  std::vector<const Surrogate*> pointers;
+  for (const auto& g : surrogates) pointers.push_back(g.get());
+  result.sensitivities = sensitivitiesAt(pointers, result.targets, result.posterior.medianUnit);
+  result.verdicts = c.verdicts(result.posterior);
 }
 
 }  // namespace
