@@ -37,6 +37,10 @@ Calibrator::Calibrator(ParameterSpace space, std::vector<Target> targets, std::u
       seed_(seed),
       options_(std::move(options)) {
   validateTargets(targets_);
+  GT_REQUIRE_INPUT(space_.dimension() <= SobolSequence::maxDimension, keyLocation("param"),
+                   "at most " + std::to_string(SobolSequence::maxDimension) +
+                       " parameters can be calibrated at once, found " +
+                       std::to_string(space_.dimension()));
   designSize_ =
       options_.designSize > 0 ? options_.designSize : defaultDesignSize(space_.dimension());
   GT_REQUIRE_INPUT(designSize_ >= 2, keyLocation("design_size"),

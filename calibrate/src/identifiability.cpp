@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "graintwin/core/error.h"
 
@@ -116,6 +117,60 @@ double chordLength(const Eigen::VectorXd& v) {
   return 1.0 / v.cwiseAbs().maxCoeff();
 }
 
+// The covariance's longest axis, when it is a ridge no flagged pair explains.
+std::optional<Verdict> ridgeVerdict(const ParameterSpace& space, const Posterior& posterior,
+                                    const Sensitivities& candidates,
+                                    const std::vector<bool>& inFlaggedPair,
+                                    const IdentifiabilityOptions& o) {
+  const int d = space.dimension();
+  if (d < 2) return std::nullopt;
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(posterior.covarianceUnit);
+  const Eigen::VectorXd values = eigen.eigenvalues().cwiseMax(1e-300);
+  const Eigen::VectorXd v = eigen.eigenvectors().col(d - 1);
+  const double extent = 2.0 * 1.96 * std::sqrt(values[d - 1]);
+  std::vector<int> involved;
+  for (int j = 0; j < d; ++j)
+    if (std::abs(v[j]) > 0.3) involved.push_back(j);
+  bool explained = involved.size() <= 2;
+  for (int j : involved) explained = explained && inFlaggedPair[static_cast<size_t>(j)];
+  if (!(values[d - 1] > o.ridgeRatio * values[0] && extent > o.ridgeFraction * chordLength(v) &&
+        involved.size() >= 2 && !explained))
+    return std::nullopt;
+  Verdict r;
+  r.kind = VerdictKind::ridge;
+  r.parameters = involved;
+  r.freeDirection = v;
+  r.separatingCandidates = separatingCandidates(candidates, v, o.separatingShare);
+  std::string names;
+  for (int j : involved) names += (names.empty() ? "" : ", ") + space.parameter(j).name;
+  r.text = "the posterior has a ridge: " + names +
+           " can move together along one direction (its 95 % extent " +
+           number(100.0 * extent / chordLength(v), "%.0f") + " % of the range there, sd ratio " +
+           number(std::sqrt(values[d - 1] / values[0])) +
+           " to the best-determined direction) without changing the fit; " +
+           separationText(r.separatingCandidates);
+  return r;
+}
+
+// Parameter j, when its 95 % interval covers most of its range.
+std::optional<Verdict> unconstrainedVerdict(const ParameterSpace& space, const Posterior& posterior,
+                                            const Sensitivities& candidates, int j,
+                                            const IdentifiabilityOptions& o) {
+  const ParameterEstimate& e = posterior.parameters[static_cast<size_t>(j)];
+  const double width = space.toUnit(j, e.hi95) - space.toUnit(j, e.lo95);
+  if (!(width > o.unconstrainedFraction)) return std::nullopt;
+  Verdict u;
+  u.kind = VerdictKind::unconstrained;
+  u.parameters = {j};
+  u.freeDirection = Eigen::VectorXd::Unit(space.dimension(), j);
+  u.separatingCandidates = separatingCandidates(candidates, u.freeDirection, o.separatingShare);
+  u.text = space.parameter(j).name +
+           " is not constrained by these observables: its 95 % interval " + number(e.lo95) +
+           " to " + number(e.hi95) + " spans " + number(100.0 * width, "%.0f") +
+           " % of its range; " + separationText(u.separatingCandidates);
+  return u;
+}
+
 }  // namespace
 
 Sensitivities sensitivitiesAt(const std::vector<const Surrogate*>& surrogates,
@@ -150,50 +205,11 @@ std::vector<Verdict> identifiabilityVerdicts(const ParameterSpace& space,
         verdicts.push_back(pairVerdict(space, posterior, sensitivities, candidates, a, b, o));
         inFlaggedPair[static_cast<size_t>(a)] = inFlaggedPair[static_cast<size_t>(b)] = true;
       }
-  if (d >= 2) {
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(posterior.covarianceUnit);
-    const Eigen::VectorXd values = eigen.eigenvalues().cwiseMax(1e-300);
-    const Eigen::VectorXd v = eigen.eigenvectors().col(d - 1);
-    const double extent = 2.0 * 1.96 * std::sqrt(values[d - 1]);
-    std::vector<int> involved;
-    for (int j = 0; j < d; ++j)
-      if (std::abs(v[j]) > 0.3) involved.push_back(j);
-    bool explained = involved.size() <= 2;
-    for (int j : involved) explained = explained && inFlaggedPair[static_cast<size_t>(j)];
-    if (values[d - 1] > o.ridgeRatio * values[0] && extent > o.ridgeFraction * chordLength(v) &&
-        involved.size() >= 2 && !explained) {
-      Verdict r;
-      r.kind = VerdictKind::ridge;
-      r.parameters = involved;
-      r.freeDirection = v;
-      r.separatingCandidates = separatingCandidates(candidates, v, o.separatingShare);
-      std::string names;
-      for (int j : involved) names += (names.empty() ? "" : ", ") + space.parameter(j).name;
-      r.text = "the posterior has a ridge: " + names +
-               " can move together along one direction (its 95 % extent " +
-               number(100.0 * extent / chordLength(v), "%.0f") +
-               " % of the range there, sd ratio " + number(std::sqrt(values[d - 1] / values[0])) +
-               " to the best-determined direction) without changing the fit; " +
-               separationText(r.separatingCandidates);
-      verdicts.push_back(r);
-    }
-  }
-  for (int j = 0; j < d; ++j) {
-    const ParameterEstimate& e = posterior.parameters[static_cast<size_t>(j)];
-    const double width = space.toUnit(j, e.hi95) - space.toUnit(j, e.lo95);
-    if (width > o.unconstrainedFraction) {
-      Verdict u;
-      u.kind = VerdictKind::unconstrained;
-      u.parameters = {j};
-      u.freeDirection = Eigen::VectorXd::Unit(d, j);
-      u.separatingCandidates = separatingCandidates(candidates, u.freeDirection, o.separatingShare);
-      u.text = space.parameter(j).name +
-               " is not constrained by these observables: its 95 % interval " + number(e.lo95) +
-               " to " + number(e.hi95) + " spans " + number(100.0 * width, "%.0f") +
-               " % of its range; " + separationText(u.separatingCandidates);
-      verdicts.push_back(u);
-    }
-  }
+  if (auto ridge = ridgeVerdict(space, posterior, candidates, inFlaggedPair, o))
+    verdicts.push_back(std::move(*ridge));
+  for (int j = 0; j < d; ++j)
+    if (auto free = unconstrainedVerdict(space, posterior, candidates, j, o))
+      verdicts.push_back(std::move(*free));
   return verdicts;
 }
 

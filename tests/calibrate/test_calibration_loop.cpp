@@ -260,7 +260,7 @@ TEST_CASE("One parameter from three repeat recordings: few runs, honest interval
     const double truth = 0.05 + 0.3 * rng.uniform();
     std::vector<Target> targets;
     for (int k = 0; k < 3; ++k)  // the same slump repeated: three recordings, three piles
-      targets.push_back({"slump-" + std::to_string(k + 1) + ".angle_deg",
+      targets.push_back({std::string("slump-").append(std::to_string(k + 1)).append(".angle_deg"),
                          angle(truth) + std::hypot(scatter, measurement) * rng.normal(),
                          measurement, scatter, "slump.angle_deg"});
     Calibrator c(space, targets, static_cast<std::uint64_t>(h));
@@ -307,4 +307,26 @@ TEST_CASE("Targets sharing an observable must agree on its scatter and its run v
   c.tell({Eigen::VectorXd::Constant(1, 0.7), Eigen::Vector2d(1.3, 1.3)});
   const auto surrogates = c.observableSurrogates();
   CHECK(surrogates[0] == surrogates[1]);
+}
+
+TEST_CASE("A Latin-hypercube start, and too many parameters refused", "[calibrate]") {
+  const std::vector<Target> targets{{"slump.angle_deg", 38.0, 0.3, 0.5},
+                                    {"hopper.flow_kg_s", 1.2, 0.02, 0.02}};
+  CalibratorOptions options;
+  options.design = DesignKind::maximinLatinHypercube;
+  options.designSize = 6;
+  Calibrator c(kSpace, targets, 3, options);
+  const auto design = c.ask(6);
+  for (int j = 0; j < 2; ++j) {  // one point in each sixth of each axis
+    std::vector<int> slices(6, 0);
+    for (const Eigen::VectorXd& x : design)
+      ++slices[static_cast<size_t>(kSpace.toUnit(j, x[j]) * 6)];
+    CHECK(slices == std::vector<int>(6, 1));
+  }
+  for (const Eigen::VectorXd& x : design) c.tell({x, response(x)});
+  CHECK(c.ask(2).size() == 2);
+  std::vector<Parameter> many;
+  for (int j = 0; j < 17; ++j) many.push_back({std::string(1, 'a' + j), 0.0, 1.0, Scale::linear});
+  const auto tooMany = inputErrorOf([&] { Calibrator(ParameterSpace(many), targets, 1); });
+  CHECK_THAT(tooMany.detail(), Catch::Contains("at most 16 parameters"));
 }

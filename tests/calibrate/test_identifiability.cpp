@@ -82,3 +82,24 @@ TEST_CASE("A parameter no observable depends on is reported unconstrained", "[ca
   CHECK(verdicts.front().parameters == std::vector<int>{1});
   CHECK_THAT(verdicts.front().text, Catch::StartsWith("mu_r is not constrained"));
 }
+
+TEST_CASE("Three parameters trading off together are reported as a ridge", "[calibrate]") {
+  // y = a + b + c: no pair is correlated beyond 0.9, but the data fix only the sum.
+  const ParameterSpace space({{"a", 0.0, 1.0, Scale::linear},
+                              {"b", 0.0, 1.0, Scale::linear},
+                              {"c", 0.0, 1.0, Scale::linear}});
+  const AnalyticSurrogate sum([](const Eigen::VectorXd& u) { return u.sum(); });
+  const std::vector<Target> targets{{"y", 1.5, 0.01, 0.0}};
+  const Posterior post = samplePosterior(space, {&sum}, targets, 4);
+  for (int a = 0; a < 3; ++a)
+    for (int b = a + 1; b < 3; ++b) CHECK(std::abs(post.correlation(a, b)) < 0.9);
+  const std::vector<Verdict> verdicts =
+      identifiabilityVerdicts(space, post, sensitivitiesAt({&sum}, targets, post.medianUnit));
+  REQUIRE(!verdicts.empty());
+  INFO(verdicts.front().text);
+  CHECK(verdicts.front().kind == VerdictKind::ridge);
+  CHECK(verdicts.front().parameters.size() >= 2);
+  CHECK_THAT(verdicts.front().text, Catch::StartsWith("the posterior has a ridge"));
+  // The free direction keeps the sum: perpendicular to (1, 1, 1).
+  CHECK(std::abs(verdicts.front().freeDirection.sum()) < 0.05);
+}

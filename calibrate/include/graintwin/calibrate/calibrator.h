@@ -47,7 +47,8 @@ struct CalibratorOptions {
 
 class Calibrator {
  public:
-  // Throws InputError for invalid targets (objective.h) or a design smaller than 2.
+  // Throws InputError for invalid targets (objective.h), more than 16 parameters or a design
+  // smaller than 2.
   Calibrator(ParameterSpace space, std::vector<Target> targets, std::uint64_t seed,
              CalibratorOptions options = {});
 
