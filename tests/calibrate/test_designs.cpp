@@ -26,6 +26,20 @@ bool oneInEach(const std::vector<int>& counts) {
   return std::all_of(counts.begin(), counts.end(), [](int c) { return c == 1; });
 }
 
+// The smallest t for which the 2^m rows form a (t, m, 2)-net in axes (i, j): every elementary
+// box of volume 2^(t-m) holds exactly 2^t points.
+int netQuality(const Eigen::MatrixXd& p, int i, int j, int m) {
+  for (int t = 0; t < m; ++t) {
+    bool net = true;
+    for (int a = 0; a <= m - t && net; ++a) {
+      const std::vector<int> counts = boxCounts(p, i, j, a, m - t - a);
+      net = std::all_of(counts.begin(), counts.end(), [&](int c) { return c == (1 << t); });
+    }
+    if (net) return t;
+  }
+  return m;
+}
+
 // The L2-star discrepancy by Warnock's formula (an independent check of uniformity).
 double l2StarDiscrepancy(const Eigen::MatrixXd& x) {
   const double n = static_cast<double>(x.rows());
@@ -76,6 +90,23 @@ TEST_CASE("Sobol points are stratified in every axis and in elementary boxes", "
     // A later block of 2^m points (starting at a multiple of 2^m) is a net too.
     CHECK(oneInEach(boxCounts(p.middleRows(256, 256), 3, 3, 8, 0)));
   }
+}
+
+TEST_CASE("Every pair of Sobol axes is a good two-dimensional net", "[calibrate]") {
+  // With Joe and Kuo's numbers the 120 pairs of the 16 axes have t <= 5 for 1024 points (their
+  // search minimised these t-values); a mistyped table entry shows up here.
+  const Eigen::MatrixXd p = SobolSequence(SobolSequence::maxDimension).points(0, 1024);
+  int worst = 0, sum = 0;
+  for (int i = 0; i < SobolSequence::maxDimension; ++i)
+    for (int j = i + 1; j < SobolSequence::maxDimension; ++j) {
+      const int t = netQuality(p, i, j, 10);
+      worst = std::max(worst, t);
+      sum += t;
+    }
+  INFO("worst t " << worst << ", sum of t over the pairs " << sum);
+  CHECK(netQuality(p, 0, 1, 10) == 0);
+  CHECK(worst <= 5);
+  CHECK(sum == 233);  // pinned: the table as published (checked against the Joe-Kuo file)
 }
 
 TEST_CASE("Scrambled Sobol designs are seeded and more uniform than random points", "[calibrate]") {
