@@ -229,7 +229,7 @@ void addCalibrateCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
   c->add_option("--start-runs", a->start_runs,
-                "parameter sets of the space-filling start (0: max(4, 2 d + 2))")
+                "parameter sets of the space-filling start (0: the power of two >= 3 d + 1, at least 4)")
       ->check(CLI::Range(0, 100000));
   c->add_option("--replicates", a->replicates,
                 "extra seeds at the best start point, for the run-to-run scatter")

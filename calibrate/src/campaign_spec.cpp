@@ -132,7 +132,10 @@ void checkCampaignSpec(const CampaignSpec& s) {
 
 int startRunsFor(const CampaignSpec& s) {
   if (s.start_runs > 0) return s.start_runs;
-  return std::max(4, 2 * static_cast<int>(s.parameters.size()) + 2);
+  // The Calibrator's default: a power of two keeps the scrambled Sobol' points balanced.
+  int n = 4;
+  while (n < 3 * static_cast<int>(s.parameters.size()) + 1) n *= 2;
+  return n;
 }
 
 std::string campaignFingerprint(const CampaignSpec& s) {

@@ -77,10 +77,10 @@ TEST_CASE("--param takes KEY=LO:HI[:log] and names the argument when it is not",
 TEST_CASE("a campaign spec is checked before any run", "[calibrate]") {
   CampaignSpec s = twoParameterSpec();
   CHECK_NOTHROW(checkCampaignSpec(s));
-  CHECK(startRunsFor(s) == 6);  // 2 d + 2
+  CHECK(startRunsFor(s) == 8);  // the power of two >= 3 d + 1
   SECTION("a budget that cannot hold the start design and the replicates") {
-    s.budget = 15;  // (6 + 2) runs x 2 recordings = 16 simulations
-    CHECK(errorText([&] { checkCampaignSpec(s); }).find("16 simulations") != std::string::npos);
+    s.budget = 19;  // (8 + 2) runs x 2 recordings = 20 simulations
+    CHECK(errorText([&] { checkCampaignSpec(s); }).find("20 simulations") != std::string::npos);
   }
   SECTION("a reversed range") {
     s.parameters[0].lo = 0.5;

@@ -28,7 +28,7 @@ struct CampaignSpec {
   std::string rigs_dir;            // --rigs-dir ("" = the twin's default)
   std::string tolerances;          // --tolerances ("" = compare's defaults)
   int budget = 40;                 // simulations, replicates included (runs x recordings)
-  int start_runs = 0;              // parameter sets of the space-filling start; 0: chosen
+  int start_runs = 0;              // parameter sets of the space-filling start; 0: 2^k >= 3 d + 1
   int replicates = 3;              // seeds at the best point that measure the run-to-run scatter
   int jobs = 0;                    // simulations at once; 0: the cores
   int batch = 0;                   // parameter sets proposed together; 0: as many as jobs run
@@ -52,7 +52,8 @@ CampaignSpec loadCampaignFile(const std::string& path);
 // and the replicates. Throws InputError naming the field.
 void checkCampaignSpec(const CampaignSpec& spec);
 
-// The start design's size when spec.start_runs is 0: max(4, 2 d + 2) for d parameters.
+// The start design's size when spec.start_runs is 0: the smallest power of two >= 3 d + 1, at
+// least 4, for d parameters (the Calibrator's default).
 int startRunsFor(const CampaignSpec& spec);
 
 // Simulations per parameter set (one per recording).
