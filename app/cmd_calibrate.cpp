@@ -16,6 +16,7 @@
 #include "graintwin/calibrate/campaign_outputs.h"
 #include "graintwin/calibrate/mpi_executor.h"
 #include "graintwin/calibrate/recording_check.h"
+#include "graintwin/calibrate/run_executor.h"
 #include "graintwin/calibrate/twin_observables.h"
 #include "graintwin/core/atomic_file.h"
 #include "graintwin/core/error.h"
@@ -101,12 +102,21 @@ TwinLinks verificationTwins(const CampaignSpec& spec, const std::string& dir,
       (after ? links.after : links.before)
           .push_back(fs::relative(t.output + "/report.html", dir).string());
     }
+  links.before_values.resize(spec.recordings.size());
+  links.after_values.resize(spec.recordings.size());
   executor.run(
       tasks,
       [&](const SimulationTask& t, const TaskOutcome& o) {
-        if (o.exit_code != 0)
+        const bool after = t.output.size() > 11 &&
+                           t.output.compare(t.output.size() - 11, 11, "-calibrated") == 0;
+        auto& values = after ? links.after_values : links.before_values;
+        if (o.exit_code != 0) {
           std::cerr << "calibrate: warning: the twin " << t.output << " failed (" << o.log_path
                     << ")\n";
+          return;
+        }
+        values[t.recording] = readTwinObservables(t.output + "/metrics.json",
+                                                  spec.recordings[t.recording]);
       },
       [&] { return stop.requested(); });
   return links;
@@ -161,8 +171,11 @@ void runCalibrate(const CalibrateArgs& a) {
   CampaignSpec spec = resume ? loadCampaignFile(spec_path) : specFromArguments(a);
   checkCampaignSpec(spec);
   checkRecordings(spec);
-  sim::checkOutputDirectory(dir, resume ? "--resume" : "-o");
-  createOutputDirectory(dir, resume ? "--resume" : "-o");
+  // One campaign per folder; the outputs of an earlier end go before anything runs, so a
+  // campaign stopped midway never leaves a finished one's material.toml beside its runs.
+  const OutputFolderLock lock = lockOutputFolder(dir, resume ? "--resume" : "-o");
+  removeEarlierRunMarkers(dir);
+  for (const char* name : {"material.toml", "calibration.json"}) fs::remove(fs::path(dir) / name);
   if (!resume) {
     if (fs::exists(fs::path(dir) / "campaign.json"))
       GT_INPUT_ERROR((InputLocation{dir, 0, 0, "-o"}),

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "graintwin/calibrate/campaign_outputs.h"
+#include "graintwin/calibrate/objective.h"
 #include "graintwin/compare/html_text.h"
 #include "graintwin/compare/svg_plot.h"
 
@@ -148,6 +149,37 @@ std::string sensitivityTable(const CampaignSpec& spec, const CampaignResult& r) 
   return s.str();
 }
 
+// Each observable of each recording: the recording, the twin of the start material and of the
+// calibrated one, and how far each is in units of the observable's sigma.
+std::string beforeAfterTable(const CampaignSpec& spec, const CampaignResult& r,
+                             const TwinLinks& twins) {
+  std::ostringstream s;
+  s << "<table id='before-after'><tr><th>observable</th><th>recording</th><th>start</th>"
+       "<th>calibrated</th><th>|difference| / sigma: start</th><th>calibrated</th></tr>";
+  const auto names = recordingNames(spec.recordings);
+  for (const auto& t : r.targets)
+    for (size_t k = 0; k < names.size(); ++k) {
+      const std::string prefix = names[k] + ".";
+      if (t.name.rfind(prefix, 0) != 0 || k >= twins.before_values.size() ||
+          k >= twins.after_values.size())
+        continue;
+      const std::string key = t.name.substr(prefix.size());
+      const auto b = twins.before_values[k].values.find(key);
+      const auto a = twins.after_values[k].values.find(key);
+      if (b == twins.before_values[k].values.end() || a == twins.after_values[k].values.end())
+        continue;
+      const double sigma = std::sqrt(totalVariance(t));
+      s << "<tr><td>" << htmlEscape(t.name) << " (" << htmlEscape(a->second.unit) << ")</td><td>"
+        << num(t.value) << "</td><td>" << num(b->second.simulation) << "</td><td>"
+        << num(a->second.simulation) << "</td><td>"
+        << num(std::abs(b->second.simulation - t.value) / sigma, 3) << "</td><td>"
+        << num(std::abs(a->second.simulation - t.value) / sigma, 3) << "</td></tr>";
+    }
+  s << "</table><p>sigma: the measurement uncertainty and the run-to-run scatter combined. "
+       "One twin each: a difference below about 2 sigma is within the scatter.</p>";
+  return s.str();
+}
+
 }  // namespace
 
 std::string calibrationReportHtml(const CampaignSpec& spec, const CampaignResult& r,
@@ -182,7 +214,7 @@ std::string calibrationReportHtml(const CampaignSpec& spec, const CampaignResult
       s << "<tr><td>" << htmlEscape(spec.recordings[k]) << "</td><td><a href='"
         << htmlEscape(k < twins.before.size() ? twins.before[k] : "") << "'>report</a></td><td>"
         << "<a href='" << htmlEscape(twins.after[k]) << "'>report</a></td></tr>";
-    s << "</table>";
+    s << "</table>" << beforeAfterTable(spec, r, twins);
   }
   s << "</body></html>\n";
   return s.str();

@@ -27,6 +27,7 @@ std::string calibrationJson(const CampaignSpec& spec, const CampaignResult& resu
 
 struct TwinLinks {
   std::vector<std::string> before, after;  // report.html paths per recording, relative to CALIB_DIR
+  std::vector<RecordingResult> before_values, after_values;  // their observables (empty: failed)
 };
 
 std::string calibrationReportHtml(const CampaignSpec& spec, const CampaignResult& result,
