@@ -5,13 +5,14 @@
 #   bench/calibrate_bench.sh [GRAINTWIN_BINARY] [OUTDIR] [CASE ...]
 # Cases: mu_r (three repeat small-slump recordings), mu_r_one (one recording, 4 hidden values:
 # the interval's coverage), joint_one_slump (mu_s and mu_r from one slump: flagged as not
-# separately identifiable).
+# separately identifiable), cohesion (C_e of a moist slump, washed-coal-7.5wb, truth 2e6 J/m^3,
+# fitted on a log range).
 set -u
 cd "$(dirname "$0")/.."
 B=$(realpath "${1:-build/app/graintwin}")
 O=${2:-/tmp/graintwin-calibrate-bench}
 shift 2 2>/dev/null
-CASES=("${@:-mu_r mu_r_one joint_one_slump}")
+CASES=("${@:-mu_r mu_r_one joint_one_slump cohesion}")
 mkdir -p "$O"
 rig=datasets/rigs/slump-small.toml
 mat=datasets/materials/washed-coal-dry.toml
@@ -70,6 +71,20 @@ for c in ${CASES[@]}; do
         --param particle_particle.static_friction=0.2:1.0 \
         --param particle_particle.rolling_friction=0.02:0.5 --budget 24 --seed 3 -o "$O/joint"
       report "$O/joint" 0.5 0.15 ;;
+    cohesion)
+      echo "cohesion energy density from two moist slumps (truth 2e6 J/m^3), budget 24:"
+      moist=datasets/materials/washed-coal-7.5wb.toml
+      for s in 606 707; do
+        [ -f "$O/coh-rec-$s/manifest.toml" ] ||
+          "$B" make-synthetic "$rig" --material "$moist" --set cohesion_j_m3=2e6 --seed "$s" \
+            --fps 10 --mm-per-px 0.5 --width 400 --height 300 --focal-px 3000 --noise 0.01 \
+            -o "$O/coh-rec-$s" > "$O/coh-rec-$s.log" 2>&1
+      done
+      rm -rf "$O/coh"
+      timed coh "$B" calibrate "$O"/coh-rec-{606,707} --material "$moist" \
+        --param particle_particle.cohesion_energy_density_j_m3=2e5:2e7:log --budget 24 \
+        --seed 3 -o "$O/coh"
+      report "$O/coh" 2e6 ;;
     *) echo "unknown case $c"; exit 2 ;;
   esac
 done

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "graintwin/core/config.h"
+#include "graintwin/sim/rigs/rig_file.h"
 
 namespace graintwin::calibrate {
 
@@ -29,11 +30,8 @@ std::string trim(const std::string& s) {
 }
 
 bool isMaterialKey(const std::string& key) {
-  const std::string table = key.substr(0, key.find('.'));
-  for (const char* t : {"material", "contact_models", "boundary", "particle_particle",
-                        "particle_boundary", "particles"})
-    if (table == t) return key.find('.') != std::string::npos;
-  return false;
+  const size_t dot = key.find('.');
+  return dot != std::string::npos && sim::rigs::isMaterialTable(key.substr(0, dot));
 }
 
 json verdictJson(const Verdict& v, const CampaignSpec& spec) {
@@ -51,17 +49,6 @@ json verdictJson(const Verdict& v, const CampaignSpec& spec) {
 
 }  // namespace
 
-std::string materialKey(const std::string& name) {
-  static const std::map<std::string, std::string> a{
-      {"mu_s", "particle_particle.static_friction"},
-      {"mu_r", "particle_particle.rolling_friction"},
-      {"cor", "particle_particle.restitution"},
-      {"cohesion_j_m3", "particle_particle.cohesion_energy_density_j_m3"},
-      {"e_pa", "material.simulation_youngs_modulus_pa"}};
-  const auto it = a.find(name);
-  return it == a.end() ? name : it->second;
-}
-
 std::string calibratedMaterialToml(const CampaignSpec& spec, const CampaignResult& r) {
   std::vector<std::string> overrides;
   std::map<std::string, std::string> comments;  // "table.key" -> comment
@@ -73,7 +60,7 @@ std::string calibratedMaterialToml(const CampaignSpec& spec, const CampaignResul
        << ". Posterior medians with 95 % intervals:\n";
   for (size_t k = 0; k < spec.parameters.size(); ++k) {
     const auto& e = r.posterior.parameters[k];
-    const std::string key = materialKey(spec.parameters[k].key);
+    const std::string key = sim::rigs::expandKeyAlias(spec.parameters[k].key);
     const std::string interval = "95 % interval [" + number(e.lo95) + ", " + number(e.hi95) + "]";
     head << "#   " << key << " = " << number(e.median) << "  (" << interval << ")\n";
     if (!isMaterialKey(key)) {

@@ -20,12 +20,21 @@ const std::map<std::string, std::string>& aliases() {
   return a;
 }
 
+}  // namespace
+
 bool isMaterialTable(const std::string& name) {
   for (const char* t : {"material", "contact_models", "boundary", "particle_particle",
                         "particle_boundary", "particles"})
     if (name == t) return true;
   return false;
 }
+
+std::string expandKeyAlias(const std::string& key) {
+  const auto a = aliases().find(key);
+  return a == aliases().end() ? key : a->second;
+}
+
+namespace {
 
 // How many tables under `t` (itself included) hold the bare key `key`.
 int countKey(const ConfigTable& t, const std::string& key) {
@@ -62,7 +71,7 @@ Routed route(const std::vector<std::string>& overrides, const std::string& rig_p
     if (eq == std::string::npos || eq == 0)
       GT_INPUT_ERROR((InputLocation{"", 0, 0, "--set"}), "expected key=value, got '" + o + "'");
     std::string key = o.substr(0, eq);
-    if (auto a = aliases().find(key); a != aliases().end()) key = a->second;
+    key = expandKeyAlias(key);
     const std::string item = key + o.substr(eq);
     const size_t dot = key.find('.');
     if (dot != std::string::npos) {

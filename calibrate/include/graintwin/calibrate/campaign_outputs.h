@@ -14,10 +14,6 @@
 
 namespace graintwin::calibrate {
 
-// The full material key of a parameter name (the twin's short names mu_s, mu_r, cor,
-// cohesion_j_m3, e_pa expanded); other names unchanged.
-std::string materialKey(const std::string& name);
-
 // The start material as TOML with `result`'s posterior medians set, each calibrated line
 // commented with its interval. Keys that are not the material's (rig keys) are left out and
 // listed in the header comment.

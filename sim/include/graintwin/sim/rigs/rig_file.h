@@ -21,6 +21,13 @@
 
 namespace graintwin::sim::rigs {
 
+// The full dotted key of a short name (mu_s, mu_r, cor, cohesion_j_m3, fill_height_mm, e_pa);
+// any other key unchanged.
+std::string expandKeyAlias(const std::string& key);
+// True when `table` is one of the material file's tables (material, contact_models, boundary,
+// particle_particle, particle_boundary, particles): a --set key there goes to the material.
+bool isMaterialTable(const std::string& table);
+
 // True when the TOML file at `path` has a [rig] table (a rig description, not a scene).
 bool isRigFile(const std::string& path);
 
