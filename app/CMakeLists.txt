@@ -20,8 +20,9 @@ add_executable(graintwin
   cmd_ingest.cpp
   cmd_vision.cpp
   cmd_twin.cpp
+  cmd_calibrate.cpp
 )
-target_link_libraries(graintwin PRIVATE graintwin::core graintwin::sim graintwin::bench graintwin::ingest graintwin::vision graintwin::twin CLI11::CLI11)
+target_link_libraries(graintwin PRIVATE graintwin::core graintwin::sim graintwin::bench graintwin::ingest graintwin::vision graintwin::twin graintwin::calibrate CLI11::CLI11)
 
 # `cmake --install build --prefix PREFIX`: PREFIX/bin/graintwin with the bundled rigs, meshes
 # and materials in PREFIX/share/graintwin/datasets (twin's default --rigs-dir finds them
