@@ -96,8 +96,8 @@ TwinLinks verificationTwins(const CampaignSpec& spec, const std::string& dir,
       t.output = (fs::path(dir) / "twins" / (names[k] + (after ? "-calibrated" : "-start"))).string();
       t.arguments = {"twin", spec.recordings[k], "--material", after ? calibrated : spec.material};
       for (const auto& f : spec.fixed) t.arguments.insert(t.arguments.end(), {"--set", f});
-      t.arguments.insert(t.arguments.end(),
-                         {"--threads", std::to_string(threads), "-o", t.output});
+      t.arguments.insert(t.arguments.end(), {"--replicates", "1", "--threads",
+                                             std::to_string(threads), "-o", t.output});
       tasks.push_back(t);
       (after ? links.after : links.before)
           .push_back(fs::relative(t.output + "/report.html", dir).string());

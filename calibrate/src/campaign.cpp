@@ -69,8 +69,9 @@ SimulationTask taskFor(const CampaignSpec& spec, const CampaignOptions& o,
   if (!spec.rig.empty()) a.insert(a.end(), {"--rig", spec.rig});
   if (!spec.rigs_dir.empty()) a.insert(a.end(), {"--rigs-dir", spec.rigs_dir});
   if (!spec.tolerances.empty()) a.insert(a.end(), {"--tolerances", spec.tolerances});
-  a.insert(a.end(), {"--threads", std::to_string(o.threads_per_run), "--figures", "1", "-o",
-                     t.output});
+  // One simulation per task: the campaign runs its replicates itself, as runs of its own.
+  a.insert(a.end(), {"--replicates", "1", "--threads", std::to_string(o.threads_per_run),
+                     "--figures", "1", "-o", t.output});
   return t;
 }
 
