@@ -32,4 +32,18 @@ PY
 grep -q "rolling_friction = .*# calibrated: 95 % interval" "$dir/calib/material.toml" ||
   fail "material.toml without the calibrated value's interval"
 [ -s "$dir/calib/report.html" ] || fail "no report.html"
+# The report as a person sees it: headless Chromium lays out its plots (convergence, the trace)
+# and tables (the estimate, the sensitivities, the twins before and after).
+if command -v chromium > /dev/null; then
+  probe='<script>addEventListener("load",function(){var n=0;document.querySelectorAll("svg").forEach(function(s){var b=s.getBBox();if(b.width>100)if(b.height>100)n++;});var p=document.createElement("pre");p.id="probe";p.textContent="laid="+n+" tables="+document.querySelectorAll("table#parameters,table#sensitivities,table#before-after").length;document.body.appendChild(p);});</script>'
+  sed "s|</body>|$probe</body>|" "$dir/calib/report.html" > "$dir/calib/probe.html"
+  timeout 120 chromium --headless --disable-gpu --no-sandbox --no-first-run \
+    --disable-extensions --disable-background-networking --virtual-time-budget=5000 \
+    --user-data-dir="$dir/chromium-profile" --dump-dom "file://$dir/calib/probe.html" \
+    > "$dir/dom.html" 2> "$dir/chromium.log"
+  grep -o 'laid=[0-9]* tables=[0-9]*' "$dir/dom.html" > "$work/log" || fail "no probe result"
+  read -r laid tables < <(sed 's/laid=\([0-9]*\) tables=\([0-9]*\)/\1 \2/' "$work/log")
+  [ "$laid" -ge 2 ] && [ "$tables" -eq 3 ] || fail "report: $laid plots laid out, $tables tables"
+  echo "report rendered by chromium: $laid plots laid out, $tables tables"
+fi
 echo "mu_r calibration: within 10 % and covered"
