@@ -83,8 +83,9 @@ CampaignSpec specFromArguments(const CalibrateArgs& a) {
 int coreCount() { return std::max(1u, std::thread::hardware_concurrency()); }
 
 // The twins of the start and the calibrated material, one per recording, into CALIB_DIR/twins/.
-TwinLinks verificationTwins(const CampaignSpec& spec, const std::string& dir,
-                            RunExecutor& executor, int threads, StopSignal& stop) {
+TwinLinks verificationTwins(const CampaignSpec& spec, const CampaignResult& r,
+                            const std::string& dir, RunExecutor& executor, int threads,
+                            StopSignal& stop) {
   TwinLinks links;
   const auto names = recordingNames(spec.recordings);
   std::vector<SimulationTask> tasks;
@@ -95,7 +96,17 @@ TwinLinks verificationTwins(const CampaignSpec& spec, const std::string& dir,
       t.recording = k;
       t.output = (fs::path(dir) / "twins" / (names[k] + (after ? "-calibrated" : "-start"))).string();
       t.arguments = {"twin", spec.recordings[k], "--material", after ? calibrated : spec.material};
-      for (const auto& f : spec.fixed) t.arguments.insert(t.arguments.end(), {"--set", f});
+      // The calibrated material holds the fixed material keys; rig keys, fixed or calibrated,
+      // stay --set, as in the campaign's runs.
+      for (const auto& f : after ? nonMaterialOverrides(spec.fixed) : spec.fixed)
+        t.arguments.insert(t.arguments.end(), {"--set", f});
+      if (after)
+        for (const auto& f : calibratedRigOverrides(spec, r))
+          t.arguments.insert(t.arguments.end(), {"--set", f});
+      if (!spec.rig.empty()) t.arguments.insert(t.arguments.end(), {"--rig", spec.rig});
+      if (!spec.rigs_dir.empty()) t.arguments.insert(t.arguments.end(), {"--rigs-dir", spec.rigs_dir});
+      if (!spec.tolerances.empty())
+        t.arguments.insert(t.arguments.end(), {"--tolerances", spec.tolerances});
       t.arguments.insert(t.arguments.end(), {"--replicates", "1", "--threads",
                                              std::to_string(threads), "-o", t.output});
       tasks.push_back(t);
@@ -171,21 +182,20 @@ void runCalibrate(const CalibrateArgs& a) {
   CampaignSpec spec = resume ? loadCampaignFile(spec_path) : specFromArguments(a);
   checkCampaignSpec(spec);
   checkRecordings(spec);
-  // One campaign per folder; the outputs of an earlier end go before anything runs, so a
-  // campaign stopped midway never leaves a finished one's material.toml beside its runs.
-  const OutputFolderLock lock = lockOutputFolder(dir, resume ? "--resume" : "-o");
-  removeEarlierRunMarkers(dir);
-  for (const char* name : {"material.toml", "calibration.json"}) fs::remove(fs::path(dir) / name);
-  if (!resume) {
-    if (fs::exists(fs::path(dir) / "campaign.json"))
-      GT_INPUT_ERROR((InputLocation{dir, 0, 0, "-o"}),
-                     "holds a campaign already: continue it with --resume " + dir +
-                         ", or give another -o");
-    writeFileAtomically(spec_path, campaignFileText(spec));
-  }
+  if (!resume && fs::exists(fs::path(dir) / "campaign.json"))
+    GT_INPUT_ERROR((InputLocation{dir, 0, 0, "-o"}),
+                   "holds a campaign already: continue it with --resume " + dir +
+                       ", or give another -o");
   if (mpi.on && a.jobs > 0)
     GT_INPUT_ERROR((InputLocation{"command line", 0, 0, "--jobs"}),
                    "with --mpi the ranks are the jobs (mpirun -np K: K - 1 at once)");
+  // One campaign per folder. Every refusal is above: only now do the outputs of an earlier end
+  // go, so a campaign stopped midway never leaves a finished one's material.toml beside its
+  // runs, and a mistyped command never removes a finished campaign's results.
+  const OutputFolderLock lock = lockOutputFolder(dir, resume ? "--resume" : "-o");
+  removeEarlierRunMarkers(dir);
+  for (const char* name : {"material.toml", "calibration.json"}) fs::remove(fs::path(dir) / name);
+  if (!resume) writeFileAtomically(spec_path, campaignFileText(spec));
   const int jobs = mpi.on ? mpi.size - 1 : a.jobs > 0 ? a.jobs : spec.jobs > 0 ? spec.jobs : coreCount();
   // Under MPI a rank cannot see how many share its node: one thread each unless told.
   const int threads = a.threads > 0   ? a.threads
@@ -213,7 +223,7 @@ void runCalibrate(const CalibrateArgs& a) {
                 GT_CODE_LOCATION);
   writeFileAtomically((fs::path(dir) / "material.toml").string(), calibratedMaterialToml(spec, r));
   writeFileAtomically((fs::path(dir) / "calibration.json").string(), calibrationJson(spec, r));
-  const TwinLinks twins = verificationTwins(spec, dir, *executor, threads, stop);
+  const TwinLinks twins = verificationTwins(spec, r, dir, *executor, threads, stop);
   writeFileAtomically((fs::path(dir) / "report.html").string(),
                       calibrationReportHtml(spec, r, twins));
   printResult(spec, r, dir);

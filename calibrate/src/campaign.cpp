@@ -162,18 +162,26 @@ std::vector<std::vector<const CampaignRun*>> replicateGroups(
 std::vector<Target> targetsOf(const CampaignSpec& spec, const std::vector<CampaignRun>& runs) {
   const auto done = doneRuns(runs);
   std::vector<Target> targets;
-  if (done.empty()) return targets;
+  std::vector<const CampaignRun*> start;
+  for (const auto* r : done)
+    if (r->purpose == RunPurpose::start) start.push_back(r);
+  if (start.empty()) return targets;
   const std::vector<std::string> names = recordingNames(spec.recordings);
   const auto groups = replicateGroups(done);
+  // The observables every finished start run has: fixed once the start design is done, so that
+  // a later run without one (a column that did not collapse, a hopper that jammed) is left out
+  // of the surrogates instead of changing the objective for every run.
   for (size_t k = 0; k < spec.recordings.size(); ++k)
-    for (const auto& [key, v] : done.front()->results[k].values) {
+    for (const auto& [key, v] : start.front()->results[k].values) {
       bool everywhere = true;
-      for (const auto* r : done) everywhere = everywhere && r->results[k].values.count(key);
+      for (const auto* r : start) everywhere = everywhere && r->results[k].values.count(key);
       if (!everywhere) continue;
       std::vector<std::vector<double>> values;
       for (const auto& g : groups) {
         values.emplace_back();
-        for (const auto* r : g) values.back().push_back(r->results[k].values.at(key).simulation);
+        for (const auto* r : g)
+          if (r->results[k].values.count(key))
+            values.back().push_back(r->results[k].values.at(key).simulation);
       }
       Target t(names[k] + "." + key, v.experiment, v.uncertainty, pooledScatter(values).sd);
       if (t.measurementSd > 0 || t.scatterSd > 0) targets.push_back(t);
@@ -210,6 +218,29 @@ int bestRun(const std::vector<CampaignRun>& runs, const std::vector<double>& mis
   return best;
 }
 
+// After the start design: at least two start runs finished and they give an observable with an
+// uncertainty; otherwise the campaign cannot go on, and says why (exit 2: the recordings or
+// ranges are what to change), naming a failed run's log.
+void requireUsableStart(const CampaignStore& store, const CampaignSpec& spec,
+                        const std::string& directory) {
+  int finished = 0;
+  std::string failure;
+  for (const auto& r : store.runs())
+    if (r.purpose == RunPurpose::start) {
+      finished += r.status == RunStatus::done ? 1 : 0;
+      if (r.status == RunStatus::failed && failure.empty()) failure = r.message;
+    }
+  if (finished < 2)
+    GT_INPUT_ERROR((InputLocation{directory + "/runs", 0, 0, "RECORDING"}),
+                   std::to_string(finished) + " of the start design's runs finished, 2 are "
+                   "needed; the twin failed: " + failure);
+  if (targetsOf(spec, store.runs()).empty())
+    GT_INPUT_ERROR((InputLocation{directory + "/runs", 0, 0, "RECORDING"}),
+                   "the twins of the recordings give no two-sided metric with an uncertainty "
+                   "(flank angles, pile height, bulk density, discharge time, flow rate): "
+                   "nothing to calibrate against");
+}
+
 // The ask/tell object told every done run in id order (the store's order: the same on a
 // resume and under any executor), with the start design's size.
 Calibrator calibratorOf(const CampaignSpec& spec, const ParameterSpace& space,
@@ -237,7 +268,12 @@ std::vector<CampaignRun> nextProposals(const CampaignSpec& spec, const Parameter
     return {};
   }
   const Calibrator c = calibratorOf(spec, space, store.runs(), targets);
-  if (c.converged(kGainFraction)) {
+  // The rule needs proposals behind it: replicates (runs after the design too, for the
+  // Calibrator) explore nothing.
+  const auto proposals = std::count_if(store.runs().begin(), store.runs().end(), [](const CampaignRun& r) {
+    return r.purpose == RunPurpose::proposal && r.status == RunStatus::done;
+  });
+  if (proposals >= std::max(2, space.dimension()) && c.converged(kGainFraction)) {
     reason = "expected gain below the scatter";
     return {};
   }
@@ -307,8 +343,7 @@ CampaignResult runCampaign(const CampaignSpec& spec, const std::string& director
   if (exists && !o.resume)
     GT_INPUT_ERROR((InputLocation{store_path, 0, 0, "-o"}),
                    "holds a campaign already: continue it with --resume, or give another -o");
-  if (!exists && o.resume)
-    GT_INPUT_ERROR((InputLocation{store_path, 0, 0, "--resume"}), "no campaign to resume here");
+  // A resume with no store: the campaign was stopped before its first proposal; start it.
   const int batch = spec.batch > 0 ? spec.batch : std::max(1, executor.slots());
   CampaignStore store = exists ? CampaignStore::load(store_path, fingerprint)
                                : CampaignStore(store_path, fingerprint, batch);
@@ -326,10 +361,11 @@ CampaignResult runCampaign(const CampaignSpec& spec, const std::string& director
     say(o, "calibrate: start design of " + std::to_string(runs.size()) + " runs");
     execute(runs, spec, directory, executor, store, o);
   }
+  if (!stopped()) requireUsableStart(store, spec, directory);
   if (!stopped() && spec.replicates > 0 && !hasPurpose(store, RunPurpose::replicate)) {
     const std::vector<Target> measured = targetsOf(spec, store.runs());
     const int best = bestRun(store.runs(), runMisfits(spec, store.runs(), measured));
-    if (best < 0) throw Error("no start run finished (see the runs' logs in " + directory + "/runs)", GT_CODE_LOCATION);
+    GT_ASSERT(best >= 0);  // requireUsableStart
     std::vector<CampaignRun> runs;
     const auto& b = store.runs()[static_cast<size_t>(best)];
     const Eigen::VectorXd u = Eigen::Map<const Eigen::VectorXd>(b.unit.data(), static_cast<Eigen::Index>(b.unit.size()));

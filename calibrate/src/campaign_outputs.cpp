@@ -70,6 +70,13 @@ std::string calibratedMaterialToml(const CampaignSpec& spec, const CampaignResul
     overrides.push_back(key + "=" + number(e.median, 17));
     comments[key] = "# calibrated: " + interval;
   }
+  for (const auto& f : spec.fixed) {
+    const std::string key = sim::rigs::expandKeyAlias(f.substr(0, f.find('=')));
+    if (isMaterialKey(key)) {
+      overrides.insert(overrides.begin(), key + f.substr(f.find('=')));
+      head << "#   " << key << f.substr(f.find('=')) << "  (fixed for the campaign)\n";
+    }
+  }
   for (const auto& v : r.verdicts) head << "# not identified: " << v.text << "\n";
   const std::string body = ConfigTable::fromFile(spec.material, overrides).toToml();
   std::istringstream lines(body);
@@ -87,6 +94,22 @@ std::string calibratedMaterialToml(const CampaignSpec& spec, const CampaignResul
     out << line << "\n";
   }
   return out.str();
+}
+
+std::vector<std::string> nonMaterialOverrides(const std::vector<std::string>& overrides) {
+  std::vector<std::string> out;
+  for (const auto& f : overrides)
+    if (!isMaterialKey(sim::rigs::expandKeyAlias(f.substr(0, f.find('='))))) out.push_back(f);
+  return out;
+}
+
+std::vector<std::string> calibratedRigOverrides(const CampaignSpec& spec, const CampaignResult& r) {
+  std::vector<std::string> out;
+  for (size_t k = 0; k < spec.parameters.size(); ++k) {
+    const std::string key = sim::rigs::expandKeyAlias(spec.parameters[k].key);
+    if (!isMaterialKey(key)) out.push_back(key + "=" + number(r.posterior.parameters[k].median, 17));
+  }
+  return out;
 }
 
 std::string calibrationJson(const CampaignSpec& spec, const CampaignResult& r) {

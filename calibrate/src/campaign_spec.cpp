@@ -8,6 +8,7 @@
 
 #include "graintwin/core/config.h"
 #include "graintwin/core/error.h"
+#include "graintwin/sim/rigs/rig_file.h"
 
 namespace graintwin::calibrate {
 
@@ -107,8 +108,13 @@ void checkCampaignSpec(const CampaignSpec& s) {
                    "no free parameter: give --param KEY=LO:HI (or [[parameter]] in the file)");
   std::set<std::string> keys;
   for (const auto& p : s.parameters) {
-    if (!keys.insert(p.key).second)
-      GT_INPUT_ERROR(at(p.where, p.key), "the parameter is given twice");
+    const std::string key = sim::rigs::expandKeyAlias(p.key);
+    if (key.find('.') == std::string::npos)
+      GT_INPUT_ERROR(at(p.where, p.key),
+                     "give the dotted key (e.g. particle_particle." + p.key +
+                         ") or a short name (mu_s, mu_r, cor, cohesion_j_m3, e_pa)");
+    if (!keys.insert(key).second)
+      GT_INPUT_ERROR(at(p.where, p.key), "the parameter is given twice (as " + key + ")");
     if (!std::isfinite(p.lo) || !std::isfinite(p.hi) || !(p.lo < p.hi))
       GT_INPUT_ERROR(at(p.where, p.key), "the range must be finite with min < max (got " +
                                              std::to_string(p.lo) + ":" + std::to_string(p.hi) +
@@ -116,9 +122,17 @@ void checkCampaignSpec(const CampaignSpec& s) {
     if (p.log && p.lo <= 0)
       GT_INPUT_ERROR(at(p.where, p.key), "a log range needs min > 0");
     for (const auto& f : s.fixed)
-      if (f.substr(0, f.find('=')) == p.key)
+      if (sim::rigs::expandKeyAlias(f.substr(0, f.find('='))) == key)
         GT_INPUT_ERROR(at(p.where, p.key), "is both calibrated and fixed by --set " + f);
   }
+  if (s.parameters.size() > 16)
+    GT_INPUT_ERROR(at(src, "--param"), "at most 16 free parameters (the Sobol' design's "
+                                       "dimensions), found " +
+                                           std::to_string(s.parameters.size()));
+  if (s.start_runs == 1)
+    GT_INPUT_ERROR(at(src, "--start-runs"), "the start design needs at least 2 runs");
+  if (s.seed > 1000000000000000ull)
+    GT_INPUT_ERROR(at(src, "--seed"), "expected a seed from 0 to 1e15");
   const int per_run = simulationsPerRun(s);
   const int needed = (startRunsFor(s) + std::max(s.replicates, 0)) * per_run;
   if (s.budget < needed)

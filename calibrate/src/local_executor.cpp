@@ -1,6 +1,8 @@
 // The local executor: up to `jobs` tasks at once, each a child process watched by its own
 // thread (the threads only wait; the children compute).
+#include <atomic>
 #include <condition_variable>
+#include <exception>
 #include <deque>
 #include <mutex>
 #include <thread>
@@ -27,16 +29,28 @@ class LocalExecutor : public RunExecutor {
     std::deque<std::pair<size_t, TaskOutcome>> finished;
     size_t running = 0;
     std::vector<std::thread> threads;
+    // An exception (a child that cannot start, a store that cannot be written) ends the other
+    // children like a stop request, and is thrown again once every thread has been joined.
+    std::exception_ptr failure;
+    std::atomic<bool> failed{false};
+    const std::function<bool()> halt = [&] { return failed.load() || (stop && stop()); };
     auto work = [&](size_t k) {
-      TaskOutcome o = runTaskProcess(program_, tasks[k], stop);
+      TaskOutcome o;
+      try {
+        o = runTaskProcess(program_, tasks[k], halt);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(m);
+        if (!failure) failure = std::current_exception();
+        failed = true;
+        o.stopped = true;
+      }
       std::lock_guard<std::mutex> lock(m);
       finished.emplace_back(k, std::move(o));
       cv.notify_all();
     };
     std::unique_lock<std::mutex> lock(m);
     while (true) {
-      const bool stopping = stop && stop();
-      while (!stopping && running < static_cast<size_t>(jobs_) && !next.empty()) {
+      while (!halt() && running < static_cast<size_t>(jobs_) && !next.empty()) {
         threads.emplace_back(work, next.front());
         next.pop_front();
         ++running;
@@ -45,15 +59,25 @@ class LocalExecutor : public RunExecutor {
         auto [k, o] = std::move(finished.front());
         finished.pop_front();
         --running;
+        // A stopped child is no result: its run stays pending and runs again on resume.
+        if (o.stopped || (halt() && o.exit_code != 0)) continue;
         lock.unlock();
-        if (!(stopping && o.exit_code != 0)) done(tasks[k], o);  // a stopped child is no result
+        std::exception_ptr e;
+        try {
+          done(tasks[k], o);
+        } catch (...) {
+          e = std::current_exception();
+        }
         lock.lock();
+        if (e && !failure) failure = e;
+        if (e) failed = true;
       }
-      if (running == 0 && (next.empty() || stopping)) break;
+      if (running == 0 && (next.empty() || halt())) break;
       cv.wait_for(lock, std::chrono::milliseconds(100));
     }
     lock.unlock();
     for (auto& t : threads) t.join();
+    if (failure) std::rethrow_exception(failure);
   }
 
   int slots() const override { return jobs_; }

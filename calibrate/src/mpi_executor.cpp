@@ -96,7 +96,7 @@ class MpiExecutor : public RunExecutor {
       const size_t k = busy.at(status.MPI_SOURCE);
       busy.erase(status.MPI_SOURCE);
       idle.push_back(status.MPI_SOURCE);
-      if (!(stopping && outcome.exit_code != 0)) done(tasks[k], outcome);
+      if (!(stop && stop() && outcome.exit_code != 0)) done(tasks[k], outcome);
     }
   }
 

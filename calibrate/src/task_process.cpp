@@ -54,6 +54,7 @@ pid_t spawn(const std::string& program, const SimulationTask& task, const std::s
     if (in < 0 || ::dup2(in, STDIN_FILENO) < 0 || ::dup2(out, STDOUT_FILENO) < 0 ||
         ::dup2(out, STDERR_FILENO) < 0)
       ::_exit(127);
+    ::close(in);
     ::execve(program.c_str(), argv.data(), environ);
     ::_exit(127);
   }
@@ -94,6 +95,7 @@ TaskOutcome runTaskProcess(const std::string& program, const SimulationTask& tas
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   out.exit_code = exitCodeOf(status);
+  out.stopped = signalled;
   out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.log_tail = lastLines(out.log_path, 8);
   return out;

@@ -15,9 +15,14 @@ using nlohmann::json;
 
 bool isNumber(const json& j, const char* key) { return j.contains(key) && j[key].is_number(); }
 
-// The measurement uncertainty in the quantity's unit: metrics in % are relative to the
-// recording's value.
+// The measurement uncertainty of the difference in the quantity's unit: both sides' own
+// (the recording's vision or load cell, the rendered simulation's vision) combined. Older
+// metrics.json without the sides' uncertainties: an absolute metric's uncertainty as it is; a
+// relative one's (in %) is taken relative to the recording's value.
 double quantityUncertainty(const json& m, double experiment) {
+  if (isNumber(m, "experiment_uncertainty") || isNumber(m, "simulation_uncertainty"))
+    return std::hypot(isNumber(m, "experiment_uncertainty") ? m["experiment_uncertainty"].get<double>() : 0,
+                      isNumber(m, "simulation_uncertainty") ? m["simulation_uncertainty"].get<double>() : 0);
   if (!isNumber(m, "uncertainty")) return 0;
   const double u = m["uncertainty"].get<double>();
   if (m.value("unit", "") == "%") return u / 100.0 * std::abs(experiment);
@@ -33,6 +38,9 @@ RecordingResult readTwinObservables(const std::string& path, const std::string& 
   r.recording = recording;
   try {
     const json j = json::parse(in);
+    if (!j.at("metrics").is_object())
+      GT_INPUT_ERROR((InputLocation{path, 0, 0, "metrics"}), "not a twin metrics.json: "
+                                                             "'metrics' is not a table");
     for (const auto& [key, m] : j.at("metrics").items()) {
       ObservableValue v;
       if (isNumber(m, "simulation") && isNumber(m, "experiment")) {

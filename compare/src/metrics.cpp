@@ -23,7 +23,7 @@ Metric makeMetric(const std::string& key, const std::string& label, const std::s
   return Metric{
       key,          label,        unit,          scale,          0,         std::nullopt,
       std::nullopt, std::nullopt, quantity_unit, quantity_scale, tolerance, Verdict::not_judged,
-      "",           std::nullopt};
+      "",           std::nullopt, std::nullopt, std::nullopt};
 }
 
 Metric profileBase(const std::string& key, const std::string& label, double u_exp, double u_sim,
@@ -156,6 +156,8 @@ std::optional<Metric> absoluteDifference(const std::string& key, const std::stri
   m.value = s->value - e->value;
   m.experiment = e->value;
   m.simulation = s->value;
+  m.experiment_uncertainty = e->uncertainty;
+  m.simulation_uncertainty = s->uncertainty;
   if (e->uncertainty || s->uncertainty)
     m.uncertainty = std::hypot(e->uncertainty.value_or(0), s->uncertainty.value_or(0));
   m.note = "simulation - experiment";
@@ -172,6 +174,8 @@ std::optional<Metric> relativeDifference(const std::string& key, const std::stri
   Metric m = makeMetric(key, label, "%", 100, quantity_unit, quantity_scale, tolerance);
   m.experiment = e->value;
   m.simulation = s->value;
+  m.experiment_uncertainty = e->uncertainty;
+  m.simulation_uncertainty = s->uncertainty;
   if (e->value == 0) {
     m.note = "the experiment's value is 0: no relative error";
     return m;

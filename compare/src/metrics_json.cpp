@@ -101,6 +101,8 @@ json metricJson(const Metric& m) {
           {"uncertainty", optionalScaled(m.uncertainty, m.scale)},
           {"experiment", optionalScaled(m.experiment, m.quantity_scale)},
           {"simulation", optionalScaled(m.simulation, m.quantity_scale)},
+          {"experiment_uncertainty", optionalScaled(m.experiment_uncertainty, m.quantity_scale)},
+          {"simulation_uncertainty", optionalScaled(m.simulation_uncertainty, m.quantity_scale)},
           {"quantity_unit", m.quantity_unit},
           {"tolerance", optionalScaled(m.tolerance, m.scale)},
           {"verdict_threshold", optionalScaled(threshold, m.scale)},

@@ -12,6 +12,7 @@
 #include "graintwin/calibrate/campaign.h"
 #include "graintwin/calibrate/campaign_spec.h"
 #include "graintwin/calibrate/campaign_store.h"
+#include "graintwin/calibrate/twin_observables.h"
 
 using namespace graintwin;
 using namespace graintwin::calibrate;
@@ -60,7 +61,8 @@ CampaignRun doneRun(int id, double angle) {
 
 }  // namespace
 
-TEST_CASE("--param takes KEY=LO:HI[:log] and names the argument when it is not", "[calibrate]") {
+TEST_CASE("a parameter argument is KEY=LO:HI[:log], named in the error when it is not",
+          "[calibrate]") {
   const ParameterRange p = parseParameterArgument("mu_r=0.01:0.4:log", "--param 1");
   CHECK(p.key == "mu_r");
   CHECK(p.lo == 0.01);
@@ -90,10 +92,60 @@ TEST_CASE("a campaign spec is checked before any run", "[calibrate]") {
     s.parameters[1].lo = 0;
     CHECK(errorText([&] { checkCampaignSpec(s); }).find("log range") != std::string::npos);
   }
-  SECTION("a key both calibrated and fixed") {
-    s.fixed = {"mu_s=0.5"};
+  SECTION("a key both calibrated and fixed, under its short name") {
+    s.fixed = {"particle_particle.static_friction=0.5"};  // --param 2 is mu_s
     CHECK(errorText([&] { checkCampaignSpec(s); }).find("fixed") != std::string::npos);
   }
+  SECTION("one key twice, once by its short name") {
+    s.parameters[1] = parseParameterArgument("mu_r=0.01:0.2", "--param 2");
+    CHECK(errorText([&] { checkCampaignSpec(s); }).find("given twice") != std::string::npos);
+  }
+  SECTION("a bare key that is no short name") {
+    s.parameters[0].key = "rolling_friction";
+    CHECK(errorText([&] { checkCampaignSpec(s); }).find("dotted key") != std::string::npos);
+  }
+  SECTION("a start design of one run, a seed out of range, 17 parameters") {
+    s.start_runs = 1;
+    CHECK(errorText([&] { checkCampaignSpec(s); }).find("--start-runs") != std::string::npos);
+    s.start_runs = 0;
+    s.seed = 2000000000000000ull;
+    CHECK(errorText([&] { checkCampaignSpec(s); }).find("--seed") != std::string::npos);
+    s.seed = 1;
+    s.parameters.clear();
+    for (int k = 0; k < 17; ++k)
+      s.parameters.push_back(
+          parseParameterArgument("particle_particle.p" + std::to_string(k) + "=0:1", "p"));
+    CHECK(errorText([&] { checkCampaignSpec(s); }).find("at most 16") != std::string::npos);
+  }
+}
+
+TEST_CASE("the fitted observables are the twin's two-sided metrics, both sides' uncertainty",
+          "[calibrate]") {
+  const fs::path dir = scratch("observables");
+  std::ofstream(dir / "metrics.json") << R"({"metrics": {
+    "angle_left_difference_deg": {"experiment": 30.0, "simulation": 28.0, "uncertainty": 1.0,
+      "experiment_uncertainty": 0.6, "simulation_uncertainty": 0.8, "unit": "deg",
+      "quantity_unit": "deg", "value": -2.0},
+    "pile_height_error_rel": {"experiment": 20.0, "simulation": 25.0, "uncertainty": 5.0,
+      "unit": "%", "quantity_unit": "mm", "value": 25.0},
+    "profile_rmse_mm": {"experiment": null, "simulation": null, "uncertainty": 0.7,
+      "unit": "mm", "value": 1.9},
+    "column_failed_mismatch": {"experiment": 1.0, "simulation": 1.0, "uncertainty": null,
+      "unit": "-", "quantity_unit": "-", "value": 0.0}}})";
+  const RecordingResult r = readTwinObservables((dir / "metrics.json").string(), "rec");
+  CHECK(r.values.count("profile_rmse_mm") == 0);  // a distance, not fitted
+  REQUIRE(r.values.count("angle_left_difference_deg") == 1);
+  const ObservableValue& a = r.values.at("angle_left_difference_deg");
+  CHECK(a.simulation == 28.0);
+  CHECK(a.experiment == 30.0);
+  CHECK(a.uncertainty == Approx(1.0).epsilon(1e-12));  // hypot(0.6, 0.8)
+  // An older metrics.json without the sides: 5 % of the recording's 20 mm.
+  CHECK(r.values.at("pile_height_error_rel").uncertainty == Approx(1.0).epsilon(1e-12));
+  CHECK(r.values.at("pile_height_error_rel").unit == "mm");
+  CHECK(r.values.at("column_failed_mismatch").uncertainty == 0.5);  // a 0/1 verdict
+  std::ofstream(dir / "bad.json") << "{\"metrics\": 3}";
+  CHECK(errorText([&] { readTwinObservables((dir / "bad.json").string(), "rec"); })
+            .find("metrics.json") != std::string::npos);
 }
 
 TEST_CASE("a campaign file written for --resume reads back to the same campaign", "[calibrate]") {

@@ -14,12 +14,19 @@
 
 namespace graintwin::calibrate {
 
-// The start material as TOML with `result`'s posterior medians set, each calibrated line
-// commented with its interval. Keys that are not the material's (rig keys) are left out and
-// listed in the header comment.
+// The start material as TOML with the campaign's fixed material keys and `result`'s posterior
+// medians set, each calibrated line commented with its interval. Keys that are not the
+// material's (rig keys) are left out and listed in the header comment.
 std::string calibratedMaterialToml(const CampaignSpec& spec, const CampaignResult& result);
 
 std::string calibrationJson(const CampaignSpec& spec, const CampaignResult& result);
+
+// The `key=value` overrides of `overrides` whose key is not the material's (rig keys): what a
+// twin of material.toml still needs as --set.
+std::vector<std::string> nonMaterialOverrides(const std::vector<std::string>& overrides);
+// The calibrated rig keys (not the material's) at their posterior medians, as --set values.
+std::vector<std::string> calibratedRigOverrides(const CampaignSpec& spec,
+                                                const CampaignResult& result);
 
 struct TwinLinks {
   std::vector<std::string> before, after;  // report.html paths per recording, relative to CALIB_DIR

@@ -27,6 +27,7 @@ struct TaskOutcome {
   double wall_time = 0;   // s
   std::string log_path;   // the child's stdout and stderr
   std::string log_tail;   // its last lines (for a failed task's message)
+  bool stopped = false;   // ended by a stop request (SIGTERM sent): no result, run it again
 };
 
 using TaskDone = std::function<void(const SimulationTask&, const TaskOutcome&)>;

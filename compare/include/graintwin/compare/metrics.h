@@ -42,6 +42,8 @@ struct Metric {
   Verdict verdict = Verdict::not_judged;
   std::string note;                            // the definition, or why it was not judged
   std::optional<MetricReplicates> replicates;  // with N >= 2 simulation replicates
+  std::optional<double> experiment_uncertainty;  // SI, one standard uncertainty of `experiment`
+  std::optional<double> simulation_uncertainty;  // SI, one standard uncertainty of `simulation`
 };
 
 // What |value| is judged against (SI): the tolerance; with replicates the larger of the
