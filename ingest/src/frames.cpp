@@ -1,10 +1,8 @@
 #include "graintwin/ingest/frames.h"
 
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
 #include <regex>
-#include <sstream>
 
 #include "graintwin/core/error.h"
 #include "path_status.h"
@@ -15,61 +13,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr long long kMaxFrameNumber = 1000000000;  // files.first_frame's bound
-constexpr size_t kRangesShown = 8;
-
-using Runs = std::vector<std::pair<long long, long long>>;  // [first, last] frame numbers
-
-// Consecutive runs of `numbers` (increasing).
-Runs runsOf(const std::vector<long long>& numbers) {
-  Runs runs;
-  for (long long n : numbers) {
-    if (!runs.empty() && runs.back().second + 1 == n)
-      runs.back().second = n;
-    else
-      runs.push_back({n, n});
-  }
-  return runs;
-}
-
-long long framesIn(const Runs& runs) {
-  long long count = 0;
-  for (const auto& [a, b] : runs) count += b - a + 1;
-  return count;
-}
-
-// "frames/frame_0007.png (frame 7)", "frames/frame_0007.png .. frames/frame_0009.png (frames
-// 7-9)", joined with ", "; the first kRangesShown runs, then how many more.
-std::string describeFrames(const std::string& pattern, const Runs& runs) {
-  std::ostringstream s;
-  for (size_t i = 0; i < runs.size() && i < kRangesShown; ++i) {
-    const auto [a, b] = runs[i];
-    s << (i ? ", " : "") << framePath(pattern, a);
-    if (a == b)
-      s << " (frame " << a << ")";
-    else
-      s << " .. " << framePath(pattern, b) << " (frames " << a << "-" << b << ")";
-  }
-  if (runs.size() > kRangesShown) s << " and " << runs.size() - kRangesShown << " more runs";
-  return s.str();
-}
-
 bool contains(const std::vector<long long>& sorted, long long n) {
   return std::binary_search(sorted.begin(), sorted.end(), n);
-}
-
-// The runs of numbers from first to last that are neither present nor declared missing (as
-// runs, so that a stray frame number far beyond the recording costs no memory).
-Runs gapsIn(const FrameNumbering& n, long long last) {
-  Runs gaps;
-  for (long long k = n.first; k <= last; ++k) {
-    if (contains(n.numbers, k) || contains(n.missing, k)) continue;
-    if (!gaps.empty() && gaps.back().second + 1 == k)
-      gaps.back().second = k;
-    else
-      gaps.push_back({k, k});
-  }
-  return gaps;
 }
 
 // Declared-missing frames must be absent, at or after the first frame and, when the count is
@@ -107,12 +52,11 @@ void checkNoneAfterCount(const ExperimentManifest& m, const FrameNumbering& n,
 
 void refuseGaps(const ExperimentManifest& m, const FrameNumbering& n, long long last,
                 const std::string& source) {
-  const Runs gaps = gapsIn(n, last);
+  const FrameRuns gaps = frameGaps(n.first, last, n.numbers, n.missing);
   if (gaps.empty()) return;
   const std::string& pattern = m.files.frames;
   const long long count = framesIn(gaps);
-  const std::string what = std::to_string(count) + " frame" + (count == 1 ? " is" : "s are") +
-                           " missing from the recording: " + describeFrames(pattern, gaps);
+  const std::string what = missingFramesText(pattern, gaps);
   const std::string them = count == 1 ? "it" : "them";
   const std::string declare =
       "; if the camera did not deliver " + them + ", list " + them + " in files.missing_frames";
@@ -126,54 +70,6 @@ void refuseGaps(const ExperimentManifest& m, const FrameNumbering& n, long long 
 }
 
 }  // namespace
-
-std::string framePath(const std::string& pattern, long long index) {
-  static const std::regex conversion("%(0([1-9][0-9]?))?d");
-  std::smatch match;
-  std::string out;
-  std::string rest = pattern;
-  bool done = false;
-  while (!rest.empty()) {
-    const size_t percent = rest.find('%');
-    if (percent == std::string::npos) {
-      out += rest;
-      break;
-    }
-    out += rest.substr(0, percent);
-    rest = rest.substr(percent);
-    if (rest.size() > 1 && rest[1] == '%') {
-      out += '%';
-      rest = rest.substr(2);
-      continue;
-    }
-    GT_ASSERT(!done && std::regex_search(rest, match, conversion) && match.position(0) == 0);
-    std::string number = std::to_string(index);
-    const size_t width = match[2].matched ? std::stoul(match[2].str()) : 0;
-    if (number.size() < width) number.insert(0, width - number.size(), '0');
-    out += number;
-    rest = rest.substr(static_cast<size_t>(match.length(0)));
-    done = true;
-  }
-  return out;
-}
-
-std::optional<long long> frameNumberOf(const std::string& pattern, const std::string& file) {
-  // Each run of digits in the name is a candidate; the one that prints back as `file` is it.
-  for (size_t i = 0; i < file.size();) {
-    if (!std::isdigit(static_cast<unsigned char>(file[i]))) {
-      ++i;
-      continue;
-    }
-    size_t end = i;
-    while (end < file.size() && std::isdigit(static_cast<unsigned char>(file[end]))) ++end;
-    if (end - i <= 10) {
-      const long long n = std::stoll(file.substr(i, end - i));
-      if (n <= kMaxFrameNumber && framePath(pattern, n) == file) return n;
-    }
-    i = end;
-  }
-  return std::nullopt;
-}
 
 std::vector<long long> findFrameNumbers(const std::string& directory, const std::string& pattern,
                                         const std::string& manifest_source) {
@@ -224,7 +120,7 @@ std::string missingFramesWarning(const std::string& pattern, const FrameNumberin
   if (n.missing.empty()) return "";
   return std::to_string(n.missing.size()) + " frame" + (n.missing.size() == 1 ? " is" : "s are") +
          " missing from the recording, as files.missing_frames says: " +
-         describeFrames(pattern, runsOf(n.missing)) +
+         describeFrames(pattern, frameRunsOf(n.missing)) +
          "; the other frames keep their times (frame number - " + std::to_string(n.first) +
          ") / fps";
 }

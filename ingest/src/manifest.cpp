@@ -5,11 +5,11 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "graintwin/core/config.h"
 #include "graintwin/core/error.h"
+#include "graintwin/core/frame_numbering.h"
 #include "graintwin/core/units.h"
 #include "graintwin/ingest/iso8601.h"
 
@@ -385,13 +385,7 @@ FileRefs readFiles(const ConfigTable& root) {
   f.video = t->string("video", "");
   f.first_frame = static_cast<int>(t->integer("first_frame", -1, Range::closed(-1, 1e9)));
   if (!f.frames.empty()) {
-    // Exactly one %d or %0Nd conversion (N of 1 or 2 digits); "%%" is a literal percent.
-    std::string rest = std::regex_replace(f.frames, std::regex("%%"), "");
-    const std::regex conversion("%(0[1-9][0-9]?)?d");
-    const auto count = std::distance(std::sregex_iterator(rest.begin(), rest.end(), conversion),
-                                     std::sregex_iterator());
-    rest = std::regex_replace(rest, conversion, "");
-    if (count != 1 || rest.find('%') != std::string::npos)
+    if (!isFramePattern(f.frames))
       t->fail("frames",
               "expected exactly one %d or %0Nd conversion and no other '%' "
               "(e.g. frames/frame_%05d.png)");

@@ -2,7 +2,9 @@
 # One recording check for ingest and the twin (ingest/frames.h): a copy of the bundled
 # slump-small example with frame 7 deleted, then with frame 12 truncated, is refused by
 # `graintwin ingest` and by `graintwin twin` (before any simulation) with exit code 2 and the
-# same error line; `graintwin inspect` of a missing file says that it does not exist. Seconds.
+# same error line, the gap by `graintwin vision video` on the frame pattern too (exit 2, the
+# missing frame named); `graintwin inspect` of a missing file says that it does not exist.
+# Seconds.
 source "$(dirname "$0")/cli_expect.sh"
 example="$src/datasets/examples/slump-small-synthetic"
 same_error() {  # WHAT: the error lines of the last two logs must be equal
@@ -16,6 +18,8 @@ cp "$work/log" "$work/ingest.log"
 refuses "twin, a gap" "frames/frame_0007.png \(frame 7\)" "$bin" twin "$work/gap" -o "$work/gap-report"
 same_error "a gap"
 [ ! -e "$work/gap.h5" ] && [ ! -e "$work/gap-report" ] || fail "output written for a gap"
+refuses "vision video, a gap" "frames/frame_0007.png \(frame 7\).*runs from .*frame_0000.png to .*frame_0013.png" \
+  "$bin" vision video "$work/gap/frames/frame_%04d.png" --scale 2 --fps 10 --mode onset
 
 cp -r "$example" "$work/truncated"
 head -c 2000 "$example/frames/frame_0012.png" > "$work/truncated/frames/frame_0012.png"

@@ -183,6 +183,34 @@ TEST_CASE("bad recordings: no frames, wrong size, no frame rate", "[vision][vide
   }
 }
 
+TEST_CASE("a gap in an image sequence is refused, naming the missing frames",
+          "[vision][video][badinput]") {
+  const fs::path dir = tempDir("gap");
+  const cv::Mat grey(50, 60, CV_8UC3, cv::Scalar::all(90));
+  for (int i : {0, 1, 2, 5, 6, 9})
+    writeImageAtomically((dir / ("f_00" + std::to_string(i) + ".png")).string(), grey);
+  const std::string pattern = (dir / "f_%03d.png").string();
+  const std::string f = (dir / "f_").string();
+  REQUIRE_THROWS_WITH(
+      FrameSource(pattern),
+      Catch::Contains("4 frames are missing from the recording: " + f + "003.png .. " + f +
+                      "004.png (frames 3-4), " + f + "007.png .. " + f + "008.png (frames 7-8)") &&
+          Catch::Contains("the sequence runs from " + f + "000.png to " + f + "009.png"));
+  // From frame 5 on (--first-index), 7 and 8 are still missing; 3 and 4 are before it.
+  REQUIRE_THROWS_WITH(FrameSource(pattern, 5),
+                      Catch::Contains("2 frames are missing") && Catch::Contains("(frames 7-8)"));
+  // Filled, the sequence is read whole: all 10 frames, then the end.
+  for (int i : {3, 4, 7, 8})
+    writeImageAtomically((dir / ("f_00" + std::to_string(i) + ".png")).string(), grey);
+  FrameSource src(pattern);
+  int frames = 0;
+  while (src.next()) ++frames;
+  CHECK(frames == 10);
+  CHECK(src.framesRead() == 10);
+  REQUIRE_THROWS_WITH(FrameSource((dir / "f_%03d_%d.png").string()),
+                      Catch::Contains("exactly one %d or %0Nd conversion"));
+}
+
 TEST_CASE("synthetic recordings: rendered frames written and read back", "[vision][video]") {
   for (const char* name : {"rec_%03d.png", "rec.avi"}) {
     const fs::path dir = tempDir("writer");

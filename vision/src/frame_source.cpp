@@ -1,19 +1,44 @@
 #include "graintwin/vision/frame_source.h"
 
-#include <cstdio>
+#include <algorithm>
 #include <filesystem>
 #include <regex>
 
 #include "graintwin/core/error.h"
+#include "graintwin/core/frame_numbering.h"
 #include "graintwin/vision/image_io.h"
 #include "input_location.h"
 
 namespace graintwin::vision {
 namespace {
 
+namespace fs = std::filesystem;
+
 bool isPattern(const std::string& s) {
   static const std::regex conversion("%0?[0-9]*d");
   return std::regex_search(s, conversion);
+}
+
+// The frame numbers of the files in the pattern's folder, increasing.
+std::vector<long long> sequenceNumbers(const std::string& pattern) {
+  const fs::path path(pattern);
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  if (std::regex_replace(dir.string(), std::regex("%%"), "").find('%') != std::string::npos)
+    GT_INPUT_ERROR(atFile(pattern),
+                   "the frame number (%d) must be in the file name, not in a folder name");
+  const std::string name = path.filename().string();
+  std::vector<long long> found;
+  std::error_code error;
+  for (fs::directory_iterator it(dir, error), end; !error && it != end; it.increment(error)) {
+    const auto number = frameNumberOf(name, it->path().filename().string());
+    std::error_code type_error;
+    if (number && it->is_regular_file(type_error)) found.push_back(*number);
+  }
+  if (error)
+    GT_INPUT_ERROR(atFile(pattern),
+                   "cannot list the frames' folder " + dir.string() + ": " + error.message());
+  std::sort(found.begin(), found.end());
+  return found;
 }
 
 }  // namespace
@@ -22,18 +47,25 @@ FrameSource::FrameSource(std::string path_or_pattern, std::optional<int> first_i
     : source_(std::move(path_or_pattern)) {
   if (isPattern(source_)) {
     sequence_ = true;
+    if (!isFramePattern(source_))
+      GT_INPUT_ERROR(atFile(source_),
+                     "expected exactly one %d or %0Nd conversion and no other '%' in an image "
+                     "sequence (e.g. frames/frame_%05d.png)");
     if (first_index) {
       first_ = *first_index;
-      if (!std::filesystem::exists(framePath(first_)))
+      if (!fs::exists(framePath(first_)))
         GT_INPUT_ERROR(atFile(framePath(first_)), "first frame of the sequence does not exist");
-      return;
+    } else {
+      first_ = 0;
+      while (first_ < 10 && !fs::exists(framePath(first_))) ++first_;
+      if (first_ == 10)
+        GT_INPUT_ERROR(atFile(source_),
+                       "no frame of the image sequence found (tried indices 0 to 9)");
     }
-    for (first_ = 0; first_ < 10; ++first_)
-      if (std::filesystem::exists(framePath(first_))) return;
-    GT_INPUT_ERROR(atFile(source_), "no frame of the image sequence found (tried indices 0 to 9)");
+    checkNumbering();
+    return;
   }
-  if (!std::filesystem::exists(source_))
-    GT_INPUT_ERROR(atFile(source_), "video file does not exist");
+  if (!fs::exists(source_)) GT_INPUT_ERROR(atFile(source_), "video file does not exist");
   capture_.open(source_, cv::CAP_FFMPEG);
   if (!capture_.isOpened()) capture_.open(source_, cv::CAP_ANY);
   if (!capture_.isOpened())
@@ -42,17 +74,27 @@ FrameSource::FrameSource(std::string path_or_pattern, std::optional<int> first_i
   if (!(container_fps_ > 0 && container_fps_ < 1e7)) container_fps_ = 0;
 }
 
+void FrameSource::checkNumbering() {
+  std::vector<long long> numbers = sequenceNumbers(source_);
+  numbers.erase(numbers.begin(), std::lower_bound(numbers.begin(), numbers.end(), first_));
+  const long long last = numbers.empty() ? first_ : numbers.back();
+  const FrameRuns gaps = frameGaps(first_, last, numbers);
+  if (!gaps.empty())
+    GT_INPUT_ERROR(atFile(source_), missingFramesText(source_, gaps) + " (the sequence runs from " +
+                                        framePath(first_) + " to " +
+                                        framePath(static_cast<int>(last)) +
+                                        "); a sequence is read whole, without gaps");
+  count_ = static_cast<int>(last - first_ + 1);
+}
+
 std::string FrameSource::framePath(int index) const {
-  std::vector<char> buf(source_.size() + 32);
-  std::snprintf(buf.data(), buf.size(), source_.c_str(), index);
-  return buf.data();
+  return graintwin::framePath(source_, index);
 }
 
 std::optional<cv::Mat> FrameSource::next() {
   if (sequence_) {
-    const std::string path = framePath(first_ + read_);
-    if (!std::filesystem::exists(path)) return std::nullopt;
-    cv::Mat frame = loadImage(path);
+    if (read_ >= count_) return std::nullopt;
+    cv::Mat frame = loadImage(framePath(first_ + read_));
     ++read_;
     return frame;
   }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "graintwin/core/frame_numbering.h"
 #include "graintwin/ingest/manifest.h"
 
 namespace graintwin::ingest {
@@ -18,12 +19,10 @@ struct FrameNumbering {
   std::vector<long long> missing;  // declared missing (files.missing_frames), increasing
 };
 
-// pattern with its %d / %0Nd conversion replaced by `index`.
-std::string framePath(const std::string& pattern, long long index);
-
-// The frame number of `file` (a path relative to the experiment folder) under `pattern`, or
-// none when framePath(pattern, n) is not `file` for any n >= 0.
-std::optional<long long> frameNumberOf(const std::string& pattern, const std::string& file);
+// The frame names of a pattern (core/frame_numbering.h): framePath(pattern, n) and
+// frameNumberOf(pattern, file), `file` a path relative to the experiment folder.
+using graintwin::frameNumberOf;
+using graintwin::framePath;
 
 // The numbers of the files in `directory` that the pattern names, increasing. The conversion
 // must be in the file name, not in a folder name. InputError (at `manifest_source`, key

@@ -14,12 +14,14 @@ namespace graintwin::vision {
 class FrameSource {
  public:
   // A pattern containing a printf integer conversion (%d, %04d) is a sequence starting at the
-  // first existing index in 0..9 (or `first_index` when given); anything else is a video file.
-  // Throws InputError when nothing can be opened.
+  // first existing index in 0..9 (or `first_index` when given) and running to the highest
+  // number in its folder; anything else is a video file. Throws InputError when nothing can be
+  // opened, and for a gap in the sequence's numbering (naming the missing frames' files, as
+  // ingest does: core/frame_numbering.h).
   explicit FrameSource(std::string path_or_pattern, std::optional<int> first_index = {});
 
-  // The next frame (8-bit BGR) or an empty optional at the end. A sequence ends at the first
-  // missing index; a frame that exists but cannot be read is an InputError.
+  // The next frame (8-bit BGR) or an empty optional at the end. A frame that cannot be read
+  // (or has vanished since the numbering was checked) is an InputError.
   std::optional<cv::Mat> next();
   int framesRead() const { return read_; }
   bool isSequence() const { return sequence_; }
@@ -30,9 +32,13 @@ class FrameSource {
   std::string framePath(int index) const;
 
  private:
+  // A gap between first_ and the highest frame number present is an InputError; else sets
+  // count_.
+  void checkNumbering();
   std::string source_;
   bool sequence_ = false;
   int first_ = 0;
+  int count_ = 0;  // frames of a sequence
   int read_ = 0;
   double container_fps_ = 0;
   cv::VideoCapture capture_;
