@@ -20,6 +20,7 @@ add_executable(graintwin
   cmd_ingest.cpp
   cmd_vision.cpp
   cmd_twin.cpp
+  twin_progress.cpp
   cmd_calibrate.cpp
 )
 target_link_libraries(graintwin PRIVATE graintwin::core graintwin::sim graintwin::bench graintwin::ingest graintwin::vision graintwin::twin graintwin::calibrate CLI11::CLI11)

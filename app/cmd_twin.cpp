@@ -20,7 +20,7 @@
 #include "graintwin/twin/twin_run.h"
 #include "number_check.h"
 #include "output_directory.h"
-#include "progress_line.h"
+#include "twin_progress.h"
 
 namespace graintwin::app {
 
@@ -28,25 +28,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Progress of the rig run on stderr: one ProgressLine per phase.
-twin::RunProgress progressPrinter() {
-  struct State {
-    std::string phase;
-    std::unique_ptr<ProgressLine> line;
-    long long first_step = 0;
-  };
-  auto st = std::make_shared<State>();
-  const bool terminal = ::isatty(STDERR_FILENO) == 1;
-  return [st, terminal](const std::string& phase, double t, long long steps, double aim) {
-    if (phase != st->phase) {
-      if (st->line) st->line->finish(t, steps - st->first_step);
-      std::cerr << "twin: " << phase << " phase\n";
-      st->line = std::make_unique<ProgressLine>(std::cerr, terminal, aim);
-      st->phase = phase;
-      st->first_step = steps;
-    }
-    st->line->update(t, steps - st->first_step);
-  };
+// Warnings known before a run, on stderr as the rig runs print theirs.
+void printWarning(const std::string& warning) {
+  std::cerr << "warning: " << warning << "\n";
 }
 
 // The recordings of a folder that is not itself a recording: sub-folders with manifest.toml
@@ -84,7 +68,8 @@ std::string reportFolderOf(const twin::TwinOptions& base, const std::string& rec
   return (fs::path(base.output) / fs::path(recording).stem()).string();
 }
 
-void runFolder(const twin::TwinOptions& base, const std::vector<std::string>& recordings) {
+void runFolder(const twin::TwinOptions& base, const std::vector<std::string>& recordings,
+               const PhaseProgressPrinter& printer) {
   // No earlier report may stand beside this run's until it writes its own.
   for (const auto& rec : recordings) removeEarlierRunMarkers(reportFolderOf(base, rec));
   std::vector<compare::ReportEntry> entries;
@@ -97,9 +82,11 @@ void runFolder(const twin::TwinOptions& base, const std::vector<std::string>& re
     std::cerr << "twin: " << rec << " -> " << o.output << "\n";
     try {
       const twin::TwinResult r = twin::runTwin(o);
+      printer.end();
       printResult(r);
       entries.push_back(compare::reportEntry(r.comparison, name + "/report.html"));
     } catch (const InputError& e) {
+      printer.end();
       ++failed;
       std::cerr << "error: " << rec << ": " << e.what() << "\n";
     }
@@ -118,15 +105,21 @@ void runFolder(const twin::TwinOptions& base, const std::vector<std::string>& re
 void runTwinCommand(twin::TwinOptions o) {
   const OutputFolderLock lock = lockOutputFolder(o.output);  // one run per folder
   removeEarlierRunMarkers(o.output);
-  o.progress = progressPrinter();
+  const PhaseProgressPrinter printer =
+      phaseProgressPrinter(std::cerr, ::isatty(STDERR_FILENO) == 1, "twin");
+  o.progress = printer.progress;
+  o.warn = printWarning;
   if (fs::is_directory(o.experiment) && !twin::isExperiment(o.experiment)) {
     const auto recordings = recordingsIn(o.experiment);
     if (recordings.empty())
       GT_INPUT_ERROR((InputLocation{o.experiment, 0, 0, ""}),
                      "neither a recording (no manifest.toml) nor a folder of recordings");
-    return runFolder(o, recordings);
+    runFolder(o, recordings, printer);
+    return;
   }
-  printResult(twin::runTwin(o));
+  const twin::TwinResult r = twin::runTwin(o);
+  printer.end();
+  printResult(r);
 }
 
 // The camera options of make-synthetic (docs/twin.md): finite and in ranges the renderer and
@@ -230,7 +223,10 @@ void addTwinCommands(CLI::App& app) {
     checkSyntheticCamera(opts.camera);
     // One make-synthetic per target (replaced as a whole): the lock file lies beside it.
     const OutputFolderLock lock = lockOutputTarget(opts.output, "-o");
-    opts.progress = progressPrinter();
+    const PhaseProgressPrinter printer =
+        phaseProgressPrinter(std::cerr, ::isatty(STDERR_FILENO) == 1, "make-synthetic");
+    opts.progress = printer.progress;
+    opts.warn = printWarning;
     opts.command_line = "graintwin make-synthetic " + opts.rig + " --material " + opts.material;
     for (const auto& ov : opts.overrides) opts.command_line += " --set " + ov;
     const auto& c = opts.camera;
@@ -247,11 +243,13 @@ void addTwinCommands(CLI::App& app) {
                          type + "'");
     if (type == "hopper") {
       const twin::SyntheticResult r = twin::makeSyntheticHopper(opts);
+      printer.end();
       std::cout << "wrote " << opts.output << ": loadcell.csv with " << r.load_cell_rows
                 << " rows, simulated " << r.simulated_time << " s in " << r.wall_time << " s\n";
       return;
     }
     const twin::SyntheticResult r = twin::makeSyntheticSlump(opts);
+    printer.end();
     std::cout << "wrote " << opts.output << ": " << r.frames << " frames (release frame "
               << r.release_frame << "), " << r.png_bytes / 1024 << " KiB of PNG, simulated "
               << r.simulated_time << " s in " << r.wall_time << " s\n";

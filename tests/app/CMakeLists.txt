@@ -18,15 +18,16 @@ set_tests_properties(cli_cohesion_estimate_bad_voidage PROPERTIES
 # options (finite, in range, inside the image); column_failed from the manifest's
 # [rig.fill] height_mm; a file as a rig run's output folder; --threads of twin / make-synthetic;
 # make-synthetic's camera options (finite, in the ranges of docs/twin.md); a gap in the frames
-# and a truncated frame refused alike by ingest and the twin, inspect of a missing file
-# (cli_recording_checks). README.md's command list holds every subcommand of --help
-# (cli_readme_commands); one run per output folder for twin, make-synthetic and the rigs
-# (cli_output_lock); a rig's bad --set value and implausible dimensions (cli_rig_inputs); twin's
-# default --rigs-dir (cli_rigs_dir).
+# and a truncated frame refused alike by ingest and the twin (the gap by vision video too),
+# inspect of a missing file (cli_recording_checks). README.md's command list holds every
+# subcommand of --help (cli_readme_commands); one run per output folder for twin,
+# make-synthetic and the rigs (cli_output_lock); a rig's bad --set value and implausible
+# dimensions (cli_rig_inputs); twin's default --rigs-dir (cli_rigs_dir); the twin's and
+# make-synthetic's warnings before the run, phase ends and frame_count (cli_twin_warnings).
 foreach(script cli_cohesion_finite cli_vision_numbers cli_vision_column_failed
                cli_output_not_directory cli_threads_range cli_synthetic_numbers
                cli_recording_checks cli_readme_commands cli_output_lock cli_rig_inputs
-               cli_rigs_dir)
+               cli_rigs_dir cli_twin_warnings)
   add_test(NAME ${script}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:graintwin> ${PROJECT_SOURCE_DIR})
 endforeach()
@@ -35,3 +36,10 @@ endforeach()
 graintwin_add_test(test_app_huge_page_heap
   SOURCES test_huge_page_heap.cpp ${PROJECT_SOURCE_DIR}/app/huge_page_heap.cpp)
 target_include_directories(test_app_huge_page_heap PRIVATE ${PROJECT_SOURCE_DIR}/app)
+
+# The twin's and make-synthetic's phase progress (app/twin_progress.h), on a string stream.
+graintwin_add_test(test_app_twin_progress
+  SOURCES test_twin_progress.cpp ${PROJECT_SOURCE_DIR}/app/twin_progress.cpp
+          ${PROJECT_SOURCE_DIR}/app/progress_line.cpp
+  LIBS graintwin::twin)
+target_include_directories(test_app_twin_progress PRIVATE ${PROJECT_SOURCE_DIR}/app)

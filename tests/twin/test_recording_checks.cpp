@@ -159,7 +159,9 @@ TEST_CASE("a truncated frame is refused by ingest and the twin with the same mes
 
 TEST_CASE("the stated frame count is checked", "[twin][recording]") {
   const fs::path dir = exampleCopy("count");
-  addToFiles(dir, "frame_count = 14\n");
+  // make-synthetic states the count of the frames it wrote, so the example catches a lost
+  // last frame (below).
+  REQUIRE_THAT(readText(dir / "manifest.toml"), Catch::Contains("\nframe_count = 14\n"));
   CHECK(twin::openExperiment(dir.string()).frameCount() == 14);
 
   const std::string manifest = readText(dir / "manifest.toml");

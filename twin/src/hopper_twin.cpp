@@ -45,9 +45,9 @@ HopperRun runHopperRig(const HopperInputs& in, const RunProgress& progress,
     if (!progress) return;
     if (phase == sim::rigs::HopperPhase::fill) {
       gate = s.time();
-      return progress("fill", s.time(), s.stepCount(), in.rig.fill_time_limit);
+      return progress("fill", 0.0, s.time(), s.stepCount(), in.rig.fill_time_limit);
     }
-    progress("discharge", s.time(), s.stepCount(), gate + in.rig.discharge_time_limit);
+    progress("discharge", gate, s.time(), s.stepCount(), gate + in.rig.discharge_time_limit);
   };
   run.outcome = sim::rigs::runHopper(run.scene, in.rig, observer, nullptr, control);
   return run;

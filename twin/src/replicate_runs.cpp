@@ -68,9 +68,8 @@ RunProgress replicateProgress(const RunProgress& progress, size_t k, size_t n, s
                               ? "replicate " + std::to_string(k + 1)
                               : "replicates " + std::to_string(k + 1) + "-" + std::to_string(last);
   const std::string prefix = who + " of " + std::to_string(n) + ": ";
-  return [progress, prefix](const std::string& phase, double t, long long steps, double aim) {
-    progress(prefix + phase, t, steps, aim);
-  };
+  return [progress, prefix](const std::string& phase, double start, double t, long long steps,
+                            double aim) { progress(prefix + phase, start, t, steps, aim); };
 }
 
 std::string seedsText(const std::vector<std::uint64_t>& seeds) {

@@ -37,7 +37,7 @@ SlumpCapture runSlumpCapture(const sim::rigs::SlumpInputs& in, const std::vector
       // Kept at every report of the fill: the last one is the state at the release.
       release_time = s.time();
       c.release = frameOf(s, release_time);
-      if (progress) progress("fill", s.time(), s.stepCount(), in.rig.fill_time_limit);
+      if (progress) progress("fill", 0.0, s.time(), s.stepCount(), in.rig.fill_time_limit);
       return;
     }
     const double tau = s.time() - release_time;
@@ -46,7 +46,8 @@ SlumpCapture runSlumpCapture(const sim::rigs::SlumpInputs& in, const std::vector
       ++next;
     }
     if (progress)
-      progress("slump", s.time(), s.stepCount(), release_time + in.rig.slump_time_limit);
+      progress("slump", release_time, s.time(), s.stepCount(),
+               release_time + in.rig.slump_time_limit);
   };
   std::unique_ptr<sim::Simulation> final_state;
   c.outcome = sim::rigs::runSlump(c.scene, in.rig, observer, &final_state);

@@ -30,8 +30,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The manifest; files.frame_count when `frame_count` > 0 (so that frames lost at the end of the
+// sequence are noticed, docs/manifest.md).
 std::string manifestText(const SyntheticOptions& o, const sim::rigs::SlumpInputs& in,
-                         const SyntheticCamera& c, int release_frame) {
+                         const SyntheticCamera& c, int release_frame, int frame_count) {
   const auto& r = in.rig;
   const double u0 = c.origin_u >= 0 ? c.origin_u : 0.5 * (c.width - 1);
   const double v0 = c.origin_v >= 0 ? c.origin_v : c.height - 30.0;
@@ -63,9 +65,9 @@ std::string manifestText(const SyntheticOptions& o, const sim::rigs::SlumpInputs
     << "]\nmodel = \"graintwin renderer (pinhole, level, looking along +y)\"\n\n"
     << "[camera.intrinsics]\nfx = " << numberText(c.focal_px, 10)
     << "\nfy = " << numberText(c.focal_px, 10) << "\ncx = " << numberText(0.5 * (c.width - 1), 10)
-    << "\ncy = " << numberText(v0, 10)
-    << "\n\n[files]\nframes = \"frames/frame_%04d.png\"\n\n[events]\n"
-    << "release_frame = " << release_frame << "\n";
+    << "\ncy = " << numberText(v0, 10) << "\n\n[files]\nframes = \"frames/frame_%04d.png\"\n";
+  if (frame_count > 0) s << "frame_count = " << frame_count << "\n";
+  s << "\n[events]\nrelease_frame = " << release_frame << "\n";
   return s.str();
 }
 
@@ -93,7 +95,7 @@ std::string readme(const SyntheticOptions& o, const sim::rigs::SlumpInputs& in,
     << "| rig | " << in.rig.name << " (from " << in.rig_path << ") |\n"
     << "| material | " << in.material.particle.name << " (from " << in.material_path << ") |\n";
   for (const auto& ov : in.overrides) s << "| override | `" << ov << "` |\n";
-  s << "| run.seed | " << o.seed << " |\n"
+  s << warningRows(in.warnings) << "| run.seed | " << o.seed << " |\n"
     << "| particles | " << out.particles << " (frozen base included) |\n"
     << "| release | t = " << numberText(out.release_time, 10) << " s (fill "
     << (out.fill_at_rest ? "at rest" : "at its time limit") << ") |\n"
@@ -201,6 +203,24 @@ std::string resolvedToml(const std::string& path, const std::vector<std::string>
   return ConfigTable::fromFile(path, mine).toToml() + "\n";
 }
 
+void tellInputWarnings(const WarningSink& warn, const std::vector<std::string>& warnings) {
+  if (warn)
+    for (const std::string& w : warnings) warn(w);
+}
+
+void addInputWarnings(nlohmann::json& truth, const std::vector<std::string>& warnings) {
+  std::vector<std::string> all = warnings;
+  if (truth.contains("warnings"))
+    for (const auto& w : truth["warnings"]) all.push_back(w.get<std::string>());
+  truth["warnings"] = all;
+}
+
+std::string warningRows(const std::vector<std::string>& warnings) {
+  std::string rows;
+  for (const std::string& w : warnings) rows += "| warning | " + w + " |\n";
+  return rows;
+}
+
 SyntheticResult makeSyntheticSlump(const SyntheticOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<std::string> overrides = o.overrides;
@@ -212,10 +232,12 @@ SyntheticResult makeSyntheticSlump(const SyntheticOptions& o) {
     GT_INPUT_ERROR((InputLocation{"", 0, 0, "--still-frames"}),
                    "vision's release detection needs at least 3 still frames");
   RecordingFolder folder(o.output);  // refuses a target it would not replace, before the run
+  tellInputWarnings(o.warn, in.warnings);
   SyntheticResult res;
   res.release_frame = c.still_frames - 1;
-  const std::string manifest = manifestText(o, in, c, res.release_frame);
-  // The render camera comes from the manifest as the twin will read it.
+  // The render camera comes from the manifest as the twin will read it (the frame count is
+  // known after the run).
+  const std::string manifest = manifestText(o, in, c, res.release_frame, 0);
   const ingest::ExperimentManifest m = ingest::parseManifest(manifest, o.output + "/manifest.toml");
   const ConfigTable root = ConfigTable::fromString(manifest, m.source);
   const vision::CameraModel cam = vision::cameraFromConfig(root.table("camera"), o.output);
@@ -249,11 +271,13 @@ SyntheticResult makeSyntheticSlump(const SyntheticOptions& o) {
   res.frames = index;
   emit(cap.final_state, true, frames / "background.png");
 
-  writeFileAtomically((out / "manifest.toml").string(), manifest);
+  writeFileAtomically((out / "manifest.toml").string(),
+                      manifestText(o, in, c, res.release_frame, res.frames));
   writeFileAtomically((out / "rig.toml").string(), resolvedToml(o.rig, in.overrides, "rig:"));
   writeFileAtomically((out / "material.toml").string(),
                       resolvedToml(o.material, in.overrides, "material:"));
   nlohmann::json truth = sim::rigs::slumpObservablesJson(cap.outcome, cap.scene);
+  addInputWarnings(truth, in.warnings);
   truth["synthetic"] = true;
   truth["note"] = "the rig's own measurements of the run that made this recording";
   writeFileAtomically((out / "truth.json").string(), truth.dump(2) + "\n");

@@ -5,6 +5,10 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "graintwin/twin/slump_capture.h"
+
 namespace graintwin::twin {
 
 // The folder a recording is written to: a temporary folder beside the target, renamed onto it
@@ -33,5 +37,12 @@ class RecordingFolder {
 // "material:..." as `prefix` says) applied, as TOML text.
 std::string resolvedToml(const std::string& path, const std::vector<std::string>& routed,
                          const std::string& prefix);
+
+// The inputs' plausibility warnings (rig_plausibility.h): each told to `warn` (may be empty),
+// before the run.
+void tellInputWarnings(const WarningSink& warn, const std::vector<std::string>& warnings);
+// They come first in truth.json's "warnings" (created when missing), and one README row each.
+void addInputWarnings(nlohmann::json& truth, const std::vector<std::string>& warnings);
+std::string warningRows(const std::vector<std::string>& warnings);
 
 }  // namespace graintwin::twin

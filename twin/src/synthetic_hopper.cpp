@@ -89,7 +89,7 @@ std::string hopperReadme(const SyntheticOptions& o, const HopperInputs& in, cons
     << "| material | " << in.material.particle.name << " (from " << in.sources.material_path
     << ") |\n";
   for (const auto& ov : in.sources.overrides) s << "| override | `" << ov << "` |\n";
-  s << "| run.seed | " << o.seed << " |\n"
+  s << warningRows(in.sources.warnings) << "| run.seed | " << o.seed << " |\n"
     << "| grains | " << run.outcome.mass.filled << " (" << numberText(run.outcome.mass.filled_kg, 4)
     << " kg) |\n"
     << "| load cell | " << numberText(in.rig.sampling_rate, 6) << " Hz, " << rows
@@ -114,6 +114,7 @@ SyntheticResult makeSyntheticHopper(const SyntheticOptions& o) {
                                                                       sim::rigs::readHopperRig);
   if (o.threads >= 0) in.rig.threads = o.threads;
   RecordingFolder folder(o.output);  // refuses a target it would not replace, before the run
+  tellInputWarnings(o.warn, in.sources.warnings);
   const HopperRun run = runHopperRig(in, o.progress);
   const fs::path out = folder.path();
   const std::string csv = loadCellCsv(run.outcome.force_time, o.load_cell, o.seed);
@@ -125,6 +126,7 @@ SyntheticResult makeSyntheticHopper(const SyntheticOptions& o) {
                       resolvedToml(o.material, in.sources.overrides, "material:"));
   nlohmann::json truth = sim::rigs::hopperObservablesJson(run.outcome, run.scene);
   truth.erase("force_time");  // loadcell.csv holds it (with tare and noise)
+  addInputWarnings(truth, in.sources.warnings);
   truth["synthetic"] = true;
   truth["note"] = "the rig's own measurements of the run that made this recording";
   writeFileAtomically((out / "truth.json").string(), truth.dump(2) + "\n");

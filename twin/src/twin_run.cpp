@@ -84,6 +84,18 @@ void addReplicateWarnings(std::vector<std::string>& out, const std::vector<std::
     out.push_back(replicates > 1 ? "replicate seed " + std::to_string(seed) + ": " + w : w);
 }
 
+// The warnings known before the simulation, the recording's then the inputs' plausibility:
+// told to `warn` now, returned for metrics.json.
+std::vector<std::string> warningsBeforeRun(const ExperimentSource& e,
+                                           const std::vector<std::string>& plausibility,
+                                           const WarningSink& warn) {
+  std::vector<std::string> out = e.warnings;
+  out.insert(out.end(), plausibility.begin(), plausibility.end());
+  if (warn)
+    for (const std::string& w : out) warn(w);
+  return out;
+}
+
 // A hopper recording: the load cell's discharge observables against the simulated platform's.
 TwinResult runHopperTwin(const TwinOptions& o, const ExperimentSource& e) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -94,6 +106,7 @@ TwinResult runHopperTwin(const TwinOptions& o, const ExperimentSource& e) {
       sim::rigs::readHopperRig);
   const compare::CompareSettings settings = compareSettings(o, e);
   compare::Observables exp = experimentHopperObservables(e);
+  const std::vector<std::string> early = warningsBeforeRun(e, in.sources.warnings, o.warn);
   TwinResult result;
   result.seeds = detail::replicateSeeds(in.rig.seed, o.replicates);
   const size_t jobs = detail::replicateJobs(o.replicates, o.replicate_jobs, o.threads);
@@ -110,6 +123,7 @@ TwinResult runHopperTwin(const TwinOptions& o, const ExperimentSource& e) {
   result.simulation_wall_time = secondsSince(t_sim);
   addReplicateProvenance(sims[0].provenance, result.seeds, jobs);
   result.comparison = compare::compareReplicates(exp, sims, settings);
+  result.comparison.warnings.insert(result.comparison.warnings.begin(), early.begin(), early.end());
   for (size_t k = 0; k < runs.size(); ++k)
     addReplicateWarnings(result.comparison.warnings, runs[k].outcome.warnings, result.seeds[k],
                          runs.size());
@@ -227,6 +241,7 @@ TwinResult runTwin(const TwinOptions& o) {
   compare::CompareSettings settings = compareSettings(o, e);
   const vision::RenderCamera camera =
       renderCameraFor(e.camera, e.record.manifest.camera, e.record.manifest.source);
+  const std::vector<std::string> early = warningsBeforeRun(e, in.warnings, o.warn);
 
   // 1. The recording: release frame, the pile in the last frame.
   const ReleaseFrame release = findReleaseFrame(e);
@@ -284,11 +299,10 @@ TwinResult runTwin(const TwinOptions& o) {
   result.comparison.vision_error =
       compare::compareObservables(first.particles, first.rendered, settings).metrics;
   result.comparison.simulation_rendered = first.particles;
+  result.comparison.warnings.insert(result.comparison.warnings.begin(), early.begin(), early.end());
   for (size_t k = 0; k < reps.size(); ++k)
     addReplicateWarnings(result.comparison.warnings, reps[k].capture.outcome.warnings,
                          result.seeds[k], reps.size());
-  result.comparison.warnings.insert(result.comparison.warnings.end(), e.warnings.begin(),
-                                    e.warnings.end());
 
   fs::create_directories(fs::path(o.output) / "figures");
   for (size_t k = 0; k < figs.size(); ++k) {

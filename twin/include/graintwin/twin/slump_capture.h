@@ -13,10 +13,15 @@
 
 namespace graintwin::twin {
 
-// Progress of a long run: phase ("fill", "slump"), simulated time [s], steps so far, and the
-// simulated time the phase aims for [s].
-using RunProgress =
-    std::function<void(const std::string& phase, double time, long long steps, double aim)>;
+// Progress of a long run: phase ("fill", "slump"), the simulated time it began [s], simulated
+// time [s], steps so far, and the simulated time the phase aims for [s] (its share done is
+// (time - start) / (aim - start)).
+using RunProgress = std::function<void(const std::string& phase, double start, double time,
+                                       long long steps, double aim)>;
+
+// Told each warning known before a run starts (the inputs' plausibility, the recording's
+// fallbacks), as soon as it is known.
+using WarningSink = std::function<void(const std::string& warning)>;
 
 struct SlumpCapture {
   sim::rigs::SlumpScene scene;

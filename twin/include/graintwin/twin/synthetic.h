@@ -58,6 +58,8 @@ struct SyntheticOptions {
   SyntheticCamera camera;              // slump
   HopperLog load_cell;                 // hopper
   RunProgress progress;
+  WarningSink warn;  // the rig's plausibility warnings, before the run (truth.json's warnings
+                     //   and README.md hold them too)
 };
 
 struct SyntheticResult {

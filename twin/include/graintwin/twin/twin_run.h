@@ -44,6 +44,9 @@ struct TwinOptions {
   int replicate_jobs = 0;                  // replicates run at once; 0: one per core (up to N)
   size_t figure_frames = 4;                // photo / rendering pairs in the report (>= 1)
   RunProgress progress;                    // progress of the simulation (may be empty)
+  WarningSink warn;  // the warnings of the recording (a background not found, frames declared
+                     //   missing) and of the rig's plausibility, before the simulation starts
+                     //   (may be empty); metrics.json's warnings hold them too
 };
 
 struct TwinResult {
