@@ -1,21 +1,10 @@
 #include "graintwin/compare/comparison.h"
 
-#include <chrono>
-#include <ctime>
-
 #include "graintwin/core/error.h"
+#include "graintwin/core/utc_time.h"
 
 namespace graintwin::compare {
 namespace {
-
-std::string utcNow() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
 
 // "<what> only on the <side>" for groups one side has and the other lacks.
 template <typename T>
@@ -92,7 +81,7 @@ Comparison compareObservables(const Observables& experiment, const Observables& 
   c.simulation = simulation;
   c.simulation_rendered = simulation_rendered;
   c.tolerances = settings.tolerances;
-  c.created_utc = utcNow();
+  c.created_utc = utcTimestampNow();
   c.title = !settings.title.empty()
                 ? settings.title
                 : (experiment.provenance.source.empty() ? std::string("experiment")

@@ -7,13 +7,13 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <ctime>
 #include <filesystem>
 #include <sstream>
 
 #include "graintwin/core/discharge_analysis.h"
 #include "graintwin/core/error.h"
 #include "graintwin/core/sha256.h"
+#include "graintwin/core/utc_time.h"
 #include "graintwin/ingest/frames.h"
 #include "graintwin/ingest/iso8601.h"
 #include "graintwin/ingest/load_cell_signal.h"
@@ -323,14 +323,6 @@ std::string absoluteFolder(const std::string& dir) {
   return error ? dir : absolute.string();
 }
 
-std::string utcNow() {
-  const std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return text;
-}
 
 ExperimentRecord buildRecord(const std::string& dir) {
   if (dir.empty() || pathType(dir, InputLocation{dir, 0, 0, ""}) != fs::file_type::directory)
@@ -343,7 +335,7 @@ ExperimentRecord buildRecord(const std::string& dir) {
                    "the experiment folder has no manifest");
   ExperimentRecord r;
   r.graintwin_version = GRAINTWIN_VERSION;
-  r.created_utc = utcNow();
+  r.created_utc = utcTimestampNow();
   r.source_directory = dir;
   r.source_directory_absolute = absoluteFolder(dir);
   r.manifest = readManifest(manifest_path);

@@ -147,17 +147,19 @@ TEST_CASE("time spent on a range's chunks counts for that range, whoever ran the
   {
 #pragma omp single
     granted = omp_get_num_threads();
-    // Thread 0 runs every chunk, its own part's at 0.4 ms each, then part 1's at 0.8 ms; thread 1
-    // takes none. Charged by thread, part 0 would get everything.
+    // Thread 0 runs every chunk, its own part's at 0.4 ms each, then part 1's at 1.6 ms; thread 1
+    // takes none. Charged by thread, part 0 would get everything. (Part 1 costs 4x part 0, and
+    // the check asks 1.5x: the margin is for a loaded machine, where the scheduler stretches
+    // some spins, as under ctest -j beside the simulation tests.)
     if (omp_get_thread_num() == 0) {
       IndexRange r;
       for (ChunkCursor cursor(queue, &split, 2); cursor.next(r);)
-        spin(r.first < split.bounds()[1] ? 0.4e-3 : 0.8e-3);
+        spin(r.first < split.bounds()[1] ? 0.4e-3 : 1.6e-3);
     }
   }
   if (granted == 2) {
     CHECK(split.busySeconds(0) >= 3.9e-3);
-    CHECK(split.busySeconds(1) >= 7.9e-3);
+    CHECK(split.busySeconds(1) >= 15.9e-3);
     CHECK(split.busySeconds(1) > 1.5 * split.busySeconds(0));
   }
 }

@@ -11,6 +11,7 @@
 #include "graintwin/core/atomic_file.h"
 #include "graintwin/core/config.h"
 #include "graintwin/core/error.h"
+#include "graintwin/core/utc_time.h"
 #include "graintwin/ingest/experiment.h"
 #include "graintwin/ingest/manifest.h"
 #include "graintwin/sim/rigs/slump_report.h"
@@ -42,7 +43,7 @@ std::string manifestText(const SyntheticOptions& o, const sim::rigs::SlumpInputs
     << "# rig.toml and material.toml are the descriptions as run; README.md says how.\n"
     << "schema_version = 1\n\n[experiment]\n"
     << "id = \"" << (o.id.empty() ? r.name + "-synthetic-" + std::to_string(o.seed) : o.id)
-    << "\"\ndate = \"" << ingest::utcNow().substr(0, 10) << "\"\n"
+    << "\"\ndate = \"" << utcTimestampNow().substr(0, 10) << "\"\n"
     << "operator = \"graintwin make-synthetic (synthetic)\"\n"
     << "notes = \"Synthetic recording: the simulator's " << r.name << " rig rendered by vision's "
     << "renderer, run.seed = " << o.seed << "\"\n\n"

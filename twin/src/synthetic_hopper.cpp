@@ -8,6 +8,7 @@
 
 #include "graintwin/core/atomic_file.h"
 #include "graintwin/core/error.h"
+#include "graintwin/core/utc_time.h"
 #include "graintwin/ingest/experiment.h"
 #include "graintwin/sim/rigs/hopper_report.h"
 #include "graintwin/twin/hopper_twin.h"
@@ -53,7 +54,7 @@ std::string hopperManifest(const SyntheticOptions& o, const HopperInputs& in, co
     << "# rig.toml and material.toml are the descriptions as run; README.md says how.\n"
     << "schema_version = 1\n\n[experiment]\n"
     << "id = \"" << (o.id.empty() ? r.name + "-synthetic-" + std::to_string(o.seed) : o.id)
-    << "\"\ndate = \"" << ingest::utcNow().substr(0, 10) << "\"\n"
+    << "\"\ndate = \"" << utcTimestampNow().substr(0, 10) << "\"\n"
     << "operator = \"graintwin make-synthetic (synthetic)\"\n"
     << "notes = \"Synthetic load-cell log: the simulator's " << r.name
     << " platform force with tare and noise, run.seed = " << o.seed << "\"\n\n"

@@ -24,7 +24,4 @@ ExperimentRecord ingestExperiment(const std::string& experiment_dir, const std::
 // that fails.
 std::string absoluteFolder(const std::string& dir);
 
-// The current UTC time as ISO-8601 with seconds, "2026-03-01T12:00:00Z".
-std::string utcNow();
-
 }  // namespace graintwin::ingest
