@@ -14,6 +14,7 @@
 #include "graintwin/calibrate/sobol.h"
 #include "graintwin/calibrate/twin_observables.h"
 #include "graintwin/core/error.h"
+#include "number_text.h"
 
 namespace graintwin::calibrate {
 
@@ -43,13 +44,6 @@ std::string runFolder(const std::string& dir, int id) {
   return (fs::path(dir) / "runs" / name).string();
 }
 
-std::string numberArg(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
-
 // The twin command of one recording for one run.
 SimulationTask taskFor(const CampaignSpec& spec, const CampaignOptions& o,
                        const std::string& dir, const CampaignRun& run, size_t rec,
@@ -62,7 +56,7 @@ SimulationTask taskFor(const CampaignSpec& spec, const CampaignOptions& o,
   a = {"twin", spec.recordings[rec], "--material", spec.material};
   for (const auto& f : spec.fixed) a.insert(a.end(), {"--set", f});
   for (size_t k = 0; k < spec.parameters.size(); ++k)
-    a.insert(a.end(), {"--set", spec.parameters[k].key + "=" + numberArg(run.values[k])});
+    a.insert(a.end(), {"--set", spec.parameters[k].key + "=" + numberText(run.values[k])});
   // Each recording's simulation its own seed: repeat recordings of one rig are then
   // independent replicates, not one simulation run several times.
   a.insert(a.end(), {"--set", "run.seed=" + std::to_string(run.seed + rec)});

@@ -9,19 +9,13 @@
 
 #include "graintwin/core/config.h"
 #include "graintwin/sim/rigs/rig_file.h"
+#include "number_text.h"
 
 namespace graintwin::calibrate {
 
 namespace {
 
 using nlohmann::json;
-
-std::string number(double v, int digits = 6) {
-  std::ostringstream s;
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
 
 std::string trim(const std::string& s) {
   const size_t a = s.find_first_not_of(" \t");
@@ -61,13 +55,14 @@ std::string calibratedMaterialToml(const CampaignSpec& spec, const CampaignResul
   for (size_t k = 0; k < spec.parameters.size(); ++k) {
     const auto& e = r.posterior.parameters[k];
     const std::string key = sim::rigs::expandKeyAlias(spec.parameters[k].key);
-    const std::string interval = "95 % interval [" + number(e.lo95) + ", " + number(e.hi95) + "]";
-    head << "#   " << key << " = " << number(e.median) << "  (" << interval << ")\n";
+    const std::string interval =
+        "95 % interval [" + numberText(e.lo95, 6) + ", " + numberText(e.hi95, 6) + "]";
+    head << "#   " << key << " = " << numberText(e.median, 6) << "  (" << interval << ")\n";
     if (!isMaterialKey(key)) {
       head << "#     (a rig key: not written below; give it to the twin with --set)\n";
       continue;
     }
-    overrides.push_back(key + "=" + number(e.median, 17));
+    overrides.push_back(key + "=" + numberText(e.median, 17));
     comments[key] = "# calibrated: " + interval;
   }
   for (const auto& f : spec.fixed) {
@@ -107,7 +102,8 @@ std::vector<std::string> calibratedRigOverrides(const CampaignSpec& spec, const 
   std::vector<std::string> out;
   for (size_t k = 0; k < spec.parameters.size(); ++k) {
     const std::string key = sim::rigs::expandKeyAlias(spec.parameters[k].key);
-    if (!isMaterialKey(key)) out.push_back(key + "=" + number(r.posterior.parameters[k].median, 17));
+    if (!isMaterialKey(key))
+      out.push_back(key + "=" + numberText(r.posterior.parameters[k].median, 17));
   }
   return out;
 }
@@ -150,12 +146,9 @@ std::string calibrationJson(const CampaignSpec& spec, const CampaignResult& r) {
   json runs = json::array();
   for (size_t i = 0; i < r.runs.size(); ++i) {
     const auto& run = r.runs[i];
-    json x = {{"id", run.id},
-              {"batch", run.batch},
-              {"purpose", runPurposeName(run.purpose)},
-              {"values", run.values},
-              {"seed", run.seed},
-              {"status", runStatusName(run.status)}};
+    json x = {
+        {"id", run.id},         {"batch", run.batch}, {"purpose", runPurposeName(run.purpose)},
+        {"values", run.values}, {"seed", run.seed},   {"status", runStatusName(run.status)}};
     if (std::isfinite(r.misfit[i])) x["misfit"] = r.misfit[i];
     runs.push_back(x);
   }

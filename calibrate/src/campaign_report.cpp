@@ -7,19 +7,13 @@
 #include "graintwin/calibrate/objective.h"
 #include "graintwin/compare/html_text.h"
 #include "graintwin/compare/svg_plot.h"
+#include "number_text.h"
 
 namespace graintwin::calibrate {
 
 namespace {
 
 using compare::htmlEscape;
-
-std::string num(double v, int digits = 4) {
-  std::ostringstream s;
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
 
 const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
 
@@ -51,9 +45,11 @@ std::string tracePlot(const CampaignSpec& spec, const CampaignResult& r, size_t 
     s.x.push_back(run.id);
     s.y.push_back(run.values[k]);
   }
-  compare::SvgSeries est{"posterior median", {0, static_cast<double>(r.runs.size() - 1)},
+  compare::SvgSeries est{"posterior median",
+                         {0, static_cast<double>(r.runs.size() - 1)},
                          {r.posterior.parameters[k].median, r.posterior.parameters[k].median},
-                         "#000000", true};
+                         "#000000",
+                         true};
   compare::SvgPlot p;
   p.id = "plot-trace-" + std::to_string(k);
   p.title = "Trace of " + spec.parameters[k].key;
@@ -75,24 +71,24 @@ std::string pairMap(const CampaignSpec& spec, const CampaignResult& r, size_t a,
   const auto& samples = r.posterior.samplesUnit;
   const Eigen::Index step = std::max<Eigen::Index>(1, samples.rows() / 600);
   for (Eigen::Index i = 0; i < samples.rows(); i += step)
-    s << "<circle cx='" << num(m + w * samples(i, static_cast<Eigen::Index>(a)), 5) << "' cy='"
-      << num(h * (1 - samples(i, static_cast<Eigen::Index>(b))), 5)
+    s << "<circle cx='" << numberText(m + w * samples(i, static_cast<Eigen::Index>(a)), 5)
+      << "' cy='" << numberText(h * (1 - samples(i, static_cast<Eigen::Index>(b))), 5)
       << "' r='1.2' fill='#1f77b4' fill-opacity='0.35'/>";
   for (const auto& run : r.runs)
-    s << "<circle cx='" << num(m + w * run.unit[a], 5) << "' cy='" << num(h * (1 - run.unit[b]), 5)
-      << "' r='3' fill='none' stroke='#d62728'/>";
+    s << "<circle cx='" << numberText(m + w * run.unit[a], 5) << "' cy='"
+      << numberText(h * (1 - run.unit[b]), 5) << "' r='3' fill='none' stroke='#d62728'/>";
   const auto& pa = spec.parameters[a];
   const auto& pb = spec.parameters[b];
-  s << "<text x='" << m << "' y='" << h + 15 << "' font-size='11'>" << num(pa.lo) << "</text>"
+  s << "<text x='" << m << "' y='" << h + 15 << "' font-size='11'>" << numberText(pa.lo, 4)
+    << "</text>"
     << "<text x='" << m + w << "' y='" << h + 15 << "' font-size='11' text-anchor='end'>"
-    << num(pa.hi) << "</text><text x='" << m + w / 2 << "' y='" << h + 32
-    << "' font-size='12' text-anchor='middle'>" << htmlEscape(pa.key)
-    << (pa.log ? " (log)" : "") << "</text><text x='" << m - 4 << "' y='" << h
-    << "' font-size='11' text-anchor='end'>" << num(pb.lo) << "</text><text x='" << m - 4
-    << "' y='12' font-size='11' text-anchor='end'>" << num(pb.hi)
+    << numberText(pa.hi, 4) << "</text><text x='" << m + w / 2 << "' y='" << h + 32
+    << "' font-size='12' text-anchor='middle'>" << htmlEscape(pa.key) << (pa.log ? " (log)" : "")
+    << "</text><text x='" << m - 4 << "' y='" << h << "' font-size='11' text-anchor='end'>"
+    << numberText(pb.lo, 4) << "</text><text x='" << m - 4
+    << "' y='12' font-size='11' text-anchor='end'>" << numberText(pb.hi, 4)
     << "</text><text transform='translate(12," << h / 2 << ") rotate(-90)' font-size='12' "
-    << "text-anchor='middle'>" << htmlEscape(pb.key) << (pb.log ? " (log)" : "")
-    << "</text></svg>";
+    << "text-anchor='middle'>" << htmlEscape(pb.key) << (pb.log ? " (log)" : "") << "</text></svg>";
   return s.str();
 }
 
@@ -103,9 +99,9 @@ std::string parameterTable(const CampaignSpec& spec, const CampaignResult& r) {
   for (size_t k = 0; k < spec.parameters.size(); ++k) {
     const auto& p = spec.parameters[k];
     const auto& e = r.posterior.parameters[k];
-    s << "<tr><td>" << htmlEscape(p.key) << "</td><td>" << num(p.lo) << " to " << num(p.hi)
-      << (p.log ? " (log)" : "") << "</td><td>" << num(e.median) << "</td><td>[" << num(e.lo95)
-      << ", " << num(e.hi95) << "]</td></tr>";
+    s << "<tr><td>" << htmlEscape(p.key) << "</td><td>" << numberText(p.lo, 4) << " to "
+      << numberText(p.hi, 4) << (p.log ? " (log)" : "") << "</td><td>" << numberText(e.median, 4)
+      << "</td><td>[" << numberText(e.lo95, 4) << ", " << numberText(e.hi95, 4) << "]</td></tr>";
   }
   s << "</table>";
   if (spec.parameters.size() > 1) {
@@ -116,7 +112,9 @@ std::string parameterTable(const CampaignSpec& spec, const CampaignResult& r) {
       s << "<tr><th>" << htmlEscape(spec.parameters[i].key) << "</th>";
       for (size_t j = 0; j < spec.parameters.size(); ++j)
         s << "<td>"
-          << num(r.posterior.correlation(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)), 3)
+          << numberText(r.posterior.correlation(static_cast<Eigen::Index>(i),
+                                                static_cast<Eigen::Index>(j)),
+                        3)
           << "</td>";
       s << "</tr>";
     }
@@ -133,12 +131,14 @@ std::string sensitivityTable(const CampaignSpec& spec, const CampaignResult& r) 
   s << "</tr>";
   for (size_t i = 0; i < r.targets.size(); ++i) {
     const auto& t = r.targets[i];
-    s << "<tr><td>" << htmlEscape(t.name) << "</td><td>" << num(t.value) << "</td><td>"
-      << num(t.measurementSd) << "</td><td>" << num(t.scatterSd) << "</td>";
+    s << "<tr><td>" << htmlEscape(t.name) << "</td><td>" << numberText(t.value, 4) << "</td><td>"
+      << numberText(t.measurementSd, 4) << "</td><td>" << numberText(t.scatterSd, 4) << "</td>";
     for (size_t k = 0; k < spec.parameters.size(); ++k)
       s << "<td>"
         << (i < static_cast<size_t>(r.sensitivities.jacobian.rows())
-                ? num(r.sensitivities.jacobian(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)), 3)
+                ? numberText(r.sensitivities.jacobian(static_cast<Eigen::Index>(i),
+                                                      static_cast<Eigen::Index>(k)),
+                             3)
                 : std::string("-"))
         << "</td>";
     s << "</tr>";
@@ -170,10 +170,10 @@ std::string beforeAfterTable(const CampaignSpec& spec, const CampaignResult& r,
         continue;
       const double sigma = std::sqrt(totalVariance(t));
       s << "<tr><td>" << htmlEscape(t.name) << " (" << htmlEscape(a->second.unit) << ")</td><td>"
-        << num(t.value) << "</td><td>" << num(b->second.simulation) << "</td><td>"
-        << num(a->second.simulation) << "</td><td>"
-        << num(std::abs(b->second.simulation - t.value) / sigma, 3) << "</td><td>"
-        << num(std::abs(a->second.simulation - t.value) / sigma, 3) << "</td></tr>";
+        << numberText(t.value, 4) << "</td><td>" << numberText(b->second.simulation, 4)
+        << "</td><td>" << numberText(a->second.simulation, 4) << "</td><td>"
+        << numberText(std::abs(b->second.simulation - t.value) / sigma, 3) << "</td><td>"
+        << numberText(std::abs(a->second.simulation - t.value) / sigma, 3) << "</td></tr>";
     }
   s << "</table><p>sigma: the measurement uncertainty and the run-to-run scatter combined. "
        "One twin each: a difference below about 2 sigma is within the scatter.</p>";
@@ -193,8 +193,9 @@ std::string calibrationReportHtml(const CampaignSpec& spec, const CampaignResult
     << htmlEscape(spec.material) << "<br>Recordings:";
   for (const auto& rec : spec.recordings) s << " " << htmlEscape(rec);
   s << "<br>" << r.simulations << " simulations (" << r.runs.size() << " parameter sets), "
-    << num(r.wall_time, 4) << " s of simulation wall time; ended: " << htmlEscape(r.end_reason)
-    << "</p><h2>Estimate</h2>" << parameterTable(spec, r) << "<h2 id='identifiability'>"
+    << numberText(r.wall_time, 4)
+    << " s of simulation wall time; ended: " << htmlEscape(r.end_reason) << "</p><h2>Estimate</h2>"
+    << parameterTable(spec, r) << "<h2 id='identifiability'>"
     << "Identifiability</h2>";
   if (r.verdicts.empty())
     s << "<p class='ok'>Every parameter is pinned down by these recordings.</p>";

@@ -7,6 +7,7 @@
 #include "graintwin/sim/rigs/rig_file.h"
 #include "graintwin/twin/experiment_source.h"
 #include "graintwin/twin/rig_selection.h"
+#include "number_text.h"
 
 namespace graintwin::calibrate {
 
@@ -21,13 +22,6 @@ void loadWith(const twin::ExperimentSource& e, const twin::RigSelection& rig,
     sim::rigs::loadRigInputs(rig.rig_file, spec.material, overrides, sim::rigs::readHopperRig);
   else
     sim::rigs::loadSlumpInputs(rig.rig_file, spec.material, overrides);
-}
-
-std::string valueText(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
 }
 
 }  // namespace
@@ -48,10 +42,10 @@ void checkRecordings(const CampaignSpec& spec) {
     for (const auto& p : spec.parameters)
       for (double v : {p.lo, p.hi}) {
         try {
-          loadWith(e, rig, spec, {p.key + "=" + valueText(v)});
+          loadWith(e, rig, spec, {p.key + "=" + numberText(v)});
         } catch (const InputError& err) {
           GT_INPUT_ERROR((InputLocation{p.where, 0, 0, p.key}),
-                         "at " + valueText(v) + " (an end of its range) the rig or material is "
+                         "at " + numberText(v) + " (an end of its range) the rig or material is "
                          "refused for " + path + ": " + err.detail());
         }
       }
