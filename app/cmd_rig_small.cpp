@@ -3,7 +3,6 @@
 // its top level: restitution, slip_angle_deg, dynamic_angle_deg and free_surface),
 // OUTDIR/result.h5 (snapshots, wall forces, /observables), OUTDIR/walls.csv and OUTDIR/vtk/, and
 // print the summary.
-#include <chrono>
 #include <iostream>
 #include <memory>
 
@@ -20,10 +19,6 @@ namespace {
 
 using namespace sim;
 
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 void runDropRig(const RigRunOptions& o) {
   auto in = rigs::loadRigInputs(o.rig, o.material, o.overrides, rigs::readDropRig);
   if (o.threads >= 0) in.rig.run.threads = o.threads;
@@ -31,14 +26,18 @@ void runDropRig(const RigRunOptions& o) {
   std::cerr << in.rig.name << ": " << in.rig.particle.shape << " dropped from "
             << in.rig.height * 1e3 << " mm in " << in.rig.orientations.size()
             << " orientation(s), input CoR " << e << "\n";
-  const auto t0 = std::chrono::steady_clock::now();
+  const rigs::RigSources& src = in.sources;
+  RigSession session(o, rigFingerprint(src.rig_text, src.material_text, src.overrides), 0,
+                     adviseTimeStep(rigs::dropDef(in.rig, in.material, e)).warnings);
   std::unique_ptr<Simulation> last;
-  const rigs::DropSeries d = rigs::runDrops(in.rig, in.material, e, &last);
-  SnapshotRecorder rec(o.output, o.vtk, 0);
+  const rigs::DropSeries d = rigs::runDrops(in.rig, in.material, e, &last, session.control());
+  if (d.interrupted) session.interrupted(*last, d.phase, in.rig.name);
   const rigs::RigObservables obs = rigs::dropObservables(in.rig, in.material, d);
   writeSmallRigOutputs({&o, &in.sources, "rig_drop", in.rig.name, in.material.particle.name,
-                        last.get(), &last->def(), &rec, secondsSince(t0), &obs,
-                        std::to_string(d.drops.size()) + " drop(s); the snapshots are the last"});
+                        last.get(), &last->def(), &session.recorder(), session.elapsedSeconds(),
+                        &obs, std::to_string(d.drops.size()) + " drop(s); the snapshots are the last",
+                        session.resumedFromStep()});
+  session.completed();
 }
 
 void runInclineRig(const RigRunOptions& o) {

@@ -1,6 +1,7 @@
 // Rig runs (`graintwin sim RIG --material M`) checkpoint and resume as plain configs do: a small
 // slump killed (SIGKILL) in its fill phase and in its slump phase, a small hopper killed in its
-// discharge and a small drum killed while sampling its surface, resumed with --resume, end with the
+// discharge, a small drum killed while sampling its surface and a drop test killed in its second
+// drop, resumed with --resume, end with the
 // same state hash, the same summary (every key but the wall-clock ones) and the same result.h5
 // snapshots as an uninterrupted run; SIGTERM writes a checkpoint, a summary saying where it stopped
 // and exits 1 saying how to resume;
@@ -56,6 +57,9 @@ const std::vector<std::string> kHopper =
             {"mu_r=0.05", "inner_diameter_mm=60", "opening_diameter_mm=30", "fill_height_mm=20",
              "wall_height_mm=80", "drop_height_mm=100", "platform.diameter_mm=200",
              "catch_diameter_mm=300", "snapshot_interval_s=0.05", "run.time_limit_s=0.5"});
+
+// Three drops of a pair with 20,000 steps per collision (about 2 s each).
+const std::vector<std::string> kDrop = rigArgs("drop-test.toml", {"run.collision_steps=20000"});
 
 // A drum of 99 spheres whose surface is sampled every 0.05 s over 1.5 s (41,000 steps).
 const std::vector<std::string> kDrum =
@@ -230,6 +234,47 @@ TEST_CASE("a drum killed while sampling its surface resumes bit-identical",
   CHECK(resumed["samples"] == ref.summary["samples"]);
   CHECK(resumed["samples"].get<double>() > 20);
   CHECK(resumed["dynamic_angle_deg"] == ref.summary["dynamic_angle_deg"]);
+}
+
+TEST_CASE("a drop test killed in its second drop resumes bit-identical",
+          "[rigs][cli][checkpoint]") {
+  const std::string dir = test::scratchDir("rig-resume-drop");
+  REQUIRE(runGraintwin(joined(withArgs(kDrop, {"-o", dir + "/ref"})), dir + "/ref-log.txt") == 0);
+  const nlohmann::json ref = summaryOf(dir + "/ref");
+  REQUIRE(ref.contains("restitution"));
+  const int status = interruptWhen(
+      kDrop, dir, dir + "/out",
+      [](const std::string& log) { return log.find("sim: impact ended") != std::string::npos; },
+      SIGKILL);
+  REQUIRE(WIFSIGNALED(status));
+  CHECK_FALSE(std::filesystem::exists(dir + "/out/summary.json"));
+  const int rc = runGraintwin(
+      joined(withArgs(kDrop, {"-o", dir + "/out", "--checkpoint-every-s", "0.05", "--resume"})),
+      dir + "/resume-log.txt");
+  const std::string log = test::readFile(dir + "/resume-log.txt");
+  INFO(log);
+  REQUIRE(rc == 0);
+  CHECK_THAT(log, Catch::Contains("sim: resumed from ") && Catch::Contains("phase"));
+  const nlohmann::json resumed = summaryOf(dir + "/out");
+  CHECK(resumed["resumed_from_step"].get<std::int64_t>() > 0);
+  // The first drop's result comes back from the checkpoint, the rest is stepped again.
+  CHECK(resumed["restitution"] == ref["restitution"]);
+  CHECK(resumed["restitution_std"] == ref["restitution_std"]);
+  CHECK(resumed["state_hash"] == ref["state_hash"]);
+  CHECK(comparable(resumed) == comparable(ref));
+  CHECK_FALSE(std::filesystem::exists(dir + "/out/checkpoint.bin"));
+}
+
+TEST_CASE("SIGTERM on a drop test checkpoints and exits 1", "[rigs][cli][checkpoint]") {
+  const std::string dir = test::scratchDir("rig-resume-drop-term");
+  const int status = interruptWhen(kDrop, dir, dir + "/out", always, SIGTERM);
+  INFO(test::readFile(dir + "/log.txt"));
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 1);
+  const nlohmann::json stopped = summaryOf(dir + "/out");
+  CHECK(stopped["completed"] == false);
+  CHECK_THAT(stopped["phase"].get<std::string>(), Catch::Contains("of drop 1 of 3"));
+  CHECK(std::filesystem::exists(dir + "/out/checkpoint.bin"));
 }
 
 TEST_CASE("SIGTERM on a rig run checkpoints, says how to resume and exits 1",

@@ -21,6 +21,7 @@
 
 #include "graintwin/core/time_series.h"
 #include "graintwin/sim/rigs/drop_rig.h"
+#include "graintwin/sim/run_driver.h"
 #include "graintwin/sim/simulation_def.h"
 
 namespace graintwin::sim::rigs {
@@ -60,9 +61,15 @@ struct DropSeries {
   double restitution = 0;             // -, mean over the drops
   double restitution_std = 0;         // -, sample standard deviation over the drops (0 for one)
   std::vector<std::string> warnings;  // impacts that had not ended
+  bool interrupted = false;  // stopped by control.stop_requested: the drops so far, no means
+  std::string phase;         // where it stopped ("impact of drop 2 of 3")
 };
 
+// The drops, one after the other, each a run of the run driver (run_driver.h) with the phases
+// "fall" (to the first contact) and "impact" (to its end); the checkpoint's rig state holds the
+// drop under way and the drops done, so a run resumed in any drop ends as an uninterrupted one.
 DropSeries runDrops(const DropRigDef& rig, const MaterialSet& m, double restitution,
-                    std::unique_ptr<Simulation>* last_state = nullptr);
+                    std::unique_ptr<Simulation>* last_state = nullptr,
+                    const RunControl& control = {});
 
 }  // namespace graintwin::sim::rigs
