@@ -17,6 +17,8 @@ add_library(graintwin_compare
   src/replicate_spread.cpp
   src/replicate_band.cpp
   src/replicate_comparison.cpp
+  src/student_t.cpp
+  src/family_verdict.cpp
   src/observables_io.cpp
   src/comparison.cpp
   src/metrics_json.cpp

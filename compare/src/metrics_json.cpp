@@ -124,6 +124,22 @@ json forceAlignmentJson(const ForceAlignment& a) {
           {"warnings", a.warnings}};
 }
 
+json familyJson(const FamilyVerdict& f) {
+  json bounds = json::object();
+  for (const FamilyBound& b : f.bounds)
+    bounds[b.key] = {{"coverage_factor", finite(b.coverage_factor)},
+                     {"threshold", finite(b.threshold)},
+                     {"within", b.within}};
+  return {{"rule", "Sidak: each judged metric at level^(1/M), k = t_q(nu), q = (1 + level^(1/M)) / 2"},
+          {"level", f.level},
+          {"judged", f.judged},
+          {"per_metric_level", finite(f.per_metric_level)},
+          {"passed", f.passed},
+          {"outside", f.outside},
+          {"within_family_only", f.within_family_only},
+          {"bounds", bounds}};
+}
+
 json metricsJson(const Comparison& c) {
   json j;
   j["schema"] = kMetricsSchema;
@@ -136,6 +152,7 @@ json metricsJson(const Comparison& c) {
                  {"fail", c.count(Verdict::fail)},
                  {"not_judged", c.count(Verdict::not_judged)}};
   j["simulation_replicates"] = c.replicates;
+  j["family_verdict"] = c.family ? familyJson(*c.family) : json(nullptr);
   j["metrics"] = metricsObject(c.metrics);
   j["metric_order"] = json::array();  // the objects' keys are sorted; this is the report's order
   for (const Metric& m : c.metrics) j["metric_order"].push_back(m.key);

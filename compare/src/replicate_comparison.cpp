@@ -206,6 +206,7 @@ Comparison compareReplicates(const Observables& experiment,
     attachSpread(m, per_replicate, c);
     warnUnresolved(m, c.warnings);
   }
+  c.family = familyVerdict(c.metrics);
   return c;
 }
 

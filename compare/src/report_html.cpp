@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 
 #include "graintwin/compare/html_text.h"
@@ -28,15 +29,39 @@ tr.chosen { font-weight: bold; }
 .warnings li { color: #8a6d3b; } code { font-size: 0.9em; word-break: break-all; }
 )";
 
+// The family-wise verdict in words: what it means for a recording with several metrics.
+std::string familySentence(const FamilyVerdict& f) {
+  std::ostringstream s;
+  s << "<p id='family-verdict'>Over all " << f.judged << " judged metrics at once (family-wise "
+    << f.level * 100 << " %: each at " << std::setprecision(4) << f.per_metric_level * 100
+    << " %, Sidak): ";
+  auto keys = [](const std::vector<std::string>& list) {
+    std::string t;
+    for (const auto& k : list) t += (t.empty() ? "" : ", ") + htmlEscape(k);
+    return t;
+  };
+  if (!f.passed)
+    s << "<b>inconsistent</b>; beyond the family-wise bound: " << keys(f.outside) << ".";
+  else
+    s << "<b>consistent</b> with the recording.";
+  if (!f.within_family_only.empty())
+    s << " Out at 95 % on its own but within the family-wise bound (one of " << f.judged
+      << " metrics is out that often by chance): " << keys(f.within_family_only) << ".";
+  s << "</p>\n";
+  return s.str();
+}
+
 std::string summary(const Comparison& c) {
+  const bool all_pass = c.count(Verdict::fail) == 0;
   std::ostringstream s;
   s << "<p class='summary " << (c.passed() ? "pass" : "fail") << "' id='verdict'>"
-    << (c.passed() ? "All judged metrics within tolerance" : "Some metrics out of tolerance");
+    << (all_pass ? "All judged metrics within tolerance" : "Some metrics out of tolerance");
   if (c.replicates > 1)
-    s << (c.passed() ? " or the simulation's scatter" : " and beyond the simulation's scatter")
+    s << (all_pass ? " or the simulation's scatter" : " and beyond the simulation's scatter")
       << " (" << c.replicates << " replicates)";
   s << ": " << c.count(Verdict::pass) << " pass, " << c.count(Verdict::fail) << " fail, "
     << c.count(Verdict::not_judged) << " not judged.</p>\n";
+  if (c.family) s << familySentence(*c.family);
   return s.str();
 }
 

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <limits>
 
+#include "graintwin/compare/metrics_json.h"
 #include "graintwin/compare/replicate_comparison.h"
+#include "graintwin/compare/report_html.h"
 #include "graintwin/compare/replicate_spread.h"
 #include "graintwin/core/error.h"
 #include "graintwin/core/units.h"
@@ -184,5 +186,18 @@ TEST_CASE("a difference inside the replicates' scatter passes, one far beyond it
   CHECK(l.verdict == Verdict::fail);
   CHECK(metric(f, "angle_right_difference_deg").verdict == Verdict::fail);
   CHECK(std::abs(l.replicates->spread.normalised_residual) > l.replicates->spread.coverage_factor);
+  // The recording's verdict is family-wise: the three seeds pass it, the steep flanks fail it.
+  REQUIRE(c.family);
+  CHECK(c.family->judged == c.count(Verdict::pass) + c.count(Verdict::fail));
+  CHECK(c.passed());
+  REQUIRE(f.family);
+  CHECK_FALSE(f.passed());
+  CHECK(f.family->outside.size() >= 1);  // with 3 seeds k_fw is wide (nu ~ 2): the left flank is within
+  CHECK_FALSE(one.family);
+  const std::string html = reportHtml(f);
+  CHECK(html.find("id='family-verdict'") != std::string::npos);
+  CHECK(html.find("<b>inconsistent</b>") != std::string::npos);
+  CHECK(metricsJson(f)["family_verdict"]["passed"] == false);
+  CHECK(metricsJson(one)["family_verdict"].is_null());
   CHECK_THROWS_AS(compareReplicates(exp, {}), Error);
 }

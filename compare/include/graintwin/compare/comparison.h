@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "graintwin/compare/family_verdict.h"
 #include "graintwin/compare/force_alignment.h"
 #include "graintwin/compare/image_pairing.h"
 #include "graintwin/compare/metrics.h"
@@ -53,9 +54,12 @@ struct Comparison {
   std::optional<ReplicateBand> pile_band;        // the replicates' pile profiles (m)
   std::optional<ReplicateBand> pile_below_band;  // the replicates' piles below the hopper (m)
   std::optional<ReplicateBand> force_band;       // the replicates' platform forces (s, N)
+  // With replicates: the verdict over all metrics at once (family_verdict.h).
+  std::optional<FamilyVerdict> family;
 
   size_t count(Verdict v) const;  // metrics with that verdict
-  bool passed() const { return count(Verdict::fail) == 0; }
+  // The recording's verdict: the family-wise one with replicates, else no metric failing.
+  bool passed() const { return family ? family->passed : count(Verdict::fail) == 0; }
 };
 
 // Aligns whatever both sides carry, computes the metrics and pairs the images. A quantity on
