@@ -2,6 +2,7 @@
 //   graintwin calibrate RECORDING [RECORDING ...] --material START.toml --param KEY=LO:HI[:log]
 //       [--param ...] [--set KEY=VALUE ...] [--budget 40] [--jobs N] [--seed S] -o CALIB_DIR
 //   graintwin calibrate CAMPAIGN.toml -o CALIB_DIR
+//   graintwin calibrate --sensitivity RECORDING ... --material M --param ... -o DIR
 //   graintwin calibrate --resume CALIB_DIR
 #include <unistd.h>
 
@@ -17,6 +18,7 @@
 #include "graintwin/calibrate/mpi_executor.h"
 #include "graintwin/calibrate/recording_check.h"
 #include "graintwin/calibrate/run_executor.h"
+#include "graintwin/calibrate/sensitivity_study.h"
 #include "graintwin/calibrate/twin_observables.h"
 #include "graintwin/core/atomic_file.h"
 #include "graintwin/core/error.h"
@@ -40,6 +42,7 @@ struct CalibrateArgs {
   std::uint64_t seed = 1;
   std::string output, resume;
   bool mpi = false;  // --mpi: under mpirun, rank 0 proposes, the others simulate
+  bool sensitivity = false;  // --sensitivity: measure the effects instead of calibrating
 };
 
 constexpr const char* kSpecFile = "campaign.toml";
@@ -55,10 +58,13 @@ CampaignSpec specFromArguments(const CalibrateArgs& a) {
       GT_INPUT_ERROR((InputLocation{a.inputs[0], 0, 0, "--param"}),
                      "a campaign file holds the material and parameters: give no --material "
                      "or --param with it");
-    return loadCampaignFile(a.inputs[0]);
+    CampaignSpec s = loadCampaignFile(a.inputs[0]);
+    if (a.sensitivity) s.mode = CampaignMode::sensitivity;
+    return s;
   }
   CampaignSpec s;
   s.source = "command line";
+  if (a.sensitivity) s.mode = CampaignMode::sensitivity;
   for (const auto& r : a.inputs) s.recordings.push_back(absolutePath(r));
   if (a.material.empty())
     GT_INPUT_ERROR((InputLocation{"command line", 0, 0, "--material"}),
@@ -133,6 +139,36 @@ TwinLinks verificationTwins(const CampaignSpec& spec, const CampaignResult& r,
   return links;
 }
 
+void printSensitivity(const CampaignSpec& spec, const SensitivityResult& r,
+                      const std::string& dir) {
+  std::cout << "sensitivity (" << r.simulations << " simulations):\n";
+  for (const auto& e : r.effects)
+    std::cout << "  " << observableQuantity(e.observable) << " vs " << spec.parameters[e.parameter].key << ": "
+              << e.change << " " << e.unit << " (95 % " << e.change_lo95 << " to "
+              << e.change_hi95 << ")" << (e.moves ? "" : ", not distinguishable from 0") << "\n";
+  for (const auto& t : r.trends)
+    std::cout << "  seed trend " << t.number << ": " << t.status << "\n";
+  std::cout << "report: " << dir << "/report.html\nsensitivity: " << dir
+            << "/sensitivity.json\n";
+}
+
+// A stopped campaign or study says how to go on (exit 1).
+void requireNotStopped(bool stopped, const std::string& dir, const StopSignal& stop) {
+  if (stopped)
+    throw Error("calibrate: stopped by " + std::string(stop.name()) +
+                    "; finished runs are kept: continue with graintwin calibrate --resume " + dir,
+                GT_CODE_LOCATION);
+}
+
+// The study's outputs, once it has ended.
+void finishSensitivity(const CampaignSpec& spec, const SensitivityResult& r,
+                       const std::string& dir, const StopSignal& stop) {
+  requireNotStopped(r.stopped, dir, stop);
+  writeFileAtomically((fs::path(dir) / "sensitivity.json").string(), sensitivityJson(spec, r));
+  writeFileAtomically((fs::path(dir) / "report.html").string(), sensitivityReportHtml(spec, r));
+  printSensitivity(spec, r, dir);
+}
+
 void printResult(const CampaignSpec& spec, const CampaignResult& r, const std::string& dir) {
   std::cout << "calibration (" << r.simulations << " simulations, ended: " << r.end_reason
             << "):\n";
@@ -194,7 +230,8 @@ void runCalibrate(const CalibrateArgs& a) {
   // runs, and a mistyped command never removes a finished campaign's results.
   const OutputFolderLock lock = lockOutputFolder(dir, resume ? "--resume" : "-o");
   removeEarlierRunMarkers(dir);
-  for (const char* name : {"material.toml", "calibration.json"}) fs::remove(fs::path(dir) / name);
+  for (const char* name : {"material.toml", "calibration.json", "sensitivity.json"})
+    fs::remove(fs::path(dir) / name);
   if (!resume) writeFileAtomically(spec_path, campaignFileText(spec));
   const int jobs = mpi.on ? mpi.size - 1 : a.jobs > 0 ? a.jobs : spec.jobs > 0 ? spec.jobs : coreCount();
   // Under MPI a rank cannot see how many share its node: one thread each unless told.
@@ -216,11 +253,10 @@ void runCalibrate(const CalibrateArgs& a) {
             << spec.recordings.size() << " recordings, budget " << spec.budget
             << " simulations, " << jobs << " at once x " << threads << " threads -> " << dir
             << "\n";
+  if (spec.mode == CampaignMode::sensitivity)
+    return finishSensitivity(spec, runSensitivity(spec, dir, *executor, o), dir, stop);
   const CampaignResult r = runCampaign(spec, dir, *executor, o);
-  if (r.stopped)
-    throw Error("calibrate: stopped by " + std::string(stop.name()) +
-                    "; finished runs are kept: continue with graintwin calibrate --resume " + dir,
-                GT_CODE_LOCATION);
+  requireNotStopped(r.stopped, dir, stop);
   writeFileAtomically((fs::path(dir) / "material.toml").string(), calibratedMaterialToml(spec, r));
   writeFileAtomically((fs::path(dir) / "calibration.json").string(), calibrationJson(spec, r));
   const TwinLinks twins = verificationTwins(spec, r, dir, *executor, threads, stop);
@@ -268,6 +304,10 @@ void addCalibrateCommand(CLI::App& app) {
   c->add_option("--seed", a->seed, "seed of the proposals and the runs")->capture_default_str();
   c->add_option("-o,--output", a->output, "CALIB_DIR");
   c->add_option("--resume", a->resume, "continue the campaign in CALIB_DIR");
+  c->add_flag("--sensitivity", a->sensitivity,
+              "measure how each parameter moves each observable (the centre and each range's "
+              "ends, --replicates seeds each) instead of calibrating; report.html, "
+              "sensitivity.json");
   c->add_flag("--mpi", a->mpi,
               "under mpirun -np K: rank 0 proposes and records, ranks 1..K-1 simulate");
   c->callback([a] { runCalibrate(*a); });

@@ -30,9 +30,13 @@ add_library(graintwin_calibrate
   src/mpi_executor.cpp
   src/twin_observables.cpp
   src/recording_check.cpp
+  src/campaign_runs.cpp
   src/campaign.cpp
   src/campaign_outputs.cpp
   src/campaign_report.cpp
+  src/sensitivity_study.cpp
+  src/sensitivity_trends.cpp
+  src/sensitivity_outputs.cpp
 )
 add_library(graintwin::calibrate ALIAS graintwin_calibrate)
 target_include_directories(graintwin_calibrate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -8,6 +8,7 @@
 #include "graintwin/compare/html_text.h"
 #include "graintwin/compare/svg_plot.h"
 #include "number_text.h"
+#include "report_page.h"
 
 namespace graintwin::calibrate {
 
@@ -185,13 +186,7 @@ std::string beforeAfterTable(const CampaignSpec& spec, const CampaignResult& r,
 std::string calibrationReportHtml(const CampaignSpec& spec, const CampaignResult& r,
                                   const TwinLinks& twins) {
   std::ostringstream s;
-  s << "<!DOCTYPE html><html><head><meta charset='utf-8'><title>graintwin calibration</title>"
-       "<style>body{font-family:sans-serif;max-width:1100px;margin:auto}table{border-collapse:"
-       "collapse}td,th{border:1px solid #ccc;padding:3px 6px;text-align:right}"
-       ".verdict{background:#fff3cd;padding:6px}.ok{background:#e6f4ea;padding:6px}</style>"
-       "</head><body><h1>Calibration</h1><p>Start material: "
-    << htmlEscape(spec.material) << "<br>Recordings:";
-  for (const auto& rec : spec.recordings) s << " " << htmlEscape(rec);
+  s << detail::reportPageHead("graintwin calibration", "Calibration", "Start material", spec);
   s << "<br>" << r.simulations << " simulations (" << r.runs.size() << " parameter sets), "
     << numberText(r.wall_time, 4)
     << " s of simulation wall time; ended: " << htmlEscape(r.end_reason) << "</p><h2>Estimate</h2>"

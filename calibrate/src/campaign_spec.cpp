@@ -72,6 +72,8 @@ CampaignSpec loadCampaignFile(const std::string& path) {
   CampaignSpec s;
   s.source = path;
   const ConfigTable c = root.table("campaign");
+  if (c.choice("mode", "calibrate", {"calibrate", "sensitivity"}) == "sensitivity")
+    s.mode = CampaignMode::sensitivity;
   for (const auto& r : c.strings("recordings")) s.recordings.push_back(absolute(r, base));
   s.material = absolute(c.string("material"), base);
   if (c.contains("fixed")) s.fixed = c.strings("fixed");
@@ -134,6 +136,21 @@ void checkCampaignSpec(const CampaignSpec& s) {
   if (s.seed > 1000000000000000ull)
     GT_INPUT_ERROR(at(src, "--seed"), "expected a seed from 0 to 1e15");
   const int per_run = simulationsPerRun(s);
+  if (s.mode == CampaignMode::sensitivity) {
+    if (s.replicates < 2)
+      GT_INPUT_ERROR(at(src, "--replicates"),
+                     "a sensitivity study needs at least 2 seeds per point (the scatter its "
+                     "intervals are made of), got " + std::to_string(s.replicates));
+    const int study = sensitivityPoints(s) * s.replicates * per_run;
+    if (s.budget < study)
+      GT_INPUT_ERROR(at(src, "--budget"),
+                     "a sensitivity study of " + std::to_string(s.parameters.size()) +
+                         " parameters runs " + std::to_string(sensitivityPoints(s)) +
+                         " points x " + std::to_string(s.replicates) + " seeds x " +
+                         std::to_string(per_run) + " recordings = " + std::to_string(study) +
+                         " simulations; raise --budget to at least that or lower --replicates");
+    return;
+  }
   const int needed = (startRunsFor(s) + std::max(s.replicates, 0)) * per_run;
   if (s.budget < needed)
     GT_INPUT_ERROR(at(src, "--budget"),
@@ -142,6 +159,10 @@ void checkCampaignSpec(const CampaignSpec& s) {
                        std::to_string(s.replicates) + " replicates x " + std::to_string(per_run) +
                        " recordings (" + std::to_string(needed) +
                        " simulations); raise --budget or lower --start-runs/--replicates");
+}
+
+int sensitivityPoints(const CampaignSpec& s) {
+  return 1 + 2 * static_cast<int>(s.parameters.size());
 }
 
 int startRunsFor(const CampaignSpec& s) {
@@ -156,6 +177,8 @@ std::string campaignFingerprint(const CampaignSpec& s) {
   std::ostringstream f;
   f.precision(17);
   f << "graintwin calibrate v1\nmaterial " << s.material << "\n";
+  // Only a sensitivity study says its mode: calibration stores written before keep resuming.
+  if (s.mode == CampaignMode::sensitivity) f << "mode sensitivity\n";
   for (const auto& r : s.recordings) f << "recording " << r << "\n";
   for (const auto& p : s.parameters)
     f << "parameter " << p.key << " " << p.lo << " " << p.hi << (p.log ? " log" : " linear")
@@ -194,7 +217,9 @@ std::string campaignFileText(const CampaignSpec& s) {
   std::ostringstream f;
   f.precision(17);
   f << "# graintwin calibrate campaign (docs/calibrate.md); `graintwin calibrate --resume` reads "
-       "it\n[campaign]\nrecordings = "
+       "it\n[campaign]\nmode = "
+    << (s.mode == CampaignMode::sensitivity ? "\"sensitivity\"" : "\"calibrate\"")
+    << "\nrecordings = "
     << quotedList(s.recordings) << "\nmaterial = " << quoted(s.material)
     << "\nfixed = " << quotedList(s.fixed) << "\nbudget = " << s.budget
     << "\nstart_runs = " << s.start_runs << "\nreplicates = " << s.replicates

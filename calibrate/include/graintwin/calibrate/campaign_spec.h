@@ -19,7 +19,14 @@ struct ParameterRange {
   std::string where;  // for messages: "--param 2" or "campaign.toml:14"
 };
 
+// What the campaign's runs are for.
+enum class CampaignMode {
+  calibrate,    // find the parameters (campaign.h)
+  sensitivity,  // measure how each parameter moves each observable (sensitivity_study.h)
+};
+
 struct CampaignSpec {
+  CampaignMode mode = CampaignMode::calibrate;
   std::vector<std::string> recordings;  // experiment folders or .h5 records (absolute paths)
   std::string material;                 // START.toml (absolute path)
   std::vector<ParameterRange> parameters;
@@ -30,6 +37,7 @@ struct CampaignSpec {
   int budget = 40;                 // simulations, replicates included (runs x recordings)
   int start_runs = 0;              // parameter sets of the space-filling start; 0: 2^k >= 3 d + 1
   int replicates = 3;              // seeds at the best point that measure the run-to-run scatter
+                                   //   (sensitivity: seeds at every design point, >= 2)
   int jobs = 0;                    // simulations at once; 0: the cores
   int batch = 0;                   // parameter sets proposed together; 0: as many as jobs run
                                    //   at once (fixed when the campaign starts: resumed with
@@ -51,6 +59,10 @@ CampaignSpec loadCampaignFile(const std::string& path);
 // distinct keys, lo < hi (finite), log ranges positive, a budget that holds the start design
 // and the replicates. Throws InputError naming the field.
 void checkCampaignSpec(const CampaignSpec& spec);
+
+// Parameter sets of a sensitivity study: the centre of the ranges and, for each parameter, its
+// two ends with the others at the centre (1 + 2 d), each run with spec.replicates seeds.
+int sensitivityPoints(const CampaignSpec& spec);
 
 // The start design's size when spec.start_runs is 0: the smallest power of two >= 3 d + 1, at
 // least 4, for d parameters (the Calibrator's default).
