@@ -39,8 +39,8 @@ double betaContinuedFraction(double a, double b, double x) {
 double regularizedBeta(double x, double a, double b) {
   if (x <= 0) return 0;
   if (x >= 1) return 1;
-  const double log_front = std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) +
-                           a * std::log(x) + b * std::log1p(-x);
+  const double log_front =
+      std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
   const double front = std::exp(log_front);
   if (x < (a + 1) / (a + b + 2)) return front * betaContinuedFraction(a, b, x) / a;
   return 1 - front * betaContinuedFraction(b, a, 1 - x) / b;  // the symmetry I_x = 1 - I_1-x

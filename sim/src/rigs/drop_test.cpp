@@ -151,9 +151,9 @@ struct DropRunState {
     }
   }
   static void loadMeasurement(StateBytesReader& r, DropMeasurement& d) {
-    for (double* v : {&d.impact_speed, &d.rebound_speed, &d.restitution, &d.speed_restitution,
-                      &d.vertical_restitution, &d.rebound_spin, &d.impact_time,
-                      &d.contact_duration})
+    for (double* v :
+         {&d.impact_speed, &d.rebound_speed, &d.restitution, &d.speed_restitution,
+          &d.vertical_restitution, &d.rebound_spin, &d.impact_time, &d.contact_duration})
       r.pod(*v);
     std::int64_t spells = 0;
     std::uint8_t complete = 0;
@@ -178,8 +178,8 @@ std::unique_ptr<Simulation> startDrop(const DropRigDef& rig, const MaterialSet& 
   const double v0 = std::sqrt(2 * g * (rig.height - rig.start_gap));
   placeParticle(*s, rig.particle, m, q, kPlatePoint, kUp, rig.start_gap, {0, 0, -v0});
   st.current = DropMeasurement{};
-  st.tracker = ImpactTracker{false, false, particleGeometry(rig.particle, m, q).bounding_radius,
-                             nullptr};
+  st.tracker =
+      ImpactTracker{false, false, particleGeometry(rig.particle, m, q).bounding_radius, nullptr};
   st.contacted = false;
   st.v_before = {};
   st.v_prev = particleVelocity(*s);
@@ -243,8 +243,7 @@ DropMeasurement finishDrop(const DropRigDef& rig, const Simulation& s, DropRunSt
   sample(s, out);
   out.impact_speed = norm(st.v_before);
   out.speed_restitution = out.rebound_speed / out.impact_speed;
-  out.vertical_restitution =
-      st.v_before.z < 0 ? -out.vertical_restitution / st.v_before.z : 0;
+  out.vertical_restitution = st.v_before.z < 0 ? -out.vertical_restitution / st.v_before.z : 0;
   out.restitution = rig.vertical ? out.vertical_restitution : out.speed_restitution;
   out.steps = s.stepCount();
   return out;

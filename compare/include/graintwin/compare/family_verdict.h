@@ -29,11 +29,11 @@ struct FamilyBound {
 };
 
 struct FamilyVerdict {
-  double level = 0.95;             // the family's confidence level (-)
-  size_t judged = 0;               // M, metrics with a verdict
-  double per_metric_level = 0;     // level^(1/M) (-)
+  double level = 0.95;              // the family's confidence level (-)
+  size_t judged = 0;                // M, metrics with a verdict
+  double per_metric_level = 0;      // level^(1/M) (-)
   std::vector<FamilyBound> bounds;  // one per judged metric, in the metrics' order
-  bool passed = true;              // every bound holds
+  bool passed = true;               // every bound holds
   // Keys outside their family-wise bound; and those that fail at 95 % on their own but are
   // within it (a difference one of M metrics shows by chance that often).
   std::vector<std::string> outside, within_family_only;
