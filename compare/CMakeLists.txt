@@ -17,7 +17,6 @@ add_library(graintwin_compare
   src/replicate_spread.cpp
   src/replicate_band.cpp
   src/replicate_comparison.cpp
-  src/student_t.cpp
   src/family_verdict.cpp
   src/observables_io.cpp
   src/comparison.cpp

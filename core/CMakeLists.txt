@@ -13,6 +13,7 @@ add_library(graintwin_core
   src/onset_detection.cpp
   src/discharge_analysis.cpp
   src/frame_numbering.cpp
+  src/student_t.cpp
 )
 add_library(graintwin::core ALIAS graintwin_core)
 target_include_directories(graintwin_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

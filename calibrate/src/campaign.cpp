@@ -83,7 +83,9 @@ std::vector<Target> targetsOf(const CampaignSpec& spec, const std::vector<Campai
           if (r->results[k].values.count(key))
             values.back().push_back(r->results[k].values.at(key).simulation);
       }
-      Target t(names[k] + "." + key, v.experiment, v.uncertainty, pooledScatter(values).sd);
+      const ScatterEstimate scatter = pooledScatter(values);
+      Target t(names[k] + "." + key, v.experiment, v.uncertainty, scatter.sd);
+      t.scatterDegreesOfFreedom = scatter.degreesOfFreedom;
       if (t.measurementSd > 0 || t.scatterSd > 0) targets.push_back(t);
     }
   return targets;

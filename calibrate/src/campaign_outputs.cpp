@@ -132,7 +132,9 @@ std::string calibrationJson(const CampaignSpec& spec, const CampaignResult& r) {
     targets.push_back({{"observable", t.name},
                        {"recording_value", t.value},
                        {"measurement_sd", t.measurementSd},
-                       {"scatter_sd", t.scatterSd}});
+                       {"scatter_sd", t.scatterSd},
+                       {"scatter_degrees_of_freedom", t.scatterDegreesOfFreedom},
+                       {"posterior_sd", std::sqrt(posteriorVariance(t))}});
   json sens = json::object();
   for (size_t i = 0; i < r.sensitivities.observables.size(); ++i) {
     json row = json::object();

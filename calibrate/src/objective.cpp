@@ -1,14 +1,26 @@
 #include "graintwin/calibrate/objective.h"
 
 #include <cmath>
+#include <limits>
 
 #include "graintwin/core/error.h"
+#include "graintwin/core/student_t.h"
 #include "key_location.h"
 
 namespace graintwin::calibrate {
 
 double totalVariance(const Target& t) {
   return t.measurementSd * t.measurementSd + t.scatterSd * t.scatterSd;
+}
+
+double posteriorVariance(const Target& t) {
+  double inflation = 1.0;
+  if (t.scatterDegreesOfFreedom >= 1) {
+    const double ratio = stats::studentTQuantile(0.975, t.scatterDegreesOfFreedom) /
+                         stats::studentTQuantile(0.975, std::numeric_limits<double>::infinity());
+    inflation = ratio * ratio;
+  }
+  return t.measurementSd * t.measurementSd + inflation * t.scatterSd * t.scatterSd;
 }
 
 void validateTargets(const std::vector<Target>& targets) {

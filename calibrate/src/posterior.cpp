@@ -59,7 +59,7 @@ double logLikelihood(const std::vector<const Surrogate*>& surrogates,
     int count = 0;
     for (size_t k = i; k < targets.size(); ++k) {
       if (surrogates[k] != surrogates[i]) continue;
-      const double variance = totalVariance(targets[k]);
+      const double variance = posteriorVariance(targets[k]);
       const double r = targets[k].value - p.mean;
       weight += 1.0 / variance;
       weightedResidual += r / variance;

@@ -7,7 +7,7 @@
 
 #include "graintwin/calibrate/sensitivity_study.h"
 #include "graintwin/compare/html_text.h"
-#include "graintwin/compare/student_t.h"
+#include "graintwin/core/student_t.h"
 #include "graintwin/compare/svg_plot.h"
 #include "number_text.h"
 #include "report_page.h"
@@ -45,7 +45,7 @@ std::string responsePlot(const CampaignSpec& spec, const std::vector<const Sensi
                          false};
     p.series.push_back(s);
     if (!(e->degrees_of_freedom > 0) || !std::isfinite(e->scatter)) continue;
-    const double half = compare::studentTQuantile(0.975, e->degrees_of_freedom) * e->scatter /
+    const double half = stats::studentTQuantile(0.975, e->degrees_of_freedom) * e->scatter /
                         std::sqrt(static_cast<double>(spec.replicates));
     p.bands.push_back({"95 % of the mean, " + spec.parameters[e->parameter].key,
                        {0, 0.5, 1},

@@ -6,7 +6,7 @@
 #include <map>
 
 #include "campaign_runs.h"
-#include "graintwin/compare/student_t.h"
+#include "graintwin/core/student_t.h"
 #include "graintwin/core/error.h"
 
 namespace graintwin::calibrate {
@@ -140,7 +140,7 @@ void analyseSensitivity(const CampaignSpec& spec, SensitivityResult& result) {
       e.change = e.high_mean - e.low_mean;
       e.scatter = scatter;
       e.degrees_of_freedom = dof;
-      const double half = dof > 0 ? compare::studentTQuantile(0.975, dof) * scatter *
+      const double half = dof > 0 ? stats::studentTQuantile(0.975, dof) * scatter *
                                         std::sqrt(1.0 / lo.n + 1.0 / hi.n)
                                   : kNaN;
       e.change_lo95 = e.change - half;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "graintwin/compare/student_t.h"
+#include "graintwin/core/student_t.h"
 #include "graintwin/core/error.h"
 
 namespace graintwin::compare {
@@ -25,7 +25,7 @@ FamilyVerdict familyVerdict(const std::vector<Metric>& metrics, double level) {
     b.threshold = *m.tolerance;
     if (m.replicates) {
       const ReplicateSpread& s = m.replicates->spread;
-      b.coverage_factor = studentTQuantile(quantile, s.degrees_of_freedom);
+      b.coverage_factor = stats::studentTQuantile(quantile, s.degrees_of_freedom);
       b.threshold = std::max(b.threshold, b.coverage_factor * s.combined_uncertainty);
     }
     b.within = std::abs(m.value) <= b.threshold;

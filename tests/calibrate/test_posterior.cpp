@@ -1,6 +1,7 @@
 #include <Eigen/LU>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
 
 #include "analytic_surrogate.h"
 #include "graintwin/calibrate/posterior.h"
@@ -96,4 +97,41 @@ TEST_CASE("Targets sharing a surrogate share its error in the likelihood", "[cal
   const double independent = -0.5 * (r[0] * r[0] / 0.14 + r[1] * r[1] / 0.22) -
                              0.5 * std::log(0.14 * 0.22) - std::log(2 * M_PI);
   CHECK(logLikelihood({&shared, &other}, targets, u) == Approx(independent).epsilon(1e-12));
+}
+
+TEST_CASE("A scatter estimated from three seeds widens the intervals to their 95 % coverage",
+          "[calibrate][coverage]") {
+  // y = u, the truth u = 0.5; the recording is the truth plus the run-to-run scatter (sd 0.03),
+  // and the campaign knows that scatter only from three seeds (2 dof). Taken as known, the 95 %
+  // interval y +- 1.96 s covers the truth with probability P(|t_2| < 1.96) = 0.81; widened by
+  // posteriorVariance, P(|t_2| < 4.30) = 0.95.
+  const AnalyticSurrogate identity([](const Eigen::VectorXd& u) { return u[0]; });
+  const ParameterSpace space({{"p", 0.0, 1.0, Scale::linear}});
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> scatter(0.0, 0.03);
+  const int trials = 160;
+  int covered_known = 0, covered_widened = 0;
+  SamplerOptions quick;
+  quick.burnIn = 200;
+  quick.steps = 600;
+  for (int k = 0; k < trials; ++k) {
+    const double y = 0.5 + scatter(rng);
+    const double a = scatter(rng), b = scatter(rng), c = scatter(rng);
+    const double m = (a + b + c) / 3;
+    const double s = std::sqrt(((a - m) * (a - m) + (b - m) * (b - m) + (c - m) * (c - m)) / 2);
+    Target t{"y", y, 0.0, s};
+    auto covers = [&](const Target& target) {
+      const Posterior post = samplePosterior(space, {&identity}, {target}, 11 + k, quick);
+      return post.parameters[0].lo95 <= 0.5 && 0.5 <= post.parameters[0].hi95;
+    };
+    covered_known += covers(t);
+    t.scatterDegreesOfFreedom = 2;
+    CHECK(posteriorVariance(t) == Approx(s * s * std::pow(4.302653 / 1.959964, 2)));
+    covered_widened += covers(t);
+  }
+  const double known = double(covered_known) / trials, widened = double(covered_widened) / trials;
+  INFO("coverage: scatter taken as known " << known << ", widened " << widened);
+  // Binomial standard errors over 160 trials: 0.031 at 0.81, 0.017 at 0.95.
+  CHECK(known == Approx(0.81).margin(0.08));
+  CHECK(widened == Approx(0.95).margin(0.045));
 }

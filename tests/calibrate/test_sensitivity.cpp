@@ -10,7 +10,7 @@
 #include <fstream>
 
 #include "graintwin/calibrate/sensitivity_study.h"
-#include "graintwin/compare/student_t.h"
+#include "graintwin/core/student_t.h"
 #include "graintwin/core/error.h"
 
 using namespace graintwin;
@@ -84,7 +84,7 @@ TEST_CASE("sensitivity: the change, its t interval and the seed's trends 1-3",
   CHECK(h_r.relative_change == Approx(0.5));
   CHECK(h_r.scatter == Approx(std::sqrt(0.5)));
   CHECK(h_r.degrees_of_freedom == 7);
-  const double half = compare::studentTQuantile(0.975, 7) * std::sqrt(0.5) * std::sqrt(1.0);
+  const double half = stats::studentTQuantile(0.975, 7) * std::sqrt(0.5) * std::sqrt(1.0);
   CHECK(h_r.change_lo95 == Approx(20 - half));
   CHECK(h_r.change_hi95 == Approx(20 + half));
   CHECK(h_r.moves);

@@ -9,11 +9,12 @@
 
 #include "graintwin/compare/family_verdict.h"
 #include "graintwin/compare/replicate_spread.h"
-#include "graintwin/compare/student_t.h"
+#include "graintwin/core/student_t.h"
 #include "graintwin/core/error.h"
 
 using namespace graintwin;
 using namespace graintwin::compare;
+using namespace graintwin::stats;
 
 namespace {
 

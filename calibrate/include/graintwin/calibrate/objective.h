@@ -28,6 +28,10 @@ struct Target {
   // observable share one surrogate (and its error, in the posterior) and need the same
   // scatterSd; a run reports the same value for each. Empty: its own.
   std::string observable;
+  // Degrees of freedom of scatterSd (pooledScatter: sum of (n - 1) over the replicate groups);
+  // 0: taken as known. Few seeds estimate a scatter poorly (3 seeds: 2 dof, the true sd may be
+  // 2-3x the estimate), so the posterior widens it (posteriorVariance).
+  int scatterDegreesOfFreedom = 0;
 };
 
 // For each target, the index of the first target with its observable (itself when its own).
@@ -36,6 +40,12 @@ std::vector<int> sharedObservableOf(const std::vector<Target>& targets);
 // sigma_i^2 = measurementSd^2 + scatterSd^2: the variance a simulation at the true parameters
 // differs from the recording by.
 double totalVariance(const Target& target);
+// The variance the posterior weighs the target with: measurementSd^2 + c scatterSd^2, with
+// c = (t_0.975(nu) / z_0.975)^2 for nu = scatterDegreesOfFreedom >= 1 (1 for 0): the Gaussian
+// likelihood's 95 % band then spans the Student-t band of a scatter estimated with nu dof
+// (2 dof: c = 4.8; 10 dof: 1.29; 30: 1.09). The misfit that steers the proposals keeps
+// totalVariance: the proposals, and so the runs, are unchanged; only the intervals widen.
+double posteriorVariance(const Target& target);
 // Throws graintwin::InputError naming the target when sigma_i is zero, a value is not finite, or
 // targets sharing an observable state different scatters.
 void validateTargets(const std::vector<Target>& targets);

@@ -1,10 +1,10 @@
-#include "graintwin/compare/student_t.h"
+#include "graintwin/core/student_t.h"
 
 #include <cmath>
 
 #include "graintwin/core/error.h"
 
-namespace graintwin::compare {
+namespace graintwin::stats {
 namespace {
 
 // The continued fraction of the regularized incomplete beta function I_x(a, b), evaluated by
@@ -69,4 +69,4 @@ double studentTQuantile(double p, double dof) {
   return 0.5 * (lo + hi);
 }
 
-}  // namespace graintwin::compare
+}  // namespace graintwin::stats
