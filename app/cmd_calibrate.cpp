@@ -121,6 +121,8 @@ TwinLinks verificationTwins(const CampaignSpec& spec, const CampaignResult& r,
     }
   links.before_values.resize(spec.recordings.size());
   links.after_values.resize(spec.recordings.size());
+  links.before_curves.resize(spec.recordings.size());
+  links.after_curves.resize(spec.recordings.size());
   executor.run(
       tasks,
       [&](const SimulationTask& t, const TaskOutcome& o) {
@@ -134,6 +136,8 @@ TwinLinks verificationTwins(const CampaignSpec& spec, const CampaignResult& r,
         }
         values[t.recording] = readTwinObservables(t.output + "/metrics.json",
                                                   spec.recordings[t.recording]);
+        (after ? links.after_curves : links.before_curves)[t.recording] =
+            readTwinCurves(t.output + "/metrics.json");
       },
       [&] { return stop.requested(); });
   return links;

@@ -33,6 +33,7 @@ add_library(graintwin_calibrate
   src/campaign_runs.cpp
   src/campaign.cpp
   src/campaign_outputs.cpp
+  src/twin_curves.cpp
   src/campaign_report.cpp
   src/sensitivity_study.cpp
   src/sensitivity_trends.cpp

@@ -1,6 +1,7 @@
 // report.html of a campaign: one self-contained page (inline SVG, no scripts).
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "graintwin/calibrate/campaign_outputs.h"
@@ -181,6 +182,57 @@ std::string beforeAfterTable(const CampaignSpec& spec, const CampaignResult& r,
   return s.str();
 }
 
+compare::SvgSeries profileSeries(const std::string& label, const PileProfile& p,
+                                 const std::string& colour, bool dashed) {
+  compare::SvgSeries s{label, {}, {}, colour, dashed};
+  for (size_t i = 0; i < p.size(); ++i) {
+    s.x.push_back(p.x[i] * 1e3);
+    s.y.push_back(p.h[i] * 1e3);
+  }
+  return s;
+}
+
+compare::SvgSeries forceSeries(const std::string& label, const TimeSeries& f,
+                               const std::string& colour, bool dashed) {
+  return {label, f.time, f.value, colour, dashed};
+}
+
+// One overlay plot: the recording's curve, the start material's twin (dashed), the calibrated.
+template <typename Curve, typename ToSeries>
+std::string overlayPlot(const std::string& id, const std::string& title, const std::string& x_label,
+                        const std::string& y_label, const std::optional<Curve>& recording,
+                        const std::optional<Curve>& start, const std::optional<Curve>& calibrated,
+                        ToSeries series) {
+  if (!recording) return "";
+  compare::SvgPlot p;
+  p.id = id;
+  p.title = title;
+  p.x_label = x_label;
+  p.y_label = y_label;
+  p.series.push_back(series("recording", *recording, "#000000", false));
+  if (start) p.series.push_back(series("start material", *start, "#999999", true));
+  if (calibrated) p.series.push_back(series("calibrated", *calibrated, kColours[1], false));
+  return compare::renderSvg(p);
+}
+
+// Recording k's curves: the recording, the start material's twin and the calibrated one's.
+std::string overlays(const CampaignSpec& spec, const TwinLinks& twins, size_t k) {
+  const TwinCurves none;
+  const TwinCurves& before = k < twins.before_curves.size() ? twins.before_curves[k] : none;
+  const TwinCurves& after = k < twins.after_curves.size() ? twins.after_curves[k] : none;
+  const std::string name = recordingNames(spec.recordings)[k];
+  const std::string n = std::to_string(k);
+  return overlayPlot(
+             "overlay-profile-" + n, name + ": pile profile", "x from the pile axis (mm)",
+             "height (mm)",
+             after.experiment_profile ? after.experiment_profile : before.experiment_profile,
+             before.simulation_profile, after.simulation_profile, profileSeries) +
+         overlayPlot("overlay-force-" + n, name + ": platform force",
+                     "time on the recording's clock (s)", "force (N)",
+                     after.experiment_force ? after.experiment_force : before.experiment_force,
+                     before.simulation_force, after.simulation_force, forceSeries);
+}
+
 }  // namespace
 
 std::string calibrationReportHtml(const CampaignSpec& spec, const CampaignResult& r,
@@ -210,7 +262,10 @@ std::string calibrationReportHtml(const CampaignSpec& spec, const CampaignResult
       s << "<tr><td>" << htmlEscape(spec.recordings[k]) << "</td><td><a href='"
         << htmlEscape(k < twins.before.size() ? twins.before[k] : "") << "'>report</a></td><td>"
         << "<a href='" << htmlEscape(twins.after[k]) << "'>report</a></td></tr>";
-    s << "</table>" << beforeAfterTable(spec, r, twins);
+    s << "</table>" << beforeAfterTable(spec, r, twins)
+      << "<h3>Overlays</h3><p>Each recording against the twin of the start material (dashed) "
+         "and of the calibrated one, one seed each.</p>";
+    for (size_t k = 0; k < spec.recordings.size(); ++k) s << overlays(spec, twins, k);
   }
   s << "</body></html>\n";
   return s.str();

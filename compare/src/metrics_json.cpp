@@ -124,6 +124,38 @@ json forceAlignmentJson(const ForceAlignment& a) {
           {"warnings", a.warnings}};
 }
 
+json profileJson(const PileProfile& p) {
+  json x = json::array(), h = json::array();
+  for (size_t i = 0; i < p.size(); ++i) {
+    x.push_back(finite(p.x[i] * 1e3));
+    h.push_back(finite(p.h[i] * 1e3));
+  }
+  return {{"x_mm", x}, {"h_mm", h}};
+}
+
+json seriesJson(const TimeSeries& s) {
+  json t = json::array(), v = json::array();
+  for (size_t i = 0; i < s.size(); ++i) {
+    t.push_back(finite(s.time[i]));
+    v.push_back(finite(s.value[i]));
+  }
+  return {{"time_s", t}, {"value_N", v}};
+}
+
+// The compared curves of both sides, for overlays by other reports (calibration's before and
+// after): each pile profile centred on its axis, the platform force on the aligned window.
+json curvesJson(const Comparison& c) {
+  json j = json::object();
+  for (const auto& [key, p] : {std::pair{"pile", &c.pile}, std::pair{"pile_below", &c.pile_below}})
+    if (*p && (*p)->valid)
+      j[key] = {{"experiment", profileJson((*p)->experiment_centred)},
+                {"simulation", profileJson((*p)->simulation_centred)}};
+  if (c.force)
+    j["force_time"] = {{"experiment", seriesJson(c.force->experiment_aligned)},
+                       {"simulation", seriesJson(c.force->simulation_aligned)}};
+  return j;
+}
+
 json familyJson(const FamilyVerdict& f) {
   json bounds = json::object();
   for (const FamilyBound& b : f.bounds)
@@ -171,6 +203,7 @@ json metricsJson(const Comparison& c) {
   j["simulation"] = provenanceJson(c.simulation);
   if (c.simulation_rendered) j["simulation_rendered"] = provenanceJson(*c.simulation_rendered);
   j["warnings"] = c.warnings;
+  j["curves"] = curvesJson(c);
   return j;
 }
 

@@ -5,7 +5,7 @@ graintwin_add_test(test_calibrate
 
 # The campaign's bookkeeping (spec, store, seeds), apart from the numerical core.
 graintwin_add_test(test_calibrate_campaign
-  SOURCES test_campaign_store.cpp test_sensitivity.cpp
+  SOURCES test_campaign_store.cpp test_sensitivity.cpp test_twin_curves.cpp
   LIBS graintwin::calibrate)
 
 # graintwin calibrate end to end (bash SCRIPT GRAINTWIN SOURCE_DIR): bad input refused before

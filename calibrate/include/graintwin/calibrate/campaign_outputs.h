@@ -11,6 +11,7 @@
 #include <string>
 
 #include "graintwin/calibrate/campaign.h"
+#include "graintwin/calibrate/twin_curves.h"
 
 namespace graintwin::calibrate {
 
@@ -31,6 +32,7 @@ std::vector<std::string> calibratedRigOverrides(const CampaignSpec& spec,
 struct TwinLinks {
   std::vector<std::string> before, after;  // report.html paths per recording, relative to CALIB_DIR
   std::vector<RecordingResult> before_values, after_values;  // their observables (empty: failed)
+  std::vector<TwinCurves> before_curves, after_curves;       // their compared curves
 };
 
 std::string calibrationReportHtml(const CampaignSpec& spec, const CampaignResult& result,
