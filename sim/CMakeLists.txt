@@ -20,6 +20,8 @@ add_library(graintwin_sim
   src/clump_dynamics.cpp
   src/body_kernels.cpp
   src/pouring.cpp
+  src/pack_insertion.cpp
+  src/particle_deletion.cpp
   src/bulk_density.cpp
   src/checkpoint.cpp
   src/run_driver.cpp

@@ -116,7 +116,7 @@ class LengthCheck {
 };
 
 template <class IO>
-void transferNeighbors(IO& io, NeighborList& n) {
+void transferNeighbors(IO& io, NeighborList& n, std::uint32_t version) {
   io.vec(n.offsets); io.vec(n.neighbor); io.vec(n.shear); io.vec(n.rolling);
   io.vec(n.reaction_force); io.vec(n.reaction_torque); io.vec(n.reaction_spin_resistance);
   io.vec(n.bridge); io.vec(n.reverse_offsets); io.vec(n.reverse_slots); io.vec(n.wall_offsets);
@@ -125,6 +125,7 @@ void transferNeighbors(IO& io, NeighborList& n) {
   io.vec(n.mesh_row_offsets); io.vec(n.mesh_row_mesh); io.vec(n.mesh_cand_offsets);
   io.vec(n.mesh_candidates); io.vec(n.mesh_shear); io.vec(n.mesh_rolling); io.vec(n.mesh_normal);
   io.vec(n.mesh_active); io.vec(n.mesh_force); io.vec(n.mesh_torque);
+  if (version >= 7) io.vec(n.mesh_bridge);
 }
 
 // What makes a loaded state unusable (arrays of different lengths, indices out of range), or
@@ -179,29 +180,35 @@ std::string inconsistency(ParticleArrays& p, ClumpBodies& b, const NeighborList&
     return "wall slot arrays of different lengths";
   if (!nl.mesh_row_offsets.empty() && nl.mesh_row_offsets.size() != n + 1)
     return "mesh rows do not match the particles";
+  if (!nl.mesh_bridge.empty() && nl.mesh_bridge.size() != nl.mesh_active.size())
+    return "mesh bridge slots do not match the mesh rows";
   return {};
 }
 
 }  // namespace
 
+// `version`: the format being read (older ones lack the state added since) or written.
 template <class IO>
-void Simulation::transferState(IO& io) {
+void Simulation::transferState(IO& io, std::uint32_t version) {
   io.pod(time_); io.pod(step_); io.pod(next_wall_record_); io.pod(wall_accum_steps_);
   io.pod(skin_); io.pod(max_displacement_); io.pod(wall_displacement_);
   io.pod(last_kinetic_energy_); io.pod(interaction_range_); io.pod(next_particle_id_);
   transferParticles(io, particles_);
   transferBodies(io, bodies_);
-  transferNeighbors(io, neighbors_);
+  transferNeighbors(io, neighbors_, version);
   for (auto& w : walls_) {
     io.pod(w.def.point); io.pod(w.def.normal); io.pod(w.translation); io.pod(w.velocity);
     io.pod(w.angular_velocity); io.pod(w.pivot);
     io.vec(w.def.motion);  // may have been replaced by setWallMotion
+    if (version >= 7) io.pod(w.removed);
   }
   for (auto& m : meshes_) {
     io.pod(m.translation); io.pod(m.orientation); io.pod(m.velocity); io.pod(m.angular_velocity);
     io.pod(m.pivot); io.pod(m.moved);
     io.vec(m.def.motion);
+    if (version >= 7) io.pod(m.removed);
   }
+  if (version >= 7) io.vec(deletions_);
   for (auto& h : wall_history_) {
     io.vec(h.time); io.vec(h.force); io.vec(h.torque);
   }
@@ -225,7 +232,7 @@ void Simulation::saveCheckpoint(const std::string& path, const std::string& fing
   w.pod<std::uint64_t>(walls_.size());
   w.pod<std::uint64_t>(def_.pours.size());
   w.pod<std::uint64_t>(meshes_.size());
-  transferState(w);
+  transferState(w, kCheckpointVersion);
   w.str(run_state);
   StateHash h;
   h.addBytes(w.buffer().data(), w.buffer().size());
@@ -252,13 +259,14 @@ void Simulation::loadCheckpoint(const std::string& path, const std::string& fing
   Reader r(data.substr(sizeof kMagic, data.size() - sizeof kMagic - sizeof stored), path);
   std::uint32_t version = 0;
   r.pod(version);
-  if (version != kCheckpointVersion)
+  if (version != kCheckpointVersion && version != kOldestReadableCheckpointVersion)
     GT_INPUT_ERROR(
         (InputLocation{path, 0, 0, ""}),
         "checkpoint format version " + std::to_string(version) +
             (version < kCheckpointVersion ? " (an older graintwin)" : " (a newer graintwin)") +
-            ", this graintwin reads " + std::to_string(kCheckpointVersion) +
-            " only; run without --resume to start afresh");
+            ", this graintwin reads " + std::to_string(kCheckpointVersion) + " (and " +
+            std::to_string(kOldestReadableCheckpointVersion) +
+            ") only; run without --resume to start afresh");
   std::string stored_fingerprint;
   r.str(stored_fingerprint);
   if (stored_fingerprint != fingerprint)
@@ -273,7 +281,10 @@ void Simulation::loadCheckpoint(const std::string& path, const std::string& fing
   // Read into a copy and take it only once it has been read whole and found consistent: a file
   // that fails half-way leaves this simulation as it was, never half loaded.
   Simulation staged = *this;
-  staged.transferState(r);
+  staged.transferState(r, version);
+  // Version 6 kept no bridges on meshes: those in contact then hold one.
+  if (version < 7 && staged.layout_.bridges && staged.neighbors_.mesh_bridge.empty())
+    staged.neighbors_.mesh_bridge = staged.neighbors_.mesh_active;
   std::string stored_run_state;
   r.str(stored_run_state);
   if (r.position() != r.size()) r.fail("unread bytes after the state");

@@ -125,10 +125,14 @@ void Simulation::sortBodiesByMembers() {
   std::stable_sort(old_of_new.begin(), old_of_new.end(),
                    [&](std::int32_t a, std::int32_t b) { return first[a] < first[b]; });
   for (std::int32_t k = 0; k < nb; ++k) new_of_old[old_of_new[k]] = k;
-  const BodyPermutation permutation(old_of_new, threads_);
-  forEachBodyArray(permutation, B);
+  permuteBodies(old_of_new);
   for (std::int32_t& k : p.body)
     if (k >= 0) k = new_of_old[k];
+}
+
+void Simulation::permuteBodies(const std::vector<std::int32_t>& old_of_new) {
+  const BodyPermutation permutation(old_of_new, threads_);
+  forEachBodyArray(permutation, bodies_);
 }
 
 void Simulation::rebuildMemberLists() {
@@ -225,7 +229,8 @@ const std::vector<std::int32_t>& Simulation::bodyRanges() {
 void Simulation::driftBodyRange(const IndexRange& bodies, double& max_disp2, std::int32_t& bad) {
   ClumpBodies& B = bodies_;
   ParticleArrays& p = particles_;
-  const DriftLimits lim{def_.dt, def_.domain_min, def_.domain_max, def_.max_speed * def_.max_speed};
+  DriftLimits lim{def_.dt, {}, {}, def_.max_speed * def_.max_speed};
+  blowUpBox(lim.lo, lim.hi);
   // In blocks of kBodyBlock bodies, the bodies first (in lanes, body_kernels.h: every width gives
   // the same bits, so where a block's lane groups fall does not matter) and then their members:
   // a block's body data is still in the first-level cache when the members read it.

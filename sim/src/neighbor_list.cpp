@@ -27,12 +27,16 @@ struct Grid {
 
 // A grid over the particles' bounding box with cells no smaller than `min_cell`, coarsened
 // when the box would need more than ~4 cells per particle.
-Grid makeGrid(const ParticleArrays& p, double min_cell) {
+// Particles i with (*removed)[i] set are left out.
+Grid makeGrid(const ParticleArrays& p, double min_cell, const std::vector<std::uint8_t>* removed) {
   Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-  for (const Vec3& x : p.position) {
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (removed && (*removed)[i]) continue;
+    const Vec3& x = p.position[i];
     lo = {std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z)};
     hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
   }
+  if (lo.x > hi.x) lo = hi = Vec3{};  // no particles (all deleted)
   Grid g;
   g.origin = lo;
   g.cell = min_cell;
@@ -61,26 +65,31 @@ std::int32_t findSlot(const std::vector<std::int32_t>& offsets, const std::vecto
 }  // namespace
 
 void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls, double skin,
-                         const HistoryLayout& layout, int threads) {
+                         const HistoryLayout& layout, int threads,
+                         const std::vector<std::uint8_t>* removed) {
   const bool rolling_history = layout.rolling;
-  const auto n = static_cast<std::int32_t>(p.size());
+  const auto n_before = static_cast<std::int32_t>(p.size());
+  auto kept = [&](std::int32_t i) { return !removed || !(*removed)[i]; };
   double max_radius = 0;
-  for (double r : p.radius) max_radius = std::max(max_radius, r);
-  const Grid grid = makeGrid(p, 2 * max_radius + skin);
+  for (std::int32_t i = 0; i < n_before; ++i)
+    if (kept(i)) max_radius = std::max(max_radius, p.radius[i]);
+  const Grid grid = makeGrid(p, 2 * max_radius + skin, removed);
 
-  // Counting sort of particles by cell (stable in index).
-  cell_of_.resize(n);
+  // Counting sort of the kept particles by cell (stable in index).
+  cell_of_.resize(n_before);
   cell_start_.assign(grid.cells() + 1, 0);
-  for (std::int32_t i = 0; i < n; ++i) {
+  for (std::int32_t i = 0; i < n_before; ++i) {
     cell_of_[i] = grid.cellOf(p.position[i]);
-    ++cell_start_[cell_of_[i] + 1];
+    if (kept(i)) ++cell_start_[cell_of_[i] + 1];
   }
   std::partial_sum(cell_start_.begin(), cell_start_.end(), cell_start_.begin());
-  order_.resize(n);
+  order_.resize(cell_start_.back());
   {
     std::vector<std::int32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::int32_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = i;
+    for (std::int32_t i = 0; i < n_before; ++i)
+      if (kept(i)) order_[fill[cell_of_[i]]++] = i;
   }
+  const auto n = static_cast<std::int32_t>(order_.size());
 
   // Old lists, indexed by old particle index, for carrying history.
   std::vector<std::int32_t> old_offsets = std::move(offsets), old_neighbor = std::move(neighbor);
@@ -213,7 +222,8 @@ void NeighborList::build(ParticleArrays& p, const std::vector<WallState>& walls,
       Vec3 nrm;
       double d;
       for (std::int32_t w = 0; w < nw; ++w)
-        if (wallDistance(walls[w].def, p.position[i], p.radius[i] + skin, nrm, d))
+        if (!walls[w].removed &&
+            wallDistance(walls[w].def, p.position[i], p.radius[i] + skin, nrm, d))
           found.push_back(w);
       wall_offsets[i + 1] = static_cast<std::int32_t>(found.size() - first);
     }
@@ -258,7 +268,8 @@ void NeighborList::buildMeshRows(const ParticleArrays& p, const std::vector<Mesh
   std::vector<std::int32_t> old_offsets = std::move(mesh_row_offsets), old_mesh = std::move(mesh_row_mesh);
   std::vector<Vec3> old_shear = std::move(mesh_shear), old_rolling = std::move(mesh_rolling),
                     old_normal = std::move(mesh_normal);
-  std::vector<std::uint8_t> old_active = std::move(mesh_active);
+  std::vector<std::uint8_t> old_active = std::move(mesh_active),
+                            old_bridge = std::move(mesh_bridge);
   const auto n_old = static_cast<std::int32_t>(old_offsets.empty() ? 0 : old_offsets.size() - 1);
 
   mesh_row_offsets.assign(n + 1, 0);
@@ -269,6 +280,7 @@ void NeighborList::buildMeshRows(const ParticleArrays& p, const std::vector<Mesh
   for (std::int32_t i = 0; i < n; ++i) {
     if (p.inv_mass[i] > 0) {
       for (size_t m = 0; m < meshes.size(); ++m) {
+        if (meshes[m].removed) continue;
         meshes[m].grid->candidates(meshes[m].toMesh(p.position[i]), p.radius[i] + reach, found);
         if (found.empty()) continue;
         mesh_row_mesh.push_back(static_cast<std::int32_t>(m));
@@ -283,6 +295,7 @@ void NeighborList::buildMeshRows(const ParticleArrays& p, const std::vector<Mesh
   mesh_rolling.assign(layout.rolling ? rows * K : 0, Vec3{});
   mesh_normal.assign(rows * K, Vec3{});
   mesh_active.assign(rows * K, 0);
+  mesh_bridge.assign(layout.bridges ? rows * K : 0, 0);
   mesh_force.assign(rows, Vec3{});
   mesh_torque.assign(rows, Vec3{});
   if (n_old == 0) return;
@@ -296,6 +309,7 @@ void NeighborList::buildMeshRows(const ParticleArrays& p, const std::vector<Mesh
           mesh_shear[r * K + k] = old_shear[q * K + k];
           mesh_normal[r * K + k] = old_normal[q * K + k];
           mesh_active[r * K + k] = old_active[q * K + k];
+          if (layout.bridges && !old_bridge.empty()) mesh_bridge[r * K + k] = old_bridge[q * K + k];
           if (layout.rolling && !old_rolling.empty()) mesh_rolling[r * K + k] = old_rolling[q * K + k];
         }
       }
@@ -309,8 +323,8 @@ size_t NeighborList::bytes() const {
          b(wall_index) + b(wall_shear) + b(wall_rolling) + b(bridge) + b(wall_bridge) +
          b(wall_force) + b(wall_torque) + b(mesh_row_offsets) + b(mesh_row_mesh) +
          b(mesh_cand_offsets) + b(mesh_candidates) + b(mesh_shear) + b(mesh_rolling) +
-         b(mesh_normal) + b(mesh_active) + b(mesh_force) + b(mesh_torque) + b(cell_of_) +
-         b(cell_start_) + b(order_) +
+         b(mesh_normal) + b(mesh_active) + b(mesh_bridge) + b(mesh_force) + b(mesh_torque) +
+         b(cell_of_) + b(cell_start_) + b(order_) +
          std::accumulate(chunk_rows_.begin(), chunk_rows_.end(), size_t{0},
                          [&](size_t sum, const auto& rows) { return sum + b(rows); });
 }

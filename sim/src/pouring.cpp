@@ -1,56 +1,15 @@
 // Pouring: insertion events that place particles or clumps in a region without overlaps.
 #include <cmath>
 #include <numbers>
+#include <sstream>
 #include <unordered_map>
 
 #include "graintwin/core/error.h"
 #include "graintwin/sim/simulation.h"
+#include "obstacle_grid.h"
+#include "pack_insertion.h"
 
 namespace graintwin::sim {
-
-namespace {
-
-// Spheres (existing particles and those just placed) near the insertion region, hashed on a
-// uniform grid for overlap tests.
-class ObstacleGrid {
- public:
-  explicit ObstacleGrid(double cell) : cell_(cell) {}
-  void add(const Vec3& x, double r) {
-    const auto k = static_cast<std::int32_t>(centres_.size());
-    centres_.push_back(x);
-    radii_.push_back(r);
-    cells_[key(x)].push_back(k);
-    max_radius_ = std::max(max_radius_, r);
-  }
-  bool overlaps(const Vec3& x, double r) const {
-    const int reach = static_cast<int>(std::ceil((r + max_radius_) / cell_));
-    const long cx = coord(x.x), cy = coord(x.y), cz = coord(x.z);
-    for (long dz = -reach; dz <= reach; ++dz)
-      for (long dy = -reach; dy <= reach; ++dy)
-        for (long dx = -reach; dx <= reach; ++dx) {
-          const auto it = cells_.find(pack(cx + dx, cy + dy, cz + dz));
-          if (it == cells_.end()) continue;
-          for (std::int32_t k : it->second) {
-            const double gap = r + radii_[k];
-            if (norm2(x - centres_[k]) < gap * gap) return true;
-          }
-        }
-    return false;
-  }
-
- private:
-  long coord(double v) const { return static_cast<long>(std::floor(v / cell_)); }
-  static std::int64_t pack(long x, long y, long z) {
-    return ((x & 0x1fffff) << 42) | ((y & 0x1fffff) << 21) | (z & 0x1fffff);
-  }
-  std::int64_t key(const Vec3& x) const { return pack(coord(x.x), coord(x.y), coord(x.z)); }
-
-  double cell_;
-  double max_radius_ = 0;
-  std::vector<Vec3> centres_;
-  std::vector<double> radii_;
-  std::unordered_map<std::int64_t, std::vector<std::int32_t>> cells_;
-};
 
 // Whether `x` (mesh frame) lies inside the closed mesh: the parity of the crossings of a ray in
 // a direction no mesh axis or facet of a generated shape lines up with (Moller-Trumbore).
@@ -74,6 +33,8 @@ bool insideMesh(const TriangleMesh& mesh, const Vec3& x) {
   }
   return crossings % 2 == 1;
 }
+
+namespace {
 
 Vec3 randomPoint(const PourDef& pour, Random& random, const MeshWallState* mesh) {
   if (mesh) {
@@ -108,7 +69,8 @@ bool nearRegion(const PourDef& pour, const Vec3& x, double margin, const MeshWal
          std::hypot(d.x, d.y) < pour.radius + margin;
 }
 
-// Inside the mesh and clear of its surface by `clearance` [m].
+}  // namespace
+
 bool insideOfMesh(const MeshWallState& mesh, const Vec3& world, double clearance) {
   const Vec3 x = mesh.toMesh(world);
   if (!insideMesh(*mesh.def.mesh, x)) return false;
@@ -118,8 +80,6 @@ bool insideOfMesh(const MeshWallState& mesh, const Vec3& world, double clearance
   return sphereMeshContacts(*mesh.def.mesh, candidates.data(), static_cast<int>(candidates.size()), x,
                             clearance, contact, kMeshContactSlots) == 0;
 }
-
-}  // namespace
 
 void Simulation::pourIfDue() {
   bool added = false;
@@ -132,12 +92,14 @@ void Simulation::pourIfDue() {
       state.carry += pour.rate * pour.interval;
       want = std::min(want, static_cast<size_t>(std::floor(state.carry)));
     }
-    const size_t placed = insertPour(k, want);
+    double placed_volume = 0;
+    const size_t placed = insertPour(k, want, &placed_volume);
     if (pour.rate > 0) state.carry -= static_cast<double>(placed);
     if (pour.rate <= 0 && placed < want) {
       if (added || placed > 0) particlesChanged();  // a consistent state for the run's summary
       state.inserted += placed;                     // and its pours (pourOutcome: no room)
       state.carry = static_cast<double>(want - placed);
+      if (pour.method == PourMethod::pack) refuseFullPack(k, placed, want, placed_volume);
       GT_INPUT_ERROR((InputLocation{"", 0, 0, "pour[" + std::to_string(k) + "].count"}),
                      "could place only " + std::to_string(placed) + " of " + std::to_string(want) +
                          " particles at once without overlaps; enlarge the region or pour at a rate");
@@ -148,6 +110,60 @@ void Simulation::pourIfDue() {
     added = added || placed > 0;
   }
   if (added) particlesChanged();
+}
+
+void Simulation::refuseFullPack(size_t k, size_t placed, size_t want, double volume) const {
+  const PourDef& pour = def_.pours[k];
+  const MeshWallState* mesh = nullptr;
+  for (const auto& m : meshes_)
+    if (pour.region == PourRegion::mesh && m.def.name == pour.mesh) mesh = &m;
+  std::ostringstream s;
+  s.precision(4);
+  s << "the region holds only " << placed << " of the " << want
+    << " particles asked for (method \"pack\": it is full at solid fraction "
+    << volume / pourRegionVolume(pour, mesh ? mesh->def.mesh.get() : nullptr)
+    << "); enlarge the region or ask for fewer (count or solid_fraction)";
+  GT_INPUT_ERROR((InputLocation{"", 0, 0,
+                                "pour[" + std::to_string(k) +
+                                    (pour.solid_fraction > 0 ? "].solid_fraction" : "].count")}),
+                 s.str());
+}
+
+double pourRegionVolume(const PourDef& pour, const TriangleMesh* mesh) {
+  if (pour.region == PourRegion::box) {
+    const Vec3 e = pour.region_max - pour.region_min;
+    return e.x * e.y * e.z;
+  }
+  if (pour.region == PourRegion::cylinder)
+    return std::numbers::pi * pour.radius * pour.radius * pour.height;
+  // Closed mesh: the divergence theorem over its triangles.
+  double six_volume = 0;
+  for (size_t t = 0; mesh && t < mesh->triangleCount(); ++t) {
+    const auto& tri = mesh->triangle(static_cast<std::int32_t>(t));
+    six_volume += dot(mesh->vertex(tri[0]), cross(mesh->vertex(tri[1]), mesh->vertex(tri[2])));
+  }
+  return std::abs(six_volume) / 6;
+}
+
+void Simulation::drawPackCounts() {
+  // Sizes drawn to estimate a particle's mean volume (from a stream of their own: the pour's
+  // sizes are drawn as for any pour); exact for one size.
+  constexpr size_t kVolumeSample = 100000;
+  for (size_t k = 0; k < def_.pours.size(); ++k) {
+    PourDef& pour = def_.pours[k];
+    if (pour.solid_fraction <= 0) continue;
+    const TriangleMesh* mesh = nullptr;
+    for (const auto& m : def_.meshes)
+      if (pour.region == PourRegion::mesh && m.name == pour.mesh) mesh = m.mesh.get();
+    Random sizes(def_.seed * 7919ull + k);
+    const bool one_size = pour.size.kind == SizeDistributionDef::Kind::constant;
+    const std::vector<double> radii = sampleRadii(pour.size, one_size ? 1 : kVolumeSample, sizes);
+    double mean_volume = 0;
+    for (double r : radii) mean_volume += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    mean_volume /= static_cast<double>(radii.size());
+    const double target = pour.solid_fraction * pourRegionVolume(pour, mesh);
+    pour.count = std::max<size_t>(1, static_cast<size_t>(std::llround(target / mean_volume)));
+  }
 }
 
 const char* pourShortfallName(PourShortfall shortfall) {
@@ -171,7 +187,7 @@ PourOutcome pourOutcome(const PourDef& pour, const PourState& state) {
   return o;
 }
 
-size_t Simulation::insertPour(size_t k, size_t count) {
+size_t Simulation::insertPour(size_t k, size_t count, double* placed_volume) {
   if (count == 0) return 0;
   const PourDef& pour = def_.pours[k];
   Random& random = pour_random_[k];
@@ -204,7 +220,33 @@ size_t Simulation::insertPour(size_t k, size_t count) {
   std::int64_t next_id = next_particle_id_;
   size_t placed = 0;
   std::vector<double> unplaced;
-  for (size_t n = 0; n < count; ++n) {
+  auto add = [&](const Vec3& x, double radius) {
+    const double j = pour.velocity_jitter;
+    const Vec3 v =
+        pour.velocity + Vec3{random.uniform(-j, j), random.uniform(-j, j), random.uniform(-j, j)};
+    if (shape < 0) {
+      particles_.add(next_id++, x, v, {}, radius, def_.materials[material].density, material,
+                     false);
+      particles_.force.back() = particles_.mass.back() * def_.gravity;
+    } else {
+      const double factor = radius / shape_properties_[shape].equivalent_radius;
+      addClump(shape, factor, material, x, randomOrientation(random), v, {}, next_id);
+    }
+    ++placed;
+    if (placed_volume) *placed_volume += 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
+  };
+  if (pour.method == PourMethod::pack) {
+    std::vector<double> bounding(count);
+    for (size_t n = 0; n < count; ++n) bounding[n] = radii[n] * to_bounding;
+    const PackResult pack =
+        packCentres(PackScene{&pour, mesh, &walls_, &meshes_}, bounding, grid, random);
+    for (size_t n = 0; n < count; ++n)
+      if (pack.placed[n])
+        add(pack.centre[n], radii[n]);
+      else
+        unplaced.push_back(radii[n]);
+  }
+  for (size_t n = 0; n < count && pour.method == PourMethod::attempts; ++n) {
     const double rb = radii[n] * to_bounding;
     bool done = false;
     for (int attempt = 0; attempt < pour.attempts && !done; ++attempt) {
@@ -213,22 +255,14 @@ size_t Simulation::insertPour(size_t k, size_t count) {
       if (mesh && !insideOfMesh(*mesh, x, rb)) continue;
       bool touches_wall = false;
       for (const auto& w : walls_) {
+        if (w.removed) continue;
         Vec3 normal;
         double distance;
         if (wallDistance(w.def, x, rb, normal, distance) && distance < rb) touches_wall = true;
       }
       if (touches_wall) continue;
-      const double j = pour.velocity_jitter;
-      const Vec3 v = pour.velocity + Vec3{random.uniform(-j, j), random.uniform(-j, j), random.uniform(-j, j)};
-      if (shape < 0) {
-        particles_.add(next_id++, x, v, {}, radii[n], def_.materials[material].density, material, false);
-        particles_.force.back() = particles_.mass.back() * def_.gravity;
-      } else {
-        const double factor = radii[n] / shape_properties_[shape].equivalent_radius;
-        addClump(shape, factor, material, x, randomOrientation(random), v, {}, next_id);
-      }
+      add(x, radii[n]);
       grid.add(x, rb);
-      ++placed;
       done = true;
     }
     if (!done) unplaced.push_back(radii[n]);

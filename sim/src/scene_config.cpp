@@ -109,6 +109,7 @@ MeshWallDef readMeshWall(const ConfigTable& t) {
   const double angle = t.number("rotation_deg", 0.0, Range::any()) * M_PI / 180.0;
   m.orientation = Quaternion::fromAxisAngle(normalizedOrZero(axis), angle);
   for (const auto& seg : t.tables("motion")) m.motion.push_back(readMotion(seg));
+  m.remove_at = t.number("remove_at_s", 0.0, Range::nonNegative());
   return m;
 }
 
@@ -122,7 +123,14 @@ PourDef readPour(const ConfigTable& t) {
   PourDef p;
   p.material = t.string("material");
   p.shape = t.string("shape", "");
-  p.count = static_cast<size_t>(t.integer("count", Range::closed(1, 1e9)));
+  p.method = t.choice("method", "attempts", {"attempts", "pack"}) == "pack" ? PourMethod::pack
+                                                                            : PourMethod::attempts;
+  if (p.method == PourMethod::pack && t.contains("solid_fraction")) {
+    p.solid_fraction = t.number("solid_fraction", Range::open(0, 0.74));
+    if (t.contains("count")) t.fail("count", "give count or solid_fraction, not both");
+  } else {
+    p.count = static_cast<size_t>(t.integer("count", Range::closed(1, 1e9)));
+  }
   p.size = readSizeDistribution(t.table("size"));
   const std::string region = t.choice("region", "box", {"box", "cylinder", "mesh"});
   p.region = region == "box" ? PourRegion::box : region == "cylinder" ? PourRegion::cylinder : PourRegion::mesh;
@@ -141,6 +149,8 @@ PourDef readPour(const ConfigTable& t) {
   p.interval = t.number("interval_s", p.interval, Range::positive());
   p.velocity = t.vec3("velocity_m_s", Vec3{}, kAnyVector);
   p.velocity_jitter = t.number("velocity_jitter_m_s", 0.0, Range::nonNegative());
+  if (p.method == PourMethod::pack && t.contains("attempts"))
+    t.fail("attempts", "method \"pack\" samples where room is left and takes no attempt count");
   p.attempts = static_cast<int>(t.integer("attempts", p.attempts, Range::closed(1, 100000)));
   return p;
 }
@@ -180,7 +190,16 @@ WallDef readWall(const ConfigTable& t) {
     w.inside = t.boolean("inside", true);
   }
   for (const auto& m : t.tables("motion")) w.motion.push_back(readMotion(m));
+  w.remove_at = t.number("remove_at_s", 0.0, Range::nonNegative());
   return w;
+}
+
+SinkDef readSink(const ConfigTable& t) {
+  SinkDef sink;
+  sink.name = t.string("name");
+  sink.region_min = t.vec3("region_min_m", kAnyVector);
+  sink.region_max = t.vec3("region_max_m", kAnyVector);
+  return sink;
 }
 
 SimulationDef readSimulationDef(const ConfigTable& root) {
@@ -191,6 +210,9 @@ SimulationDef readSimulationDef(const ConfigTable& root) {
   d.gravity = s.vec3("gravity_m_s2", d.gravity, kAnyVector);
   d.domain_min = s.vec3("domain_min_m", kAnyVector);
   d.domain_max = s.vec3("domain_max_m", kAnyVector);
+  d.leaving_domain = s.choice("leaving_domain", "stop", {"stop", "delete"}) == "delete"
+                         ? LeavingDomain::remove
+                         : LeavingDomain::stop;
   d.skin = s.number("skin_m", 0.0, Range::nonNegative());
   d.threads = static_cast<int>(s.integer("threads", 0, Range::closed(0, 1024)));
   d.seed = static_cast<std::uint64_t>(s.integer("seed", 1, Range::nonNegative()));
@@ -238,6 +260,7 @@ SimulationDef readSimulationDef(const ConfigTable& root) {
   for (const auto& t : root.tables("pour")) d.pours.push_back(readPour(t));
   for (const auto& t : root.tables("wall")) d.walls.push_back(readWall(t));
   for (const auto& t : root.tables("mesh")) d.meshes.push_back(readMeshWall(t));
+  for (const auto& t : root.tables("sink")) d.sinks.push_back(readSink(t));
 
   // Cross-field checks, reported at the file (the definition-level key names the field).
   try {

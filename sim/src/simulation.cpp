@@ -65,6 +65,7 @@ Simulation::Simulation(SimulationDef def) : def_(std::move(def)) {
   }
   placeParticles();
   resolveCoefficients();
+  deletions_.assign(1 + def_.sinks.size(), DeletionCount{});
   for (const auto& w : def_.walls) {
     WallState state;
     state.def = w;
@@ -103,8 +104,8 @@ void Simulation::particlesChanged() {
   wall_displacement_ = 0;
 }
 
-void Simulation::rebuildLists() {
-  neighbors_.build(particles_, walls_, skin_ + interaction_range_, layout_, threads_);
+void Simulation::rebuildLists(const std::vector<std::uint8_t>* removed) {
+  neighbors_.build(particles_, walls_, skin_ + interaction_range_, layout_, threads_, removed);
   if (!meshes_.empty())
     neighbors_.buildMeshRows(particles_, meshes_, skin_ + interaction_range_, layout_);
   // The build reordered the particles: their learnt costs move with them.
@@ -291,6 +292,7 @@ void Simulation::placeParticles() {
     pour_random_.emplace_back(def_.seed * 1000003ull + 7919ull * (k + 1));
     pour_pending_.emplace_back();
   }
+  drawPackCounts();
   rebuildMemberLists();
 }
 
@@ -369,7 +371,7 @@ void Simulation::resolveCoefficients() {
     double r_max = 0;
     for (double r : particles_.radius) r_max = std::max(r_max, r);
     const double v_max = 2 * 4.0 / 3.0 * M_PI * r_max * r_max * r_max;
-    for (const auto* table : {&pair_coefficients_, &wall_coefficients_})
+    for (const auto* table : {&pair_coefficients_, &wall_coefficients_, &mesh_coefficients_})
       for (const auto& c : *table) {
         const double volume = c.bridge_volume > 0 ? c.bridge_volume : v_max * c.bridge_liquid_ratio;
         if (volume > 0 && c.surface_tension > 0)
@@ -394,11 +396,15 @@ void Simulation::computeForces() {
 }
 
 // Contacts of particle i with the mesh of row r: each found contact takes the history slot
-// whose last normal is closest to its own (or a free one); slots left over are cleared.
+// whose last normal is closest to its own (or a free one); slots left over are cleared. With
+// capillary bridges the surface is searched out to the longest bridge, and a feature beyond the
+// radius acts as a plane wall's does: across the gap while the slot it matches holds a bridge
+// (formed in contact), until the gap reaches the rupture distance.
 template <class Evaluator>
 void Simulation::meshRowContacts(std::int32_t r, std::int32_t i, Vec3& f, Vec3& t, double& spin) {
   constexpr int K = kMeshContactSlots;
   constexpr bool epsd = Evaluator::rolling_history;
+  constexpr bool capillary = Evaluator::capillary;
   ParticleArrays& p = particles_;
   NeighborList& nl = neighbors_;
   const std::int32_t m = nl.mesh_row_mesh[r];
@@ -407,13 +413,15 @@ void Simulation::meshRowContacts(std::int32_t r, std::int32_t i, Vec3& f, Vec3& 
   const double ri = p.radius[i];
   MeshContact found[K];
   const std::int32_t c0 = nl.mesh_cand_offsets[r];
+  const double reach = capillary ? ri + interaction_range_ : ri;
   const int count =
       sphereMeshContacts(*mesh.def.mesh, nl.mesh_candidates.data() + c0,
-                         nl.mesh_cand_offsets[r + 1] - c0, mesh.toMesh(xi), ri, found, K);
+                         nl.mesh_cand_offsets[r + 1] - c0, mesh.toMesh(xi), reach, found, K);
   bool taken[K] = {};
   Vec3 on_mesh, torque_on_mesh;
   const InteractionCoefficients& coef =
       mesh_coefficients_[m * def_.materials.size() + p.material[i]];
+  const double bridge_volume = capillary ? bridgeVolume(coef, ri, 0.0) : 0.0;
   Vec3 unused_rolling;
   for (int c = 0; c < count; ++c) {
     const Vec3 normal = mesh.orientation.rotate(found[c].normal);
@@ -426,6 +434,30 @@ void Simulation::meshRowContacts(std::int32_t r, std::int32_t i, Vec3& f, Vec3& 
       if (alignment > best) {
         best = alignment;
         slot = k;
+      }
+    }
+    if constexpr (capillary) {
+      if (found[c].distance >= ri) {  // apart: only a bridge formed before acts
+        const double gap = found[c].distance - ri;
+        if (slot < 0 || !nl.mesh_bridge[r * K + slot] ||
+            gap >= capillaryRuptureDistance(coef.contact_angle, bridge_volume))
+          continue;  // none, or ruptured: the slot is cleared below
+        taken[slot] = true;
+        const std::int32_t h = r * K + slot;
+        nl.mesh_normal[h] = normal;
+        nl.mesh_shear[h] = {};
+        ContactInput in;
+        in.gap = gap;
+        in.bridge_volume = bridge_volume;
+        in.n = normal;
+        in.radius_i = ri;
+        in.R_star = ri;
+        const ContactOutput out = Evaluator::evaluateBridge(coef, in);
+        f += out.force_i;
+        on_mesh -= out.force_i;
+        const Vec3 point = xi - found[c].distance * normal;
+        torque_on_mesh += cross(point - mesh.translation, -out.force_i);
+        continue;
       }
     }
     for (int k = 0; k < K && slot < 0; ++k)
@@ -450,7 +482,10 @@ void Simulation::meshRowContacts(std::int32_t r, std::int32_t i, Vec3& f, Vec3& 
     in.v_rel = p.velocity[i] - mesh.velocityAt(contact);
     in.omega_i = p.omega[i];
     in.omega_j = mesh.angular_velocity;
-    if constexpr (Evaluator::capillary) in.bridge_volume = coef.bridge_volume;
+    if constexpr (capillary) {
+      nl.mesh_bridge[h] = 1;
+      in.bridge_volume = bridge_volume;
+    }
     const ContactHistory history{&nl.mesh_shear[h], epsd ? &nl.mesh_rolling[h] : &unused_rolling};
     const ContactOutput out = Evaluator::evaluate(coef, in, def_.dt, history);
     f += out.force_i;
@@ -460,7 +495,10 @@ void Simulation::meshRowContacts(std::int32_t r, std::int32_t i, Vec3& f, Vec3& 
     torque_on_mesh += cross(contact - mesh.translation, -out.force_i);
   }
   for (int k = 0; k < K; ++k)
-    if (!taken[k]) nl.mesh_active[r * K + k] = 0;
+    if (!taken[k]) {
+      nl.mesh_active[r * K + k] = 0;
+      if constexpr (capillary) nl.mesh_bridge[r * K + k] = 0;
+    }
   nl.mesh_force[r] = on_mesh;
   nl.mesh_torque[r] = torque_on_mesh;
 }
@@ -685,7 +723,8 @@ void Simulation::drift() {
   ParticleArrays& p = particles_;
   const auto n = static_cast<std::int32_t>(p.size());
   const double dt = def_.dt, half = 0.5 * def_.dt;
-  const Vec3 lo = def_.domain_min, hi = def_.domain_max;
+  Vec3 lo, hi;
+  blowUpBox(lo, hi);
   const double vmax2 = def_.max_speed * def_.max_speed;
   double max_disp2 = 0;
   std::int32_t bad = std::numeric_limits<std::int32_t>::max();
@@ -781,6 +820,25 @@ void Simulation::rebuildIfNeeded() {
   wall_displacement_ = 0;
 }
 
+bool Simulation::removeDueSurfaces() {
+  bool any = false;
+  auto due = [&](double remove_at) {
+    return remove_at > 0 && step_ >= removalStep(remove_at, def_.dt);
+  };
+  auto removeFrom = [&](auto& surfaces) {  // walls or meshes
+    for (auto& w : surfaces)
+      if (!w.removed && due(w.def.remove_at)) {
+        w.removed = true;
+        w.velocity = {};
+        w.angular_velocity = {};
+        any = true;
+      }
+  };
+  removeFrom(walls_);
+  removeFrom(meshes_);
+  return any;
+}
+
 bool Simulation::listsStale() const {
   return particles_.size() > 0 && neighbors_.offsets.size() != particles_.size() + 1;
 }
@@ -792,12 +850,25 @@ void Simulation::step() {
   if (!def_.pours.empty()) pourIfDue();
   drift();
   double moved = 0;
-  for (auto& w : walls_) moved = std::max(moved, advanceWall(w, time_, def_.dt, wall_reach_));
-  for (auto& m : meshes_) moved = std::max(moved, advanceMeshWall(m, time_, def_.dt));
+  for (auto& w : walls_)
+    if (!w.removed) moved = std::max(moved, advanceWall(w, time_, def_.dt, wall_reach_));
+  for (auto& m : meshes_)
+    if (!m.removed) moved = std::max(moved, advanceMeshWall(m, time_, def_.dt));
   wall_displacement_ += moved;
   ++step_;
   time_ = static_cast<double>(step_) * def_.dt;
-  if (particles_.size() > 0) rebuildIfNeeded();
+  // Surfaces removed or particles deleted: the lists are rebuilt without them (deleteLeaving
+  // rebuilds on its own).
+  const bool surfaces_removed = removeDueSurfaces();
+  const bool deleted = deleteLeaving();
+  if (surfaces_removed && !deleted && particles_.size() > 0) {
+    rebuildLists();
+    rebuildMemberLists();
+    max_displacement_ = 0;
+    wall_displacement_ = 0;
+  } else if (!deleted && particles_.size() > 0) {
+    rebuildIfNeeded();
+  }
   kick_in_gather_ =
       true;  // the final half kick of every sphere and body happens in the gather passes
   computeForces();

@@ -41,6 +41,15 @@ void requireMaterial(const SimulationDef& def, const std::string& key, const std
 }
 
 void validateMeshes(const SimulationDef& def, std::set<std::string>& names);
+void validateSinks(const SimulationDef& def);
+
+// A removal time is 0 (never) or reaches at least step 1: the wall acts at the start.
+void requireRemoval(const SimulationDef& def, const std::string& key, double remove_at) {
+  requireRange(key, remove_at, Range::nonNegative());
+  if (remove_at > 0 && removalStep(remove_at, def.dt) < 1)
+    refuse(key, "a removal time must be at least half a time step (dt_s = " +
+                    std::to_string(def.dt) + " s), or 0 for never");
+}
 
 // As the engine's blow-up check (a particle centre outside the domain stops the run).
 bool insideDomain(const SimulationDef& def, const Vec3& x) {
@@ -149,7 +158,16 @@ void validate(const SimulationDef& def) {
     if (!pour.shape.empty() && std::none_of(def.shapes.begin(), def.shapes.end(),
                                             [&](const ClumpShapeDef& s) { return s.name == pour.shape; }))
       refuse(key + ".shape", "unknown clump shape '" + pour.shape + "'");
-    requireRange(key + ".count", static_cast<double>(pour.count), Range::positive());
+    if (pour.method == PourMethod::pack) {
+      requireRange(key + ".solid_fraction", pour.solid_fraction, Range::rightOpen(0, 0.74));
+      if (pour.rate > 0)
+        refuse(key + ".rate_per_s",
+               "method \"pack\" places everything at once: rate_per_s must be 0");
+    } else if (pour.solid_fraction > 0) {
+      refuse(key + ".solid_fraction", "solid_fraction needs method = \"pack\"");
+    }
+    if (pour.solid_fraction <= 0)
+      requireRange(key + ".count", static_cast<double>(pour.count), Range::positive());
     requireRange(key + ".rate_per_s", pour.rate, Range::nonNegative());
     requireRange(key + ".interval_s", pour.interval, Range::positive());
     requireRange(key + ".start_s", pour.start, Range::nonNegative());
@@ -202,8 +220,10 @@ void validate(const SimulationDef& def) {
     for (size_t s = 0; s < w.motion.size(); ++s)
       if (!(w.motion[s].end > w.motion[s].start))
         refuse(key + ".motion[" + std::to_string(s) + "].end_s", "end must be after start");
+    requireRemoval(def, key + ".remove_at_s", w.remove_at);
   }
   validateMeshes(def, names);
+  validateSinks(def);
 }
 
 namespace {
@@ -218,6 +238,22 @@ void validateMeshes(const SimulationDef& def, std::set<std::string>& names) {
     for (size_t s = 0; s < m.motion.size(); ++s)
       if (!(m.motion[s].end > m.motion[s].start))
         refuse(key + ".motion[" + std::to_string(s) + "].end_s", "end must be after start");
+    requireRemoval(def, key + ".remove_at_s", m.remove_at);
+  }
+}
+
+void validateSinks(const SimulationDef& def) {
+  std::set<std::string> names;
+  for (size_t k = 0; k < def.sinks.size(); ++k) {
+    const SinkDef& sink = def.sinks[k];
+    const std::string key = "sink[" + std::to_string(k) + "]";
+    if (sink.name.empty()) refuse(key + ".name", "a sink needs a name");
+    if (sink.name == "domain") refuse(key + ".name", "'domain' names the domain's own count");
+    if (!names.insert(sink.name).second)
+      refuse(key + ".name", "duplicate sink '" + sink.name + "'");
+    if (!(sink.region_min.x < sink.region_max.x && sink.region_min.y < sink.region_max.y &&
+          sink.region_min.z < sink.region_max.z))
+      refuse(key + ".region_max_m", "region_max_m must exceed region_min_m in every component");
   }
 }
 }  // namespace

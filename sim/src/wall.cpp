@@ -69,6 +69,10 @@ bool wallDistance(const WallDef& w, const Vec3& x, double reach, Vec3& n, double
   return false;
 }
 
+std::int64_t removalStep(double remove_at, double dt) {
+  return std::llround(remove_at / dt);
+}
+
 const MotionSegmentDef* activeSegment(const std::vector<MotionSegmentDef>& motion, double t) {
   for (const auto& s : motion)
     if (t >= s.start && t < s.end) return &s;

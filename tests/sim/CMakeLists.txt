@@ -51,9 +51,9 @@ graintwin_add_test(test_sim_mesh
   SOURCES test_mesh.cpp
   LIBS graintwin::sim)
 
-# Mesh walls in the engine.
+# Mesh walls in the engine, with capillary bridges.
 graintwin_add_test(test_sim_mesh_walls
-  SOURCES test_mesh_walls.cpp
+  SOURCES test_mesh_walls.cpp test_mesh_bridges.cpp
   LIBS graintwin::sim)
 
 # Rigs and their measurements (docs/rigs.md): pile profiles of known geometry, rig and
@@ -112,3 +112,9 @@ if(TARGET graintwin)
   add_dependencies(test_sim_rigs_resume graintwin)
   target_compile_definitions(test_sim_rigs_resume PRIVATE GRAINTWIN_BINARY="$<TARGET_FILE:graintwin>")
 endif()
+
+# Scene features: walls removed at a given time, particles deleted as they leave, pack
+# insertion.
+graintwin_add_test(test_sim_scene
+  SOURCES test_wall_removal.cpp test_particle_deletion.cpp test_pack_insertion.cpp
+  LIBS graintwin::sim)

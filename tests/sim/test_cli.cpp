@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -118,4 +119,28 @@ TEST_CASE("SIGINT stops graintwin sim cleanly with complete outputs", "[sim][cli
   test::H5File f(out + "/result.h5");
   CHECK(f.id >= 0);
   CHECK(test::filesContaining(out, ".tmp.").empty());
+}
+
+TEST_CASE("graintwin sim deletes the grains that fall out once the floor is removed",
+          "[sim][cli][deletion]") {
+  // The tiny scene's floor taken away at 2 ms: its 27 spheres fall out of the domain's bottom
+  // (10 mm below) within 0.1 s, are deleted, and the run completes with none left.
+  const std::string dir = test::scratchDir("cli-deletion");
+  std::string text = test::tinyConfigToml(0.1);
+  text = test::replacedOnce(text, "threads = 1\n", "threads = 1\nleaving_domain = \"delete\"\n");
+  text += "remove_at_s = 0.002\n";
+  test::writeFile(dir + "/tiny.toml", text);
+  const int rc = runGraintwin("sim '" + dir + "/tiny.toml' -o '" + dir + "/out'", dir + "/log.txt");
+  INFO(test::readFile(dir + "/log.txt"));
+  REQUIRE(rc == 0);
+  const auto summary = nlohmann::json::parse(test::readFile(dir + "/out/summary.json"));
+  CHECK(summary["completed"] == true);
+  CHECK(summary["particles"] == 0);
+  CHECK(summary["walls"]["floor"]["removed"] == true);
+  const auto& deleted = summary["deleted"];
+  CHECK(deleted["particles"] == 27);
+  CHECK(deleted["clumps"] == 0);
+  CHECK(deleted["by_cause"]["domain"]["particles"] == 27);
+  const double mass = 1430 * 4.0 / 3.0 * M_PI * std::pow(0.0025, 3);
+  CHECK(deleted["mass_kg"].get<double>() == Approx(27 * mass).epsilon(1e-12));
 }

@@ -97,3 +97,40 @@ TEST_CASE("errors raised later by the engine are located in the config", "[sim][
   CHECK(located.location().line == test::lineContaining(text, "count = 27"));
   CHECK(located.detail() == "too many");
 }
+
+TEST_CASE("scene keys load: wall removal, deletion, sinks and pack insertion", "[sim][config]") {
+  std::string text = test::replacedOnce(test::tinyConfigToml(), "threads = 1\n",
+                                        "threads = 1\nleaving_domain = \"delete\"\n");
+  text +=
+      "remove_at_s = 0.002\n"
+      "\n[[sink]]\nname = \"tray\"\nregion_min_m = [-0.05, -0.05, -0.01]\n"
+      "region_max_m = [0.05, 0.05, -0.005]\n"
+      "\n[[pour]]\nmaterial = \"coal\"\nmethod = \"pack\"\nsolid_fraction = 0.2\n"
+      "region = \"box\"\nregion_min_m = [-0.02, -0.02, 0.03]\nregion_max_m = [0.02, 0.02, 0.06]\n"
+      "[pour.size]\nradius_m = 0.002\n";
+  const std::string path = test::scratchDir("config-scene") + "/scene.toml";
+  test::writeFile(path, text);
+  const auto config = sim::loadSimulationConfig(path);
+  CHECK(config.def.leaving_domain == sim::LeavingDomain::remove);
+  CHECK(config.def.walls.at(0).remove_at == 0.002);
+  REQUIRE(config.def.sinks.size() == 1);
+  CHECK(config.def.sinks[0].name == "tray");
+  CHECK(config.def.sinks[0].region_max.z == -0.005);
+  CHECK(config.def.pours.at(0).method == sim::PourMethod::pack);
+  CHECK(config.def.pours[0].solid_fraction == 0.2);
+
+  // count and solid_fraction together, and an attempt count with pack: refused where written.
+  const std::string both =
+      test::replacedOnce(text, "solid_fraction = 0.2\n", "solid_fraction = 0.2\ncount = 10\n");
+  Failure f = loadFailure("both.toml", both);
+  CHECK(f.location.line == test::lineContaining(both, "count = 10"));
+  CHECK_THAT(f.message, Catch::Contains("count or solid_fraction"));
+  const std::string tries =
+      test::replacedOnce(text, "solid_fraction = 0.2\n", "solid_fraction = 0.2\nattempts = 10\n");
+  f = loadFailure("tries.toml", tries);
+  CHECK(f.location.line == test::lineContaining(tries, "attempts = 10"));
+  const std::string early = test::replacedOnce(text, "remove_at_s = 0.002", "remove_at_s = 1e-6");
+  f = loadFailure("early.toml", early);
+  CHECK(f.location.key == "wall[0].remove_at_s");
+  CHECK_THAT(f.message, Catch::Contains("half a time step"));
+}

@@ -23,7 +23,27 @@ json adviceJson(const TimeStepAdvice& a) {
 json wallsJson(const std::vector<WallFinal>& walls) {
   json j = json::object();
   for (const auto& w : walls)
-    j[w.name] = {{"force_N", toJson(w.force)}, {"torque_Nm", toJson(w.torque)}};
+    j[w.name] = {
+        {"force_N", toJson(w.force)}, {"torque_Nm", toJson(w.torque)}, {"removed", w.removed}};
+  return j;
+}
+
+json countJson(const DeletionCount& c) {
+  return {{"particles", c.particles}, {"clumps", c.clumps}, {"mass_kg", c.mass}};
+}
+
+// The totals, and per cause.
+json deletedJson(const std::vector<DeletedFinal>& deleted) {
+  DeletionCount total;
+  json by = json::object();
+  for (const auto& d : deleted) {
+    total.particles += d.count.particles;
+    total.clumps += d.count.clumps;
+    total.mass += d.count.mass;
+    by[d.cause] = countJson(d.count);
+  }
+  json j = countJson(total);
+  j["by_cause"] = by;
   return j;
 }
 
@@ -74,12 +94,17 @@ RunSummary summarize(const Simulation& sim, double wall_time_s, RunStop stop, si
   s.advice = sim.timeStepAdvice();
   s.stop = stop;
   s.state_hash = sim.stateHash().hex();
-  for (const auto& h : sim.wallForces()) {
-    WallFinal w{h.name, {}, {}};
+  const size_t plain_walls = sim.walls().size();
+  for (size_t k = 0; k < sim.wallForces().size(); ++k) {
+    const WallForceHistory& h = sim.wallForces()[k];
+    WallFinal w{h.name, {}, {}, false};
     if (!h.force.empty()) w.force = h.force.back();
     if (!h.torque.empty()) w.torque = h.torque.back();
+    w.removed = k < plain_walls ? sim.walls()[k].removed : sim.meshes()[k - plain_walls].removed;
     s.walls.push_back(w);
   }
+  for (size_t k = 0; k < sim.deletions().size(); ++k)
+    s.deleted.push_back({k == 0 ? "domain" : sim.def().sinks[k - 1].name, sim.deletions()[k]});
   for (size_t k = 0; k < sim.def().pours.size(); ++k) {
     const PourDef& pour = sim.def().pours[k];
     s.pours.push_back({k, pour.material, pourOutcome(pour, sim.pourStates()[k]), pour.attempts});
@@ -133,6 +158,7 @@ json toJson(const RunSummary& s) {
           {"time_step", adviceJson(s.advice)},
           {"walls", wallsJson(s.walls)},
           {"pours", poursJson(s.pours)},
+          {"deleted", deletedJson(s.deleted)},
           {"state_hash", s.state_hash},
           {"resumed_from_step", resumed}};
 }

@@ -189,11 +189,13 @@ void VtkSeriesWriter::write(const Snapshot& snapshot, std::int64_t step,
   PolyMesh mesh;
   std::vector<std::string> names;
   for (size_t w = 0; w < walls.size(); ++w) {
-    appendWallMesh(walls[w].def, static_cast<std::int32_t>(w), lo, hi, mesh);
+    if (!walls[w].removed)  // a removed wall keeps its index (and name), not its surface
+      appendWallMesh(walls[w].def, static_cast<std::int32_t>(w), lo, hi, mesh);
     names.push_back(walls[w].def.name);
   }
   for (size_t m = 0; m < meshes.size(); ++m) {
-    appendMeshWall(meshes[m], static_cast<std::int32_t>(walls.size() + m), mesh);
+    if (!meshes[m].removed)
+      appendMeshWall(meshes[m], static_cast<std::int32_t>(walls.size() + m), mesh);
     names.push_back(meshes[m].def.name);
   }
   const std::string wall_file = stepName("walls", step);

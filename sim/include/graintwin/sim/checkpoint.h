@@ -14,7 +14,10 @@
 namespace graintwin::sim {
 
 // 2: wall motions, pending pour sizes; 3: body-frame momenta; 4: no stored body inertia;
-// 5: the bodies' vectors and rotations column by column; 6: the run state (phase, rig state)
-inline constexpr std::uint32_t kCheckpointVersion = 6;
+// 5: the bodies' vectors and rotations column by column; 6: the run state (phase, rig state);
+// 7: capillary bridges on mesh walls, removed walls and meshes, deleted particle counts.
+inline constexpr std::uint32_t kCheckpointVersion = 7;
+// Version 6 files still load (they hold none of version 7's additions: none had happened).
+inline constexpr std::uint32_t kOldestReadableCheckpointVersion = 6;
 
 }  // namespace graintwin::sim

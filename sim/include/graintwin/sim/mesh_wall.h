@@ -23,6 +23,7 @@ struct MeshWallDef {
   Vec3 translation;                          // m, mesh frame origin in the world at t = 0
   Quaternion orientation;                    // mesh frame -> world at t = 0
   std::vector<MotionSegmentDef> motion;      // empty: fixed; pivots in world coordinates
+  double remove_at = 0;  // s, > 0: removed at the step nearest this time (WallDef::remove_at)
 };
 
 struct MeshWallState {
@@ -35,6 +36,7 @@ struct MeshWallState {
   Vec3 pivot;              // m, current rotation pivot
   Vec3 moved;              // m, accumulated translation of the motion (moves the pivots)
   double reach = 0;        // m, largest distance of a vertex from the mesh-frame origin
+  bool removed = false;    // taken out of the scene (remove_at reached)
 
   Vec3 toMesh(const Vec3& world) const { return orientation.rotateInverse(world - translation); }
   Vec3 toWorld(const Vec3& local) const { return orientation.rotate(local) + translation; }

@@ -57,6 +57,7 @@ class NeighborList {
   std::vector<Vec3> mesh_rolling;   // N m, rows x slots (rolling history only)
   std::vector<Vec3> mesh_normal;    // -, rows x slots: the slot's last contact normal (world)
   std::vector<std::uint8_t> mesh_active;  // rows x slots
+  std::vector<std::uint8_t> mesh_bridge;  // rows x slots: 1 while a capillary bridge holds
   std::vector<Vec3> mesh_force;     // N, per row: force on the mesh
   std::vector<Vec3> mesh_torque;    // N m, per row: torque on the mesh about its origin
 
@@ -65,8 +66,11 @@ class NeighborList {
   // Rebuilds the lists for `particles` (reordered by cell, for locality and the half stencil),
   // carrying the history of pairs and wall contacts that persist. Pairs are listed when their
   // surfaces are closer than `reach` [m]: the Verlet skin plus any range of action across a gap.
+  // Particles i with (*removed)[i] set are dropped from the arrays (deletion); walls marked
+  // removed get no slots.
   void build(ParticleArrays& particles, const std::vector<WallState>& walls, double reach,
-             const HistoryLayout& layout, int threads);
+             const HistoryLayout& layout, int threads,
+             const std::vector<std::uint8_t>* removed = nullptr);
 
   // Rebuilds the mesh rows after build() (same particle order), carrying their history.
   void buildMeshRows(const ParticleArrays& particles, const std::vector<MeshWallState>& meshes,

@@ -10,7 +10,17 @@
 
 namespace graintwin::sim {
 
+class TriangleMesh;
+
 enum class PourRegion { box, cylinder, mesh };  // mesh: inside a closed [[mesh]]
+
+// How a pour finds room for its particles.
+enum class PourMethod {
+  attempts,  // each particle tries `attempts` random places per event (raining, at a rate)
+  // All at once, wholly inside the region, at random without overlaps, sampling only where
+  // room is left (pack_insertion.cpp), until all are placed or none more fits: no attempt count.
+  pack,
+};
 
 struct PourDef {
   std::string material;       // name of a MaterialDef
@@ -28,8 +38,15 @@ struct PourDef {
   double interval = 0.005;    // s, between insertion events (rate > 0)
   Vec3 velocity;              // m/s, initial velocity (downward for raining)
   double velocity_jitter = 0; // m/s, uniform random extra per component
-  int attempts = 60;          // placement tries per particle and event
+  int attempts = 60;          // placement tries per particle and event (method attempts)
+  PourMethod method = PourMethod::attempts;
+  // -, method pack: fill the region to this solid fraction (particle volume / region volume);
+  // the count is then drawn at the start (sizes until their volume reaches it). 0: use count.
+  double solid_fraction = 0;
 };
+
+// m^3, the volume of a pour's region (the mesh's, for a mesh region: pass its triangle mesh).
+double pourRegionVolume(const PourDef& pour, const TriangleMesh* mesh);
 
 // Progress of one pour, part of the simulation state (saved in checkpoints).
 struct PourState {

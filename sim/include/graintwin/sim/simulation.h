@@ -83,6 +83,10 @@ class Simulation {
   const std::vector<MeshWallState>& meshes() const { return meshes_; }
   const std::vector<WallForceHistory>& wallForces() const { return wall_history_; }
   const std::vector<PourState>& pourStates() const { return pour_states_; }
+  // Particles deleted so far (particle_deletion.h): [0] those that left the domain, [1 + k]
+  // those caught by sink k; deletedTotal() sums them.
+  const std::vector<DeletionCount>& deletions() const { return deletions_; }
+  DeletionCount deletedTotal() const;
   // Checkpoints (checkpoint.cpp): the whole evolving state, written atomically. `fingerprint`
   // identifies the configuration (e.g. its text); loading refuses a different one. Saving after
   // additions without particlesChanged() calls it first (which reorders particles and bodies:
@@ -127,7 +131,18 @@ class Simulation {
   void sumWallBlocks(const IndexRange& blocks);
   template <class Evaluator>
   void meshRowContacts(std::int32_t row, std::int32_t i, Vec3& force, Vec3& torque, double& spin);
-  void rebuildLists();
+  // Rebuilds the lists; particles i with (*removed)[i] set are deleted on the way.
+  void rebuildLists(const std::vector<std::uint8_t>* removed = nullptr);
+  // Walls and meshes whose removal step is reached are taken out; whether any was.
+  bool removeDueSurfaces();
+  // Deletes the particles (and clumps) that left the domain (leaving_domain = remove) or entered
+  // a sink, counting them, and rebuilds the lists without them; whether any was deleted
+  // (particle_deletion.cpp).
+  bool deleteLeaving();
+  // Marks the particles deleteLeaving() takes in doomed_ (clumps whole) and counts them.
+  void markLeaving();
+  // The box whose leaving is a blow-up: the domain, or all space when leaving deletes.
+  void blowUpBox(Vec3& lo, Vec3& hi) const;
   // Whether particles were added since the lists were built (addClump without particlesChanged).
   bool listsStale() const;
   // Bounds of the threads' particle ranges (thread_split.h), split afresh when the particle or
@@ -152,13 +167,22 @@ class Simulation {
   // kick.
   void gatherBodyRange(const IndexRange& bodies);
   void sortBodiesByMembers();
+  // New body k holds old body old_of_new[k]; a shorter list drops the bodies left out.
+  void permuteBodies(const std::vector<std::int32_t>& old_of_new);
   void rebuildMemberLists();
   void copyMemberRows();  // ClumpBodies::member_arm and member_reference from the particles
   static Quaternion randomOrientation(Random& random);
-  template <class IO> void transferState(IO& io);
+  template <class IO>
+  void transferState(IO& io, std::uint32_t version);
   // Pouring (pouring.cpp).
   void pourIfDue();
-  size_t insertPour(size_t pour, size_t count);
+  // Places up to `count` particles of pour `pour`; adds their volume [m^3] to *placed_volume.
+  size_t insertPour(size_t pour, size_t count, double* placed_volume = nullptr);
+  // InputError: pour k (method pack) found room for only `placed` of `want` (its region is full
+  // at `volume` [m^3] of them).
+  [[noreturn]] void refuseFullPack(size_t k, size_t placed, size_t want, double volume) const;
+  // Pours with a solid fraction: their count, from sizes drawn until their volume fills it.
+  void drawPackCounts();
 
   SimulationDef def_;
   TimeStepAdvice advice_;
@@ -168,6 +192,8 @@ class Simulation {
   std::vector<PourState> pour_states_;  // per pour
   std::vector<Random> pour_random_;     // per pour, seeded from the simulation's seed
   std::vector<std::vector<double>> pour_pending_;  // m, per pour: radii that found no room yet
+  std::vector<DeletionCount> deletions_;           // [0] the domain, [1 + k] sink k
+  std::vector<std::uint8_t> doomed_;               // scratch of deleteLeaving(): per particle
   std::int64_t next_particle_id_ = 0;
   std::vector<WallState> walls_;
   std::vector<MeshWallState> meshes_;

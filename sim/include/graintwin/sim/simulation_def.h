@@ -10,6 +10,7 @@
 #include "graintwin/sim/contact/contact_registry.h"
 #include "graintwin/sim/material.h"
 #include "graintwin/sim/mesh_wall.h"
+#include "graintwin/sim/particle_deletion.h"
 #include "graintwin/sim/pour.h"
 #include "graintwin/sim/size_distribution.h"
 #include "graintwin/sim/wall.h"
@@ -44,8 +45,9 @@ struct SimulationDef {
   double dt = 1e-5;                 // s, time step (> 0)
   double end_time = 1.0;            // s, simulated time to run (> 0)
   Vec3 gravity{0, 0, -9.81};        // m/s^2
-  Vec3 domain_min{-1, -1, -1};      // m, a particle leaving the domain stops the run
-  Vec3 domain_max{1, 1, 1};         // m
+  Vec3 domain_min{-1, -1, -1};      // m, the domain: what a particle leaving it does is
+  Vec3 domain_max{1, 1, 1};         // m, set by leaving_domain
+  LeavingDomain leaving_domain = LeavingDomain::stop;  // stop the run, or delete the particle
   double skin = 0;                  // m, Verlet skin; 0: 25 % of the largest diameter
   int threads = 0;                  // OpenMP threads; 0: all available
   std::uint64_t seed = 1;           // random seed (sizes, placement, jitter)
@@ -68,6 +70,7 @@ struct SimulationDef {
   std::vector<PourDef> pours;
   std::vector<WallDef> walls;
   std::vector<MeshWallDef> meshes;
+  std::vector<SinkDef> sinks;  // regions whose particles are deleted
 };
 
 }  // namespace graintwin::sim

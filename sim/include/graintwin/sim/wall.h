@@ -3,6 +3,7 @@
 // enters the contact law; the force and torque that particles exert on each wall are recorded.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -32,7 +33,15 @@ struct WallDef {
   double length = 0;           // m, cylinder length along `normal` from `point`
   bool inside = true;          // cylinder: particles inside (true) or outside
   std::vector<MotionSegmentDef> motion;  // empty: fixed
+  // s, > 0: the wall is taken out of the scene at the step nearest this time (step
+  // round(remove_at / dt)): it acts in every force pass before that step's and in none from it
+  // on (a tube lifted away at once); 0: never.
+  double remove_at = 0;
 };
+
+// The step at which a wall or mesh with `remove_at` [s] is removed (remove_at > 0), at time
+// step `dt` [s].
+std::int64_t removalStep(double remove_at, double dt);
 
 // A wall's current pose and how it moves.
 struct WallState {
@@ -41,6 +50,7 @@ struct WallState {
   Vec3 velocity;        // m/s, translation velocity over the current step
   Vec3 angular_velocity;  // rad/s, over the current step
   Vec3 pivot;           // m, current rotation pivot
+  bool removed = false;  // taken out of the scene (remove_at reached): no contacts, no motion
 };
 
 // Closest-feature query: whether a sphere at `x` with reach `reach` [m] (radius + skin)

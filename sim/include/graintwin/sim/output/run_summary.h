@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "graintwin/core/vec3.h"
+#include "graintwin/sim/particle_deletion.h"
 #include "graintwin/sim/pour.h"
 #include "graintwin/sim/timestep.h"
 
@@ -32,6 +33,13 @@ struct WallFinal {
   std::string name;  // the wall's name
   Vec3 force;        // N, on the wall (mean over the last recording interval, or sample)
   Vec3 torque;       // N m, on the wall about its reference point
+  bool removed = false;  // taken out of the scene (remove_at_s reached)
+};
+
+// Particles deleted for one cause: "domain" (left it) or a sink's name.
+struct DeletedFinal {
+  std::string cause;
+  DeletionCount count;
 };
 
 // How one [[pour]] ended: asked for and placed.
@@ -60,6 +68,7 @@ struct RunSummary {
   std::string message;           // where the run stopped and why (interruption, error)
   std::vector<WallFinal> walls;  // final force on every wall
   std::vector<PourFinal> pours;  // every pour, in config order
+  std::vector<DeletedFinal> deleted;  // the domain, then every sink in config order
   std::string state_hash;        // Simulation::stateHash().hex() at the end
   std::int64_t resumed_from_step = -1;  // the checkpoint's step of a resumed run; -1: not resumed
 };
