@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "graintwin/sim/contact/capillary_willett.h"
@@ -104,4 +105,29 @@ TEST_CASE("a sphere pulled off a flat mesh leaves at the speed it leaves a plane
   INFO("plane " << leave_speed[0] << " m/s, mesh " << leave_speed[1] << " m/s");
   CHECK(leave_speed[0] < 0.199);  // the bridge held it back
   CHECK(leave_speed[1] == Approx(leave_speed[0]).epsilon(1e-9));
+}
+
+TEST_CASE("a run resumed while a mesh bridge holds ends bit-identically",
+          "[sim][mesh][cohesion][checkpoint]") {
+  // Launched off the mesh as above, saved at 1.5 ms (the sphere ~0.3 mm above the mesh, its
+  // bridge pulling), resumed and run on past the rupture.
+  SimulationDef launch = touchingFloor(true);
+  launch.spheres[0].velocity = {0, 0, 0.2};
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "graintwin_mesh_bridge_resume.chk").string();
+  Simulation whole(launch);
+  whole.run(0.004);
+  Simulation first(launch);
+  first.run(0.0015);
+  const double gap = first.particles().position[0].z - kR;
+  REQUIRE(gap > 0);
+  REQUIRE(gap < capillaryRuptureDistance(kTheta, kVolume));
+  REQUIRE(first.particles().force[0].z < 0);  // the bridge pulls
+  first.saveCheckpoint(path, "fp");
+  Simulation second(launch);
+  second.loadCheckpoint(path, "fp");
+  second.run(0.004);
+  std::filesystem::remove(path);
+  CHECK(second.stateHash().value() == whole.stateHash().value());
+  CHECK(second.particles().velocity[0].z < 0.199);
 }
