@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "graintwin/core/error.h"
+#include "graintwin/sim/config_file.h"
 #include "sim_test_util.h"
 
 using namespace gt_test;
@@ -143,4 +144,17 @@ TEST_CASE("pack insertion refuses an attempt count and a rate", "[sim][pour][pac
   d = packedTube(0.3, oneSize(2e-3), 1);
   d.pours[0].method = PourMethod::attempts;
   CHECK_THROWS_WITH(validate(d), Catch::Contains("pour[0].solid_fraction"));
+}
+
+TEST_CASE("the bundled slump-release example packs its tube and removes it at 0.3 s",
+          "[sim][pour][pack][example]") {
+  const auto config = loadSimulationConfig(std::string(GRAINTWIN_SOURCE_DIR) +
+                                           "/datasets/examples/slump-release.toml");
+  CHECK(config.def.leaving_domain == LeavingDomain::remove);
+  REQUIRE(config.def.walls.size() == 2);
+  CHECK(removalStep(config.def.walls[1].remove_at, config.def.dt) == 30000);
+  Simulation s(config.def);
+  s.step();
+  CHECK(s.particles().size() == 2531);  // 0.3 of the tube's lower 100 mm in 2 mm spheres
+  CHECK(pourOutcome(s.def().pours[0], s.pourStates()[0]).complete());
 }
