@@ -370,6 +370,16 @@ void Simulation::resolveCoefficients() {
     // The longest bridge: the largest volume any pair can have.
     double r_max = 0;
     for (double r : particles_.radius) r_max = std::max(r_max, r);
+    // Particles poured later too (a bound for clump members: the shape's bounding radius), or
+    // the bridges of a poured bed would be cut at the skin and never reach across a mesh's gap.
+    for (const auto& pour : def_.pours) {
+      double to_bounding = 1;
+      for (size_t k = 0; k < def_.shapes.size(); ++k)
+        if (def_.shapes[k].name == pour.shape)
+          to_bounding =
+              shape_properties_[k].bounding_radius / shape_properties_[k].equivalent_radius;
+      r_max = std::max(r_max, maxRadius(pour.size) * to_bounding);
+    }
     const double v_max = 2 * 4.0 / 3.0 * M_PI * r_max * r_max * r_max;
     for (const auto* table : {&pair_coefficients_, &wall_coefficients_, &mesh_coefficients_})
       for (const auto& c : *table) {

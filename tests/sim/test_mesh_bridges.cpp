@@ -131,3 +131,38 @@ TEST_CASE("a run resumed while a mesh bridge holds ends bit-identically",
   CHECK(second.stateHash().value() == whole.stateHash().value());
   CHECK(second.particles().velocity[0].z < 0.199);
 }
+
+TEST_CASE("a poured sphere's bridge from moisture reaches across a mesh's gap",
+          "[sim][mesh][cohesion][pour]") {
+  // The bridge volume from a moisture content (not given), the sphere poured (not placed): the
+  // range of action must come from the pour's sizes. It lands, its bridge forms, and held at
+  // half the rupture distance it feels its weight and Willett's pull for that volume.
+  for (const bool mesh : {false, true}) {
+    INFO((mesh ? "mesh" : "plane"));
+    SimulationDef d = touchingFloor(mesh);
+    d.gravity = {0, 0, -9.81};
+    d.spheres.clear();
+    d.interactions[1].bridge_volume = 0;
+    d.interactions[1].moisture_content = 0.1;
+    PourDef pour;
+    pour.material = "grain";
+    pour.count = 1;
+    pour.size.radius = kR;
+    pour.region_min = {0.001, 0.001, kR + 2e-4};
+    pour.region_max = {0.002, 0.002, kR + 3e-4};
+    d.pours = {pour};
+    Simulation s(d);
+    s.run(0.02);  // landed and at rest on its bridge
+    REQUIRE(s.particles().size() == 1);
+    const InteractionDef& wet = d.interactions[1];
+    const double solid = 4.0 / 3.0 * std::numbers::pi * kR * kR * kR;
+    const double volume = bridgeVolumeFromMoisture(solid, 0.0, 1430, wet.liquid_density,
+                                                   wet.moisture_content, wet.bridges_per_particle);
+    const double rupture = capillaryRuptureDistance(kTheta, volume);
+    const auto [force, gap] = forceAtGap(s, 0.5 * rupture);
+    const double weight = s.particles().mass[0] * 9.81;
+    CHECK(
+        force ==
+        Approx(-weight - capillaryBridgeForce(kGamma, kTheta, 2 * kR, volume, gap)).epsilon(1e-9));
+  }
+}
