@@ -18,6 +18,11 @@ InteractionDef readContact(const ConfigTable& t, const std::string& a, const std
   i.restitution = t.number("restitution", Range::leftOpen(0, 1));
   i.rolling_damping = t.number("rolling_damping", 0.3, Range::closed(0, 1));
   i.cohesion_energy_density = t.number("cohesion_energy_density_j_m3", 0.0, Range::nonNegative());
+  // Capillary bridges (cohesion_model = "capillary"), the scene files' keys.
+  i.surface_tension = t.number("surface_tension_n_m", i.surface_tension, Range::nonNegative());
+  i.contact_angle = t.number("contact_angle_deg", 0.0, Range::rightOpen(0, 90)) * M_PI / 180.0;
+  i.bridge_volume = t.number("bridge_volume_m3", 0.0, Range::nonNegative());
+  i.moisture_content = t.number("moisture_content_wb", 0.0, Range::rightOpen(0, 1));
   return i;
 }
 
@@ -78,7 +83,7 @@ MaterialSet readMaterialSet(const ConfigTable& root) {
   m.rolling_model = *rollingModelFromName(
       models.choice("rolling_model", "edem", {"edem", "cdt", "epsd", "none"}));
   m.cohesion_model =
-      *cohesionModelFromName(models.choice("cohesion_model", "none", {"none", "linear"}));
+      *cohesionModelFromName(models.choice("cohesion_model", "none", {"none", "linear", "capillary"}));
   const ConfigTable wall = root.table("boundary");
   m.boundary.name = wall.string("name");
   if (m.boundary.name == m.particle.name) wall.fail("name", "must differ from material.name");
