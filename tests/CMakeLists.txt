@@ -19,7 +19,7 @@ function(graintwin_add_test name)
   endif()
 endfunction()
 
-foreach(module core sim vision ingest compare twin calibrate app)
+foreach(module core sim vision ingest compare twin calibrate diagnose app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
