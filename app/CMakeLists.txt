@@ -22,8 +22,9 @@ add_executable(graintwin
   cmd_twin.cpp
   twin_progress.cpp
   cmd_calibrate.cpp
+  cmd_diagnose.cpp
 )
-target_link_libraries(graintwin PRIVATE graintwin::core graintwin::sim graintwin::bench graintwin::ingest graintwin::vision graintwin::twin graintwin::calibrate CLI11::CLI11)
+target_link_libraries(graintwin PRIVATE graintwin::core graintwin::sim graintwin::bench graintwin::ingest graintwin::vision graintwin::twin graintwin::calibrate graintwin::diagnose CLI11::CLI11)
 
 # `cmake --install build --prefix PREFIX`: PREFIX/bin/graintwin with the bundled rigs, meshes
 # and materials in PREFIX/share/graintwin/datasets (twin's default --rigs-dir finds them

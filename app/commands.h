@@ -19,5 +19,6 @@ void addVisionCommands(CLI::App& app);
 void addTwinCommands(CLI::App& app);
 // graintwin calibrate RECORDING... --material M --param KEY=LO:HI -o CALIB_DIR (docs/calibrate.md)
 void addCalibrateCommand(CLI::App& app);
+void addDiagnoseCommand(CLI::App& app);
 
 }  // namespace graintwin::app

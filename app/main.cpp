@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   graintwin::app::addVisionCommands(app);
   graintwin::app::addTwinCommands(app);
   graintwin::app::addCalibrateCommand(app);
+  graintwin::app::addDiagnoseCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -7,6 +7,11 @@ add_library(graintwin_diagnose
   src/adequacy.cpp
   src/signature.cpp
   src/effect_library.cpp
+  src/diagnosis_spec.cpp
+  src/twin_set.cpp
+  src/diagnosis.cpp
+  src/diagnosis_outputs.cpp
+  src/diagnosis_report.cpp
 )
 add_library(graintwin::diagnose ALIAS graintwin_diagnose)
 target_include_directories(graintwin_diagnose PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
