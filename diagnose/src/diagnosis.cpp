@@ -253,18 +253,28 @@ std::optional<ModelState> runRound(Context& c, const ModelState& model, Round& r
   CampaignSpec facts_spec = model.spec;
   facts_spec.material = model.material;
   const ModelFacts facts = modelFacts(facts_spec);
-  int tried = 0;
-  for (const Candidate& cand :
-       rankCandidates(facts, round.signature, &model.result.sensitivities)) {
+  const std::vector<Candidate> ranked =
+      rankCandidates(facts, round.signature, &model.result.sensitivities);
+  // The plausible ones in their order, then (when fewer than --candidates are) the next
+  // applicable ones by score: the signature orders, the calibration decides.
+  const auto plausible =
+      static_cast<int>(std::count_if(ranked.begin(), ranked.end(), [](const Candidate& x) {
+        return x.why_not.empty() && x.match.plausible();
+      }));
+  int tried = 0, fillers = std::max(0, c.spec.candidates - plausible);
+  for (const Candidate& cand : ranked) {
     CandidateResult cr;
     cr.candidate = cand;
-    if (!cand.why_not.empty() || !cand.match.plausible())
+    const bool fill = cand.why_not.empty() && !cand.match.plausible() && fillers > 0;
+    if (!cand.why_not.empty() || (!cand.match.plausible() && !fill))
       cr.skipped = skipText(cand);
     else if (tried >= c.spec.candidates)
       cr.skipped = "plausible, beyond the " + std::to_string(c.spec.candidates) +
                    " candidates calibrated per round (--candidates)";
-    else if (!stopRequested(c.o))
+    else if (!stopRequested(c.o)) {
+      fillers -= fill ? 1 : 0;
       calibrateCandidate(c, model, round.index, tried++, cr);
+    }
     round.candidates.push_back(cr);
     if (stopRequested(c.o)) {
       c.out.stopped = true;

@@ -17,7 +17,11 @@ using sim::CohesionModelKind;
 using sim::RollingModelKind;
 
 // The moves in the Quantity enum's order: flank angle, pile height, bulk density, column
-// collapse, flow rate, discharge time, discharged mass, arrival time, drained angle.
+// collapse, flow rate, discharge time, discharged mass, arrival time, drained angle. A 2: the
+// quantity moves about twice as far (in its own sigma) as a 1 of the same effect; cohesion
+// raises a small slump's cap about twice as fast as its flank angle against rolling friction
+// (washed coal in slump-small: C_e 0 -> 3e6 J/m^3 gave +7 deg and +25 mm, mu_r 0.1 -> 0.5
+// +18 deg and +36 mm).
 using Moves = std::array<int, kQuantityCount>;
 
 ParameterRange range(const std::string& key, double lo, double hi, bool log = false) {
@@ -170,8 +174,9 @@ std::vector<Effect> makeLibrary() {
   return {
       {"linear_cohesion", "linear cohesion (EDEM V1)",
        "a pull between touching grains growing with their overlap (moisture, fines): piles "
-       "stand steeper and taller, pack looser, columns stand, flow slows and leaves more behind",
-       Moves{+1, +1, -1, -1, -1, +1, -1, 0, +1}, linearCohesion},
+       "stand steeper and taller (the cap more than the flanks: a cohesive cap stands), pack "
+       "looser, columns stand, flow slows and leaves more behind",
+       Moves{+1, +2, -1, -1, -1, +1, -1, 0, +1}, linearCohesion},
       {"rolling_resistance", "rolling resistance",
        "a torque resisting the grains' rolling (shape, asperities): piles steeper and taller, "
        "looser, flow a little slower; columns still fall",
@@ -179,7 +184,7 @@ std::vector<Effect> makeLibrary() {
       {"liquid_bridge", "liquid bridge (Willett capillary)",
        "pendular water bridges pulling grains together across a gap until they rupture: as "
        "cohesion, and acting before contact",
-       Moves{+1, +1, -1, -1, -1, +1, -1, 0, +1}, liquidBridge},
+       Moves{+1, +2, -1, -1, -1, +1, -1, 0, +1}, liquidBridge},
       {"particle_wall_friction", "particle-to-wall friction as its own parameter",
        "the walls' friction differs from the grains' (another wall material): the hopper's "
        "walls hold the bed back, flow slows, the crater steepens",
@@ -235,8 +240,8 @@ SignatureMatch matchSignature(const Effect& effect, const Signature& signature) 
     if (item.sign == 0) continue;
     const int move = effect.moves[static_cast<size_t>(item.quantity)];
     const double weight = std::abs(item.residual.z);
-    if (move == -item.sign) m.explained += weight;
-    if (move == item.sign) m.contradicted += weight;
+    if (move * item.sign < 0) m.explained += weight;
+    if (move * item.sign > 0) m.contradicted += weight;
   }
   return m;
 }
@@ -296,7 +301,7 @@ std::string separatingRecording(const Effect& a, const Effect& b,
   std::vector<std::string> absent, present;
   for (int q = 0; q < kQuantityCount; ++q) {
     const int ma = a.moves[static_cast<size_t>(q)], mb = b.moves[static_cast<size_t>(q)];
-    if (ma == mb) continue;
+    if ((ma > 0) - (ma < 0) == (mb > 0) - (mb < 0)) continue;  // the same sign
     const Quantity quantity = static_cast<Quantity>(q);
     const std::string rig = quantityRig(quantity);
     std::string text = "a " + rig + " recording's " + quantityName(quantity) + " (" + a.name + " " +

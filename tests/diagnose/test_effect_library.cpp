@@ -177,8 +177,8 @@ TEST_CASE("signature match after the model's refit: only the moves outside its s
   calibrate::Sensitivities model{{"s.angle_left_difference_deg", "s.pile_height_error_rel"},
                                  Eigen::MatrixXd(2, 1)};
   model.jacobian << 2, 1;
-  // Cohesion's moves (+1, +1) less their projection: (-0.2, 0.4); it removes
-  // -(2.5 x -0.2 - 3 x 0.4) / |(-0.2, 0.4)| = 3.80 sigma.
+  // Cohesion's moves (+1, +2: the cap faster than the flanks) less their projection:
+  // (-0.6, 1.2); it removes -(2.5 x -0.6 - 3 x 1.2) / |(-0.6, 1.2)| = 3.80 sigma.
   const SignatureMatch c = matchSignature(effectById("linear_cohesion"), sig, model);
   CHECK(c.explained == Approx(1.7 / std::sqrt(0.2)));
   CHECK(c.contradicted == 0);
@@ -188,9 +188,10 @@ TEST_CASE("signature match after the model's refit: only the moves outside its s
   CHECK_FALSE(r.plausible());
   // By signs alone cohesion explains the height and contradicts the angle: 0.5 sigma net.
   CHECK(matchSignature(effectById("linear_cohesion"), sig).score() == Approx(0.5));
-  // Moves parallel to the model's own: nothing new.
+  // Moves parallel to the model's own (rolling resistance's (+1, +1) against S = (1, 1)):
+  // nothing new.
   model.jacobian << 1, 1;
-  const SignatureMatch p = matchSignature(effectById("linear_cohesion"), sig, model);
+  const SignatureMatch p = matchSignature(effectById("rolling_resistance"), sig, model);
   CHECK(p.explained == 0);
   CHECK(p.contradicted == 0);
 }

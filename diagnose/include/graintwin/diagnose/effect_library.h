@@ -41,8 +41,9 @@ struct Effect {
   std::string id;       // "linear_cohesion": folder and JSON name
   std::string name;     // "linear cohesion (EDEM V1)"
   std::string physics;  // one sentence: what it does to the grains
-  // Sign of d(simulated quantity)/d(strength) per Quantity (index = the enum's value): +1 up,
-  // -1 down, 0 hardly moved. The residual signature it can close.
+  // d(simulated quantity)/d(strength) per Quantity (index = the enum's value), roughly in
+  // the quantity's sigma: +1 up, -1 down, 0 hardly moved, 2 twice as far. The residual
+  // signature it can close.
   std::array<int, kQuantityCount> moves{};
   // The change for `model`; throws nothing. `why_not` set (and the change empty) when the effect
   // does not apply (the model has it or calibrates it already).
