@@ -7,6 +7,7 @@ add_library(graintwin_diagnose
   src/adequacy.cpp
   src/signature.cpp
   src/effect_library.cpp
+  src/judgement.cpp
   src/diagnosis_spec.cpp
   src/twin_set.cpp
   src/diagnosis.cpp

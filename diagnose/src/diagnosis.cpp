@@ -11,6 +11,7 @@
 #include "graintwin/core/atomic_file.h"
 #include "graintwin/core/config.h"
 #include "graintwin/core/error.h"
+#include "graintwin/diagnose/judgement.h"
 #include "number_words.h"
 #include "twin_set.h"
 
@@ -184,34 +185,33 @@ std::string strengthText(const CandidateResult& c) {
 
 // Picks the round's winner and the candidates it cannot be told from.
 void judgeRound(Context& c, Round& round) {
-  const double threshold = separationThreshold(static_cast<int>(round.before.residuals.size()));
-  int w = -1;
-  for (size_t k = 0; k < round.candidates.size(); ++k) {
-    const auto& cr = round.candidates[k];
-    if (!cr.calibrated || cr.twin.residuals.size() != round.before.residuals.size()) continue;
-    if (w < 0 || cr.criterion < round.candidates[static_cast<size_t>(w)].criterion)
-      w = static_cast<int>(k);
-  }
-  if (w < 0 || round.before.gap - round.candidates[static_cast<size_t>(w)].criterion <= threshold) {
+  const size_t n = round.before.residuals.size();
+  std::vector<double> criteria;
+  for (const auto& cr : round.candidates)
+    criteria.push_back(cr.calibrated && cr.twin.residuals.size() == n
+                           ? cr.criterion
+                           : std::numeric_limits<double>::quiet_NaN());
+  const Judgement j = judgeCandidates(criteria, round.before.gap, static_cast<int>(n));
+  const double threshold = j.threshold;
+  if (j.winner < 0) {
+    int best = -1;
+    for (size_t k = 0; k < criteria.size(); ++k)
+      if (std::isfinite(criteria[k]) &&
+          (best < 0 || criteria[k] < criteria[static_cast<size_t>(best)]))
+        best = static_cast<int>(k);
     round.verdict =
         "no candidate closes the gap: " +
-        std::string(w < 0 ? "none could be calibrated"
-                          : "the best, " +
-                                round.candidates[static_cast<size_t>(w)].candidate.effect->name +
-                                ", scores " +
-                                number(round.candidates[static_cast<size_t>(w)].criterion, 3) +
-                                " against " + number(round.before.gap, 3) + " without it");
+        (best < 0
+             ? std::string("none could be calibrated")
+             : "the best, " + round.candidates[static_cast<size_t>(best)].candidate.effect->name +
+                   ", scores " + number(criteria[static_cast<size_t>(best)], 3) + " against " +
+                   number(round.before.gap, 3) + " without it (a gain of more than " +
+                   number(threshold, 3) + " is needed)");
     return;
   }
-  round.winner = w;
-  const auto& win = round.candidates[static_cast<size_t>(w)];
-  for (size_t k = 0; k < round.candidates.size(); ++k) {
-    const auto& cr = round.candidates[k];
-    if (static_cast<int>(k) == w || !cr.calibrated) continue;
-    if (cr.twin.residuals.size() == round.before.residuals.size() &&
-        cr.criterion - win.criterion < threshold)
-      round.not_separable.push_back(static_cast<int>(k));
-  }
+  round.winner = j.winner;
+  round.not_separable = j.not_separable;
+  const auto& win = round.candidates[static_cast<size_t>(j.winner)];
   std::ostringstream v;
   if (round.not_separable.empty()) {
     v << "missing effect: " << win.candidate.effect->name << ", " << strengthText(win)
@@ -317,10 +317,6 @@ void concludeVerdict(DiagnosisResult& r) {
 }
 
 }  // namespace
-
-double separationThreshold(int residuals) {
-  return std::max(2.0, std::sqrt(2.0 * std::max(residuals, 0)));
-}
 
 DiagnosisResult runDiagnosis(const DiagnosisSpec& spec, const std::string& directory,
                              calibrate::RunExecutor& executor, const DiagnosisOptions& o) {

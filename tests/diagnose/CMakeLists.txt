@@ -1,6 +1,6 @@
 # The diagnosis' numerical parts (adequacy test, signature, effect library): seconds.
 graintwin_add_test(test_diagnose
-  SOURCES test_adequacy.cpp test_effect_library.cpp
+  SOURCES test_adequacy.cpp test_effect_library.cpp test_judgement.cpp
   LIBS graintwin::diagnose)
 
 # graintwin diagnose end to end (bash SCRIPT GRAINTWIN SOURCE_DIR): bad input refused before

@@ -85,9 +85,4 @@ struct DiagnosisOptions {
 DiagnosisResult runDiagnosis(const DiagnosisSpec& spec, const std::string& directory,
                              calibrate::RunExecutor& executor, const DiagnosisOptions& options);
 
-// The criterion difference under which two candidates count as equally good: 2 (Burnham and
-// Anderson's "substantial support"), or the chi-square's own seed-to-seed spread sqrt(2 n)
-// for n residuals when that is larger (one twin per candidate).
-double separationThreshold(int residuals);
-
 }  // namespace graintwin::diagnose
