@@ -35,7 +35,7 @@ case "$case_name" in
     truth_key=particle_particle.rolling_friction; truth=0.2; effect=rolling_resistance
     record rec-101 "$slump" 101 --set "mu_r=$truth"
     sed 's/^rolling_model = "edem".*/rolling_model = "none"/' "$dry" > "$dir/model.toml"
-    model="$dir/model.toml"; extra=(--param mu_s=0.2:1.0 --budget 36 --candidates 2) ;;
+    model="$dir/model.toml"; extra=(--param mu_s=0.2:1.0 --budget 48 --candidates 3) ;;
   wall_friction_hopper)  # smooth walls (0.2) seen by a model with the grains' 0.6 at the walls
     truth_key=particle_boundary.static_friction; truth=0.2; effect=particle_wall_friction
     record rec-101 "$hopper" 101 --set "particle_boundary.static_friction=$truth"
