@@ -199,10 +199,15 @@ void judgeRound(Context& c, Round& round) {
       if (std::isfinite(criteria[k]) &&
           (best < 0 || criteria[k] < criteria[static_cast<size_t>(best)]))
         best = static_cast<int>(k);
+    const bool budget_spent = std::any_of(
+        round.candidates.begin(), round.candidates.end(),
+        [](const CandidateResult& x) { return x.skipped.rfind("the budget left", 0) == 0; });
     round.verdict =
         "no candidate closes the gap: " +
         (best < 0
-             ? std::string("none could be calibrated")
+             ? std::string(budget_spent ? "the budget is spent: none could be calibrated (a "
+                                          "larger --budget would let them)"
+                                        : "none could be calibrated")
              : "the best, " + round.candidates[static_cast<size_t>(best)].candidate.effect->name +
                    ", scores " + number(criteria[static_cast<size_t>(best)], 3) + " against " +
                    number(round.before.gap, 3) + " without it (a gain of more than " +

@@ -54,7 +54,6 @@ TwinSet runTwinSet(const TwinRequest& q, const std::string& directory,
       tasks,
       [&](const calibrate::SimulationTask& t, const calibrate::TaskOutcome& outcome) {
         if (outcome.stopped) return;
-        ++ran;
         wall_time += outcome.wall_time;
         if (outcome.exit_code != 0)
           failures += " " + names[t.recording] + " (exit " + std::to_string(outcome.exit_code) +
@@ -65,8 +64,9 @@ TwinSet runTwinSet(const TwinRequest& q, const std::string& directory,
     o.progress("diagnose: warning: the twins of " + q.material + " failed:" + failures);
   for (size_t k = 0; k < names.size(); ++k) {
     const fs::path metrics = fs::path(directory) / q.folder / "twins" / names[k] / "metrics.json";
-    if (fs::exists(metrics))
-      set.values[k] = calibrate::readTwinObservables(metrics.string(), q.spec->recordings[k]);
+    if (!fs::exists(metrics)) continue;
+    set.values[k] = calibrate::readTwinObservables(metrics.string(), q.spec->recordings[k]);
+    ++ran;
   }
   set.residuals = normalisedResiduals(targets, names, set.values);
   set.gap = gap(set.residuals);

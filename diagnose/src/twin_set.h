@@ -21,10 +21,11 @@ struct TwinRequest {
   std::uint64_t seed = 1;                             // recording k's twin runs seed + k
 };
 
-// Runs the missing twins and reads them all; residuals and gap against `targets`. `ran` counts
-// the twins this call ran, `wall_time` their seconds.
+// Runs the missing twins and reads them all; residuals and gap against `targets`. `twins`
+// counts the twins read (run now or by an earlier, resumed call), `wall_time` adds the seconds
+// of those run now.
 TwinSet runTwinSet(const TwinRequest& request, const std::string& directory,
                    const std::vector<calibrate::Target>& targets, calibrate::RunExecutor& executor,
-                   const DiagnosisOptions& options, int& ran, double& wall_time);
+                   const DiagnosisOptions& options, int& twins, double& wall_time);
 
 }  // namespace graintwin::diagnose

@@ -69,9 +69,9 @@ struct DiagnosisResult {
   double gap_before = 0, gap_after = 0;  // sum z^2: the baseline's twins, the final material's
   std::string final_material;            // DIAG_DIR/material.toml's source (relative path)
   TwinSet final_twins;
-  int simulations = 0;  // the campaigns' (twins not counted)
-  int twin_simulations = 0;
-  double wall_time = 0;  // s, every simulation's wall clock summed
+  int simulations = 0;       // the campaigns' (twins not counted)
+  int twin_simulations = 0;  // twins of the diagnosis (resumed ones included)
+  double wall_time = 0;  // s, the campaigns' simulations and the twins this call ran, summed
   bool stopped = false;
 };
 
