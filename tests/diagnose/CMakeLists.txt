@@ -1,6 +1,8 @@
-# The diagnosis' numerical parts (adequacy test, signature, effect library): seconds.
+# The diagnosis' numerical parts (adequacy test, signature, effect library, judgement) and
+# its outputs from results made by hand: under a second.
 graintwin_add_test(test_diagnose
   SOURCES test_adequacy.cpp test_effect_library.cpp test_judgement.cpp
+    test_diagnosis_outputs.cpp
   LIBS graintwin::diagnose)
 
 # graintwin diagnose end to end (bash SCRIPT GRAINTWIN SOURCE_DIR): bad input refused before
