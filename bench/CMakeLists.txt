@@ -2,6 +2,7 @@
 add_library(graintwin_bench STATIC
   bench_cases.cpp
   settle_bed.cpp
+  bed_csv.cpp
   slump_bench.cpp
   hopper_bench.cpp
 )

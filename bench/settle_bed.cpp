@@ -1,25 +1,31 @@
 #include "settle_bed.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
 
+#include "bed_csv.h"
 #include "graintwin/sim/mesh/mesh_generators.h"
 
 namespace graintwin::bench {
 
 using namespace sim;
 
-SimulationDef settleBedDef(size_t particles, double side) {
+namespace {
+
+// The bed cases' start: lattice pitch / diameter, and the uniform random velocity [m/s] per
+// component each sphere starts with.
+constexpr double kBedLatticeSpacing = 1.2;
+constexpr double kBedVelocityJitter = 0.5;
+
+// settle10k's box of side `side` [m] and its material: the scene without its particles, the
+// domain reaching `height` [m] (plus 5 cm) above the floor.
+SimulationDef bedBoxDef(double side, double height) {
   SimulationDef d;
   d.dt = 1e-5;
   d.end_time = 1.5;
   d.gravity = {0, 0, -9.81};
-  const double radius = 2.5e-3;
-  // Lattice pitch 1.02 d: layers of (side / pitch)^2 spheres.
-  const double pitch = 1.02 * 2 * radius;
-  const double per_layer = std::floor(side / pitch) * std::floor(side / pitch);
-  const double height = std::ceil(particles / per_layer) * pitch + pitch;
   d.domain_min = {-0.01, -0.01, -0.01};
   d.domain_max = {side + 0.01, side + 0.01, height + 0.05};
   d.materials.push_back({"grain", 1e7, 0.35, 1430});
@@ -27,16 +33,6 @@ SimulationDef settleBedDef(size_t particles, double side) {
   d.interactions.push_back({"grain", "grain", 0.6, 0.1, 0.55, 0.3});
   d.interactions.push_back({"grain", "steel", 0.6, 0.1, 0.55, 0.3});
   d.rolling_model = RollingModelKind::edem;
-  LatticeFillDef fill;
-  fill.material = "grain";
-  fill.count = particles;
-  fill.size.kind = SizeDistributionDef::Kind::constant;
-  fill.size.radius = radius;
-  fill.region_min = {0, 0, 0};
-  fill.region_max = {side, side, height};
-  fill.spacing_factor = 1.02;
-  fill.velocity_jitter = 0.05;
-  d.fills.push_back(fill);
   auto plane = [&](const char* name, Vec3 point, Vec3 normal) {
     WallDef w;
     w.name = name;
@@ -54,15 +50,56 @@ SimulationDef settleBedDef(size_t particles, double side) {
   return d;
 }
 
+}  // namespace
+
+SimulationDef settleBedDef(size_t particles, double side) {
+  const double radius = 2.5e-3;
+  // A loose lattice, each sphere jittered within its cell: it rains down in no order, so the
+  // bed it settles into is random and dense (a lattice at 1.02 d falls in columns and keeps
+  // them: coordination 2.7 where a random bed of this friction has ~4).
+  const double pitch = kBedLatticeSpacing * 2 * radius;
+  const double per_layer = std::floor(side / pitch) * std::floor(side / pitch);
+  const double height = std::ceil(particles / per_layer) * pitch + pitch;
+  SimulationDef d = bedBoxDef(side, height);
+  LatticeFillDef fill;
+  fill.material = "grain";
+  fill.count = particles;
+  fill.size.kind = SizeDistributionDef::Kind::constant;
+  fill.size.radius = radius;
+  fill.region_min = {0, 0, 0};
+  fill.region_max = {side, side, height};
+  fill.spacing_factor = kBedLatticeSpacing;
+  fill.velocity_jitter = kBedVelocityJitter;
+  d.fills.push_back(fill);
+  return d;
+}
+
+SimulationDef denseBedDef(const std::vector<BedSphere>& bed, double side) {
+  double top = 0;
+  for (const BedSphere& b : bed) top = std::max(top, b.position.z + b.radius);
+  SimulationDef d = bedBoxDef(side, top);
+  d.spheres.reserve(bed.size());
+  for (const BedSphere& b : bed) {
+    SphereDef sphere;
+    sphere.material = "grain";
+    sphere.position = b.position;
+    sphere.radius = b.radius;
+    d.spheres.push_back(sphere);
+  }
+  return d;
+}
+
 SimulationDef clumpBedDef(size_t clumps, double side) {
-  SimulationDef d = settleBedDef(2 * clumps, side);  // room for the members' volume
+  SimulationDef d = settleBedDef(clumps, side);
   d.shapes = {{"dimer", {{{-1.25e-3, 0, 0}, 2.5e-3}, {{1.25e-3, 0, 0}, 2.5e-3}}, 1.0}};
   LatticeFillDef& fill = d.fills[0];
   fill.shape = "dimer";
-  fill.count = clumps;
   // The size distribution is of the volume-equivalent radius: this dimer at scale 1.
   fill.size.radius = computeShapeProperties(d.shapes[0]).equivalent_radius;
-  fill.region_max.z *= 1.6;
+  // The lattice's pitch is that of the dimer's bounding sphere (3.75 mm).
+  const double pitch = kBedLatticeSpacing * 2 * 3.75e-3;
+  const double per_layer = std::floor(side / pitch) * std::floor(side / pitch);
+  fill.region_max.z = std::ceil(clumps / per_layer) * pitch + pitch;
   d.domain_max.z = fill.region_max.z + 0.05;
   return d;
 }

@@ -13,6 +13,13 @@ add_test(NAME cli_cohesion_estimate_bad_voidage
 set_tests_properties(cli_cohesion_estimate_bad_voidage PROPERTIES
   PASS_REGULAR_EXPRESSION "'--voidage': expected a finite number in \\(0, 1\\), found 1\\.5")
 
+# bench dense10k: the LIGGGHTS bed (bench/data) loaded as it is keeps its ~20,588 contacts
+# (coordination 4.1) at rest, and the bench line reports them.
+add_test(NAME cli_bench_dense_bed
+  COMMAND graintwin bench --case dense10k --threads 1 --steps 20 --quiet)
+set_tests_properties(cli_bench_dense_bed PROPERTIES
+  PASS_REGULAR_EXPRESSION "case=dense10k particles=10000 threads=1 steps=20 .* contacts=205[0-9][0-9] coordination=4\\.1[0-9]")
+
 # Bad numbers and paths on the command line exit with code 2 naming the option (scripts sourcing
 # cli_expect.sh; each a few seconds): non-finite cohesion inputs and results; vision's numeric
 # options (finite, in range, inside the image); column_failed from the manifest's
