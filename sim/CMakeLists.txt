@@ -19,6 +19,7 @@ add_library(graintwin_sim
   src/clump.cpp
   src/clump_dynamics.cpp
   src/body_kernels.cpp
+  src/contact/limited_damping.cpp
   src/pouring.cpp
   src/bulk_density.cpp
   src/checkpoint.cpp

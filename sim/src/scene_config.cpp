@@ -44,6 +44,7 @@ InteractionDef readInteraction(const ConfigTable& t) {
   i.rolling_friction = t.number("rolling_friction", 0.0, Range::nonNegative());
   i.restitution = t.number("restitution", Range::leftOpen(0, 1));
   i.rolling_damping = t.number("rolling_damping", 0.3, Range::closed(0, 1));
+  i.limit_normal_force = t.boolean("limit_normal_force", false);
   i.cohesion_energy_density = t.number("cohesion_energy_density_j_m3", 0.0, Range::nonNegative());
   i.surface_tension = t.number("surface_tension_n_m", i.surface_tension, Range::nonNegative());
   i.contact_angle = t.number("contact_angle_deg", 0.0, Range::rightOpen(0, 90)) * M_PI / 180.0;

@@ -13,6 +13,7 @@
 #include "body_lanes.h"
 #include "domain_box.h"
 #include "graintwin/core/error.h"
+#include "graintwin/sim/contact/limited_damping.h"
 #include "work_partition.h"
 
 namespace graintwin::sim {
@@ -308,7 +309,9 @@ void Simulation::resolveCoefficients() {
                                             b.poisson_ratio);
     c.hertz.G_star =
         effectiveShearModulus(a.youngs_modulus, a.poisson_ratio, b.youngs_modulus, b.poisson_ratio);
-    c.hertz.beta = dampingRatio(i.restitution);
+    c.hertz.beta_t = dampingRatio(i.restitution);
+    c.hertz.beta = i.limit_normal_force ? limitedDampingRatio(i.restitution) : c.hertz.beta_t;
+    if (i.limit_normal_force) c.hertz.min_normal = 0;
     c.hertz.mu_s = i.static_friction;
     c.mu_r = i.rolling_friction;
     c.rolling_damping = i.rolling_damping;

@@ -30,7 +30,7 @@ graintwin_add_test(test_sim
   SOURCES test_contact_kernels.cpp test_hertz_impact.cpp test_restitution.cpp test_oblique_impact.cpp
           test_rolling.cpp test_moving_walls.cpp test_energy.cpp test_determinism.cpp
           test_size_distribution.cpp test_walls.cpp test_timestep.cpp test_work_partition.cpp
-          test_body_kernels.cpp
+          test_body_kernels.cpp test_normal_force_limit.cpp
   LIBS graintwin::sim)
 # The threads' particle ranges and the clump kernels are private to sim/ (sim/src/).
 target_include_directories(test_sim PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)

@@ -14,7 +14,11 @@ struct ImpactSetup {
   double radius = 2.5e-3;        // m, the (first) sphere
   double other_radius = 0;       // m, the second sphere; 0: a plane
   double normal_speed = 1;       // m/s, relative approach speed
-  double tangential_speed = 0;   // m/s, plane only: along +x
+  double tangential_speed = 0;   // m/s, along +x: the sphere's (plane), or the first's relative
+                                 // to the second (two spheres, each moving half of it)
+  Vec3 spin;                     // rad/s, the first sphere's angular velocity before the contact
+  Vec3 other_spin;               // rad/s, the second sphere's
+  bool limit_normal_force = false;  // InteractionDef::limit_normal_force of every interaction
   double restitution = 1;
   double mu_s = 0;
   double steps_per_contact = 1000;  // dt = elastic Hertz duration / this
@@ -28,6 +32,8 @@ struct ImpactResult {
   double rebound_normal = 0;  // m/s, separation speed along the normal after the contact
   Vec3 velocity;              // m/s, first sphere after the contact
   Vec3 omega;                 // rad/s, first sphere after the contact
+  Vec3 other_velocity;        // m/s, second sphere after the contact (two spheres)
+  Vec3 other_omega;           // rad/s, second sphere after the contact (two spheres)
 };
 
 // Effective quantities of the pair [Pa, m, kg].
@@ -68,18 +74,21 @@ inline ImpactResult runImpact(const ImpactSetup& s) {
     d.interactions.push_back(interaction(s.other_material.name, s.other_material.name, s.mu_s, 0, s.restitution));
     d.interactions.push_back(interaction(s.sphere_material.name, s.other_material.name, s.mu_s, 0, s.restitution));
   }
+  for (InteractionDef& i : d.interactions) i.limit_normal_force = s.limit_normal_force;
   // Start a few steps before the contact.
   const double gap = 5 * r.dt * s.normal_speed;
   const bool plane_target = s.other_radius == 0;
   if (plane_target) {
     d.spheres = {sphere(s.sphere_material.name, {0, 0, s.radius + gap}, s.radius,
-                        {s.tangential_speed, 0, -s.normal_speed})};
+                        {s.tangential_speed, 0, -s.normal_speed}, s.spin)};
     d.walls = {plane("target", s.other_material.name, {0, 0, 0}, {0, 0, 1})};
   } else {
     // Head-on along z; each sphere moves with half of the relative speed.
     const double zb = -(s.other_radius + 0.5 * gap), za = s.radius + 0.5 * gap;
-    d.spheres = {sphere(s.sphere_material.name, {0, 0, za}, s.radius, {0, 0, -0.5 * s.normal_speed}),
-                 sphere(s.other_material.name, {0, 0, zb}, s.other_radius, {0, 0, 0.5 * s.normal_speed})};
+    const double half_t = 0.5 * s.tangential_speed, half_n = 0.5 * s.normal_speed;
+    d.spheres = {sphere(s.sphere_material.name, {0, 0, za}, s.radius, {half_t, 0, -half_n}, s.spin),
+                 sphere(s.other_material.name, {0, 0, zb}, s.other_radius, {-half_t, 0, half_n},
+                        s.other_spin)};
   }
   Simulation sim(d);
   auto overlap = [&]() {
@@ -109,6 +118,10 @@ inline ImpactResult runImpact(const ImpactSetup& s) {
   r.velocity = p.velocity[a];
   r.omega = p.omega[a];
   r.rebound_normal = plane_target ? p.velocity[a].z : p.velocity[a].z - p.velocity[indexOf(sim, 1)].z;
+  if (!plane_target) {
+    r.other_velocity = p.velocity[indexOf(sim, 1)];
+    r.other_omega = p.omega[indexOf(sim, 1)];
+  }
   if (t_end < 0) r.duration = -1;
   return r;
 }

@@ -97,3 +97,19 @@ TEST_CASE("errors raised later by the engine are located in the config", "[sim][
   CHECK(located.location().line == test::lineContaining(text, "count = 27"));
   CHECK(located.detail() == "too many");
 }
+
+TEST_CASE("limit_normal_force is read per interaction, off by default; a non-boolean is refused",
+          "[sim][config][limit]") {
+  const std::string path = test::scratchDir("config-limit") + "/limit.toml";
+  test::writeFile(path, test::tinyConfigToml());
+  CHECK_FALSE(sim::loadSimulationConfig(path).def.interactions.at(0).limit_normal_force);
+  const std::string on = test::replacedOnce(test::tinyConfigToml(), "restitution = 0.55",
+                                            "restitution = 0.55\nlimit_normal_force = true");
+  test::writeFile(path, on);
+  CHECK(sim::loadSimulationConfig(path).def.interactions.at(0).limit_normal_force);
+  const std::string bad = test::replacedOnce(test::tinyConfigToml(), "restitution = 0.55",
+                                             "restitution = 0.55\nlimit_normal_force = 1");
+  const Failure f = loadFailure("limit-bad.toml", bad);
+  CHECK(f.location.line == test::lineContaining(bad, "limit_normal_force = 1"));
+  CHECK(f.location.key == "interaction[0].limit_normal_force");
+}

@@ -45,7 +45,7 @@ HertzMindlinCoefficients coefficients(double e, double mu) {
   HertzMindlinCoefficients c;
   c.E_star = effectiveYoungsModulus(1e7, 0.35, 1e7, 0.35);
   c.G_star = effectiveShearModulus(1e7, 0.35, 1e7, 0.35);
-  c.beta = dampingRatio(e);
+  c.beta = c.beta_t = dampingRatio(e);
   c.mu_s = mu;
   return c;
 }

@@ -143,6 +143,7 @@ json toJson(const InteractionDef& i) {
           {"rolling_friction", i.rolling_friction},
           {"restitution", i.restitution},
           {"rolling_damping", i.rolling_damping},
+          {"limit_normal_force", i.limit_normal_force},
           {"cohesion_energy_density_j_m3", i.cohesion_energy_density},
           {"surface_tension_n_m", i.surface_tension},
           {"contact_angle_deg", i.contact_angle * 180.0 / std::numbers::pi},

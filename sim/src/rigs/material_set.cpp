@@ -17,6 +17,7 @@ InteractionDef readContact(const ConfigTable& t, const std::string& a, const std
   i.rolling_friction = t.number("rolling_friction", 0.0, Range::nonNegative());
   i.restitution = t.number("restitution", Range::leftOpen(0, 1));
   i.rolling_damping = t.number("rolling_damping", 0.3, Range::closed(0, 1));
+  i.limit_normal_force = t.boolean("limit_normal_force", false);
   i.cohesion_energy_density = t.number("cohesion_energy_density_j_m3", 0.0, Range::nonNegative());
   return i;
 }

@@ -22,6 +22,10 @@ struct InteractionDef {
   double rolling_friction = 0;   // -, mu_r >= 0, in the convention of the rolling model
   double restitution = 0.5;      // -, CoR in (0, 1]
   double rolling_damping = 0.3;  // -, EPSD viscous damping ratio eta_r in [0, 1]
+  // The damping never makes the normal force attractive (LIGGGHTS limitForce, LAMMPS
+  // limit_damping; cohesion keeps its pull); the damping ratio is calibrated so that the
+  // restitution is still `restitution` (physics.md, "Normal-force limit").
+  bool limit_normal_force = false;
   double cohesion_energy_density = 0;  // J/m^3, linear cohesion C_e >= 0
   // Capillary bridge (cohesion model "capillary").
   double surface_tension = 0.072;      // N/m, gamma (water at 25 C), >= 0

@@ -11,7 +11,7 @@
 // [[interaction]] materials = ["a", "b"], static_friction, rolling_friction, restitution,
 //               rolling_damping, cohesion_energy_density_j_m3, surface_tension_n_m,
 //               contact_angle_deg, bridge_volume_m3, moisture_content_wb, liquid_density_kg_m3,
-//               bridges_per_particle
+//               bridges_per_particle, limit_normal_force
 // [[sphere]]    material, position_m, radius_m, velocity_m_s, angular_velocity_rad_s, frozen
 // [[shape]]     name, scale, [[shape.sphere]] center_m, radius_m (a clumped-sphere particle)
 // [[fill]]      material, shape (optional: clumps of that shape), count, region_min_m, region_max_m, spacing_factor, velocity_m_s,

@@ -3,7 +3,9 @@
 // interaction's coefficients, SI units; each is tested alone against its analytic result.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "graintwin/core/vec3.h"
@@ -43,6 +45,12 @@ struct HertzMindlinCoefficients {
   double G_star = 0;  // Pa, effective shear modulus
   double beta = 0;    // -, damping ratio from the restitution coefficient (<= 0)
   double mu_s = 0;    // -, static (Coulomb) friction coefficient
+  // -, damping ratio of the tangential force (<= 0): beta without the normal-force limit, where
+  // the limit recalibrates beta (the normal damping) only
+  double beta_t = 0;
+  // N, the least total normal force before cohesion: 0 with the normal-force limit, -infinity
+  // without (the damping may then pull at the end of a contact)
+  double min_normal = -std::numeric_limits<double>::infinity();
 };
 
 // The result of the normal and tangential kernels for one contact.
@@ -67,7 +75,8 @@ inline HertzMindlinForce hertzMindlin(const HertzMindlinCoefficients& c, double 
   const double S_t = 8.0 * c.G_star * a;
   const double vn = dot(v_rel, n);
   out.elastic = 4.0 / 3.0 * c.E_star * a * delta;
-  out.normal = out.elastic - hertzDampingCoefficient(c.beta, S_n, m_star) * vn;
+  out.normal =
+      std::max(out.elastic - hertzDampingCoefficient(c.beta, S_n, m_star) * vn, c.min_normal);
 
   const Vec3 v_t = v_rel - vn * n;
   // Rotate the spring into the current tangent plane, keeping its length.
@@ -79,7 +88,7 @@ inline HertzMindlinForce hertzMindlin(const HertzMindlinCoefficients& c, double 
   }
   shear += v_t * dt;
   Vec3 f_spring = -S_t * shear;
-  const Vec3 f_damp = -hertzDampingCoefficient(c.beta, S_t, m_star) * v_t;
+  const Vec3 f_damp = -hertzDampingCoefficient(c.beta_t, S_t, m_star) * v_t;
   Vec3 ft = f_spring + f_damp;
   const double ft2 = norm2(ft);
   const double cap = c.mu_s * (std::abs(out.normal) + cohesive_load);
