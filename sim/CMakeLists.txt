@@ -19,6 +19,7 @@ add_library(graintwin_sim
   src/clump.cpp
   src/clump_dynamics.cpp
   src/body_kernels.cpp
+  src/pair_kernels.cpp
   src/contact/limited_damping.cpp
   src/pouring.cpp
   src/bulk_density.cpp
@@ -60,6 +61,10 @@ add_library(graintwin::sim ALIAS graintwin_sim)
 # multiply-add every width rounds alike, so the results do not depend on the choice (and with
 # errno left alone the lanes' square roots stay in vector registers).
 set_source_files_properties(src/body_kernels.cpp PROPERTIES COMPILE_OPTIONS
+                            "-ffp-contract=off;-fno-math-errno")
+# The pair contacts in lanes (src/pair_kernels.h), alike: every width computes the scalar law's
+# bits.
+set_source_files_properties(src/pair_kernels.cpp PROPERTIES COMPILE_OPTIONS
                             "-ffp-contract=off;-fno-math-errno")
 target_include_directories(graintwin_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(graintwin_sim PUBLIC graintwin::core PRIVATE OpenMP::OpenMP_CXX Eigen3::Eigen)

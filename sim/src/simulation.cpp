@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -10,8 +11,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "body_kernels.h"
 #include "body_lanes.h"
 #include "domain_box.h"
+#include "pair_kernels.h"
 #include "graintwin/core/error.h"
 #include "graintwin/sim/contact/limited_damping.h"
 #include "work_partition.h"
@@ -476,7 +479,6 @@ void Simulation::pairPass(const IndexRange& particles) {
   const double dt = def_.dt;
   const Vec3 g = def_.gravity;
   const InteractionCoefficients* pair_c = pair_coefficients_.data();
-  const InteractionCoefficients* wall_c = wall_coefficients_.data();
   constexpr bool epsd = Evaluator::rolling_history;
   constexpr bool resist = Evaluator::resists_spin;
   constexpr bool capillary = Evaluator::capillary;
@@ -517,11 +519,7 @@ void Simulation::pairPass(const IndexRange& particles) {
             nl.bridge[s] = 0;  // ruptured
           }
         }
-        nl.shear[s] = {};
-        if constexpr (epsd) nl.rolling[s] = {};
-        nl.reaction_force[s] = {};
-        nl.reaction_torque[s] = {};
-        if constexpr (resist) nl.reaction_spin_resistance[s] = 0;
+        clearSlotApart<Evaluator>(s);
         continue;
       }
       const double dist = std::sqrt(d2);
@@ -551,67 +549,171 @@ void Simulation::pairPass(const IndexRange& particles) {
         nl.reaction_spin_resistance[s] = out.rolling_j;
       }
     }
-    for (std::int32_t s = nl.wall_offsets[i], end = nl.wall_offsets[i + 1]; s < end; ++s) {
-      const std::int32_t w = nl.wall_index[s];
-      const WallState& wall = walls_[w];
-      Vec3 normal;
-      double dist;
-      const InteractionCoefficients& coef = wall_c[w * nm + mi];
-      const bool near = wallDistance(wall.def, xi, ri + interaction_range_, normal, dist);
-      if (!near || dist >= ri) {
-        if constexpr (capillary) {
-          if (near && nl.wall_bridge[s]) {
-            ContactInput in;
-            in.gap = dist - ri;
-            in.bridge_volume = bridgeVolume(coef, ri, 0.0);
-            if (in.gap < capillaryRuptureDistance(coef.contact_angle, in.bridge_volume)) {
-              in.n = normal;
-              in.radius_i = ri;
-              in.R_star = ri;
-              const ContactOutput out = Evaluator::evaluateBridge(coef, in);
-              f += out.force_i;
-              nl.wall_shear[s] = {};
-              nl.wall_force[s] = -out.force_i;
-              nl.wall_torque[s] = cross(xi - dist * normal - wall.def.point, -out.force_i);
-              continue;
-            }
-          }
-          nl.wall_bridge[s] = 0;
-        }
-        nl.wall_shear[s] = {};
-        if constexpr (epsd) nl.wall_rolling[s] = {};
-        nl.wall_force[s] = {};
-        nl.wall_torque[s] = {};
-        continue;
-      }
-      ContactInput in;
-      in.n = normal;
-      in.delta = ri - dist;
-      in.radius_i = ri;
-      in.radius_j = 0;
-      in.R_star = ri;
-      in.m_star = p.mass[i];
-      if constexpr (epsd) in.I_r = 1.0 / p.inv_rolling_inertia[i];
-      const Vec3 contact = xi - (ri - 0.5 * in.delta) * normal;
-      in.v_rel = vi - wallVelocityAt(wall, contact);
-      in.omega_i = wi;
-      in.omega_j = wall.angular_velocity;
+    surfaceContacts<Evaluator>(i, f, t, spin);
+    storeComponents(p.force[i], f);
+    storeComponents(p.torque[i], t);
+    if constexpr (resist) p.spin_resistance[i] = spin;
+  }
+}
+
+template <class Evaluator>
+void Simulation::surfaceContacts(std::int32_t i, Vec3& f, Vec3& t, double& spin) {
+  ParticleArrays& p = particles_;
+  NeighborList& nl = neighbors_;
+  const size_t nm = def_.materials.size();
+  const double dt = def_.dt;
+  const InteractionCoefficients* wall_c = wall_coefficients_.data();
+  constexpr bool epsd = Evaluator::rolling_history;
+  constexpr bool resist = Evaluator::resists_spin;
+  constexpr bool capillary = Evaluator::capillary;
+  Vec3 unused_rolling;  // the history slot of models that keep no rolling history
+  const Vec3 xi = p.position[i], vi = p.velocity[i], wi = p.omega[i];
+  const double ri = p.radius[i];
+  const std::int32_t mi = p.material[i];
+  for (std::int32_t s = nl.wall_offsets[i], end = nl.wall_offsets[i + 1]; s < end; ++s) {
+    const std::int32_t w = nl.wall_index[s];
+    const WallState& wall = walls_[w];
+    Vec3 normal;
+    double dist;
+    const InteractionCoefficients& coef = wall_c[w * nm + mi];
+    const bool near = wallDistance(wall.def, xi, ri + interaction_range_, normal, dist);
+    if (!near || dist >= ri) {
       if constexpr (capillary) {
-        nl.wall_bridge[s] = 1;
-        in.bridge_volume = bridgeVolume(coef, ri, 0.0);
+        if (near && nl.wall_bridge[s]) {
+          ContactInput in;
+          in.gap = dist - ri;
+          in.bridge_volume = bridgeVolume(coef, ri, 0.0);
+          if (in.gap < capillaryRuptureDistance(coef.contact_angle, in.bridge_volume)) {
+            in.n = normal;
+            in.radius_i = ri;
+            in.R_star = ri;
+            const ContactOutput out = Evaluator::evaluateBridge(coef, in);
+            f += out.force_i;
+            nl.wall_shear[s] = {};
+            nl.wall_force[s] = -out.force_i;
+            nl.wall_torque[s] = cross(xi - dist * normal - wall.def.point, -out.force_i);
+            continue;
+          }
+        }
+        nl.wall_bridge[s] = 0;
       }
-      const ContactHistory history{&nl.wall_shear[s], epsd ? &nl.wall_rolling[s] : &unused_rolling};
-      const ContactOutput out = Evaluator::evaluate(coef, in, dt, history);
-      f += out.force_i;
-      t += out.torque_i;
-      storeComponents(nl.wall_force[s], -out.force_i);
-      storeComponents(nl.wall_torque[s], cross(contact - wall.def.point, -out.force_i));
-      if constexpr (resist) spin += out.rolling_i;
+      nl.wall_shear[s] = {};
+      if constexpr (epsd) nl.wall_rolling[s] = {};
+      nl.wall_force[s] = {};
+      nl.wall_torque[s] = {};
+      continue;
     }
-    for (std::int32_t r = nl.mesh_row_offsets.empty() ? 0 : nl.mesh_row_offsets[i],
-                      end = nl.mesh_row_offsets.empty() ? 0 : nl.mesh_row_offsets[i + 1];
-         r < end; ++r)
-      meshRowContacts<Evaluator>(r, i, f, t, spin);
+    ContactInput in;
+    in.n = normal;
+    in.delta = ri - dist;
+    in.radius_i = ri;
+    in.radius_j = 0;
+    in.R_star = ri;
+    in.m_star = p.mass[i];
+    if constexpr (epsd) in.I_r = 1.0 / p.inv_rolling_inertia[i];
+    const Vec3 contact = xi - (ri - 0.5 * in.delta) * normal;
+    in.v_rel = vi - wallVelocityAt(wall, contact);
+    in.omega_i = wi;
+    in.omega_j = wall.angular_velocity;
+    if constexpr (capillary) {
+      nl.wall_bridge[s] = 1;
+      in.bridge_volume = bridgeVolume(coef, ri, 0.0);
+    }
+    const ContactHistory history{&nl.wall_shear[s], epsd ? &nl.wall_rolling[s] : &unused_rolling};
+    const ContactOutput out = Evaluator::evaluate(coef, in, dt, history);
+    f += out.force_i;
+    t += out.torque_i;
+    storeComponents(nl.wall_force[s], -out.force_i);
+    storeComponents(nl.wall_torque[s], cross(contact - wall.def.point, -out.force_i));
+    if constexpr (resist) spin += out.rolling_i;
+  }
+  for (std::int32_t r = nl.mesh_row_offsets.empty() ? 0 : nl.mesh_row_offsets[i],
+                    end = nl.mesh_row_offsets.empty() ? 0 : nl.mesh_row_offsets[i + 1];
+       r < end; ++r)
+    meshRowContacts<Evaluator>(r, i, f, t, spin);
+}
+
+template <class Evaluator>
+void Simulation::clearSlotApart(std::int32_t s) {
+  NeighborList& nl = neighbors_;
+  nl.shear[s] = {};
+  if constexpr (Evaluator::rolling_history) nl.rolling[s] = {};
+  nl.reaction_force[s] = {};
+  nl.reaction_torque[s] = {};
+  if constexpr (Evaluator::resists_spin) nl.reaction_spin_resistance[s] = 0;
+}
+
+// Branch-free: whether a listed pair touches is as good as random in a dense bed, and a
+// mispredicted branch per pair cost more than writing every slot: each slot's reactions are
+// zeroed (the kernel then writes those of the contacts), its spring kept only in contact.
+template <class Evaluator>
+void Simulation::triagePairs(const IndexRange& particles, PairContactBatch& batch) {
+  static_assert(!Evaluator::rolling_history && !Evaluator::capillary);
+  const ParticleArrays& p = particles_;
+  NeighborList& nl = neighbors_;
+  const std::int32_t* neighbor = nl.neighbor.data();
+  const Vec3* position = p.position.data();
+  const double* radius = p.radius.data();
+  Vec3* shear = nl.shear.data();
+  Vec3* reaction_force = nl.reaction_force.data();
+  Vec3* reaction_torque = nl.reaction_torque.data();
+  batch.reserveSlots(nl.offsets[particles.last] - nl.offsets[particles.first]);
+  std::int32_t* slot = batch.slot.data();
+  std::int32_t* first = batch.first.data();
+  size_t count = 0;
+  auto keepIf = [](std::uint64_t mask, double& v) {
+    v = std::bit_cast<double>(std::bit_cast<std::uint64_t>(v) & mask);
+  };
+  for (std::int32_t i = particles.first, last = particles.last; i < last; ++i) {
+    const Vec3 xi = position[i];
+    const double ri = radius[i];
+    for (std::int32_t s = nl.offsets[i], end = nl.offsets[i + 1]; s < end; ++s) {
+      const std::int32_t j = neighbor[s];
+      const double rsum = ri + radius[j];
+      const bool touching = !(norm2(xi - position[j]) >= rsum * rsum);  // as pairPass: NaN touches
+      slot[count] = s;
+      first[count] = i;
+      count += touching;
+      const std::uint64_t mask = -static_cast<std::uint64_t>(touching);
+      keepIf(mask, shear[s].x);
+      keepIf(mask, shear[s].y);
+      keepIf(mask, shear[s].z);
+      reaction_force[s] = {};
+      reaction_torque[s] = {};
+      if constexpr (Evaluator::resists_spin) nl.reaction_spin_resistance[s] = 0;
+    }
+  }
+  batch.count = count;
+}
+
+template <class Evaluator>
+void Simulation::pairPassInLanes(const IndexRange& particles) {
+  ParticleArrays& p = particles_;
+  NeighborList& nl = neighbors_;
+  const Vec3 g = def_.gravity;
+  constexpr bool resist = Evaluator::resists_spin;
+  thread_local PairContactBatch batch_of_thread;
+  PairContactBatch& batch = batch_of_thread;
+  triagePairs<Evaluator>(particles, batch);
+  const PairKernelInput in{&p,
+                           &nl,
+                           pair_coefficients_.data(),
+                           static_cast<std::int32_t>(def_.materials.size()),
+                           def_.dt,
+                           resist,
+                           std::is_same_v<typename Evaluator::CohesionModel, CohesionLinear>};
+  evaluatePairContacts(batch, in, bodyLaneWidth());
+  size_t k = 0;
+  for (std::int32_t i = particles.first, last = particles.last; i < last; ++i) {
+    Vec3 f = p.body[i] < 0 ? p.mass[i] * g : Vec3{};  // a clump's weight acts at its COM
+    Vec3 t;
+    double spin = 0;
+    for (; k < batch.size() && batch.first[k] == i; ++k) {
+      f += Vec3{batch.force[0][k], batch.force[1][k], batch.force[2][k]};
+      t += Vec3{batch.torque[0][k], batch.torque[1][k], batch.torque[2][k]};
+      if constexpr (resist) spin += batch.spin[k];
+    }
+    surfaceContacts<Evaluator>(i, f, t, spin);
     storeComponents(p.force[i], f);
     storeComponents(p.torque[i], t);
     if constexpr (resist) p.spin_resistance[i] = spin;
@@ -657,8 +759,12 @@ void Simulation::computeForcesWith() {
 #pragma omp parallel num_threads(threads_) if (n >= kMinParallelParticles)
   {
     IndexRange chunk;
-    for (ChunkCursor cursor(pair_queue, &split_, threads_); cursor.next(chunk);)
-      pairPass<Evaluator>(chunk);
+    for (ChunkCursor cursor(pair_queue, &split_, threads_); cursor.next(chunk);) {
+      if constexpr (kPairLanesCover<Evaluator>)
+        pairPassInLanes<Evaluator>(chunk);
+      else
+        pairPass<Evaluator>(chunk);
+    }
 #pragma omp barrier
     for (ChunkCursor cursor(gather_queue, &split_, threads_); cursor.next(chunk);)
       gatherPass<Evaluator::resists_spin>(chunk);

@@ -31,10 +31,13 @@ graintwin_add_test(test_sim
           test_rolling.cpp test_moving_walls.cpp test_energy.cpp test_determinism.cpp
           test_size_distribution.cpp test_walls.cpp test_timestep.cpp test_work_partition.cpp
           test_body_kernels.cpp test_normal_force_limit.cpp
+          test_pair_kernels.cpp
   LIBS graintwin::sim)
 # The threads' particle ranges and the clump kernels are private to sim/ (sim/src/).
 target_include_directories(test_sim PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 target_link_libraries(test_sim PRIVATE OpenMP::OpenMP_CXX)
+# The scalar law it compares the lanes with, rounded as sim/src/pair_kernels.cpp rounds.
+set_source_files_properties(test_pair_kernels.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 
 # Pouring and loose bulk density.
 graintwin_add_test(test_sim_pouring

@@ -25,6 +25,8 @@
 
 namespace graintwin::sim {
 
+struct PairContactBatch;  // sim/src/pair_kernels.h
+
 // Force and torque that the particles exert on one wall or mesh, against time. wallForces()
 // lists the walls in definition order, then the meshes.
 struct WallForceHistory {
@@ -119,6 +121,19 @@ class Simulation {
   // the reactions left in the pair slots), then the reactions gathered onto the second particles.
   template <class Evaluator>
   void pairPass(const IndexRange& particles);
+  // pairPass for the models of sim/src/pair_kernels.h: the contacts found first, then evaluated
+  // in lanes, then summed per particle (the same bits).
+  template <class Evaluator>
+  void pairPassInLanes(const IndexRange& particles);
+  // Its first step: the chunk's contacts into `batch`, the slots apart cleared.
+  template <class Evaluator>
+  void triagePairs(const IndexRange& particles, PairContactBatch& batch);
+  // The slots of particle i apart: no force, history cleared (capillary bridges aside).
+  template <class Evaluator>
+  void clearSlotApart(std::int32_t s);
+  // Particle i's contacts with walls and meshes, added to its force, torque and spin resistance.
+  template <class Evaluator>
+  void surfaceContacts(std::int32_t i, Vec3& force, Vec3& torque, double& spin);
   template <bool kResist>
   void gatherPass(const IndexRange& particles);
   // The walls' force and torque totals of a force pass: sized before it, summed per block on its
