@@ -779,7 +779,9 @@ void Simulation::computeForcesWith() {
   }  // omp parallel
 }
 
-void Simulation::kickParticle(std::int32_t i, const Vec3& force, const Vec3& torque, double spin) {
+// Inlined into the gather, its only caller (dense10k: the call per particle cost a few per cent).
+[[gnu::always_inline]] inline void Simulation::kickParticle(std::int32_t i, const Vec3& force,
+                                                           const Vec3& torque, double spin) {
   ParticleArrays& p = particles_;
   const double inv_m = p.inv_mass[i];
   if (inv_m == 0 || p.body[i] >= 0) return;  // frozen, or moved by its clump
