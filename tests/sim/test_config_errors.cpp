@@ -134,3 +134,19 @@ TEST_CASE("scene keys load: wall removal, deletion, sinks and pack insertion", "
   CHECK(f.location.key == "wall[0].remove_at_s");
   CHECK_THAT(f.message, Catch::Contains("half a time step"));
 }
+
+TEST_CASE("limit_normal_force is read per interaction, off by default; a non-boolean is refused",
+          "[sim][config][limit]") {
+  const std::string path = test::scratchDir("config-limit") + "/limit.toml";
+  test::writeFile(path, test::tinyConfigToml());
+  CHECK_FALSE(sim::loadSimulationConfig(path).def.interactions.at(0).limit_normal_force);
+  const std::string on = test::replacedOnce(test::tinyConfigToml(), "restitution = 0.55",
+                                            "restitution = 0.55\nlimit_normal_force = true");
+  test::writeFile(path, on);
+  CHECK(sim::loadSimulationConfig(path).def.interactions.at(0).limit_normal_force);
+  const std::string bad = test::replacedOnce(test::tinyConfigToml(), "restitution = 0.55",
+                                             "restitution = 0.55\nlimit_normal_force = 1");
+  const Failure f = loadFailure("limit-bad.toml", bad);
+  CHECK(f.location.line == test::lineContaining(bad, "limit_normal_force = 1"));
+  CHECK(f.location.key == "interaction[0].limit_normal_force");
+}
