@@ -12,6 +12,8 @@ add_library(graintwin_vision
   src/segmentation.cpp
   src/illumination.cpp
   src/top_edge.cpp
+  src/base_detection.cpp
+  src/image_kind.cpp
   src/pile_image.cpp
   src/hopper.cpp
   src/drum.cpp

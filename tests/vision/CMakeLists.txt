@@ -1,6 +1,8 @@
 graintwin_add_test(test_vision
   SOURCES
     scenes.cpp
+    drawn_photos.cpp
+    test_base_detection.cpp
     test_image_io.cpp
     test_camera_config.cpp
     test_renderer.cpp

@@ -89,11 +89,16 @@ TEST_CASE("a shadow on the backdrop is not taken for material", "[vision][segmen
               r.segmentation.shadow_pixels);
   CHECK(r.segmentation.shadow_pixels > 1000);
   CHECK(angleError(r.observables, 34, 34) <= 0.5);
-  // Without shadow suppression the shadow joins the pile and the right flank is wrong: the test
-  // above can fail.
+  // Without shadow suppression the shadow joins the pile and the right flank is wrong (more than
+  // 2 deg off, or refused as no pile): the test above can fail.
   o.segmentation.suppress_shadows = false;
-  const PileImageResult bad = measurePileImage(photo, background, model(), o);
-  CHECK(angleError(bad.observables, 34, 34) > 2.0);
+  bool wrong = false;
+  try {
+    wrong = angleError(measurePileImage(photo, background, model(), o).observables, 34, 34) > 2.0;
+  } catch (const InputError&) {
+    wrong = true;
+  }
+  CHECK(wrong);
 }
 
 TEST_CASE("motion blur of a still-settling pile: within 1.5 deg", "[vision][segmentation]") {

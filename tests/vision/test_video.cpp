@@ -143,15 +143,25 @@ TEST_CASE("release frame within 1 frame in a video file; per-frame pile time ser
   std::printf("video: onset frame %d (true %d)\n", a.onset_frame, release);
   CHECK(std::abs(a.onset_frame - release) <= 1);
   REQUIRE(a.frames.size() == size_t(frames));
-  // Before release the "pile" is the column: its height is the column's, within 1.5 mm.
-  const PileProfile truth = scenes::envelope(column(0), -0.04, 0.04, 0.25e-3);
-  const double true_height = *std::max_element(truth.h.begin(), truth.h.end());
+  // Before release the material is the column: no pile (vertical sides, no sloping flank), so no
+  // angle; the frame's status says why.
   for (int i = 0; i < release - 1; ++i) {
-    REQUIRE(a.frames[i].measured);
-    CHECK(a.frames[i].pile.pile_height == Approx(true_height).margin(1.5e-3));
+    CHECK_FALSE(a.frames[i].measured);
+    CHECK(a.frames[i].status.find("not a pile") != std::string::npos);
   }
-  // After release the column drops: the height falls.
-  CHECK(a.frames.back().pile.pile_height < a.frames[0].pile.pile_height - 1e-3);
+  // After release the column falls and spreads: the frames where it has pile-like flanks are
+  // measured, lower than the column was (the others say why not).
+  const PileProfile truth = scenes::envelope(column(0), -0.04, 0.04, 0.25e-3);
+  const double column_height = *std::max_element(truth.h.begin(), truth.h.end());
+  int measured = 0;
+  for (int i = release; i < frames; ++i) {
+    const auto& f = a.frames[i];
+    CHECK((f.measured || !f.status.empty()));
+    if (!f.measured) continue;
+    ++measured;
+    CHECK(f.pile.pile_height < column_height - 1e-3);
+  }
+  CHECK(measured >= 1);
   const std::string csv = videoTimeSeriesCsv(a, VideoMode::pile);
   CHECK(csv.rfind("frame,t_s,t_from_event_s,changed_fraction,status,pile_height_mm", 0) == 0);
   CHECK(std::count(csv.begin(), csv.end(), '\n') == frames + 1);

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "graintwin/core/error.h"
+#include "graintwin/vision/image_kind.h"
 #include "input_location.h"
 #include "require_scale.h"
 
@@ -19,6 +20,7 @@ HopperImageResult measureHopperImage(const cv::Mat& image, const cv::Mat& backgr
   // The material left on the base may be two heaps (one at each wall): keep every large part.
   if (removeSmallComponents(r.segmentation, 0.05) < 1)
     GT_INPUT_ERROR(InputLocation{}, "no material found in the hopper's region of interest");
+  refuseDrumPhoto(r.segmentation, image.size(), "vision hopper");
   r.top_edge = topEdge(r.segmentation);
   if (camera.base_row) {
     r.base_left_px = {double(roi.x), *camera.base_row};

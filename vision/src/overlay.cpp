@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
@@ -34,11 +37,52 @@ cv::Point px(cv::Point2d p) {
   return {cvRound(p.x), cvRound(p.y)};
 }
 
-void label(cv::Mat& out, const std::string& text, int line) {
-  const double scale = std::max(0.4, out.cols / 1600.0);
-  const cv::Point at(8, static_cast<int>((line + 1) * 22 * scale / 0.6));
-  cv::putText(out, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, {0, 0, 0}, 3, cv::LINE_AA);
-  cv::putText(out, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, {255, 255, 255}, 1, cv::LINE_AA);
+double textScale(const cv::Mat& out) {
+  return std::max(0.35, std::min(out.cols / 1600.0, out.rows / 600.0));
+}
+
+// The words of `text` in lines no wider than `width` px at `scale` (a word wider than that is
+// cut between characters).
+std::vector<std::string> wrapped(const std::string& text, double scale, int width) {
+  auto fits = [&](const std::string& t) {
+    int base = 0;
+    return cv::getTextSize(t, cv::FONT_HERSHEY_SIMPLEX, scale, 3, &base).width <= width;
+  };
+  std::vector<std::string> lines;
+  std::string line, word;
+  std::istringstream words(text);
+  while (words >> word) {
+    const std::string longer = line.empty() ? word : line + " " + word;
+    if (fits(longer)) {
+      line = longer;
+      continue;
+    }
+    if (!line.empty()) lines.push_back(line);
+    line.clear();
+    while (!fits(word) && word.size() > 1) {
+      size_t n = word.size() - 1;
+      while (n > 1 && !fits(word.substr(0, n))) --n;
+      lines.push_back(word.substr(0, n));
+      word = word.substr(n);
+    }
+    line = word;
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+// Writes `text` from text line `line` on, wrapped inside the image; returns the next free line.
+int label(cv::Mat& out, const std::string& text, int line) {
+  const double scale = textScale(out);
+  const int margin = 8, step = std::max(1, static_cast<int>(22 * scale / 0.6));
+  for (const std::string& l : wrapped(text, scale, out.cols - 2 * margin)) {
+    const cv::Point at(margin, (line + 1) * step);
+    if (at.y > out.rows - 2) break;  // no room left in the image
+    cv::putText(out, l, at, cv::FONT_HERSHEY_SIMPLEX, scale, {0, 0, 0}, 3, cv::LINE_AA);
+    cv::putText(out, l, at, cv::FONT_HERSHEY_SIMPLEX, scale, {255, 255, 255}, 1, cv::LINE_AA);
+    ++line;
+  }
+  return line;
 }
 
 std::string fmt(const char* format, double v) {
@@ -90,19 +134,25 @@ cv::Mat drawPileOverlay(const cv::Mat& image, const PileImageResult& r, const Pl
            cv::LINE_AA);
   drawFlank(out, f, r.observables.left, axis);
   drawFlank(out, f, r.observables.right, axis);
+  // The base line between the toes (or across the region when given), thicker.
+  cv::line(out, px(r.base.left_px), px(r.base.right_px), kBase, 2, cv::LINE_AA);
   const auto& o = r.observables;
-  label(out,
-        fmt("left %.2f deg", o.left.angle / units::deg) + (o.left.valid ? "" : " (no fit)") +
-            fmt(", right %.2f deg", o.right.angle / units::deg) +
-            (o.right.valid ? "" : " (no fit)"),
-        0);
-  label(out,
-        fmt("height %.1f mm", o.pile_height / units::mm) +
-            fmt(", base %.1f mm", o.base_diameter / units::mm) +
-            fmt(", stderr %.2f deg", o.angle_fit_stderr / units::deg),
-        1);
+  int line = label(
+      out,
+      fmt("left %.2f deg", o.left.angle / units::deg) + (o.left.valid ? "" : " (no fit)") +
+          fmt(", right %.2f deg", o.right.angle / units::deg) + (o.right.valid ? "" : " (no fit)"),
+      0);
+  line = label(out,
+               fmt("height %.1f mm", o.pile_height / units::mm) +
+                   fmt(", base %.1f mm", o.base_diameter / units::mm) +
+                   fmt(", stderr %.2f deg", o.angle_fit_stderr / units::deg),
+               line);
+  line = label(out,
+               fmt("base row %.1f px", r.base.rowAt(r.axis_base_px.x)) + " (" +
+                   baseMethodName(r.base.method) + fmt(", confidence %.2f)", r.base.confidence),
+               line);
   if (!o.warnings.empty())
-    label(out, std::to_string(o.warnings.size()) + " warning(s): " + o.warnings[0], 2);
+    label(out, std::to_string(o.warnings.size()) + " warning(s): " + o.warnings[0], line);
   return out;
 }
 

@@ -7,6 +7,8 @@
 
 #include "graintwin/core/error.h"
 #include "graintwin/core/units.h"
+#include "graintwin/vision/base_detection.h"
+#include "graintwin/vision/image_kind.h"
 #include "input_location.h"
 #include "require_scale.h"
 
@@ -18,42 +20,6 @@ std::string mm(double metres) {
   s.precision(3);
   s << metres / units::mm << " mm";
   return s.str();
-}
-
-double medianOf(std::vector<double> v) {
-  GT_ASSERT(!v.empty());
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
-struct BaseLine {
-  cv::Point2d a, b;  // px
-  bool at_roi_bottom = false;
-};
-
-// The base is found at the toes: the bottom edge in the outer `toe_fraction` of the pile's width
-// on each side. The toes lie in the plane of the axis, unlike the front of the pile's foot.
-BaseLine findBase(const std::vector<EdgePoint>& bottom, const CameraModel& camera,
-                  const cv::Rect& roi, double toe_fraction) {
-  BaseLine base;
-  if (camera.base_row) {
-    base.a = {double(roi.x), *camera.base_row};
-    base.b = {double(roi.x + roi.width - 1), *camera.base_row};
-    return base;
-  }
-  const double u0 = bottom.front().u, u1 = bottom.back().u;
-  const double band = std::max(2.0, toe_fraction * (u1 - u0));
-  std::vector<double> left, right;
-  double max_v = 0;
-  for (const EdgePoint& p : bottom) {
-    if (p.u <= u0 + band) left.push_back(p.v);
-    if (p.u >= u1 - band) right.push_back(p.v);
-    max_v = std::max(max_v, p.v);
-  }
-  base.a = {u0 + 0.5 * band, medianOf(left)};
-  base.b = {u1 - 0.5 * band, medianOf(right)};
-  base.at_roi_bottom = max_v >= roi.y + roi.height - 1.5;
-  return base;
 }
 
 struct Frame {
@@ -68,6 +34,60 @@ Frame baseFrame(cv::Point2d a_px, cv::Point2d b_px, const PlaneMapping& mapping)
   e /= n;
   if (e.x < 0) e = -e;
   return {a, e, {-e.y, e.x}};
+}
+
+// The base given (camera.base_row_px, --base-row) as a level line across the region.
+BaseEstimate givenBase(double row, const cv::Rect& roi) {
+  BaseEstimate b;
+  b.method = BaseMethod::given;
+  b.confidence = 1;
+  b.left_px = {double(roi.x), row};
+  b.right_px = {double(roi.x + roi.width - 1), row};
+  return b;
+}
+
+std::string pxText(double px) {
+  std::ostringstream s;
+  s.precision(1);
+  s << std::fixed << px << " px";
+  return s.str();
+}
+
+// The base from the camera when given, checked against the image (a warning when the image's
+// own base, found with confidence, lies elsewhere); else found in the image, or refused.
+BaseEstimate pileBase(const PileImageResult& r, const std::vector<EdgePoint>& bottom,
+                      const CameraModel& camera, const cv::Rect& roi,
+                      const PileImageOptions& options) {
+  BaseDetectionOptions o;
+  o.toe_fraction = options.toe_fraction;
+  if (!camera.base_row) {
+    const BaseEstimate found = detectBase(r.segmentation, r.top_edge, bottom, roi, o);
+    if (found.confidence < o.min_confidence)
+      GT_INPUT_ERROR(InputLocation{},
+                     "the base the pile stands on was not found with confidence (" + found.doubt +
+                         "): no angle is measured; give --base-row PX (camera.base_row_px in a "
+                         "manifest), the image row of the base's top edge under the pile, and "
+                         "--roi around the pile if the scene is busy");
+    return found;
+  }
+  BaseEstimate given = givenBase(*camera.base_row, roi);
+  try {
+    const BaseEstimate found = detectBase(r.segmentation, r.top_edge, bottom, roi, o);
+    if (found.confidence >= o.min_confidence && found.method != BaseMethod::toes)
+      given.pile_from = found.left_px.x, given.pile_to = found.right_px.x;  // the toes seen
+    double apex = 1e9, apex_u = 0;
+    for (const EdgePoint& p : r.top_edge)
+      if (p.v < apex) apex = p.v, apex_u = p.u;
+    const double seen = found.rowAt(apex_u), height_px = std::max(1.0, seen - apex);
+    if (found.confidence >= o.min_confidence &&
+        std::abs(seen - *camera.base_row) > std::max(2.0, 0.03 * height_px))
+      given.notes.push_back("the image's base (row " + pxText(seen) + " under the apex, found by " +
+                            baseMethodName(found.method) + ") disagrees with the base row given (" +
+                            pxText(*camera.base_row) + "): check camera.base_row_px / --base-row");
+  } catch (const InputError&) {
+    // No base of its own in view (no flank, cut by the frame): nothing to check against.
+  }
+  return given;
 }
 
 }  // namespace
@@ -135,27 +155,34 @@ PileImageResult measurePileImage(const cv::Mat& image, const cv::Mat& background
                        std::to_string(int(100.0 * area / roi.area())) +
                        " % of the region of interest (wrong background or threshold?)");
   r.top_edge = topEdge(r.segmentation);
-  const std::vector<EdgePoint> bottom = bottomEdge(r.segmentation);
-  const BaseLine base = findBase(bottom, camera, roi, options.toe_fraction);
-  r.base_left_px = base.a;
-  r.base_right_px = base.b;
-  if (base.at_roi_bottom && !camera.base_row)
-    r.warnings.push_back(
-        "material reaches the bottom of the region of interest: the base may be "
-        "segmented with the pile; give camera.base_row_px");
-  const double tilt = std::atan2(base.b.y - base.a.y, base.b.x - base.a.x) / units::deg;
+  refuseDrumPhoto(r.segmentation, image.size(), "vision profile");
+  r.base = pileBase(r, bottomEdge(r.segmentation), camera, roi, options);
+  r.base_left_px = r.base.left_px;
+  r.base_right_px = r.base.right_px;
+  r.top_edge = pileColumns(r.top_edge, r.base);
+  r.warnings.insert(r.warnings.end(), r.base.notes.begin(), r.base.notes.end());
+  if (r.top_edge.size() < 3) GT_INPUT_ERROR(InputLocation{}, "no pile found above the base");
+  const double tilt =
+      std::atan2(r.base.right_px.y - r.base.left_px.y, r.base.right_px.x - r.base.left_px.x) /
+      units::deg;
   if (std::abs(tilt) > 2.0)
     r.warnings.push_back("base line tilted by " + std::to_string(tilt) +
                          " deg in the image: camera roll or an uneven base");
   if (r.top_edge.front().u <= roi.x + 1 || r.top_edge.back().u >= roi.x + roi.width - 2)
-    r.warnings.push_back(
-        "pile touches the side of the image or region of interest: profile and "
-        "base diameter incomplete");
+    GT_INPUT_ERROR(InputLocation{},
+                   std::string("the pile is cut by the ") +
+                       (r.top_edge.front().u <= roi.x + 1 ? "left" : "right") +
+                       " side of the frame: its foot is out of view, so its height, base and "
+                       "angles would be wrong; photograph the whole pile (or widen --roi)");
   double top_v = 1e9;
   for (const EdgePoint& p : r.top_edge) top_v = std::min(top_v, p.v);
-  if (top_v <= roi.y + 1) r.warnings.push_back("pile cut off at the top of the image");
+  if (top_v <= roi.y + 1)
+    GT_INPUT_ERROR(InputLocation{},
+                   "the pile is cut by the top of the frame: its height and angles would be "
+                   "wrong; photograph the whole pile (or widen --roi)");
 
-  PileProfile plane = surfaceProfile(r.top_edge, base.a, base.b, camera.mapping, options.grid_step);
+  PileProfile plane = surfaceProfile(r.top_edge, r.base.left_px, r.base.right_px, camera.mapping,
+                                     options.grid_step);
   r.observables = measurePile(plane, options.window);
   if (r.observables.pile_height < options.min_pile_height)
     GT_INPUT_ERROR(InputLocation{},
@@ -163,6 +190,8 @@ PileImageResult measurePileImage(const cv::Mat& image, const cv::Mat& background
                        " above the base (minimum " + mm(options.min_pile_height) + ")");
   r.profile = plane;
   for (double& x : r.profile.x) x -= r.observables.axis_x;
+  const Frame f = baseFrame(r.base.left_px, r.base.right_px, camera.mapping);
+  r.axis_base_px = camera.mapping.toPixel(f.origin + f.along * r.observables.axis_x);
   r.observables.warnings.insert(r.observables.warnings.begin(), r.warnings.begin(),
                                 r.warnings.end());
   return r;

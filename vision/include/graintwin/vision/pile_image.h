@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "graintwin/core/pile_profile.h"
+#include "graintwin/vision/base_detection.h"
 #include "graintwin/vision/camera.h"
 #include "graintwin/vision/segmentation.h"
 #include "graintwin/vision/top_edge.h"
@@ -29,11 +30,16 @@ struct PileImageResult {
   Segmentation segmentation;                // mask and material fraction (full image size)
   std::vector<EdgePoint> top_edge;          // px, sub-pixel top edge of the pile
   cv::Point2d base_left_px, base_right_px;  // px, two points of the base line
+  BaseEstimate base;                        // the base line, how it was found, confidence
+  cv::Point2d axis_base_px;                 // px, where the pile axis meets the base line
   std::vector<std::string> warnings;        // image-level warnings (also in observables.warnings)
 };
 
 // Measures the pile in `image` (undistorted already). `background` may be empty unless the
-// segmentation method needs it. Throws InputError when no pile is found or no scale is known.
+// segmentation method needs it. The base is camera.base_row when given (checked against the
+// image: a warning when they disagree), else found (base_detection.h). Throws InputError when no
+// pile is found, no scale is known, the base is not found with confidence, or the image is of
+// the wrong kind (a drum, an empty rig, a pile cut by the frame).
 PileImageResult measurePileImage(const cv::Mat& image, const cv::Mat& background,
                                  const CameraModel& camera, const PileImageOptions& options);
 
