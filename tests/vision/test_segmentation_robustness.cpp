@@ -171,18 +171,15 @@ TEST_CASE("no pile, no contrast and flat layers are refused or flagged, never 0 
   REQUIRE_THROWS_WITH(
       measurePileImage(empty_photo, background(cv::Rect(0, 0, 300, 300)), model(), {}),
       Catch::Contains("background frame is 300x300"));
-  // A flat layer of material: no flank in the window; JSON angles are null with warnings.
+  // A flat layer of material: not a pile, refused as such (no angle that looks valid).
   scenes::Spheres layer;
   for (double x = -0.05; x <= 0.05; x += 0.0015)
     for (double y = -0.01; y <= 0.01; y += 0.0015)
       for (double z = 0.001; z < 0.006; z += 0.0017)
         layer.add({x, y, z}, 0.001, {0.15f, 0.15f, 0.15f});
   const cv::Mat flat = scenes::render(layer, walls, camera(), {});
-  const PileImageResult r = measurePileImage(flat, background, model(), {});
-  const nlohmann::json j = pileObservablesJson(r.observables, r.profile);
-  std::printf("flat layer: %s\n", j["warnings"].dump().c_str());
-  CHECK(j["angle_of_repose_deg"].is_null());
-  CHECK(!j["warnings"].empty());
+  REQUIRE_THROWS_WITH(measurePileImage(flat, background, model(), {}),
+                      Catch::Contains("not a pile"));
   // A layer too thin to be a pile is refused outright.
   scenes::Spheres thin;
   for (double x = -0.05; x <= 0.05; x += 0.0008)

@@ -324,7 +324,8 @@ BaseEstimate toesBase(const std::vector<EdgePoint>& bottom, const cv::Rect& roi,
 // Whether what widens the outline below a flank is a plate (or board) rather than the pile's own
 // foot spreading out (a skirt of grains one or two grains high): the region's bottom edge beside
 // the flank's foot lies at least 15 % of the pile's height (and 3 tolerances) below the foot,
-// and it reaches out by at least a quarter of the pile's width beyond the toe (or out of view).
+// and either half the pile's height or more below it, or it reaches out by at least a quarter
+// of the pile's width beyond the toe (or out of view).
 bool thickPlate(const Sides& d, int side, const std::vector<EdgePoint>& bottom, double height) {
   const Flank& f = d.flank[side];
   const double foot_s = f.line.at(f.last) + d.tol;
@@ -335,8 +336,10 @@ bool thickPlate(const Sides& d, int side, const std::vector<EdgePoint>& bottom, 
   }
   if (depth.size() < 3) return false;
   std::nth_element(depth.begin(), depth.begin() + depth.size() / 2, depth.end());
-  if (depth[depth.size() / 2] < std::max(3 * d.tol, 0.15 * height)) return false;
-  // And it reaches well beyond the toe: a quarter of the pile's width, or out of the frame.
+  const double thickness = depth[depth.size() / 2];
+  if (thickness < std::max(3 * d.tol, 0.15 * height)) return false;
+  if (thickness >= 0.5 * height) return true;  // far thicker than a skirt of grains
+  // Or it reaches well beyond the toe: a quarter of the pile's width, or out of the frame.
   const SideOutline& o = d.o[side];
   double reach = -1e9;
   for (int v = f.last + 1; v <= std::min(o.last(), f.last + d.reach); ++v)
@@ -388,8 +391,11 @@ BaseEstimate detectBase(const Segmentation& s, const std::vector<EdgePoint>& top
   // starts at 2 % of the region's size (2 px at least) and doubles, twice at most, until both
   // flanks are found (coarse grains).
   const double tol0 = std::max(2.0, 0.02 * std::min<double>(rows, width));
-  auto isFlank = [](const Flank& f, int top) {
-    return f.inliers >= std::max(8.0, 0.5 * (f.last - top));
+  // A flank: most of the rows from the top down to its end, spreading out by clearly more than
+  // the tolerance (not a vertical side within a loose tolerance).
+  auto isFlank = [&d](const Flank& f, int top) {
+    return f.inliers >= std::max(8.0, 0.5 * (f.last - top)) &&
+           f.line.k * (f.last - f.first) >= 3 * d.tol;
   };
   for (const double factor : {1.0, 2.0, 4.0}) {
     d.tol = tol0 * factor;
@@ -412,6 +418,15 @@ BaseEstimate detectBase(const Segmentation& s, const std::vector<EdgePoint>& top
                          "and angles would be wrong; photograph the whole pile (or widen --roi)");
     d.reach = std::max(d.reach, static_cast<int>(0.15 * height));
   }
+  const double flank_height = std::max(d.flank[0].last, d.flank[1].last) - d.o[0].top;
+  const double foot_width =
+      d.flank[0].line.at(d.flank[0].last) + d.flank[1].line.at(d.flank[1].last);
+  if (flank_height < 0.08 * foot_width)
+    GT_INPUT_ERROR(InputLocation{},
+                   "not a pile seen from the side: the material is a flat layer (" +
+                       std::to_string(int(flank_height)) + " px high, " +
+                       std::to_string(int(foot_width)) +
+                       " px wide; an empty rig, or a base segmented without a pile?)");
   for (int side = 0; side < 2; ++side)
     d.foot[side] = footOf(d.o[side], d.flank[side], d.tol, d.reach);
   // A pile's two flanks come down to the same base (a roll of a few degrees apart).
