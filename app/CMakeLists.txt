@@ -19,11 +19,12 @@ add_executable(graintwin
   cmd_cohesion.cpp
   cmd_ingest.cpp
   cmd_vision.cpp
+  vision_batch.cpp
   cmd_twin.cpp
   twin_progress.cpp
   cmd_calibrate.cpp
 )
-target_link_libraries(graintwin PRIVATE graintwin::core graintwin::sim graintwin::bench graintwin::ingest graintwin::vision graintwin::twin graintwin::calibrate CLI11::CLI11)
+target_link_libraries(graintwin PRIVATE graintwin::core graintwin::sim graintwin::bench graintwin::ingest graintwin::vision graintwin::twin graintwin::calibrate CLI11::CLI11 OpenMP::OpenMP_CXX)
 
 # `cmake --install build --prefix PREFIX`: PREFIX/bin/graintwin with the bundled rigs, meshes
 # and materials in PREFIX/share/graintwin/datasets (twin's default --rigs-dir finds them

@@ -2,6 +2,7 @@
 // (docs/vision.md). Each prints its observables as JSON on stdout (keys of observables.md, units
 // in the key names) and writes the table and overlay it is asked for, atomically.
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -16,6 +17,7 @@
 #include "graintwin/vision/frame_source.h"
 #include "graintwin/vision/hopper.h"
 #include "graintwin/vision/image_io.h"
+#include "graintwin/vision/image_kind.h"
 #include "graintwin/vision/observables_json.h"
 #include "graintwin/vision/overlay.h"
 #include "graintwin/vision/pile_image.h"
@@ -23,6 +25,7 @@
 #include "graintwin/vision/undistorter.h"
 #include "graintwin/vision/video_analysis.h"
 #include "number_check.h"
+#include "vision_batch.h"
 
 namespace graintwin::app {
 
@@ -188,14 +191,44 @@ PileImageOptions measurementFrom(const SegmentOptions& s, bool have_background,
   return o;
 }
 
+// The smallest image measured (px a side): a pile's flanks, a drum's disk of radius 10 px.
+constexpr int kMinImageSide = 32;
+
 // Loads, checks against the manifest's resolution and undistorts one image.
 cv::Mat prepareImage(const std::string& path, const CameraModel& cam) {
   cv::Mat img = loadImage(path);
   if (cam.resolution) requireImageSize(img, *cam.resolution, path);
+  if (img.cols < kMinImageSide || img.rows < kMinImageSide)
+    GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}), "the image is " + sizeText(img.size()) +
+                                                        ": too small to measure (at least " +
+                                                        std::to_string(kMinImageSide) + " x " +
+                                                        std::to_string(kMinImageSide) + " px)");
   return undistortIfNeeded(cam, img);
 }
 
-void emit(const nlohmann::json& j, const OutputOptions& o) {
+// An output file's folder must exist (it is not created: a mistyped path would scatter files).
+void requireOutputFolder(const std::string& path, const std::string& option) {
+  if (path.empty()) return;
+  namespace fs = std::filesystem;
+  const fs::path parent = fs::path(path).parent_path();
+  std::error_code ec;
+  if (!parent.empty() && !fs::is_directory(parent, ec))
+    GT_INPUT_ERROR((InputLocation{path, 0, 0, option}),
+                   "the folder " + parent.string() +
+                       (fs::exists(parent, ec) ? " is not a folder" : " does not exist") +
+                       ": create it first, or give another path");
+  if (fs::is_directory(path, ec))
+    GT_INPUT_ERROR((InputLocation{path, 0, 0, option}), "is a folder; give a file name");
+}
+
+void requireOutputFolders(const OutputOptions& o) {
+  requireOutputFolder(o.table, "--output");
+  requireOutputFolder(o.overlay, "--overlay");
+  requireOutputFolder(o.json, "--json");
+}
+
+void emit(nlohmann::json j, const OutputOptions& o) {
+  tidyNumbers(j);
   const std::string text = j.dump(2) + "\n";
   if (!o.json.empty()) writeFileAtomically(o.json, text);
   std::cout << text;
@@ -204,16 +237,18 @@ void emit(const nlohmann::json& j, const OutputOptions& o) {
 // --- profile -------------------------------------------------------------------------------
 
 struct ProfileArgs {
-  std::string image;
+  std::vector<std::string> images;       // IMAGE, or DIR_OR_GLOB ... (a batch)
   std::optional<double> fill_height_mm;  // --fill-height-mm (column_failed)
   CameraOptions camera;
   SegmentOptions segment;
   OutputOptions out;
 };
 
-void runProfile(const ProfileArgs& a) {
+// One photo's observables as JSON (and its table and overlay when `out` names them).
+nlohmann::json measureProfile(const ProfileArgs& a, const std::string& photo,
+                              const OutputOptions& out) {
   CameraModel cam = cameraFrom(a.camera);
-  const cv::Mat image = prepareImage(a.image, cam);
+  const cv::Mat image = prepareImage(photo, cam);
   const cv::Mat background =
       a.segment.background.empty() ? cv::Mat() : prepareImage(a.segment.background, cam);
   if (!background.empty() && background.size() != image.size())
@@ -223,16 +258,68 @@ void runProfile(const ProfileArgs& a) {
   resolveScale(cam, image);
   const PileImageResult r = measurePileImage(
       image, background, cam, measurementFrom(a.segment, !background.empty(), cam, image.size()));
-  if (!a.out.table.empty()) writeFileAtomically(a.out.table, profileCsv(r.profile));
-  if (!a.out.overlay.empty())
-    writeImageAtomically(a.out.overlay, drawPileOverlay(image, r, cam.mapping));
+  if (!out.table.empty()) writeFileAtomically(out.table, profileCsv(r.profile));
+  if (!out.overlay.empty())
+    writeImageAtomically(out.overlay, drawPileOverlay(image, r, cam.mapping));
   nlohmann::json j = pileObservablesJson(r.observables, r.profile);
+  j["base"] = baseJson(r.base, r.axis_base_px.x);
   // observables.md: the column failed when the pile is lower than 90 % of the fill height.
   const double fill = fillHeight(a.fill_height_mm, a.camera.manifest);
   j["column_failed"] =
       fill > 0 ? nlohmann::json(r.observables.pile_height < 0.9 * fill) : nlohmann::json(nullptr);
-  j["source"] = {{"image", a.image}, {"px_per_mm", pxPerMm(cam, cv::Rect({0, 0}, image.size()))}};
-  emit(j, a.out);
+  j["source"] = {{"image", photo}, {"px_per_mm", pxPerMm(cam, cv::Rect({0, 0}, image.size()))}};
+  tidyNumbers(j);
+  return j;
+}
+
+// A folder, a pattern or several photos: -o is the output folder (docs/vision.md, "Batches").
+void runProfileBatch(const ProfileArgs& a) {
+  if (a.out.table.empty())
+    GT_INPUT_ERROR((InputLocation{"", 0, 0, "--output"}),
+                   "measuring several photos needs -o OUT_DIR, the folder for each photo's JSON "
+                   "and overlay and the summary.csv");
+  if (!a.out.overlay.empty() || !a.out.json.empty())
+    GT_INPUT_ERROR((InputLocation{"", 0, 0, a.out.overlay.empty() ? "--json" : "--overlay"}),
+                   "in a batch each photo's JSON and overlay go into -o OUT_DIR; leave it out");
+  const std::vector<std::string> photos = batchPhotos(a.images);
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(a.out.table, ec) && !fs::is_directory(a.out.table, ec))
+    GT_INPUT_ERROR((InputLocation{a.out.table, 0, 0, "--output"}),
+                   "is a file; in a batch -o names the output folder");
+  fs::create_directories(a.out.table, ec);
+  if (ec)
+    GT_INPUT_ERROR((InputLocation{a.out.table, 0, 0, "--output"}),
+                   "cannot create the output folder: " + ec.message());
+  const int threads = cv::getNumThreads();
+  cv::setNumThreads(1);  // one photo per core instead
+  int refused = 0;
+  try {
+    refused = runBatch(photos, a.out.table, [&](const std::string& photo, const BatchOutputs& o) {
+      OutputOptions one;
+      one.overlay = o.overlay;
+      return measureProfile(a, photo, one);
+    });
+  } catch (...) {
+    cv::setNumThreads(threads);
+    throw;
+  }
+  cv::setNumThreads(threads);
+  nlohmann::json j = {{"photos", photos.size()},
+                      {"measured", photos.size() - refused},
+                      {"refused", refused},
+                      {"summary_csv", (fs::path(a.out.table) / "summary.csv").string()}};
+  std::cout << j.dump(2) << "\n";
+  if (refused > 0)
+    GT_INPUT_ERROR((InputLocation{a.out.table, 0, 0, ""}),
+                   std::to_string(refused) + " of " + std::to_string(photos.size()) +
+                       " photos were not measured; summary.csv says why for each");
+}
+
+void runProfile(const ProfileArgs& a) {
+  if (isBatch(a.images)) return runProfileBatch(a);
+  requireOutputFolders(a.out);
+  emit(measureProfile(a, a.images.front(), a.out), a.out);
 }
 
 // --- video ---------------------------------------------------------------------------------
@@ -256,6 +343,7 @@ cv::Mat firstFrame(const VideoArgs& a) {
 }
 
 void runVideo(const VideoArgs& a) {
+  requireOutputFolders(a.out);
   CameraModel cam = cameraFrom(a.camera);
   const cv::Mat first = firstFrame(a);
   requireInImage(a.camera, first.size());
@@ -374,7 +462,21 @@ DrumCircle foundCircle(const DrumArgs& a, const cv::Mat& image) {
   }
 }
 
+// The circle found must be a drum's wall: an edge all round it (a pile photo's strongest circle
+// is not). Not asked of a circle the user gives.
+void refuseNoDrumWall(const cv::Mat& image, const DrumCircle& c) {
+  const double support = circleEdgeSupport(image, c.centre, c.radius);
+  if (support >= kMinDrumWallSupport) return;
+  GT_INPUT_ERROR((InputLocation{"", 0, 0, ""}),
+                 "no drum in the image: the strongest circle found (radius " +
+                     std::to_string(int(c.radius)) + " px) has an edge along " +
+                     std::to_string(int(100 * support)) +
+                     " % of its length, a drum's wall one all round (a pile or hopper photo? use "
+                     "`graintwin vision profile` or `hopper`; or give --centre U V --radius R)");
+}
+
 void runDrum(const DrumArgs& a) {
+  requireOutputFolders(a.out);
   CameraModel cam = cameraFrom(a.camera);
   const bool recording =
       a.source.find('%') != std::string::npos ||
@@ -385,6 +487,7 @@ void runDrum(const DrumArgs& a) {
   requireInImage(a.camera, image.size());
   resolveScale(cam, image);
   const DrumCircle circle = a.centre.empty() ? foundCircle(a, image) : givenCircle(a, image.size());
+  if (a.centre.empty()) refuseNoDrumWall(image, circle);
   DrumOptions o;
   o.material_darker = !a.material_brighter;
   const double px_per_m = cam.mapping.pxPerMetreAt(circle.centre);
@@ -406,8 +509,9 @@ void runDrum(const DrumArgs& a) {
 // --- hopper --------------------------------------------------------------------------------
 
 void runHopper(const ProfileArgs& a) {
+  requireOutputFolders(a.out);
   CameraModel cam = cameraFrom(a.camera);
-  const cv::Mat image = prepareImage(a.image, cam);
+  const cv::Mat image = prepareImage(a.images.front(), cam);
   const cv::Mat background =
       a.segment.background.empty() ? cv::Mat() : prepareImage(a.segment.background, cam);
   requireInImage(a.camera, image.size());
@@ -429,10 +533,14 @@ void addVisionCommands(CLI::App& app) {
   auto profile = std::make_shared<ProfileArgs>();
   auto* p = vision->add_subcommand(
       "profile", "pile profile, flank angles, height and base width of a side view");
-  p->add_option("IMAGE", profile->image, "side-view photo of the pile")->required();
+  p->add_option("IMAGE", profile->images,
+                "side-view photo of the pile; or folders, patterns (\"photos/*.png\") or several "
+                "photos, measured together into -o OUT_DIR")
+      ->required();
   addCameraOptions(*p, profile->camera);
   addSegmentOptions(*p, profile->segment);
-  addOutputOptions(*p, profile->out, "profile table x_mm,h_mm (CSV)");
+  addOutputOptions(*p, profile->out,
+                   "profile table x_mm,h_mm (CSV); for several photos the output folder");
   p->add_option("--fill-height-mm", profile->fill_height_mm,
                 "fill height of the column (default: the manifest's [rig.fill] height_mm of a "
                 "slump rig), for column_failed");
@@ -481,8 +589,9 @@ void addVisionCommands(CLI::App& app) {
   auto hopper = std::make_shared<ProfileArgs>();
   auto* h = vision->add_subcommand("hopper",
                                    "drained angle and free surface inside a flat-bottomed hopper");
-  h->add_option("IMAGE", hopper->image, "photo of the hopper (region of interest: its interior)")
-      ->required();
+  h->add_option("IMAGE", hopper->images, "photo of the hopper (region of interest: its interior)")
+      ->required()
+      ->expected(1);
   addCameraOptions(*h, hopper->camera);
   addSegmentOptions(*h, hopper->segment);
   addOutputOptions(*h, hopper->out, "surface table x_mm,h_mm (CSV)");

@@ -7,7 +7,8 @@
 #include "startup_restart.h"
 
 int main(int argc, char** argv) {
-  graintwin::app::restartWithStartupSettings(argv);
+  if (graintwin::app::commandSimulates(argc, argv))
+    graintwin::app::restartWithStartupSettings(argv);
   CLI::App app{"graintwin: a digital twin of granular-material bench tests (DEM + vision)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("graintwin ") + GRAINTWIN_VERSION);

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <string_view>
 
 #include "huge_page_heap.h"
 #include "openmp_wait_policy.h"
@@ -22,6 +23,18 @@ void restartWithStartupSettings(char** argv) {
   if (setenv(kRestartedMarker, "1", 1) != 0) return;
   execv("/proc/self/exe", argv);
   unsetenv(kRestartedMarker);  // exec failed (no /proc, say): go on as we are
+}
+
+bool commandSimulates(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    if (a.starts_with('-')) continue;  // an option before the command (--help, --version)
+    for (const std::string_view c :
+         {"sim", "cor-search", "bench", "twin", "make-synthetic", "calibrate"})
+      if (a == c) return true;
+    return false;
+  }
+  return false;
 }
 
 }  // namespace graintwin::app

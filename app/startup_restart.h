@@ -17,4 +17,10 @@ inline constexpr const char* kRestartedMarker = "GRAINTWIN_RESTARTED";
 // defaults).
 void restartWithStartupSettings(char** argv);
 
+// Whether the command line runs a simulation (sim, cor-search, bench, twin, make-synthetic,
+// calibrate): only those gain from the OpenMP spin and the huge-page heap, so only those pay for
+// the 50 ms load sample and the second start (--help, vision, ingest, inspect and
+// cohesion-estimate start once, at once).
+bool commandSimulates(int argc, char** argv);
+
 }  // namespace graintwin::app

@@ -23,11 +23,12 @@ set_tests_properties(cli_cohesion_estimate_bad_voidage PROPERTIES
 # subcommand of --help (cli_readme_commands); one run per output folder for twin,
 # make-synthetic and the rigs (cli_output_lock); a rig's bad --set value and implausible
 # dimensions (cli_rig_inputs); twin's default --rigs-dir (cli_rigs_dir); the twin's and
-# make-synthetic's warnings before the run, phase ends and frame_count (cli_twin_warnings).
+# make-synthetic's warnings before the run, phase ends and frame_count (cli_twin_warnings);
+# vision's refusals of the wrong kind of image and a folder of photos (cli_vision_refusals).
 foreach(script cli_cohesion_finite cli_vision_numbers cli_vision_column_failed
                cli_output_not_directory cli_threads_range cli_synthetic_numbers
                cli_recording_checks cli_readme_commands cli_output_lock cli_rig_inputs
-               cli_rigs_dir cli_twin_warnings)
+               cli_rigs_dir cli_twin_warnings cli_vision_refusals)
   add_test(NAME ${script}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:graintwin> ${PROJECT_SOURCE_DIR})
 endforeach()

@@ -18,6 +18,7 @@ graintwin_add_test(test_vision
 # The `graintwin vision` sub-commands, tested through CLI11 without the rest of the app (which
 # also needs sim): app/cmd_vision.cpp is compiled into this test.
 graintwin_add_test(test_vision_cli
-  SOURCES test_cli.cpp scenes.cpp ${PROJECT_SOURCE_DIR}/app/cmd_vision.cpp
-  LIBS graintwin::vision CLI11::CLI11)
+  SOURCES test_cli.cpp scenes.cpp drawn_photos.cpp ${PROJECT_SOURCE_DIR}/app/cmd_vision.cpp
+          ${PROJECT_SOURCE_DIR}/app/vision_batch.cpp
+  LIBS graintwin::vision CLI11::CLI11 OpenMP::OpenMP_CXX)
 target_include_directories(test_vision_cli PRIVATE ${PROJECT_SOURCE_DIR}/app)

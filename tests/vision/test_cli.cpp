@@ -1,6 +1,7 @@
 // `graintwin vision ...` end to end: files in, JSON on stdout, tables and overlays out.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -9,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "commands.h"
+#include "drawn_photos.h"
 #include "graintwin/core/error.h"
 #include "graintwin/core/units.h"
 #include "graintwin/vision/image_io.h"
@@ -211,4 +213,150 @@ TEST_CASE("vision hopper: drained angle of drawn heaps (OpenCV shapes)", "[visio
   // The region of interest ends 1 mm inside the walls (x = -59 mm): the highest material in it
   // is (59 - 20) mm x tan 38 deg above the base.
   CHECK(j["crater_depth_mm"].get<double>() == Approx(39 * t).margin(0.3));
+}
+
+namespace {
+
+// A drawn photo (drawn_photos.h) written as PNG.
+void writeDrawn(const fs::path& path, const drawn::PilePhoto& p) {
+  writeImageAtomically(path.string(), drawn::pilePhoto(p));
+}
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST_CASE("vision profile: a pile on a dark plate with the scale only; the base and one x frame",
+          "[vision][cli][base]") {
+  const fs::path d = tempDir();
+  drawn::PilePhoto p;
+  p.left_deg = 30, p.right_deg = 34, p.roll_deg = 1.5, p.light_gradient = 0.3;
+  writeDrawn(d / "plate.png", p);
+  const std::string out = run({"profile", (d / "plate.png").string(), "--scale", "4"});
+  const nlohmann::json j = nlohmann::json::parse(out);
+  CHECK(j["angle_left_deg"].get<double>() == Approx(30).margin(0.5));
+  CHECK(j["angle_right_deg"].get<double>() == Approx(34).margin(0.5));
+  CHECK(j["base"]["method"] == "width_jump");
+  CHECK(j["base"]["confidence"].get<double>() >= 0.9);
+  CHECK(j["base"]["tilt_deg"].get<double>() == Approx(1.5).margin(0.2));
+  // Every x is from the pile axis: the left flank's fit lies left of it, the right one right,
+  // both inside the profile's extent.
+  const auto& xs = j["profile"]["x_mm"];
+  const double x0 = xs.front().get<double>(), x1 = xs.back().get<double>();
+  const auto& left = j["flank_fits"]["left"];
+  const auto& right = j["flank_fits"]["right"];
+  CHECK(left["x_min_mm"].get<double>() < left["x_max_mm"].get<double>());
+  CHECK(left["x_max_mm"].get<double>() < 0);
+  CHECK(right["x_min_mm"].get<double>() > 0);
+  CHECK(left["x_min_mm"].get<double>() > x0);
+  CHECK(right["x_max_mm"].get<double>() < x1);
+  // Shortest round-trip numbers without rounding noise: --scale 3 prints as 3.
+  const std::string three = run({"profile", (d / "plate.png").string(), "--scale", "3"});
+  CHECK(three.find("\"px_per_mm\": 3.0\n") != std::string::npos);
+  CHECK(three.find("00000000") == std::string::npos);
+}
+
+TEST_CASE("vision profile: refusals name the kind of image and what to give", "[vision][cli]") {
+  const fs::path d = tempDir();
+  drawn::PilePhoto p;
+  writeDrawn(d / "ok.png", p);
+  drawn::PilePhoto drum;
+  drum.drum = true;
+  writeDrawn(d / "drum.png", drum);
+  REQUIRE_THROWS_WITH(run({"profile", (d / "drum.png").string(), "--scale", "4"}),
+                      Catch::Contains("drum photo") && Catch::Contains("vision drum"));
+  REQUIRE_THROWS_WITH(run({"hopper", (d / "drum.png").string(), "--scale", "4"}),
+                      Catch::Contains("drum photo"));
+  // `vision drum` given a pile photo: no drum wall all round any circle.
+  REQUIRE_THROWS_AS(run({"drum", (d / "ok.png").string(), "--scale", "4"}), InputError);
+  drawn::PilePhoto footless = p;  // foot below the frame, no plate: no base in view
+  footless.support = drawn::Support::none;
+  footless.base_row = 530;
+  writeDrawn(d / "footless.png", footless);
+  REQUIRE_THROWS_WITH(
+      run({"profile", (d / "footless.png").string(), "--scale", "4"}),
+      Catch::Contains("not found with confidence") && Catch::Contains("--base-row"));
+  // With the base given it is measured.
+  CHECK_NOTHROW(run({"profile", (d / "footless.png").string(), "--scale", "4", "--base-row", "499",
+                     "--roi", "0", "0", "800", "500"})
+                    .size());
+  // A 1 x 1 image is too small (not a --grid-mm problem).
+  writeImageAtomically((d / "dot.png").string(), cv::Mat(1, 1, CV_8UC3, cv::Scalar::all(50)));
+  REQUIRE_THROWS_WITH(
+      run({"profile", (d / "dot.png").string(), "--scale", "4"}),
+      Catch::Contains("1 x 1 px") && Catch::Contains("too small") && !Catch::Contains("grid"));
+  // An output in a folder that does not exist: refused before any work, naming the option.
+  REQUIRE_THROWS_WITH(run({"profile", (d / "ok.png").string(), "--scale", "4", "--overlay",
+                           (d / "nowhere" / "o.png").string()}),
+                      Catch::Contains("--overlay") && Catch::Contains("does not exist"));
+}
+
+TEST_CASE("vision profile: the overlay's text stays inside a narrow image", "[vision][cli]") {
+  const fs::path d = tempDir();
+  drawn::PilePhoto p;
+  p.width = 320, p.height = 240, p.px_per_mm = 2, p.base_row = 190, p.height_mm = 35;
+  writeDrawn(d / "narrow.png", p);
+  // A base row 12 px off the image's: a long warning on the overlay.
+  run({"profile", (d / "narrow.png").string(), "--scale", "2", "--base-row", "202", "--overlay",
+       (d / "narrow_overlay.png").string()});
+  const cv::Mat o = loadImage((d / "narrow_overlay.png").string());
+  // The text is white on a black outline; the backdrop is light grey (215 +- noise): no text
+  // pixel in the last 3 columns of the text rows.
+  int text_at_edge = 0;
+  for (int y = 0; y < 100; ++y)
+    for (int x = o.cols - 3; x < o.cols; ++x) {
+      const cv::Vec3b c = o.at<cv::Vec3b>(y, x);
+      text_at_edge += (c[0] < 120 || c[0] > 240);
+    }
+  CHECK(text_at_edge == 0);
+}
+
+TEST_CASE("vision profile DIR -o OUT_DIR: a JSON and overlay per photo, summary.csv",
+          "[vision][cli][batch]") {
+  const fs::path d = tempDir() / "batch";
+  fs::remove_all(d);
+  fs::create_directories(d / "photos");
+  drawn::PilePhoto p;
+  for (int i = 0; i < 3; ++i) {
+    p.left_deg = 30 + i, p.right_deg = 32 + i, p.seed = i + 1;
+    writeDrawn(d / "photos" / ("pile_" + std::to_string(i) + ".png"), p);
+  }
+  drawn::PilePhoto drum;
+  drum.drum = true;
+  writeDrawn(d / "photos" / "drum.png", drum);
+  // One photo refused: everything written, then exit code 2 saying so.
+  REQUIRE_THROWS_WITH(
+      run({"profile", (d / "photos").string(), "--scale", "4", "-o", (d / "out").string()}),
+      Catch::Contains("1 of 4 photos were not measured"));
+  const std::string csv = slurp(d / "out" / "summary.csv");
+  CHECK(std::count(csv.begin(), csv.end(), '\n') == 5);
+  CHECK(csv.find("drum.png,refused") != std::string::npos);
+  for (int i = 0; i < 3; ++i) {
+    const std::string name = "pile_" + std::to_string(i);
+    const nlohmann::json j = nlohmann::json::parse(slurp(d / "out" / (name + ".json")));
+    CHECK(j["angle_left_deg"].get<double>() == Approx(30 + i).margin(0.5));
+    CHECK(j["angle_right_deg"].get<double>() == Approx(32 + i).margin(0.5));
+    CHECK(fs::exists(d / "out" / (name + "_overlay.png")));
+    CHECK(csv.find(name + ".png,measured") != std::string::npos);
+  }
+  const nlohmann::json drum_json = nlohmann::json::parse(slurp(d / "out" / "drum.json"));
+  CHECK(drum_json["angle_left_deg"].is_null());
+  CHECK(drum_json["error"].get<std::string>().find("drum photo") != std::string::npos);
+  // A pattern naming the three piles only: all measured.
+  const nlohmann::json ok =
+      nlohmann::json::parse(run({"profile", (d / "photos" / "pile_*.png").string(), "--scale", "4",
+                                 "-o", (d / "out2").string()}));
+  CHECK(ok["measured"] == 3);
+  CHECK(ok["refused"] == 0);
+  // A batch needs -o, and no --overlay / --json of its own.
+  REQUIRE_THROWS_WITH(run({"profile", (d / "photos").string(), "--scale", "4"}),
+                      Catch::Contains("-o OUT_DIR"));
+  REQUIRE_THROWS_WITH(run({"profile", (d / "photos").string(), "--scale", "4", "-o",
+                           (d / "out3").string(), "--overlay", (d / "x.png").string()}),
+                      Catch::Contains("--overlay"));
 }

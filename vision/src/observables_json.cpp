@@ -1,6 +1,8 @@
 #include "graintwin/vision/observables_json.h"
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 #include "graintwin/core/units.h"
@@ -21,13 +23,27 @@ nlohmann::json profileJson(const PileProfile& p) {
   return {{"x_mm", x}, {"h_mm", h}};
 }
 
-nlohmann::json flankDetail(const FlankFit& f) {
+// x_min / x_max from the pile axis, as the profile's x (the fit itself is in the frame before
+// centring, where the axis lies at `axis_x`).
+nlohmann::json flankDetail(const FlankFit& f, double axis_x) {
+  auto x = [&](double v) {
+    return f.valid ? nlohmann::json((v - axis_x) / units::mm) : nlohmann::json(nullptr);
+  };
   return {{"valid", f.valid},
           {"points", f.points},
           {"angle_deg", angleOrNull(f)},
           {"angle_stderr_deg", f.angle_stderr / units::deg},
-          {"x_min_mm", f.valid ? nlohmann::json(f.x_min / units::mm) : nlohmann::json(nullptr)},
-          {"x_max_mm", f.valid ? nlohmann::json(f.x_max / units::mm) : nlohmann::json(nullptr)}};
+          {"x_min_mm", x(f.x_min)},
+          {"x_max_mm", x(f.x_max)}};
+}
+
+// A number with its last bits of rounding noise removed: 10 significant digits, which the JSON
+// writer then prints in its shortest form (3, not 3.0000000000000804).
+double tidy(double v) {
+  if (!std::isfinite(v) || v == 0) return v;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return std::strtod(buf, nullptr);
 }
 
 }  // namespace
@@ -44,7 +60,8 @@ nlohmann::json pileObservablesJson(const PileObservables& o, const PileProfile& 
   j["angle_fit_stderr_deg"] =
       both ? nlohmann::json(o.angle_fit_stderr / units::deg) : nlohmann::json(nullptr);
   j["profile"] = profileJson(centred);
-  j["flank_fits"] = {{"left", flankDetail(o.left)}, {"right", flankDetail(o.right)}};
+  j["flank_fits"] = {{"left", flankDetail(o.left, o.axis_x)},
+                     {"right", flankDetail(o.right, o.axis_x)}};
   j["warnings"] = o.warnings;
   return j;
 }
@@ -82,6 +99,25 @@ nlohmann::json hopperObservablesJson(const HopperImageResult& r) {
       {"mean_surface_height_mm", r.mean_height / units::mm},
       {"free_surface", profileJson(r.surface)},
       {"warnings", d.warnings}};
+}
+
+nlohmann::json baseJson(const BaseEstimate& b, double axis_u) {
+  const double tilt = std::atan2(b.right_px.y - b.left_px.y, b.right_px.x - b.left_px.x);
+  nlohmann::json j = {{"row_px", b.rowAt(axis_u)},
+                      {"method", baseMethodName(b.method)},
+                      {"confidence", b.confidence},
+                      {"left_px", {b.left_px.x, b.left_px.y}},
+                      {"right_px", {b.right_px.x, b.right_px.y}},
+                      {"tilt_deg", tilt / units::deg}};
+  if (!b.doubt.empty()) j["doubt"] = b.doubt;
+  return j;
+}
+
+void tidyNumbers(nlohmann::json& j) {
+  if (j.is_number_float())
+    j = tidy(j.get<double>());
+  else if (j.is_structured())
+    for (auto& v : j) tidyNumbers(v);
 }
 
 std::string profileCsv(const PileProfile& p) {
