@@ -27,8 +27,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_compile_definitions(GRAINTWIN_VERSION="${PROJECT_VERSION}")
 
 add_subdirectory(core)
-# Modules in dependency order: core <- sim, vision, ingest <- compare <- twin <- calibrate <- app.
-foreach(module sim vision ingest compare twin calibrate)
+# Modules in dependency order: core <- imageio <- sim, vision, ingest <- compare <- twin <-
+# calibrate <- app (imageio: image and video files, OpenCV's codecs loaded on first use).
+foreach(module imageio sim vision ingest compare twin calibrate)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

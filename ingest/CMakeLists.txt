@@ -1,8 +1,8 @@
 # graintwin::ingest: lab recordings (manifest, load-cell CSV, frames) into one HDF5 record.
-# Depends on core only (plus libcsv, HDF5's C API and OpenCV's imgcodecs for frames).
+# Depends on core and imageio (frames) only, plus libcsv and HDF5's C API.
 find_library(GRAINTWIN_LIBCSV csv REQUIRED)
 find_path(GRAINTWIN_LIBCSV_INCLUDE csv.h REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core)
 
 add_library(graintwin_ingest
   src/reading_unit.cpp
@@ -23,7 +23,7 @@ add_library(graintwin::ingest ALIAS graintwin_ingest)
 target_include_directories(graintwin_ingest PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${GRAINTWIN_LIBCSV_INCLUDE} ${HDF5_C_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(graintwin_ingest PUBLIC graintwin::core
-  PRIVATE ${GRAINTWIN_LIBCSV} ${HDF5_C_LIBRARIES} opencv_core opencv_imgcodecs)
+  PRIVATE graintwin::imageio ${GRAINTWIN_LIBCSV} ${HDF5_C_LIBRARIES} opencv_core)
 
 # The CSV throughput benchmark (a figure, not a test): built here so that it does not wait for
 # the bench/ library, which needs the simulator.

@@ -1,7 +1,7 @@
 # graintwin::vision: camera model, segmentation, pile/drum/hopper measurement from images and
-# video, and the sphere renderer that makes synthetic recordings. Depends on core only (never on
-# sim or ingest: the renderer takes plain arrays of spheres).
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d aruco)
+# video, and the sphere renderer that makes synthetic recordings. Depends on core and imageio
+# only (never on sim or ingest: the renderer takes plain arrays of spheres).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d aruco)
 
 add_library(graintwin_vision
   src/image_io.cpp
@@ -30,8 +30,10 @@ add_library(graintwin_vision
 add_library(graintwin::vision ALIAS graintwin_vision)
 target_include_directories(graintwin_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(graintwin_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(graintwin_vision PUBLIC graintwin::core
-  opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio opencv_calib3d opencv_aruco)
+# Image files and video through graintwin::imageio: OpenCV's imgcodecs and videoio are loaded
+# only when a file needs them (imageio/CMakeLists.txt), not at every start.
+target_link_libraries(graintwin_vision PUBLIC graintwin::core graintwin::imageio
+  opencv_core opencv_imgproc opencv_calib3d opencv_aruco)
 
 # Benchmark: ms per 1920x1080 frame on one core (figures, not pass/fail).
 add_executable(bench_vision bench/bench_vision.cpp)

@@ -1,8 +1,11 @@
 #include "frame_pixels.h"
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
+
+#include "graintwin/imageio/image_codec.h"
 
 #include "graintwin/core/error.h"
 #include "graintwin/ingest/frames.h"
@@ -15,7 +18,11 @@ namespace {
 // The frame at `path`, decoded; InputError when it does not decode or has other than 8- or
 // 16-bit pixels.
 cv::Mat decodeFrame(const std::string& path) {
-  cv::Mat image = cv::imread(path, cv::IMREAD_UNCHANGED);
+  std::ifstream in(path, std::ios::binary);
+  const std::vector<unsigned char> bytes{std::istreambuf_iterator<char>(in),
+                                         std::istreambuf_iterator<char>()};
+  cv::Mat image;
+  if (in.good() || in.eof()) image = imageio::decodeImage(bytes, imageio::Decode::unchanged);
   if (image.empty()) GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}), "cannot decode the image");
   if (image.depth() != CV_8U && image.depth() != CV_16U)
     GT_INPUT_ERROR((InputLocation{path, 0, 0, ""}), "expected 8- or 16-bit pixels");

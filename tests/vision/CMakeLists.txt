@@ -13,7 +13,8 @@ graintwin_add_test(test_vision
     test_drum.cpp
     test_video.cpp
     test_example_dataset.cpp
-  LIBS graintwin::vision)
+    test_image_codec.cpp
+  LIBS graintwin::vision opencv_imgcodecs opencv_videoio)
 
 # The `graintwin vision` sub-commands, tested through CLI11 without the rest of the app (which
 # also needs sim): app/cmd_vision.cpp is compiled into this test.

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include <opencv2/imgcodecs.hpp>
+#include "graintwin/imageio/image_codec.h"
 
 #include "graintwin/core/error.h"
 
@@ -58,8 +58,7 @@ void addRunInputs(compare::Provenance& p, const std::string& rig_path,
 }
 
 std::string encodePng(const cv::Mat& image) {
-  std::vector<unsigned char> buf;
-  if (!cv::imencode(".png", image, buf)) throw Error("PNG encoding failed", GT_CODE_LOCATION);
+  const std::vector<unsigned char> buf = imageio::encodeImage(".png", image);
   return std::string(buf.begin(), buf.end());
 }
 

@@ -66,11 +66,10 @@ FrameSource::FrameSource(std::string path_or_pattern, std::optional<int> first_i
     return;
   }
   if (!fs::exists(source_)) GT_INPUT_ERROR(atFile(source_), "video file does not exist");
-  capture_.open(source_, cv::CAP_FFMPEG);
-  if (!capture_.isOpened()) capture_.open(source_, cv::CAP_ANY);
-  if (!capture_.isOpened())
+  capture_ = imageio::openVideoReader(source_);
+  if (!capture_)
     GT_INPUT_ERROR(atFile(source_), "cannot open the video (unknown container or codec)");
-  container_fps_ = capture_.get(cv::CAP_PROP_FPS);
+  container_fps_ = capture_->fps();
   if (!(container_fps_ > 0 && container_fps_ < 1e7)) container_fps_ = 0;
 }
 
@@ -99,7 +98,7 @@ std::optional<cv::Mat> FrameSource::next() {
     return frame;
   }
   cv::Mat frame;
-  if (!capture_.read(frame) || frame.empty()) {
+  if (!capture_->read(frame)) {
     if (read_ == 0) GT_INPUT_ERROR(atFile(source_), "the video holds no readable frame");
     return std::nullopt;
   }

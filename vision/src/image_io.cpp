@@ -5,8 +5,9 @@
 #include <iterator>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "graintwin/imageio/image_codec.h"
 
 #include "graintwin/core/atomic_file.h"
 #include "graintwin/core/error.h"
@@ -55,9 +56,9 @@ cv::Mat loadImage(const std::string& path) {
   requireComplete(bytes, path);
   cv::Mat image;
   try {
-    image = cv::imdecode(bytes, cv::IMREAD_COLOR);
-  } catch (const cv::Exception& e) {
-    GT_INPUT_ERROR(atFile(path), std::string("cannot decode the image: ") + e.what());
+    image = imageio::decodeImage(bytes, imageio::Decode::colour);
+  } catch (const InputError& e) {
+    GT_INPUT_ERROR(atFile(path), e.detail());
   }
   if (image.empty())
     GT_INPUT_ERROR(atFile(path), "not a readable image (unknown format or corrupt data)");
@@ -69,16 +70,7 @@ void writeImageAtomically(const std::string& path, const cv::Mat& image) {
   GT_ASSERT(!image.empty());
   std::string ext = std::filesystem::path(path).extension().string();
   if (ext.empty()) ext = ".png";
-  std::vector<unsigned char> buffer;
-  bool ok = false;
-  try {
-    std::vector<int> params;
-    if (ext == ".png" || ext == ".PNG") params = {cv::IMWRITE_PNG_COMPRESSION, 6};
-    ok = cv::imencode(ext, image, buffer, params);
-  } catch (const cv::Exception& e) {
-    throw Error("cannot encode image as " + ext + ": " + e.what(), GT_CODE_LOCATION);
-  }
-  if (!ok) throw Error("cannot encode image as " + ext, GT_CODE_LOCATION);
+  const std::vector<unsigned char> buffer = imageio::encodeImage(ext, image);
   writeFileAtomically(path, std::string(buffer.begin(), buffer.end()));
 }
 

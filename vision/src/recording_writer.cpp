@@ -21,15 +21,15 @@ RecordingWriter::RecordingWriter(std::string path_or_pattern, double fps, cv::Si
   const std::string ext = std::filesystem::path(target_).extension().string();
   int fourcc = 0;
   if (ext == ".avi")
-    fourcc = cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
+    fourcc = imageio::fourcc('M', 'J', 'P', 'G');
   else if (ext == ".mp4")
-    fourcc = cv::VideoWriter::fourcc('m', 'p', '4', 'v');
+    fourcc = imageio::fourcc('m', 'p', '4', 'v');
   else
     GT_INPUT_ERROR(atFile(target_),
                    "expected a numbered image pattern (frame_%04d.png) or a "
                    ".avi / .mp4 video file");
-  video_.open(target_, fourcc, fps, frame_size, true);
-  if (!video_.isOpened()) GT_INPUT_ERROR(atFile(target_), "cannot open the video for writing");
+  video_ = imageio::openVideoWriter(target_, fourcc, fps, frame_size);
+  if (!video_) GT_INPUT_ERROR(atFile(target_), "cannot open the video for writing");
 }
 
 void RecordingWriter::write(const cv::Mat& frame) {
@@ -42,7 +42,7 @@ void RecordingWriter::write(const cv::Mat& frame) {
     std::snprintf(name.data(), name.size(), target_.c_str(), first_ + written_);
     writeImageAtomically(name.data(), frame);
   } else {
-    video_.write(frame);
+    video_->write(frame);
   }
   ++written_;
 }

@@ -7,7 +7,8 @@
 #include <string>
 
 #include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
+
+#include "graintwin/imageio/video_files.h"
 
 namespace graintwin::vision {
 
@@ -41,7 +42,7 @@ class FrameSource {
   int count_ = 0;  // frames of a sequence
   int read_ = 0;
   double container_fps_ = 0;
-  cv::VideoCapture capture_;
+  std::unique_ptr<imageio::VideoReader> capture_;  // video files (OpenCV plugin)
 };
 
 }  // namespace graintwin::vision

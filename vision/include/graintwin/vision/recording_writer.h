@@ -4,10 +4,12 @@
 // them here; FrameSource reads them back.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
+
+#include "graintwin/imageio/video_files.h"
 
 namespace graintwin::vision {
 
@@ -23,12 +25,12 @@ class RecordingWriter {
   bool isSequence() const { return sequence_; }
 
  private:
-  std::string target_;     // pattern or video path
-  bool sequence_ = false;  // numbered images rather than one video file
-  int first_ = 0;          // -, index of the first frame of a sequence
-  int written_ = 0;        // -, frames written so far
-  cv::Size size_;          // px, frame size
-  cv::VideoWriter video_;  // the open video file (video only)
+  std::string target_;                           // pattern or video path
+  bool sequence_ = false;                        // numbered images rather than one video file
+  int first_ = 0;                                // -, index of the first frame of a sequence
+  int written_ = 0;                              // -, frames written so far
+  cv::Size size_;                                // px, frame size
+  std::unique_ptr<imageio::VideoWriter> video_;  // the open video file (video only)
 };
 
 }  // namespace graintwin::vision
