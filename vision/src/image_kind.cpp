@@ -50,7 +50,7 @@ CircularOutline support(const std::vector<cv::Point2d>& pts, const Circle& k) {
 std::optional<CircularOutline> circularOutline(const Segmentation& s, cv::Size image) {
   size_t total = 0;
   for (const auto& c : s.regions) total += c.size();
-  const size_t every = std::max<size_t>(1, total / 1500);  // enough points, bounded cost
+  const size_t every = std::max<size_t>(1, total / 600);  // enough points, bounded cost
   std::vector<cv::Point2d> pts;
   size_t k = 0;
   for (const auto& c : s.regions)
@@ -62,7 +62,7 @@ std::optional<CircularOutline> circularOutline(const Segmentation& s, cv::Size i
   CircularOutline best;
   // Triples spread along the outline from every part of it (a fixed pattern: the result is
   // reproducible).
-  const int step = std::max(1, n / 100);
+  const int step = std::max(1, n / 60);
   for (int i = 0; i < n; i += step)
     for (const int spread : {n / 3, n / 5, n / 8}) {
       const Circle k = throughThree(pts[i], pts[(i + spread) % n], pts[(i + 2 * spread) % n]);

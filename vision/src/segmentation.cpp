@@ -270,52 +270,84 @@ LevelSplit otsuLevels(const cv::Mat& grey8) {
   return distinct ? three : two;
 }
 
-double median8u(const cv::Mat& img, const cv::Mat& mask) {
-  std::vector<double> h(256, 0);
-  double n = 0;
-  for (int y = 0; y < img.rows; y += 2) {
+// Rows sampled by the statistics of large images: every second row, every fourth and more
+// from 540 rows on (about 270 rows: the statistics do not need every pixel).
+int sampledRowStep(const cv::Mat& m) {
+  return std::max(2, m.rows / 270);
+}
+
+// Median of `img` where `mask` is set (with `outside`, where it is not), from sampled rows.
+double median8u(const cv::Mat& img, const cv::Mat& mask, bool outside = false) {
+  std::uint32_t h[256] = {};
+  for (int y = 0; y < img.rows; y += sampledRowStep(img)) {
     const uchar* p = img.ptr<uchar>(y);
     const uchar* q = mask.ptr<uchar>(y);
-    for (int x = 0; x < img.cols; ++x)
-      if (q[x]) h[p[x]] += 1, n += 1;
+    for (int x = 0; x < img.cols; ++x) h[p[x]] += (q[x] != 0) != outside;
   }
+  double n = 0;
+  for (const std::uint32_t c : h) n += c;
   double acc = 0;
   for (int i = 0; i < 256; ++i)
     if ((acc += h[i]) >= 0.5 * n) return i;
   return 0;
 }
 
+// Mean of a CV_32F image where `mask` is set, from sampled rows.
+double meanOver(const cv::Mat& f32, const cv::Mat& mask) {
+  double sum = 0, n = 0;
+  for (int y = 0; y < f32.rows; y += sampledRowStep(f32)) {
+    const float* p = f32.ptr<float>(y);
+    const uchar* q = mask.ptr<uchar>(y);
+    for (int x = 0; x < f32.cols; ++x)
+      if (q[x]) sum += p[x], n += 1;
+  }
+  return n > 0 ? sum / n : 0;
+}
+
 // Without a background frame: Otsu after dividing out the illumination (fitted to the backdrop
 // class), then a background image is synthesised around the material (the nearest non-material
 // grey level within 4 px, by dilation) so that edges against the backdrop and against a base seen
 // from above are both placed at their own 50 % level, as with background subtraction.
+// The illumination field of `grey` (CV_32F), fitted to the backdrop class in three passes (each
+// pass's flattened image gives the next one's backdrop). An image of 540 rows and columns or
+// more is fitted on a copy reduced 2x or more (about 270 px on its smaller side: the field is a
+// degree-2 polynomial) and the field enlarged again; smaller images are fitted as they are.
+cv::Mat illuminationField(const cv::Mat& grey, const SegmentationOptions& o) {
+  const int factor = std::max(1, std::min(grey.cols, grey.rows) / 270);
+  cv::Mat small = grey;
+  if (factor > 1)
+    cv::resize(grey, small, cv::Size(grey.cols / factor, grey.rows / factor), 0, 0, cv::INTER_AREA);
+  cv::Mat flat = small, flat8, backdrop, field;
+  for (int pass = 0; pass < 3; ++pass) {
+    cv::normalize(flat, flat8, 0, 255, cv::NORM_MINMAX, CV_8U);
+    if (!o.material_darker) flat8 = 255 - flat8;  // material is the dark class
+    cv::threshold(flat8, backdrop, otsuLevels(flat8).high, 255, cv::THRESH_BINARY);
+    field = fitIllumination(small, backdrop, o.illumination_degree);
+    cv::divide(small, cv::max(field, 1.0), flat, cv::mean(field)[0]);
+  }
+  if (factor == 1) return field;
+  cv::Mat full;
+  cv::resize(field, full, grey.size(), 0, 0, cv::INTER_LINEAR);
+  return full;
+}
+
 Segmentation byOtsu(const cv::Mat& image, const SegmentationOptions& o) {
   cv::Mat grey;
-  greyOf(smoothed(image, o.pre_blur_sigma)).convertTo(grey, CV_32F);
+  smoothed(greyOf(image), o.pre_blur_sigma).convertTo(grey, CV_32F);
   cv::Mat flat = grey, flat8, backdrop;
-  LevelSplit split;
-  auto to8 = [&] {
-    cv::normalize(flat, flat8, 0, 255, cv::NORM_MINMAX, CV_8U);
-    if (!o.material_darker) flat8 = 255 - flat8;  // material is the dark class from here on
-  };
-  to8();
-  for (int pass = 0; pass < (o.illumination_degree > 0 ? 3 : 1); ++pass) {
-    split = otsuLevels(flat8);
-    if (o.illumination_degree <= 0) break;
-    cv::threshold(flat8, backdrop, split.high, 255, cv::THRESH_BINARY);
-    const cv::Mat field = fitIllumination(grey, backdrop, o.illumination_degree);
+  if (o.illumination_degree > 0) {
+    const cv::Mat field = illuminationField(grey, o);
     cv::divide(grey, cv::max(field, 1.0), flat, cv::mean(field)[0]);
-    to8();
   }
-  split = otsuLevels(flat8);
+  cv::normalize(flat, flat8, 0, 255, cv::NORM_MINMAX, CV_8U);
+  if (!o.material_darker) flat8 = 255 - flat8;  // material is the dark class from here on
+  const LevelSplit split = otsuLevels(flat8);
   Segmentation s;
   cv::Mat material;
   cv::threshold(flat8, material, split.low, 255, cv::THRESH_BINARY_INV);
   cv::threshold(flat8, backdrop, split.high, 255, cv::THRESH_BINARY);
   // Contrast in the image's own grey levels (before normalisation).
-  cv::Mat flat_dir = o.material_darker ? flat : -flat;
-  const double contrast_grey =
-      std::abs(cv::mean(flat_dir, backdrop)[0] - cv::mean(flat_dir, material)[0]);
+  const double contrast_grey = std::abs(meanOver(flat, backdrop) - meanOver(flat, material));
   if (cv::countNonZero(material) == 0 || contrast_grey < o.min_contrast)
     noMaterial("the largest step between material and background is " +
                std::to_string(static_cast<int>(contrast_grey)) + " grey levels, below the " +
@@ -326,7 +358,7 @@ Segmentation byOtsu(const cv::Mat& image, const SegmentationOptions& o) {
   cv::dilate(levels, local_background, cv::getStructuringElement(cv::MORPH_RECT, {9, 9}));
   cv::subtract(local_background, flat8, s.evidence);  // saturates at 0
   cv::subtract(local_background, cv::Scalar(material_level), s.expected);
-  s.offset = median8u(s.evidence, ~material);
+  s.offset = median8u(s.evidence, material, true);
   s.min_scale = o.min_contrast;
   s.contrast = median8u(flat8, backdrop) - material_level;
   s.threshold = 0.5;
