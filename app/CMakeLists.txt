@@ -20,6 +20,7 @@ add_executable(graintwin
   cmd_ingest.cpp
   cmd_vision.cpp
   vision_batch.cpp
+  vision_bench.cpp
   cmd_twin.cpp
   twin_progress.cpp
   cmd_calibrate.cpp
