@@ -443,8 +443,14 @@ BaseEstimate detectBase(const Segmentation& s, const std::vector<EdgePoint>& top
   } else if (l == Foot::pipe && r == Foot::pipe) {
     b = pipeBase(d);
   } else {
-    b = toesBase(bottom, roi, options.toe_fraction);
-    if (l != r) lowerConfidence(b, 0.4, "one flank ends at a vertical side, the other not");
+    // Material hanging far below the flanks' ends (a pipe's lit side, a post, a vertical edge
+    // below one flank only) is no part of the pile's foot: the toes are looked for above it.
+    std::vector<EdgePoint> feet = bottom;
+    const double deepest = std::max(d.flank[0].last, d.flank[1].last) + 2 * d.reach;
+    std::erase_if(feet, [&](const EdgePoint& p) { return p.v > deepest; });
+    const bool wide = feet.size() >= 3 && feet.back().u - feet.front().u >= 0.5 * foot_width;
+    b = toesBase(wide ? feet : bottom, roi, options.toe_fraction);
+    if (l != r) lowerConfidence(b, 0.7, "a vertical edge below one flank only");
   }
   if (!level_feet)
     lowerConfidence(b, 0.3,
