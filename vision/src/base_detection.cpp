@@ -462,27 +462,14 @@ BaseEstimate detectBase(const Segmentation& s, const std::vector<EdgePoint>& top
   return b;
 }
 
-std::vector<EdgePoint> pileColumns(const std::vector<EdgePoint>& top, const BaseEstimate& base) {
+std::vector<EdgePoint> pileColumns(const std::vector<EdgePoint>& top, const BaseEstimate& base,
+                                   const cv::Rect& roi) {
   if (base.method == BaseMethod::toes || top.empty()) return top;
-  size_t i0 = 0, i1 = top.size() - 1;
-  if (base.method == BaseMethod::given && !base.pile_from) {
-    // From the apex out to the last column standing half a pixel above the base, and a few
-    // columns more (the toes' last fraction of a pixel); a plate's top beyond is cut off.
-    const auto apex = std::min_element(top.begin(), top.end(),
-                                       [](const auto& a, const auto& b) { return a.v < b.v; });
-    i0 = i1 = apex - top.begin();
-    auto above = [&](size_t i) { return top[i].v < base.rowAt(top[i].u) - 0.5; };
-    while (i0 > 0 && above(i0 - 1)) --i0;
-    while (i1 + 1 < top.size() && above(i1 + 1)) ++i1;
-    const size_t pad = std::max<size_t>(3, (i1 - i0) / 50);
-    i0 = i0 > pad ? i0 - pad : 0;
-    i1 = std::min(top.size() - 1, i1 + pad);
-    return {top.begin() + i0, top.begin() + i1 + 1};
-  }
+  // A base given keeps every column, as measured before bases were found.
+  if (base.method == BaseMethod::given) return top;
   std::vector<EdgePoint> out;
-  const double a = base.pile_from.value_or(base.left_px.x);
-  const double b = base.pile_to.value_or(base.right_px.x);
-  const double lo = std::min(a, b), hi = std::max(a, b);
+  const double lo = std::min(base.left_px.x, base.right_px.x);
+  const double hi = std::max(base.left_px.x, base.right_px.x);
   for (const EdgePoint& p : top)
     if (p.u >= lo - 0.5 && p.u <= hi + 0.5) out.push_back(p);
   return out;

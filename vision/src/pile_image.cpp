@@ -73,17 +73,17 @@ BaseEstimate pileBase(const PileImageResult& r, const std::vector<EdgePoint>& bo
   BaseEstimate given = givenBase(*camera.base_row, roi);
   try {
     const BaseEstimate found = detectBase(r.segmentation, r.top_edge, bottom, roi, o);
-    if (found.confidence >= o.min_confidence && found.method != BaseMethod::toes)
-      given.pile_from = found.left_px.x, given.pile_to = found.right_px.x;  // the toes seen
     double apex = 1e9, apex_u = 0;
     for (const EdgePoint& p : r.top_edge)
       if (p.v < apex) apex = p.v, apex_u = p.u;
     const double seen = found.rowAt(apex_u), height_px = std::max(1.0, seen - apex);
-    if (found.confidence >= o.min_confidence &&
-        std::abs(seen - *camera.base_row) > std::max(2.0, 0.03 * height_px))
-      given.notes.push_back("the image's base (row " + pxText(seen) + " under the apex, found by " +
-                            baseMethodName(found.method) + ") disagrees with the base row given (" +
-                            pxText(*camera.base_row) + "): check camera.base_row_px / --base-row");
+    if (found.confidence < o.min_confidence ||
+        std::abs(seen - *camera.base_row) <= std::max(2.0, 0.03 * height_px))
+      return given;
+    // The image's own base lies elsewhere: warn (the row given is still what is measured from).
+    given.notes.push_back("the image's base (row " + pxText(seen) + " under the apex, found by " +
+                          baseMethodName(found.method) + ") disagrees with the base row given (" +
+                          pxText(*camera.base_row) + "): check camera.base_row_px / --base-row");
   } catch (const InputError&) {
     // No base of its own in view (no flank, cut by the frame): nothing to check against.
   }
@@ -159,7 +159,7 @@ PileImageResult measurePileImage(const cv::Mat& image, const cv::Mat& background
   r.base = pileBase(r, bottomEdge(r.segmentation), camera, roi, options);
   r.base_left_px = r.base.left_px;
   r.base_right_px = r.base.right_px;
-  r.top_edge = pileColumns(r.top_edge, r.base);
+  r.top_edge = pileColumns(r.top_edge, r.base, roi);
   r.warnings.insert(r.warnings.end(), r.base.notes.begin(), r.base.notes.end());
   if (r.top_edge.size() < 3) GT_INPUT_ERROR(InputLocation{}, "no pile found above the base");
   const double tilt =
@@ -168,7 +168,13 @@ PileImageResult measurePileImage(const cv::Mat& image, const cv::Mat& background
   if (std::abs(tilt) > 2.0)
     r.warnings.push_back("base line tilted by " + std::to_string(tilt) +
                          " deg in the image: camera roll or an uneven base");
-  if (r.top_edge.front().u <= roi.x + 1 || r.top_edge.back().u >= roi.x + roi.width - 2)
+  const bool touches =
+      r.top_edge.front().u <= roi.x + 1 || r.top_edge.back().u >= roi.x + roi.width - 2;
+  if (touches && camera.base_row)  // the base given: measured as before, with a warning
+    r.warnings.push_back(
+        "pile touches the side of the image or region of interest: profile and "
+        "base diameter incomplete");
+  else if (touches)
     GT_INPUT_ERROR(InputLocation{},
                    std::string("the pile is cut by the ") +
                        (r.top_edge.front().u <= roi.x + 1 ? "left" : "right") +

@@ -26,7 +26,6 @@ struct BaseEstimate {
   double confidence = 0;           // -, 0 (a guess) to 1 (clear); below 0.5 nothing is measured
   std::string doubt;               // why the confidence is below 1 ("" when it is 1)
   std::vector<std::string> notes;  // what the image shows besides (a roll, a short plate edge)
-  std::optional<double> pile_from, pile_to;  // px, given base: the toes' columns when seen
 
   // Image row of the base line at column `u` (px).
   double rowAt(double u) const;
@@ -47,9 +46,9 @@ BaseEstimate detectBase(const Segmentation& s, const std::vector<EdgePoint>& top
                         const BaseDetectionOptions& options = {});
 
 // The columns of `top` between the two toes of `base` (the pile's own surface; the plate's top
-// beside it is no part of the profile). Toes found on the silhouette keep every point. A given
-// base keeps the columns between the toes the image shows (pile_from, pile_to), else those from
-// the apex out to where the surface comes down to the base (and 2 % more).
-std::vector<EdgePoint> pileColumns(const std::vector<EdgePoint>& top, const BaseEstimate& base);
+// beside it is no part of the profile). Toes found on the silhouette, and a base given, keep
+// every point. `roi` is the region measured.
+std::vector<EdgePoint> pileColumns(const std::vector<EdgePoint>& top, const BaseEstimate& base,
+                                   const cv::Rect& roi);
 
 }  // namespace graintwin::vision
