@@ -89,11 +89,16 @@ TEST_CASE("a shadow on the backdrop is not taken for material", "[vision][segmen
               r.segmentation.shadow_pixels);
   CHECK(r.segmentation.shadow_pixels > 1000);
   CHECK(angleError(r.observables, 34, 34) <= 0.5);
-  // Without shadow suppression the shadow joins the pile and the right flank is wrong: the test
-  // above can fail.
+  // Without shadow suppression the shadow joins the pile and the right flank is wrong (more than
+  // 2 deg off, or refused as no pile): the test above can fail.
   o.segmentation.suppress_shadows = false;
-  const PileImageResult bad = measurePileImage(photo, background, model(), o);
-  CHECK(angleError(bad.observables, 34, 34) > 2.0);
+  bool wrong = false;
+  try {
+    wrong = angleError(measurePileImage(photo, background, model(), o).observables, 34, 34) > 2.0;
+  } catch (const InputError&) {
+    wrong = true;
+  }
+  CHECK(wrong);
 }
 
 TEST_CASE("motion blur of a still-settling pile: within 1.5 deg", "[vision][segmentation]") {
@@ -166,18 +171,15 @@ TEST_CASE("no pile, no contrast and flat layers are refused or flagged, never 0 
   REQUIRE_THROWS_WITH(
       measurePileImage(empty_photo, background(cv::Rect(0, 0, 300, 300)), model(), {}),
       Catch::Contains("background frame is 300x300"));
-  // A flat layer of material: no flank in the window; JSON angles are null with warnings.
+  // A flat layer of material: not a pile, refused as such (no angle that looks valid).
   scenes::Spheres layer;
   for (double x = -0.05; x <= 0.05; x += 0.0015)
     for (double y = -0.01; y <= 0.01; y += 0.0015)
       for (double z = 0.001; z < 0.006; z += 0.0017)
         layer.add({x, y, z}, 0.001, {0.15f, 0.15f, 0.15f});
   const cv::Mat flat = scenes::render(layer, walls, camera(), {});
-  const PileImageResult r = measurePileImage(flat, background, model(), {});
-  const nlohmann::json j = pileObservablesJson(r.observables, r.profile);
-  std::printf("flat layer: %s\n", j["warnings"].dump().c_str());
-  CHECK(j["angle_of_repose_deg"].is_null());
-  CHECK(!j["warnings"].empty());
+  REQUIRE_THROWS_WITH(measurePileImage(flat, background, model(), {}),
+                      Catch::Contains("not a pile"));
   // A layer too thin to be a pile is refused outright.
   scenes::Spheres thin;
   for (double x = -0.05; x <= 0.05; x += 0.0008)
