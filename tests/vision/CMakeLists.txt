@@ -9,6 +9,7 @@ graintwin_add_test(test_vision
     test_segmentation_robustness.cpp
     test_hopper.cpp
     test_drum.cpp
+    test_drum_photos.cpp
     test_video.cpp
     test_example_dataset.cpp
   LIBS graintwin::vision)
