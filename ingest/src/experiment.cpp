@@ -250,8 +250,12 @@ void ingestFrames(ExperimentRecord& r, const std::string& dir) {
     r.inputs.push_back(video);
     return;
   }
+  if (!m.files.averaged_image.empty()) {  // a drum's time average: referenced, not embedded
+    resolveInput(dir, m.files.averaged_image, m, "files.averaged_image");
+    r.inputs.push_back(inputFile("averaged_image", dir, m.files.averaged_image, false));
+  }
   if (m.files.frames.empty()) {
-    if (m.camera.present)
+    if (m.camera.present && m.files.averaged_image.empty())
       r.warnings.push_back("a camera is described but no frames or video are given");
     return;
   }
@@ -322,7 +326,6 @@ std::string absoluteFolder(const std::string& dir) {
   if (error) absolute = fs::absolute(dir, error).lexically_normal();
   return error ? dir : absolute.string();
 }
-
 
 ExperimentRecord buildRecord(const std::string& dir) {
   if (dir.empty() || pathType(dir, InputLocation{dir, 0, 0, ""}) != fs::file_type::directory)

@@ -96,15 +96,20 @@ void readDrum(const ConfigTable& t, RigDescription& rig) {
   rig.drum_depth = lengthMm(drum, rig, "drum", "depth_mm");
   rig.rotation_speed =
       rigNumber(drum, rig, "drum", "rotation_rpm", "rpm", units::rpm, Range::positive());
-  rig.fill_fraction = rigNumber(drum, rig, "drum", "fill_fraction", "-", 1.0, Range::open(0, 1));
+  // Absent: measured from the recording's image (the occupied share of the drum's window).
+  if (drum.contains("fill_fraction"))
+    rig.fill_fraction = rigNumber(drum, rig, "drum", "fill_fraction", "-", 1.0, Range::open(0, 1));
 }
 
 RigDescription readRig(const ConfigTable& root) {
   const ConfigTable t = root.table("rig");
   RigDescription rig;
-  const std::string type = t.choice("type", rigTypeNames());
+  std::vector<std::string> names = rigTypeNames();
+  names.push_back("drum");  // the simulator's name of the rotating drum
+  const std::string type = t.choice("type", names);
   for (size_t i = 0; i < rigTypeNames().size(); ++i)
     if (rigTypeNames()[i] == type) rig.type = static_cast<RigType>(i);
+  if (type == "drum") rig.type = RigType::rotating_drum;
   rig.name = t.string("name", "");
   switch (rig.type) {
     case RigType::slump:
@@ -195,12 +200,13 @@ CameraIntrinsics readIntrinsics(const ConfigTable& t) {
 }
 
 // The [camera] table; the keys are shared with vision's camera reader (docs/manifest.md).
-CameraInfo readCamera(const ConfigTable& root) {
+// `fps_required`: false for a recording of one time-averaged image only.
+CameraInfo readCamera(const ConfigTable& root, bool fps_required) {
   CameraInfo c;
   const auto t = root.optionalTable("camera");
   if (!t) return c;
   c.present = true;
-  c.fps = t->number("fps", Range::positive());
+  c.fps = fps_required || t->contains("fps") ? t->number("fps", Range::positive()) : 0;
   const auto resolution = t->numbers("resolution_px", Range::closed(1, 65536));
   if (resolution.size() != 2)
     t->fail("resolution_px",
@@ -383,6 +389,7 @@ FileRefs readFiles(const ConfigTable& root) {
   f.load_cell_csv = t->string("load_cell_csv", "");
   f.frames = t->string("frames", "");
   f.video = t->string("video", "");
+  f.averaged_image = t->string("averaged_image", "");
   f.first_frame = static_cast<int>(t->integer("first_frame", -1, Range::closed(-1, 1e9)));
   if (!f.frames.empty()) {
     if (!isFramePattern(f.frames))
@@ -459,6 +466,8 @@ void checkConsistency(const ConfigTable& root, const ExperimentManifest& m) {
     root.fail("load_cell", "files.load_cell_csv is given but there is no [load_cell] table");
   if ((!m.files.frames.empty() || !m.files.video.empty()) && !m.camera.present)
     root.fail("camera", "frames or a video are given but there is no [camera] table");
+  if (!m.files.averaged_image.empty() && !m.camera.present)
+    root.fail("camera", "files.averaged_image is given but there is no [camera] table");
   if (m.events.release_frame && m.files.frames.empty() && m.files.video.empty())
     root.fail("events", "events.release_frame is given but there are no frames or video");
 }
@@ -494,9 +503,10 @@ ExperimentManifest parseManifest(std::string_view text, const std::string& sourc
   m.notes = experiment.string("notes", "");
   m.rig = readRig(root);
   m.material = readMaterial(root);
-  m.camera = readCamera(root);
-  m.load_cell = readLoadCell(root);
   m.files = readFiles(root);
+  m.camera = readCamera(
+      root, m.files.averaged_image.empty() || !m.files.frames.empty() || !m.files.video.empty());
+  m.load_cell = readLoadCell(root);
   m.events = readEvents(root);
   m.analysis = readAnalysis(root);
   if (const auto record = root.optionalTable("record")) {

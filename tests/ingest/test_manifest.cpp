@@ -188,3 +188,70 @@ TEST_CASE("a calibration factor whose force overflows is refused with its range"
                       "m.toml")
             .load_cell.calibration_factor == -2.5);
 }
+
+namespace {
+
+const std::string kDrum = R"(schema_version = 1
+[experiment]
+id = "d1"
+date = "2026-03-01"
+[rig]
+type = "drum"
+[rig.drum]
+diameter_mm = 84
+depth_mm = 20
+rotation_rpm = 15
+[material]
+name = "mcc"
+[camera]
+resolution_px = [406, 406]
+mm_per_px = 0.2069
+[files]
+averaged_image = "drum.bmp"
+)";
+
+}  // namespace
+
+TEST_CASE("a drum recording: one averaged image, no frame rate, the fill from the image",
+          "[manifest][drum]") {
+  const auto m = parseManifest(kDrum, "m.toml");
+  CHECK(m.rig.type == RigType::rotating_drum);  // "drum" is the simulator's name
+  CHECK(m.rig.drum_diameter == Approx(0.084));
+  CHECK(m.rig.drum_depth == Approx(0.02));
+  CHECK(m.rig.rotation_speed == Approx(15 * 2 * 3.14159265358979 / 60));
+  CHECK(m.rig.fill_fraction == 0);  // not given: measured from the image
+  CHECK(m.camera.fps == 0);
+  CHECK(m.files.averaged_image == "drum.bmp");
+  REQUIRE(m.rig.parameters.size() == 3);
+  CHECK(m.rig.parameters[2].key == "drum.rotation_rpm");
+  const auto filled = parseManifest(
+      replaced(kDrum, "rotation_rpm = 15", "rotation_rpm = 15\nfill_fraction = 0.45"), "m.toml");
+  CHECK(filled.rig.fill_fraction == Approx(0.45));
+  const auto old_name = parseManifest(replaced(kDrum, "\"drum\"", "\"rotating_drum\""), "m.toml");
+  CHECK(old_name.rig.type == RigType::rotating_drum);
+}
+
+TEST_CASE("a drum recording's bad keys are named", "[manifest][drum][errors]") {
+  // Frames need the frame rate even with an averaged image.
+  auto e = manifestError(replaced(kDrum, "averaged_image = \"drum.bmp\"",
+                                  "averaged_image = \"drum.bmp\"\nframes = \"f_%03d.png\""));
+  CHECK(e.location().key == "camera.fps");
+  e = manifestError(
+      replaced(kDrum, "[camera]\nresolution_px = [406, 406]\nmm_per_px = 0.2069\n", ""));
+  CHECK(e.location().key == "camera");
+  e = manifestError(replaced(kDrum, "rotation_rpm = 15", "rotation_rpm = 15\nfill_fraction = 1.2"));
+  CHECK(e.location().key == "rig.drum.fill_fraction");
+  e = manifestError(replaced(kDrum, "\"drum\"", "\"drums\""));
+  CHECK(e.location().key == "rig.type");
+}
+
+TEST_CASE("the GranuDrum example manifests validate", "[manifest][examples][drum]") {
+  const std::string root = GRAINTWIN_SOURCE_DIR "/datasets/examples/granudrum-mcc/";
+  for (int rpm : {15, 45}) {
+    const auto m = readManifest(root + std::to_string(rpm) + "rpm/manifest.toml");
+    CHECK(m.rig.type == RigType::rotating_drum);
+    CHECK(m.rig.rotation_speed == Approx(rpm * 2 * 3.14159265358979 / 60));
+    CHECK(m.files.averaged_image == "../gd_nature_" + std::to_string(rpm) + "rpm_averaged.bmp");
+    CHECK(m.camera.scale.m_per_px == Approx(0.2069e-3));
+  }
+}

@@ -52,7 +52,7 @@ struct RigDescription {
   double drum_diameter = 0;   // m
   double drum_depth = 0;      // m
   double rotation_speed = 0;  // rad/s
-  double fill_fraction = 0;   // -, of the drum volume
+  double fill_fraction = 0;   // -, of the drum volume; 0 = not given (measured from the image)
   // Inclined plane
   std::string surface;  // boundary material the particle rests on
 
@@ -88,7 +88,7 @@ struct CameraIntrinsics {
 
 struct CameraInfo {
   bool present = false;
-  double fps = 0;     // frames per second
+  double fps = 0;     // frames per second; 0 = not stated (only an averaged image given)
   int width_px = 0;   // px, image width
   int height_px = 0;  // px, image height
   PixelScale scale;   // pixel scale or how to measure it
@@ -120,6 +120,7 @@ struct FileRefs {
                               //   included; 0 = not stated
   std::vector<long long> missing_frames;  // frame numbers the camera did not deliver
   std::string video;                      // video file; empty = none
+  std::string averaged_image;  // one time-averaged image (a rotating drum's); empty = none
 };
 
 struct EventHints {
