@@ -14,6 +14,7 @@ add_library(graintwin_compare
   src/cross_correlation.cpp
   src/force_alignment.cpp
   src/metrics.cpp
+  src/drum_metrics.cpp
   src/replicate_spread.cpp
   src/replicate_band.cpp
   src/replicate_comparison.cpp

@@ -13,7 +13,10 @@ add_library(graintwin_twin
   src/pile_vision.cpp
   src/side_observables.cpp
   src/replicate_runs.cpp
+  src/twin_steps.cpp
   src/twin_run.cpp
+  src/drum_view.cpp
+  src/drum_twin.cpp
   src/synthetic.cpp
   src/hopper_twin.cpp
   src/synthetic_hopper.cpp

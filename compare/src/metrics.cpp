@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "graintwin/compare/drum_metrics.h"
 #include "graintwin/core/units.h"
 
 namespace graintwin::compare {
@@ -224,6 +225,7 @@ std::vector<Metric> computeMetrics(const Observables& e, const Observables& s,
     if (e.hopper->pile_below && s.hopper->pile_below)
       pileMetrics(out, *e.hopper->pile_below, *s.hopper->pile_below, pile_below, t, "pile_below.");
   }
+  if (e.drum && s.drum) appendDrumMetrics(out, *e.drum, *s.drum, t);
   return out;
 }
 

@@ -91,6 +91,23 @@ json replicatesJson(const Metric& m) {
           {"normalised_difference", finite(s.normalised_residual)}};
 }
 
+// A side's drum surface and angles (mm, deg), or null.
+json drumJson(const std::optional<DrumData>& d) {
+  if (!d) return nullptr;
+  json x = json::array(), h = json::array();
+  for (size_t k = 0; k < d->surface_x.size(); ++k) {
+    x.push_back(finite(d->surface_x[k] * 1e3));
+    h.push_back(finite(d->surface_h[k] * 1e3));
+  }
+  const double deg = 180 / 3.14159265358979323846;
+  return {{"surface_x_mm", x},
+          {"surface_h_mm", h},
+          {"dynamic_angle_deg", optionalScaled(d->dynamic_angle, deg)},
+          {"angle_upper_third_deg", optionalScaled(d->angle_upper, deg)},
+          {"angle_lower_third_deg", optionalScaled(d->angle_lower, deg)},
+          {"occupied_fraction", optionalScaled(d->occupied_fraction, 1)}};
+}
+
 }  // namespace
 
 json metricJson(const Metric& m) {
@@ -148,6 +165,11 @@ json metricsJson(const Comparison& c) {
                              {"experiment_axis_mm", (*p)->experiment_axis * 1e3},
                              {"simulation_axis_mm", (*p)->simulation_axis * 1e3},
                              {"common_support_points", (*p)->x.size()}};
+  if (c.experiment.drum || c.simulation.drum)
+    j["drum"] = {{"experiment", drumJson(c.experiment.drum)},
+                 {"simulation", drumJson(c.simulation.drum)},
+                 {"simulation_particles",
+                  c.simulation_rendered ? drumJson(c.simulation_rendered->drum) : json(nullptr)}};
   j["tolerances"] = json::object();
   for (const auto& [key, value] : toleranceValues(c.tolerances)) j["tolerances"][key] = value;
   j["experiment"] = provenanceJson(c.experiment);

@@ -52,7 +52,7 @@ std::string reportHtml(const Comparison& c) {
   h += summary(c);
   h += detail::metricsSection("Metrics", "metrics", c.metrics);
   h += detail::plotsSection(c);
-  h += detail::imagesSection(c.images);
+  h += detail::imagesSection(c.images, c.experiment.drum.has_value());
   h += detail::alignmentSection(c);
   if (!c.vision_error.empty())
     h += detail::metricsSection(

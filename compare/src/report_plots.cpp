@@ -127,9 +127,37 @@ std::string profileDifference(const std::string& id, const ProfileAlignment& a) 
 
 }  // namespace
 
+// The drum's free surfaces in the drum frame: the photo's, the rendered simulation's and the
+// particles' own (dashed), same scale on both axes.
+std::string drumSurfacePlot(const Comparison& c) {
+  SvgPlot plot;
+  plot.id = "plot-drum-surface";
+  plot.title = "Drum free surface (time-averaged)";
+  plot.x_label = "x from the drum axis (mm)";
+  plot.y_label = "h above the drum axis (mm)";
+  plot.equal_aspect = true;
+  auto add = [&](const Observables& side, const char* label, const char* colour, bool dashed) {
+    if (!side.drum || side.drum->surface_x.empty()) return;
+    SvgSeries s{label, {}, {}, colour, dashed};
+    for (size_t k = 0; k < side.drum->surface_x.size(); ++k) {
+      s.x.push_back(side.drum->surface_x[k] * 1e3);
+      s.y.push_back(side.drum->surface_h[k] * 1e3);
+    }
+    plot.series.push_back(s);
+  };
+  add(c.experiment, "experiment (photo)", "#d62728", false);
+  add(c.simulation, "simulation (rendered + vision)", "#1f77b4", false);
+  if (c.simulation_rendered) add(*c.simulation_rendered, "simulation (particles)", "#2ca02c", true);
+  return plot.series.empty() ? "" : renderSvg(plot);
+}
+
 std::string plotsSection(const Comparison& c) {
   std::string h = "<h2>Overlays</h2>\n<div id='plots'>\n";
   bool any = false;
+  if (c.experiment.drum && c.simulation.drum) {
+    h += drumSurfacePlot(c);
+    any = true;
+  }
   const Observables* r = c.simulation_rendered ? &*c.simulation_rendered : nullptr;
   if (c.pile && c.pile->valid) {
     h += profilePlot("plot-profile", "Pile", *c.pile, c, r && r->pile ? &*r->pile : nullptr,
@@ -154,7 +182,7 @@ std::string plotsSection(const Comparison& c) {
                           c.force->simulation_aligned.value, 1, 1);
     any = true;
   }
-  if (!any) h += "<p>No profile or force signal on both sides.</p>\n";
+  if (!any) h += "<p>No profile, drum surface or force signal on both sides.</p>\n";
   return h + "</div>\n";
 }
 

@@ -127,8 +127,21 @@ std::string metricsSection(const std::string& title, const std::string& id,
   return h;
 }
 
-std::string imagesSection(const std::vector<ImagePair>& pairs) {
+std::string drumImagesSection(const std::vector<ImagePair>& pairs) {
+  std::string h = "<h2>Time-averaged images</h2>\n<div id='images'>\n";
+  for (const ImagePair& p : pairs) {
+    h += "<div class='pair-row'>\n";
+    for (const auto* f : {&p.experiment, &p.simulation})
+      h += "<figure class='pair'><img alt='" + htmlEscape(f->caption) + "' src='" + pngDataUri(*f) +
+           "'><figcaption>" + htmlEscape(f->caption) + "</figcaption></figure>\n";
+    h += "</div>\n";
+  }
+  return h + "</div>\n";
+}
+
+std::string imagesSection(const std::vector<ImagePair>& pairs, bool drum) {
   if (pairs.empty()) return "";  // no images on one side or both: the warnings say which
+  if (drum) return drumImagesSection(pairs);
   std::string h = "<h2>Images at matching times after the release</h2>\n";
   h += "<div id='images'>\n";
   for (const ImagePair& p : pairs) {

@@ -11,7 +11,8 @@ namespace graintwin::compare::detail {
 std::string metricsSection(const std::string& title, const std::string& id,
                            const std::vector<Metric>& metrics);
 std::string plotsSection(const Comparison& c);
-std::string imagesSection(const std::vector<ImagePair>& pairs);
+// `drum`: the time-averaged drum images (photo, rendering; overlay, difference), captioned.
+std::string imagesSection(const std::vector<ImagePair>& pairs, bool drum = false);
 std::string alignmentSection(const Comparison& c);
 std::string tolerancesSection(const Tolerances& t);
 std::string provenanceSection(const Comparison& c);

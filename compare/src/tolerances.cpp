@@ -28,6 +28,12 @@ constexpr Key kKeys[] = {
     {"discharge_time_rel", &Tolerances::discharge_time_rel, 1, "|T_sim - T_exp| / T_exp"},
     {"discharged_mass_rel", &Tolerances::discharged_mass_rel, 1, "|m_sim - m_exp| / m_exp"},
     {"arrival_time_s", &Tolerances::arrival_time, units::s, "|t_arr,sim - t_arr,exp|"},
+    {"drum_surface_rmse_mm", &Tolerances::drum_surface_rmse, units::mm,
+     "drum free-surface RMSE over the common x"},
+    {"drum_angle_deg", &Tolerances::drum_angle, units::deg,
+     "|angle_sim - angle_exp|: drum dynamic angle, S-shape thirds"},
+    {"drum_area_disagreement", &Tolerances::drum_area_disagreement, 1,
+     "share of the drum's pixels that disagree; |fill share difference|"},
 };
 
 }  // namespace

@@ -1,6 +1,6 @@
 graintwin_add_test(test_compare
   SOURCES test_force_alignment.cpp test_metrics.cpp test_tolerances.cpp test_report.cpp
-    test_observables_io.cpp test_replicates.cpp
+    test_observables_io.cpp test_replicates.cpp test_drum_metrics.cpp
     report_fixture.cpp
   LIBS graintwin::compare)
 # Files the tests write go here, whatever directory the binary is run from.

@@ -48,6 +48,7 @@ angle_deg = 1.5
 profile_rmse_mm = 3
 discharge_time_rel = 0.1
 arrival_time_s = 0.02
+drum_angle_deg = 0.5
 )"));
   CHECK(t.angle == Approx(1.5 * units::deg));
   CHECK(t.profile_rmse == Approx(3e-3));
@@ -55,7 +56,11 @@ arrival_time_s = 0.02
   CHECK(t.arrival_time == 0.02);
   CHECK(t.bulk_density_rel == 0.05);  // default kept
   const auto values = toleranceValues(t);
-  REQUIRE(values.size() == 10);
+  CHECK(t.drum_angle == Approx(0.5 * units::deg));
+  CHECK(t.drum_surface_rmse == 1e-3);  // default kept
+  REQUIRE(values.size() == 13);        // 10 for piles and hoppers, 3 for drums
+  CHECK(values[11].first == "drum_angle_deg");
+  CHECK(values[11].second == Approx(0.5));
   CHECK(values[0].first == "profile_rmse_mm");
   CHECK(values[0].second == Approx(3));
 }

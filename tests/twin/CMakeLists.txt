@@ -11,6 +11,7 @@ graintwin_add_test(test_twin
     test_render_view.cpp
     test_twin_slump.cpp
     test_drum_mesh_warnings.cpp
+    test_drum_view.cpp
     test_recording_checks.cpp
   LIBS graintwin::twin ${HDF5_C_LIBRARIES})
 # test_recording_checks.cpp edits a record into the form older versions wrote.
@@ -30,6 +31,9 @@ catch_discover_tests(test_twin_replicates WORKING_DIRECTORY ${CMAKE_CURRENT_BINA
 if(TARGET graintwin)
   add_test(NAME twin_cli_folder
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_folder.sh $<TARGET_FILE:graintwin> ${PROJECT_SOURCE_DIR})
+  # The drum twin on the real GranuDrum photo at a CI size (grains 4x, 1 s of turning).
+  add_test(NAME twin_cli_drum
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_drum.sh $<TARGET_FILE:graintwin> ${PROJECT_SOURCE_DIR})
   # make-synthetic refuses a rig it cannot record (under a second).
   add_test(NAME make_synthetic_cli_errors
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_synthetic_errors.sh $<TARGET_FILE:graintwin> ${PROJECT_SOURCE_DIR})

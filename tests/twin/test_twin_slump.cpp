@@ -183,6 +183,13 @@ TEST_CASE("twin refuses bad input with its location", "[twin]") {
          "rotation_rpm = 10\nfill_fraction = 0.4\n[material]\nname = \"coal\"\n";
   }
   t.experiment = bad.string();
+  // A drum needs its image (the drum twin, docs/twin.md); a drop test has no twin.
+  CHECK_THROWS_WITH(twin::runTwin(t), Catch::Contains("'files.averaged_image'"));
+  {
+    std::ofstream m(bad / "manifest.toml");
+    m << "schema_version = 1\n[experiment]\nid = \"d\"\ndate = \"2026-12-14\"\n[rig]\n"
+         "type = \"drop_test\"\n[rig.drop]\nheight_mm = 300\n[material]\nname = \"coal\"\n";
+  }
   CHECK_THROWS_WITH(twin::runTwin(t), Catch::Contains("'rig.type'"));
   t.experiment = kSource + "/datasets/examples/slump-synthetic";  // no camera.origin_px
   CHECK_THROWS_WITH(twin::runTwin(t), Catch::Contains("'camera.origin_px'"));

@@ -53,16 +53,57 @@ void checkFrames(ExperimentSource& e) {
   if (!missing.empty()) e.warnings.push_back(missing);
 }
 
-vision::CameraModel cameraOf(const ExperimentSource& e) {
+// `need_fps`: false for a drum's averaged image (no frame times).
+vision::CameraModel cameraOf(const ExperimentSource& e, bool need_fps = true) {
   const ingest::ExperimentManifest& m = e.record.manifest;
   if (!m.camera.present)
     GT_INPUT_ERROR((InputLocation{m.source, 0, 0, "camera"}),
                    "the twin needs a [camera] table (frame rate, resolution, scale)");
   const ConfigTable root = ConfigTable::fromString(m.text, m.source);
   vision::CameraModel cam = vision::cameraFromConfig(root.table("camera"), e.folder);
-  if (cam.fps <= 0)
+  if (need_fps && cam.fps <= 0)
     GT_INPUT_ERROR((InputLocation{m.source, 0, 0, "camera.fps"}), "the twin needs the frame rate");
   return cam;
+}
+
+// The mean of every frame, 8-bit BGR (the camera's time average).
+cv::Mat averageFrames(const ExperimentSource& e) {
+  cv::Mat sum;
+  for (size_t k = 0; k < e.frameCount(); ++k) {
+    cv::Mat f;
+    e.frame(k).convertTo(f, CV_32FC3);
+    if (sum.empty())
+      sum = f;
+    else
+      sum += f;
+  }
+  cv::Mat avg;
+  sum.convertTo(avg, CV_8UC3, 1.0 / double(e.frameCount()));
+  return avg;
+}
+
+// A drum recording: its time-averaged image (files.averaged_image, else the frames' mean).
+void openDrum(ExperimentSource& e) {
+  const ingest::ExperimentManifest& m = e.record.manifest;
+  const std::string& file = m.files.averaged_image;
+  if (file.empty() && !e.record.frames.present)
+    GT_INPUT_ERROR((InputLocation{m.source, 0, 0, "files.averaged_image"}),
+                   "a drum recording needs files.averaged_image or files.frames");
+  e.camera = cameraOf(e, e.record.frames.present);
+  if (!file.empty()) {
+    const fs::path p = fs::path(e.folder) / file;
+    if (!fs::is_regular_file(p))
+      GT_INPUT_ERROR((InputLocation{m.source, 0, 0, "files.averaged_image"}),
+                     "no such image: " + p.string());
+    e.drum_image = vision::undistortIfNeeded(e.camera, vision::loadImage(p.string()));
+    if (e.camera.resolution) vision::requireImageSize(e.drum_image, *e.camera.resolution, file);
+    e.drum_image_name = file;
+  } else {
+    checkFrames(e);
+    e.drum_image = averageFrames(e);
+    e.drum_image_name = "mean of " + std::to_string(e.frameCount()) + " frames";
+  }
+  if (!e.camera.mapping.valid()) vision::resolveScale(e.camera, e.drum_image);
 }
 
 }  // namespace
@@ -90,9 +131,13 @@ ExperimentSource openExperiment(const std::string& path) {
                    "written by graintwin ingest");
   }
   const auto type = e.record.manifest.rig.type;
+  if (type == ingest::RigType::rotating_drum) {
+    openDrum(e);
+    return e;
+  }
   if (type != ingest::RigType::slump && type != ingest::RigType::hopper)
     GT_INPUT_ERROR((InputLocation{e.record.manifest.source, 0, 0, "rig.type"}),
-                   "the twin runs slump and hopper recordings (rig type '" +
+                   "the twin runs slump, hopper and drum recordings (rig type '" +
                        ingest::rigTypeName(type) + "' is not supported yet)");
   if (type == ingest::RigType::hopper && !e.record.frames.present) return e;  // load cell only
   if (!e.record.frames.present)

@@ -23,6 +23,8 @@ std::string defaultRigFor(ingest::RigType type) {
       return "slump-60mm.toml";
     case ingest::RigType::hopper:
       return "hopper-40mm.toml";
+    case ingest::RigType::rotating_drum:
+      return "drum-84mm.toml";
     default:
       return "";
   }
@@ -59,6 +61,14 @@ std::vector<std::string> manifestRigOverrides(const ingest::ExperimentManifest& 
       continue;
     }
     if (p.key == "hopper.inner_diameter_mm") out.push_back("hopper.shape=\"cylindrical\"");
+    if (p.key == "drum.rotation_rpm") {  // the drum rig's names of the manifest's keys
+      out.push_back("drum.rpm=" + numberText(p.value));
+      continue;
+    }
+    if (p.key == "drum.fill_fraction") {
+      out.push_back("fill.fraction=" + numberText(p.value));
+      continue;
+    }
     out.push_back(p.key + "=" + numberText(p.value));
   }
   if (m.rig.type == ingest::RigType::slump) {
@@ -97,7 +107,7 @@ RigSelection selectRig(const ingest::ExperimentManifest& m, const std::string& f
   if (fallback.empty())
     GT_INPUT_ERROR((InputLocation{m.source, 0, 0, "rig.type"}),
                    "the twin has no simulator rig for type '" + ingest::rigTypeName(m.rig.type) +
-                       "' (slump and hopper are supported)");
+                       "' (slump, hopper and drum are supported)");
   const fs::path def = fs::path(rigs_dir) / fallback;
   if (!fs::is_regular_file(def))
     GT_INPUT_ERROR((InputLocation{m.source, 0, 0, "rig.name"}),

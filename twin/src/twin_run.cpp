@@ -10,6 +10,7 @@
 #include "graintwin/compare/report_html.h"
 #include "graintwin/compare/tolerances.h"
 #include "graintwin/core/error.h"
+#include "graintwin/twin/drum_twin.h"
 #include "graintwin/twin/hopper_twin.h"
 #include "graintwin/twin/pile_vision.h"
 #include "graintwin/twin/render_view.h"
@@ -18,16 +19,15 @@
 #include "graintwin/vision/image_io.h"
 #include "number_text.h"
 #include "replicate_runs.h"
+#include "twin_steps.h"
 
 namespace graintwin::twin {
 
 namespace fs = std::filesystem;
 
-namespace {
+using namespace detail;
 
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+namespace {
 
 // Up to `n` frame indices from the release frame to the last frame, evenly spread, the last
 // frame always included.
@@ -40,59 +40,6 @@ std::vector<int> figureFrames(int release, int last, size_t n) {
     const int idx = release + static_cast<int>(std::lround(double(span) * k / (count - 1)));
     if (out.empty() || idx != out.back()) out.push_back(idx);
   }
-  return out;
-}
-
-// The rig description for the recording and the overrides: the manifest's, then the user's.
-std::vector<std::string> rigOverrides(const TwinOptions& o, const ExperimentSource& e,
-                                      RigSelection& rig) {
-  rig = selectRig(e.record.manifest, e.folder, o.rig,
-                  o.rigs_dir.empty() ? bundledRigsDir() : o.rigs_dir);
-  std::vector<std::string> overrides = rig.overrides;
-  overrides.insert(overrides.end(), o.overrides.begin(), o.overrides.end());
-  return overrides;
-}
-
-compare::CompareSettings compareSettings(const TwinOptions& o, const ExperimentSource& e) {
-  compare::CompareSettings settings;
-  if (!o.tolerances.empty()) settings.tolerances = compare::readTolerancesFile(o.tolerances);
-  settings.title = e.record.manifest.id + ": " + ingest::rigTypeName(e.record.manifest.rig.type) +
-                   " recording vs simulation";
-  return settings;
-}
-
-void writeOutputs(const std::string& output, TwinResult& result) {
-  fs::create_directories(output);
-  result.metrics_json = (fs::path(output) / "metrics.json").string();
-  result.report_html = (fs::path(output) / "report.html").string();
-  compare::writeMetricsJson(result.comparison, result.metrics_json);
-  compare::writeReport(result.comparison, result.report_html);
-}
-
-// Replicates, their seeds and how many run at once, in the simulation's provenance.
-void addReplicateProvenance(compare::Provenance& p, const std::vector<std::uint64_t>& seeds,
-                            size_t jobs) {
-  p.parameters.push_back({"replicates", std::to_string(seeds.size())});
-  p.parameters.push_back({"seeds", detail::seedsText(seeds)});
-  p.parameters.push_back({"replicates run at once", std::to_string(jobs)});
-}
-
-// Each replicate's warnings, named by its seed when there are several.
-void addReplicateWarnings(std::vector<std::string>& out, const std::vector<std::string>& warnings,
-                          std::uint64_t seed, size_t replicates) {
-  for (const std::string& w : warnings)
-    out.push_back(replicates > 1 ? "replicate seed " + std::to_string(seed) + ": " + w : w);
-}
-
-// The warnings known before the simulation, the recording's then the inputs' plausibility:
-// told to `warn` now, returned for metrics.json.
-std::vector<std::string> warningsBeforeRun(const ExperimentSource& e,
-                                           const std::vector<std::string>& plausibility,
-                                           const WarningSink& warn) {
-  std::vector<std::string> out = e.warnings;
-  out.insert(out.end(), plausibility.begin(), plausibility.end());
-  if (warn)
-    for (const std::string& w : out) warn(w);
   return out;
 }
 
@@ -234,6 +181,7 @@ TwinResult runTwin(const TwinOptions& o) {
   // Everything that can be refused is read before the simulation starts.
   const ExperimentSource e = openExperiment(o.experiment);
   if (e.record.manifest.rig.type == ingest::RigType::hopper) return runHopperTwin(o, e);
+  if (e.record.manifest.rig.type == ingest::RigType::rotating_drum) return runDrumTwin(o, e);
   RigSelection rig;
   const std::vector<std::string> overrides = rigOverrides(o, e, rig);
   sim::rigs::SlumpInputs in = sim::rigs::loadSlumpInputs(

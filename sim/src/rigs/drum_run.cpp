@@ -120,6 +120,7 @@ struct DrumTrack {
   int next_sample = 0;      // k of the next sample at first_sample + k sample_interval
   int right = 0;            // samples rising to the right
   std::vector<DrumSurface> samples;
+  DrumSampleHook on_sample;  // not checkpointed: the caller's
 };
 
 void saveSurface(StateBytesWriter& w, const DrumSurface& d) {
@@ -269,6 +270,7 @@ bool takeDueSamples(const Simulation& s, const DrumScene& scene, const DrumRigDe
     ++track.next_sample;
     std::vector<std::int64_t> body;
     const SphereSet all = drumSpheres(s, &body);
+    if (track.on_sample) track.on_sample(all);
     const SphereSet bed = bedSpheres(all, r, 0.1 * maxRadius(scene.def.pours[0].size), body);
     DrumSurface d = measureDrumSurface(bed, r, rig.grid, rig.chord_fraction);
     if (!d.valid) continue;
@@ -354,9 +356,11 @@ SphereSet drumSpheres(const Simulation& sim, std::vector<std::int64_t>* body) {
 
 DrumMeasurement runDrum(const DrumScene& scene, const DrumRigDef& rig,
                         const std::function<void(const Simulation&)>& progress,
-                        std::unique_ptr<Simulation>* final_state, const RunControl& control) {
+                        std::unique_ptr<Simulation>* final_state, const RunControl& control,
+                        const DrumSampleHook& on_sample) {
   DrumMeasurement out;
   DrumTrack track;
+  track.on_sample = on_sample;
   auto s = std::make_unique<Simulation>(scene.def);
   RunDriver driver({drumFill(rig, out, track), drumSettle(rig, track), drumSpinUp(scene, rig, out),
                     drumMeasure(scene, rig, out, track)},

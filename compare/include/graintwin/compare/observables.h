@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "graintwin/compare/drum_data.h"
 #include "graintwin/core/pile_profile.h"
 #include "graintwin/core/time_series.h"
 
@@ -81,6 +82,7 @@ struct Observables {
   Provenance provenance;
   std::optional<PileData> pile;      // slump or heap tests
   std::optional<HopperData> hopper;  // hopper-discharge tests
+  std::optional<DrumData> drum;      // rotating-drum tests
   ImageSequence images;
 };
 

@@ -28,6 +28,9 @@ struct ExperimentSource {
   vision::CameraModel camera;       // the manifest's [camera] (scale resolved when possible)
   cv::Mat background;  // px, BGR: the empty rig, background.png beside the frames (for a record:
                        //   beside the frames of the folder it was ingested from); empty if none
+  cv::Mat drum_image;           // px, BGR: a drum's time-averaged image (files.averaged_image or
+                                //   the frames' mean); empty for the other rigs
+  std::string drum_image_name;  // where it came from, for captions
   Segmentation segmentation;          // what the recording's pile images get, and why
   std::vector<std::string> warnings;  // about the recording: missing frames, a lost background
 

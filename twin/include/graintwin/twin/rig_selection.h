@@ -21,7 +21,7 @@ struct RigSelection {
 
 // Chooses the description, first match: `explicit_rig` (--rig); `rig.toml` in the experiment
 // folder; `<rigs_dir>/<rig.name>.toml`; `<rigs_dir>/<type default>` (slump: slump-60mm.toml,
-// hopper: hopper-40mm.toml). Throws InputError (at the manifest's rig.type or rig.name) when none
+// hopper: hopper-40mm.toml, rotating drum: drum-84mm.toml). Throws InputError (at the manifest's rig.type or rig.name) when none
 // exists or the rig type has no simulator rig.
 RigSelection selectRig(const ingest::ExperimentManifest& manifest, const std::string& folder,
                        const std::string& explicit_rig, const std::string& rigs_dir);
@@ -29,7 +29,8 @@ RigSelection selectRig(const ingest::ExperimentManifest& manifest, const std::st
 // The manifest's rig values as overrides of a rig description: every numeric dimension as given
 // (ingest's RigDescription::parameters, in the unit of its key), the slump's release and base
 // types; a hopper's inner_diameter_mm sets shape cylindrical, inner_width_mm shape rectangular
-// with width_mm = depth_mm; fill.mass_kg (what the lab weighed) is not a rig setting.
+// with width_mm = depth_mm; fill.mass_kg (what the lab weighed) is not a rig setting; a drum's
+// drum.rotation_rpm is the rig's drum.rpm, its drum.fill_fraction the rig's fill.fraction.
 std::vector<std::string> manifestRigOverrides(const ingest::ExperimentManifest& manifest);
 
 // Where an installed graintwin keeps the rig descriptions, relative to the install prefix

@@ -60,11 +60,15 @@ struct DrumMeasurement {
 // given, receives each sphere's particle (bedSpheres).
 SphereSet drumSpheres(const Simulation& sim, std::vector<std::int64_t>* body = nullptr);
 
+// Called at every free-surface sample of the window with every sampled sphere (drumSpheres,
+// drum frame), e.g. to render the time-averaged view the camera sees.
+using DrumSampleHook = std::function<void(const SphereSet&)>;
+
 // `progress` is called every 500 steps; `control` adds checkpoints, stop requests, resuming and
-// phase progress.
+// phase progress; `on_sample` (may be empty) sees each sample's spheres.
 DrumMeasurement runDrum(const DrumScene& scene, const DrumRigDef& rig,
                         const std::function<void(const Simulation&)>& progress = {},
                         std::unique_ptr<Simulation>* final_state = nullptr,
-                        const RunControl& control = {});
+                        const RunControl& control = {}, const DrumSampleHook& on_sample = {});
 
 }  // namespace graintwin::sim::rigs

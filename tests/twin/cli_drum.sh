@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# graintwin twin on the real GranuDrum photo at 15 rpm (datasets/examples/granudrum-mcc/), at a
+# CI size: grains 4x the measured size (about 400 spheres in the 20 mm drum), 0.5 s of turning
+# and a 0.5 s window, one replicate on one thread. Expects every drum metric in metrics.json
+# with both sides where it has them, the photo's dynamic angle as vision measures it, the three
+# figures, and the report rendered by headless Chromium with its images decoded and no console
+# error (skipped without chromium).
+set -u
+bin="$1"; src="$2"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $1"; echo "--- stdout"; cat "$work/stdout"; echo "--- stderr"; cat "$work/stderr"; exit 1; }
+"$bin" twin "$src/datasets/examples/granudrum-mcc/15rpm" --threads 1 --replicates 1 \
+  --set particles.size_scale=4 --set measure.settle_time_s=0.5 --set measure.window_s=0.5 \
+  --set measure.sample_interval_s=0.05 -o "$work/out" > "$work/stdout" 2> "$work/stderr" ||
+  fail "twin failed"
+for f in report.html metrics.json figures/drum_side_by_side.png figures/drum_surfaces.png \
+         figures/drum_difference.png; do
+  [ -s "$work/out/$f" ] || fail "no $f"
+done
+python3 - "$work/out/metrics.json" <<'PY' || fail "metrics.json"
+import json, sys
+j = json.load(open(sys.argv[1]))
+m = j["metrics"]
+assert j["drum"]["experiment"]["surface_x_mm"] and j["drum"]["simulation"]["surface_x_mm"]
+for k in ["drum.surface_rmse_mm", "drum.dynamic_angle_deg", "drum.angle_upper_third_deg",
+          "drum.angle_lower_third_deg", "drum.fill_fraction", "drum.area_disagreement"]:
+    assert k in m, "missing " + k
+a = m["drum.dynamic_angle_deg"]
+exp, sim = a["experiment"], a["simulation"]
+print(f"photo {exp:.2f} deg, simulation {sim:.2f} deg, RMSE {m['drum.surface_rmse_mm']['value']:.2f} mm,"
+      f" pixels disagreeing {m['drum.area_disagreement']['value']:.2f} %")
+# The photo at 15 rpm: the vision test's value (tests/vision/test_drum_photos.cpp).
+assert 30 < exp < 45, exp
+assert 10 < sim < 60, sim
+assert abs(a["value"] - (sim - exp)) < 1e-6
+assert 0 <= m["drum.area_disagreement"]["value"] <= 100
+PY
+if command -v chromium > /dev/null; then
+  probe='<script>addEventListener("load",function(){var i=Array.prototype.slice.call(document.images);var d=i.filter(function(x){return x.complete?x.naturalWidth>0:false;}).length;var p=document.createElement("pre");p.id="probe";p.textContent="images="+i.length+" decoded="+d+" metrics="+document.querySelectorAll("table#metrics tr").length;document.body.appendChild(p);});</script>'
+  sed "s|</body>|$probe</body>|" "$work/out/report.html" > "$work/out/probe.html"
+  timeout 120 chromium --headless --disable-gpu --no-sandbox --no-first-run \
+    --disable-extensions --disable-background-networking --virtual-time-budget=5000 \
+    --enable-logging=stderr --v=0 --user-data-dir="$work/chromium-profile" \
+    --dump-dom "file://$work/out/probe.html" > "$work/dom.html" 2> "$work/chromium.log"
+  line=$(grep -o 'images=[0-9]* decoded=[0-9]* metrics=[0-9]*' "$work/dom.html") ||
+    fail "no probe result"
+  read -r n d t < <(echo "$line" | sed 's/images=\([0-9]*\) decoded=\([0-9]*\) metrics=\([0-9]*\)/\1 \2 \3/')
+  [ "$n" -ge 4 ] && [ "$d" -eq "$n" ] || fail "report: $d of $n images decoded"
+  [ "$t" -ge 7 ] || fail "report: $t rows in the metrics table"
+  ! grep -q ":CONSOLE" "$work/chromium.log" || fail "console messages: $(grep :CONSOLE "$work/chromium.log")"
+  echo "report rendered by chromium: $d of $n images, $t metric rows"
+fi
+echo "drum twin: ok"
