@@ -57,6 +57,8 @@ void printResult(const twin::TwinResult& r) {
   for (const auto& m : c.vision_error)
     std::cout << "  vision error " << m.key << " = " << m.value * m.scale << " " << m.unit << "\n";
   for (const auto& w : c.warnings) std::cout << "  warning: " << w << "\n";
+  for (const auto& p : r.predictions)
+    std::cout << "  predicted " << twin::predictionText(p) << "\n";
   std::cout << "report: " << r.report_html << "\nmetrics: " << r.metrics_json
             << "\nwall time: " << r.wall_time << " s (simulation " << r.simulation_wall_time
             << " s, " << r.seeds.size() << " replicate" << (r.seeds.size() == 1 ? "" : "s")
@@ -182,6 +184,12 @@ void addTwinCommands(CLI::App& app) {
   t->add_option("--figures", o->figure_frames, "photo / rendering pairs in the report")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  t->add_option("--predict-rpm", o->predict_rpm,
+                "drum: also predict the dynamic angle at these speeds (rpm, repeatable)")
+      ->check(CLI::Range(1e-3, 600.0));
+  t->add_option("--posterior", o->posterior,
+                "drum: calibration.json whose posterior gives the predictions' uncertainty")
+      ->check(CLI::ExistingFile);
   t->add_option("-o,--output", o->output, "REPORT_DIR")->required();
   t->callback([o] { runTwinCommand(*o); });
 

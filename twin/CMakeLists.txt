@@ -17,6 +17,7 @@ add_library(graintwin_twin
   src/twin_run.cpp
   src/drum_view.cpp
   src/drum_twin.cpp
+  src/drum_prediction.cpp
   src/synthetic.cpp
   src/hopper_twin.cpp
   src/synthetic_hopper.cpp

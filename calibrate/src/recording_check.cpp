@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "graintwin/core/error.h"
+#include "graintwin/sim/rigs/drum_rig.h"
 #include "graintwin/sim/rigs/hopper_rig.h"
 #include "graintwin/sim/rigs/rig_file.h"
 #include "graintwin/twin/experiment_source.h"
@@ -20,6 +21,8 @@ void loadWith(const twin::ExperimentSource& e, const twin::RigSelection& rig,
   overrides.insert(overrides.end(), extra.begin(), extra.end());
   if (e.record.manifest.rig.type == ingest::RigType::hopper)
     sim::rigs::loadRigInputs(rig.rig_file, spec.material, overrides, sim::rigs::readHopperRig);
+  else if (e.record.manifest.rig.type == ingest::RigType::rotating_drum)
+    sim::rigs::loadRigInputs(rig.rig_file, spec.material, overrides, sim::rigs::readDrumRig);
   else
     sim::rigs::loadSlumpInputs(rig.rig_file, spec.material, overrides);
 }
@@ -45,8 +48,10 @@ void checkRecordings(const CampaignSpec& spec) {
           loadWith(e, rig, spec, {p.key + "=" + numberText(v)});
         } catch (const InputError& err) {
           GT_INPUT_ERROR((InputLocation{p.where, 0, 0, p.key}),
-                         "at " + numberText(v) + " (an end of its range) the rig or material is "
-                         "refused for " + path + ": " + err.detail());
+                         "at " + numberText(v) +
+                             " (an end of its range) the rig or material is "
+                             "refused for " +
+                             path + ": " + err.detail());
         }
       }
   }

@@ -12,7 +12,7 @@ graintwin_add_test(test_calibrate_campaign
 # any run; a campaign killed with SIGKILL and resumed, and under mpirun -np 3, the same as one
 # run straight through with --jobs 2; mu_r from three repeat slump recordings within 10 % in
 # 30 simulations, its 95 % interval holding the truth.
-foreach(script cli_calibrate_inputs calibrate_resume_mpi calibrate_slump_mu_r)
+foreach(script cli_calibrate_inputs calibrate_resume_mpi calibrate_slump_mu_r calibrate_drum)
   add_test(NAME ${script}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:graintwin> ${PROJECT_SOURCE_DIR})
   set_tests_properties(${script} PROPERTIES ENVIRONMENT "GOMP_SPINCOUNT=1000" LABELS calibrate)

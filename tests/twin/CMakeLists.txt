@@ -12,6 +12,7 @@ graintwin_add_test(test_twin
     test_twin_slump.cpp
     test_drum_mesh_warnings.cpp
     test_drum_view.cpp
+    test_drum_prediction.cpp
     test_recording_checks.cpp
   LIBS graintwin::twin ${HDF5_C_LIBRARIES})
 # test_recording_checks.cpp edits a record into the form older versions wrote.

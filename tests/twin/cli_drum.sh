@@ -4,7 +4,7 @@
 # and a 0.5 s window, one replicate on one thread. Expects every drum metric in metrics.json
 # with both sides where it has them, the photo's dynamic angle as vision measures it, the three
 # figures, and the report rendered by headless Chromium with its images decoded and no console
-# error (skipped without chromium).
+# error (skipped without chromium); and the prediction at 30 rpm (one more run, no posterior).
 set -u
 bin="$1"; src="$2"
 work=$(mktemp -d)
@@ -12,8 +12,11 @@ trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $1"; echo "--- stdout"; cat "$work/stdout"; echo "--- stderr"; cat "$work/stderr"; exit 1; }
 "$bin" twin "$src/datasets/examples/granudrum-mcc/15rpm" --threads 1 --replicates 1 \
   --set particles.size_scale=4 --set measure.settle_time_s=0.5 --set measure.window_s=0.5 \
-  --set measure.sample_interval_s=0.05 -o "$work/out" > "$work/stdout" 2> "$work/stderr" ||
-  fail "twin failed"
+  --set measure.sample_interval_s=0.05 --predict-rpm 30 -o "$work/out" \
+  > "$work/stdout" 2> "$work/stderr" || fail "twin failed"
+grep -Eq "^  predicted 30 rpm: dynamic angle [0-9.]+ \+- [0-9.]+ deg \(posterior 0.00, scatter [0-9.]+; 1 runs\)" \
+  "$work/stdout" || fail "no prediction at 30 rpm"
+[ -s "$work/out/predictions.json" ] || fail "no predictions.json"
 for f in report.html metrics.json figures/drum_side_by_side.png figures/drum_surfaces.png \
          figures/drum_difference.png; do
   [ -s "$work/out/$f" ] || fail "no $f"

@@ -6,13 +6,16 @@
 #include <memory>
 #include <optional>
 
+#include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "graintwin/compare/comparison.h"
+#include "graintwin/core/atomic_file.h"
 #include "graintwin/core/error.h"
 #include "graintwin/core/units.h"
 #include "graintwin/sim/rigs/drum_run.h"
 #include "graintwin/sim/rigs/rig_file.h"
+#include "graintwin/twin/drum_prediction.h"
 #include "graintwin/twin/drum_view.h"
 #include "graintwin/twin/side_observables.h"
 #include "graintwin/vision/drum.h"
@@ -175,6 +178,22 @@ cv::Mat differenceImage(const cv::Mat& exp_mask, const cv::Mat& sim_mask) {
   return out;
 }
 
+// OUTPUT/predictions.json (deg), when there are predictions.
+void writePredictions(const std::string& output, const std::vector<DrumPrediction>& ps,
+                      const std::string& posterior) {
+  if (ps.empty()) return;
+  nlohmann::json j = nlohmann::json::array();
+  for (const DrumPrediction& p : ps)
+    j.push_back({{"rpm", p.rpm},
+                 {"dynamic_angle_deg", p.angle / units::deg},
+                 {"uncertainty_deg", p.u / units::deg},
+                 {"posterior_uncertainty_deg", p.u_posterior / units::deg},
+                 {"scatter_deg", p.u_scatter / units::deg},
+                 {"runs", p.runs}});
+  writeFileAtomically((fs::path(output) / "predictions.json").string(),
+                      nlohmann::json{{"posterior", posterior}, {"predictions", j}}.dump(2) + "\n");
+}
+
 void addFrame(compare::Observables& side, double time, const cv::Mat& image,
               const std::string& caption) {
   side.images.frames.push_back({time, encodePng(image), "", caption});
@@ -199,6 +218,89 @@ void simulationProvenance(compare::Provenance& p, const DrumInputs& in,
   p.parameters.push_back({"particles", std::to_string(first.particles)});
   p.parameters.push_back({"size_scale", numberText(in.material.size_scale, 4)});
   p.parameters.push_back({"samples averaged", std::to_string(samples)});
+}
+
+// The photo's measurement of a rendered average: its dynamic angle (rad).
+double renderedAngle(const DrumViewAverage& view, const DrumPhoto& photo) {
+  return vision::measureDrum(view.image(), photo.circle, photo.px_per_m).dynamic_angle;
+}
+
+// One prediction run: the rig at `rpm` with `extra` overrides (a posterior parameter moved).
+struct PredictionRun {
+  double rpm = 0;
+  int parameter = -1;  // -1: the material as given
+  double value = 0;    // the parameter's value in this run
+  double angle = 0;    // rad, rendered + vision
+  double scatter = 0;  // rad, the rig's sample standard deviation / sqrt(samples)
+};
+
+std::vector<PredictionRun> predictionRuns(const TwinOptions& o, const Posterior* posterior) {
+  std::vector<PredictionRun> runs;
+  for (double rpm : o.predict_rpm) {
+    runs.push_back({rpm, -1, 0, 0, 0});
+    if (!posterior) continue;
+    for (size_t k = 0; k < posterior->parameters.size(); ++k) {
+      const PosteriorParameter& p = posterior->parameters[k];
+      runs.push_back({rpm, int(k), p.median + p.sigma, 0, 0});
+      runs.push_back({rpm, int(k), std::max(0.0, p.median - p.sigma), 0, 0});
+    }
+  }
+  return runs;
+}
+
+DrumPrediction combineRuns(const std::vector<PredictionRun>& runs, size_t first,
+                           const Posterior* posterior) {
+  DrumPrediction d;
+  const PredictionRun& base = runs[first];
+  d.rpm = base.rpm;
+  d.angle = base.angle;
+  d.u_scatter = base.scatter;
+  d.runs = 1;
+  if (posterior) {
+    std::vector<double> g;
+    for (size_t k = 0; k < posterior->parameters.size(); ++k) {
+      const PredictionRun& plus = runs[first + 1 + 2 * k];
+      const PredictionRun& minus = runs[first + 2 + 2 * k];
+      g.push_back((plus.angle - minus.angle) * posterior->parameters[k].sigma /
+                  (plus.value - minus.value));
+      d.runs += 2;
+    }
+    d.u_posterior = posteriorUncertainty(g, posterior->correlation);
+  }
+  d.u = std::hypot(d.u_posterior, d.u_scatter);
+  return d;
+}
+
+// The dynamic angle at each of o.predict_rpm (drum_prediction.h), the runs `jobs` at a time.
+std::vector<DrumPrediction> predictAngles(const TwinOptions& o, const DrumInputs& in,
+                                          const RigSelection& rig,
+                                          const std::vector<std::string>& overrides,
+                                          const DrumView& view, const DrumPhoto& photo) {
+  if (o.predict_rpm.empty()) return {};
+  const std::optional<Posterior> posterior =
+      o.posterior.empty() ? std::nullopt : std::optional<Posterior>(readPosterior(o.posterior));
+  const Posterior* post = posterior ? &*posterior : nullptr;
+  std::vector<PredictionRun> runs = predictionRuns(o, post);
+  const size_t jobs = replicateJobs(runs.size(), o.replicate_jobs, o.threads);
+  forEachReplicate(runs.size(), jobs, [&](size_t k) {
+    PredictionRun& r = runs[k];
+    std::vector<std::string> ov = overrides;
+    ov.push_back("drum.rpm=" + numberText(r.rpm));
+    if (r.parameter >= 0)
+      ov.push_back(post->parameters[size_t(r.parameter)].key + "=" + numberText(r.value, 10));
+    DrumInputs ink = sim::rigs::loadRigInputs<sim::rigs::DrumRigDef>(
+        rig.rig_file, in.sources.material_path, ov, sim::rigs::readDrumRig);
+    ink.rig.run.threads = threadsPerReplicate(in.rig.run.threads, o.threads, jobs);
+    const DrumReplicate rep = runDrumReplicate(ink, view, {});
+    r.angle = renderedAngle(*rep.view, photo);
+    const auto& m = rep.measurement;
+    r.scatter = m.samples > 1 ? m.dynamic_angle_std / std::sqrt(double(m.samples)) : 0;
+  });
+  std::vector<DrumPrediction> out;
+  const size_t per_rpm = runs.size() / o.predict_rpm.size();
+  for (size_t i = 0; i < o.predict_rpm.size(); ++i)
+    out.push_back(combineRuns(runs, i * per_rpm, post));
+  return out;
 }
 
 }  // namespace
@@ -307,6 +409,8 @@ TwinResult runDrumTwin(const TwinOptions& o, const ExperimentSource& e) {
   writeFigure(result, o.output, "drum_surfaces.png", overlay);
   writeFigure(result, o.output, "drum_difference.png", difference);
   writeOutputs(o.output, result);
+  result.predictions = predictAngles(o, in, rig, overrides, view, photo);
+  writePredictions(o.output, result.predictions, o.posterior);
   result.wall_time = secondsSince(t0);
   return result;
 }

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "graintwin/compare/comparison.h"
+#include "graintwin/twin/drum_prediction.h"
 #include "graintwin/twin/slump_capture.h"
 
 namespace graintwin::twin {
@@ -43,6 +44,10 @@ struct TwinOptions {
   size_t replicates = kDefaultReplicates;  // simulation runs, seeds seed .. seed + N - 1 (>= 1)
   int replicate_jobs = 0;                  // replicates run at once; 0: one per core (up to N)
   size_t figure_frames = 4;                // photo / rendering pairs in the report (>= 1)
+  std::vector<double> predict_rpm;         // drum only: 1/min, speeds to predict the dynamic
+                                           //   angle at (drum_prediction.h)
+  std::string posterior;                   // drum only: calibration.json for the predictions'
+                                           //   uncertainty; "" = the runs' scatter only
   RunProgress progress;                    // progress of the simulation (may be empty)
   WarningSink warn;  // the warnings of the recording (a background not found, frames declared
                      //   missing) and of the rig's plausibility, before the simulation starts
@@ -51,11 +56,12 @@ struct TwinOptions {
 
 struct TwinResult {
   compare::Comparison comparison;
-  std::string report_html, metrics_json;  // paths written
-  std::vector<std::string> figures;       // paths written
-  double wall_time = 0;                   // s, the whole run
-  double simulation_wall_time = 0;        // s, the rig runs (all replicates, measured)
-  std::vector<std::uint64_t> seeds;       // the replicates' run.seed, in replicate order
+  std::string report_html, metrics_json;    // paths written
+  std::vector<std::string> figures;         // paths written
+  double wall_time = 0;                     // s, the whole run
+  double simulation_wall_time = 0;          // s, the rig runs (all replicates, measured)
+  std::vector<std::uint64_t> seeds;         // the replicates' run.seed, in replicate order
+  std::vector<DrumPrediction> predictions;  // drum: one per TwinOptions::predict_rpm
 };
 
 // Runs the pipeline and writes the outputs (each atomically; REPORT_DIR is created). Throws
