@@ -7,23 +7,16 @@
 # twins of both photos. The figures are a coarse level's, not a calibration to quote.
 #   bash calibrate_drum.sh GRAINTWIN SOURCE_DIR
 . "$(dirname "$0")/../app/cli_expect.sh"
+. "$(dirname "$0")/kill_campaign.sh"
 ex="$src/datasets/examples/granudrum-mcc"
 args=(calibrate "$ex/15rpm" "$ex/45rpm" --material "$ex/mcc.toml"
       --param particle_particle.static_friction=0.2:0.9
       --param particle_particle.rolling_friction=0.01:0.3
       --set particles.size_scale=4 --set measure.settle_time_s=0.3 --set measure.window_s=0.3
       --budget 12 --start-runs 4 --replicates 2 --seed 3 --threads 1 --jobs 2)
-"$bin" "${args[@]}" -o "$work/calib" > "$work/killed.log" 2>&1 &
-pid=$!
-for _ in $(seq 1200); do
-  [ "$(grep -c ' done:' "$work/killed.log" 2>/dev/null)" -ge 3 ] && break
-  sleep 0.1
-done
-kill -9 "$pid"
-wait "$pid" 2>/dev/null
-sleep 1
-pgrep -f "$work/calib/runs" > /dev/null && fail "twins of the killed campaign still run"
-grep -q '"pending"' "$work/calib/campaign.json" || fail "the kill left no pending run"
+# On a busy machine the third run may not be done within 60 s: the campaign is killed then,
+# with runs pending all the same.
+killAfterRuns 3 "$work/calib" "$bin" "${args[@]}" -o "$work/calib"
 accepts "resume" "$bin" calibrate --resume "$work/calib"
 python3 - "$work/calib" <<'PY' || fail "calibration.json"
 import json, sys

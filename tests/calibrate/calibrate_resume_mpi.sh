@@ -4,6 +4,7 @@
 # all three end with the same calibrated material.toml and the same runs.
 #   bash calibrate_resume_mpi.sh GRAINTWIN SOURCE_DIR
 . "$(dirname "$0")/../app/cli_expect.sh"
+. "$(dirname "$0")/kill_campaign.sh"
 rec="$src/datasets/examples/slump-small-synthetic"
 mat="$src/datasets/materials/washed-coal-dry.toml"
 args=(calibrate "$rec" --material "$mat" --param particle_particle.rolling_friction=0.02:0.5
@@ -22,17 +23,7 @@ accepts "straight" "$bin" "${args[@]}" --jobs 2 -o "$work/straight"
 values "$work/straight" > "$work/straight.txt"
 
 # Killed while the third or later run is simulating, then resumed.
-"$bin" "${args[@]}" --jobs 2 -o "$work/killed" > "$work/killed.log" 2>&1 &
-pid=$!
-for _ in $(seq 600); do
-  [ "$(grep -c ' done:' "$work/killed.log" 2>/dev/null)" -ge 3 ] && break
-  sleep 0.1
-done
-kill -9 "$pid"
-wait "$pid" 2>/dev/null
-sleep 1
-pgrep -f "$work/killed/runs" > /dev/null && fail "twins of the killed campaign still run"
-grep -q '"pending"' "$work/killed/campaign.json" || fail "the kill left no pending run"
+killAfterRuns 3 "$work/killed" "$bin" "${args[@]}" --jobs 2 -o "$work/killed"
 accepts "resume" "$bin" calibrate --resume "$work/killed"
 values "$work/killed" > "$work/killed.txt"
 diff "$work/straight.txt" "$work/killed.txt" > "$work/log" || fail "resumed campaign differs"
