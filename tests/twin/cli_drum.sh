@@ -10,6 +10,26 @@ bin="$1"; src="$2"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $1"; echo "--- stdout"; cat "$work/stdout"; echo "--- stderr"; cat "$work/stderr"; exit 1; }
+touch "$work/stdout" "$work/stderr"
+# Refused before any simulation, exit code 2, naming the key: a missing image, a file that is
+# not an image, predictions for a slump recording.
+refused() {  # refused PATTERN ARGS...
+  local pattern="$1"
+  shift
+  "$bin" twin "$@" -o "$work/refused" > "$work/stdout" 2> "$work/stderr"
+  local rc=$?
+  [ "$rc" -eq 2 ] || fail "exit code $rc for $*, expected 2"
+  grep -Eq "$pattern" "$work/stderr" || fail "no '$pattern' for $*"
+}
+mkdir -p "$work/bad"
+sed 's|averaged_image = .*|averaged_image = "missing.bmp"|' \
+  "$src/datasets/examples/granudrum-mcc/15rpm/manifest.toml" > "$work/bad/manifest.toml"
+refused "'files.averaged_image': no such file" "$work/bad"
+sed 's|averaged_image = .*|averaged_image = "manifest.toml"|; s|material_file = .*|material_file = "'"$src"'/datasets/examples/granudrum-mcc/mcc.toml"|' \
+  "$src/datasets/examples/granudrum-mcc/15rpm/manifest.toml" > "$work/bad/manifest.toml"
+refused "manifest.toml" "$work/bad"
+refused "'--predict-rpm'.*drum recordings only" "$src/datasets/examples/slump-small-synthetic" \
+  --material "$src/datasets/materials/washed-coal-dry.toml" --predict-rpm 10
 "$bin" twin "$src/datasets/examples/granudrum-mcc/15rpm" --threads 1 --replicates 1 \
   --set particles.size_scale=4 --set measure.settle_time_s=0.5 --set measure.window_s=0.5 \
   --set measure.sample_interval_s=0.05 --predict-rpm 30 -o "$work/out" \

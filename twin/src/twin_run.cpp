@@ -183,7 +183,7 @@ TwinResult runTwin(const TwinOptions& o) {
   if (e.record.manifest.rig.type == ingest::RigType::hopper) return runHopperTwin(o, e);
   if (e.record.manifest.rig.type == ingest::RigType::rotating_drum) return runDrumTwin(o, e);
   if (!o.predict_rpm.empty() || !o.posterior.empty())
-    GT_INPUT_ERROR((InputLocation{"--predict-rpm", 0, 0, ""}),
+    GT_INPUT_ERROR((InputLocation{"", 0, 0, "--predict-rpm"}),
                    "predictions at other speeds are for drum recordings only");
   RigSelection rig;
   const std::vector<std::string> overrides = rigOverrides(o, e, rig);
