@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # graintwin twin on the real GranuDrum photo at 15 rpm (datasets/examples/granudrum-mcc/), at a
-# CI size: grains 4x the measured size (about 400 spheres in the 20 mm drum), 0.5 s of turning
+# CI size: grains 4x the measured size (464 spheres in the 20 mm drum), 0.5 s of turning
 # and a 0.5 s window, one replicate on one thread. Expects every drum metric in metrics.json
 # with both sides where it has them, the photo's dynamic angle as vision measures it, the three
 # figures, and the report rendered by headless Chromium with its images decoded and no console
