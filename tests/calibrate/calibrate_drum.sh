@@ -1,6 +1,6 @@
 # A short coarse campaign on the two real GranuDrum photos jointly (issue 22): particle
 # sliding and rolling friction (EDEM rolling convention), grains 4x the measured size (464
-# 350 spheres), 0.3 s of turning and a 0.3 s window, 4 start sets + 2 replicates (12
+# spheres), 0.3 s of turning and a 0.3 s window, 4 start sets + 2 replicates (12
 # simulations of about 6 s each, two at a time). The campaign is killed with SIGKILL after its
 # third run and resumed; it must end with every run done, an interval for each parameter
 # inside its range, the identifiability verdict, a calibrated material and the before/after
