@@ -11,6 +11,7 @@ graintwin_add_test(test_vision
     test_segmentation_robustness.cpp
     test_hopper.cpp
     test_drum.cpp
+    test_drum_photos.cpp
     test_video.cpp
     test_example_dataset.cpp
     test_image_codec.cpp
