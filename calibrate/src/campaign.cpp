@@ -8,14 +8,14 @@
 #include <set>
 #include <sstream>
 
+#include "campaign_runs.h"
 #include "graintwin/calibrate/calibrator.h"
 #include "graintwin/calibrate/parameter_space.h"
 #include "graintwin/calibrate/scatter.h"
 #include "graintwin/calibrate/sobol.h"
 #include "graintwin/calibrate/twin_observables.h"
 #include "graintwin/core/error.h"
-#include "campaign_runs.h"
-#include "number_text.h"
+#include "graintwin/core/number_text.h"
 
 namespace graintwin::calibrate {
 
@@ -26,7 +26,7 @@ using detail::execute;
 using detail::newRun;
 using detail::spaceOf;
 
-constexpr double kGainFraction = 0.1;    // stop when EI < 0.1 x the misfit's scatter
+constexpr double kGainFraction = 0.1;  // stop when EI < 0.1 x the misfit's scatter
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -134,8 +134,10 @@ void requireUsableStart(const CampaignStore& store, const CampaignSpec& spec,
     }
   if (finished < 2)
     GT_INPUT_ERROR((InputLocation{directory + "/runs", 0, 0, "RECORDING"}),
-                   std::to_string(finished) + " of the start design's runs finished, 2 are "
-                   "needed; the twin failed: " + failure);
+                   std::to_string(finished) +
+                       " of the start design's runs finished, 2 are "
+                       "needed; the twin failed: " +
+                       failure);
   if (targetsOf(spec, store.runs()).empty())
     GT_INPUT_ERROR((InputLocation{directory + "/runs", 0, 0, "RECORDING"}),
                    "the twins of the recordings give no two-sided metric with an uncertainty "
@@ -172,9 +174,10 @@ std::vector<CampaignRun> nextProposals(const CampaignSpec& spec, const Parameter
   const Calibrator c = calibratorOf(spec, space, store.runs(), targets);
   // The rule needs proposals behind it: replicates (runs after the design too, for the
   // Calibrator) explore nothing.
-  const auto proposals = std::count_if(store.runs().begin(), store.runs().end(), [](const CampaignRun& r) {
-    return r.purpose == RunPurpose::proposal && r.status == RunStatus::done;
-  });
+  const auto proposals =
+      std::count_if(store.runs().begin(), store.runs().end(), [](const CampaignRun& r) {
+        return r.purpose == RunPurpose::proposal && r.status == RunStatus::done;
+      });
   if (proposals >= std::max(2, space.dimension()) && c.converged(kGainFraction)) {
     reason = "expected gain below the scatter";
     return {};
@@ -248,7 +251,8 @@ CampaignResult runCampaign(const CampaignSpec& spec, const std::string& director
     const Eigen::MatrixXd pts = sobol.points(0, startRunsFor(spec));
     std::vector<CampaignRun> runs;
     for (Eigen::Index i = 0; i < pts.rows(); ++i)
-      runs.push_back(newRun(spec, space, static_cast<int>(i), 0, RunPurpose::start, pts.row(i).transpose()));
+      runs.push_back(
+          newRun(spec, space, static_cast<int>(i), 0, RunPurpose::start, pts.row(i).transpose()));
     store.propose(runs);
     say(o, "calibrate: start design of " + std::to_string(runs.size()) + " runs");
     execute(runs, spec, directory, executor, store, o);
@@ -260,13 +264,14 @@ CampaignResult runCampaign(const CampaignSpec& spec, const std::string& director
     GT_ASSERT(best >= 0);  // requireUsableStart
     std::vector<CampaignRun> runs;
     const auto& b = store.runs()[static_cast<size_t>(best)];
-    const Eigen::VectorXd u = Eigen::Map<const Eigen::VectorXd>(b.unit.data(), static_cast<Eigen::Index>(b.unit.size()));
+    const Eigen::VectorXd u =
+        Eigen::Map<const Eigen::VectorXd>(b.unit.data(), static_cast<Eigen::Index>(b.unit.size()));
     for (int k = 0; k < spec.replicates; ++k)
-      runs.push_back(newRun(spec, space, static_cast<int>(store.runs().size()) + k, store.nextBatch(),
-                            RunPurpose::replicate, u));
+      runs.push_back(newRun(spec, space, static_cast<int>(store.runs().size()) + k,
+                            store.nextBatch(), RunPurpose::replicate, u));
     store.propose(runs);
-    say(o, "calibrate: " + std::to_string(runs.size()) + " replicates of run " + std::to_string(best) +
-               " for the run-to-run scatter");
+    say(o, "calibrate: " + std::to_string(runs.size()) + " replicates of run " +
+               std::to_string(best) + " for the run-to-run scatter");
     execute(runs, spec, directory, executor, store, o);
   }
   while (!stopped() && reason.empty()) {

@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "graintwin/core/config.h"
+#include "graintwin/core/number_text.h"
 #include "graintwin/sim/rigs/rig_file.h"
-#include "number_text.h"
 
 namespace graintwin::calibrate {
 

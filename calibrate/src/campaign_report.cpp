@@ -8,7 +8,7 @@
 #include "graintwin/calibrate/objective.h"
 #include "graintwin/compare/html_text.h"
 #include "graintwin/compare/svg_plot.h"
-#include "number_text.h"
+#include "graintwin/core/number_text.h"
 #include "report_page.h"
 
 namespace graintwin::calibrate {

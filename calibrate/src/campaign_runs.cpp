@@ -7,7 +7,7 @@
 
 #include "graintwin/calibrate/twin_observables.h"
 #include "graintwin/core/error.h"
-#include "number_text.h"
+#include "graintwin/core/number_text.h"
 
 namespace graintwin::calibrate::detail {
 

@@ -3,12 +3,12 @@
 #include <sstream>
 
 #include "graintwin/core/error.h"
+#include "graintwin/core/number_text.h"
 #include "graintwin/sim/rigs/drum_rig.h"
 #include "graintwin/sim/rigs/hopper_rig.h"
 #include "graintwin/sim/rigs/rig_file.h"
 #include "graintwin/twin/experiment_source.h"
 #include "graintwin/twin/rig_selection.h"
-#include "number_text.h"
 
 namespace graintwin::calibrate {
 

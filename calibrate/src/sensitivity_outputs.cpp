@@ -7,9 +7,9 @@
 
 #include "graintwin/calibrate/sensitivity_study.h"
 #include "graintwin/compare/html_text.h"
-#include "graintwin/core/student_t.h"
 #include "graintwin/compare/svg_plot.h"
-#include "number_text.h"
+#include "graintwin/core/number_text.h"
+#include "graintwin/core/student_t.h"
 #include "report_page.h"
 
 namespace graintwin::calibrate {

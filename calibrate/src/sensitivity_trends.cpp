@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "graintwin/calibrate/sensitivity_study.h"
+#include "graintwin/core/number_text.h"
 #include "graintwin/sim/rigs/rig_file.h"
-#include "number_text.h"
 
 namespace graintwin::calibrate {
 

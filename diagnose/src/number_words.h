@@ -1,17 +1,15 @@
-// Numbers as text in the diagnosis' files and words: `digits` significant digits (17: the
-// double round-trips, as a --set value must).
+// Numbers as text in the diagnosis' files and words: 4 significant digits unless told (core's
+// numberText; 17 digits round-trip, as a --set value must).
 #pragma once
 
-#include <sstream>
 #include <string>
+
+#include "graintwin/core/number_text.h"
 
 namespace graintwin::diagnose {
 
 inline std::string number(double v, int digits = 4) {
-  std::ostringstream s;
-  s.precision(digits);
-  s << v;
-  return s.str();
+  return numberText(v, digits);
 }
 
 }  // namespace graintwin::diagnose

@@ -12,6 +12,7 @@
 #include "graintwin/compare/comparison.h"
 #include "graintwin/core/atomic_file.h"
 #include "graintwin/core/error.h"
+#include "graintwin/core/number_text.h"
 #include "graintwin/core/units.h"
 #include "graintwin/sim/rigs/drum_run.h"
 #include "graintwin/sim/rigs/rig_file.h"
@@ -20,7 +21,6 @@
 #include "graintwin/twin/side_observables.h"
 #include "graintwin/vision/drum.h"
 #include "graintwin/vision/image_io.h"
-#include "number_text.h"
 #include "replicate_runs.h"
 #include "twin_steps.h"
 

@@ -5,7 +5,7 @@
 
 #include "graintwin/core/error.h"
 
-#include "number_text.h"
+#include "graintwin/core/number_text.h"
 
 #ifndef GRAINTWIN_DATA_DIR
 #define GRAINTWIN_DATA_DIR "datasets"

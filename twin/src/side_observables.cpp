@@ -7,7 +7,7 @@
 
 #include "graintwin/core/error.h"
 
-#include "number_text.h"
+#include "graintwin/core/number_text.h"
 
 #ifndef GRAINTWIN_VERSION
 #define GRAINTWIN_VERSION "unknown"

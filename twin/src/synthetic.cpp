@@ -18,7 +18,7 @@
 #include "graintwin/vision/camera_config.h"
 #include "graintwin/vision/image_io.h"
 
-#include "number_text.h"
+#include "graintwin/core/number_text.h"
 #include "synthetic_files.h"
 
 #ifndef GRAINTWIN_VERSION

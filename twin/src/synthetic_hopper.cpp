@@ -8,12 +8,12 @@
 
 #include "graintwin/core/atomic_file.h"
 #include "graintwin/core/error.h"
+#include "graintwin/core/number_text.h"
 #include "graintwin/core/utc_time.h"
 #include "graintwin/ingest/experiment.h"
 #include "graintwin/sim/rigs/hopper_report.h"
 #include "graintwin/twin/hopper_twin.h"
 #include "graintwin/twin/synthetic.h"
-#include "number_text.h"
 #include "synthetic_files.h"
 
 #ifndef GRAINTWIN_VERSION

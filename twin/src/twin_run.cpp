@@ -10,6 +10,7 @@
 #include "graintwin/compare/report_html.h"
 #include "graintwin/compare/tolerances.h"
 #include "graintwin/core/error.h"
+#include "graintwin/core/number_text.h"
 #include "graintwin/twin/drum_twin.h"
 #include "graintwin/twin/hopper_twin.h"
 #include "graintwin/twin/pile_vision.h"
@@ -17,7 +18,6 @@
 #include "graintwin/twin/rig_selection.h"
 #include "graintwin/twin/side_observables.h"
 #include "graintwin/vision/image_io.h"
-#include "number_text.h"
 #include "replicate_runs.h"
 #include "twin_steps.h"
 
